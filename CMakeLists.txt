@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(anisamp VERSION 0.1.0 LANGUAGES CXX)
+
+# All dependencies are Debian 12 packages; scripts/setup.sh installs them.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O3 lets GCC vectorize the phase recurrences of the direct spectrum; no -ffast-math, because
+# the numerics rely on IEEE rounding (compensated sums, exact mod-1 reductions).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian ships no CMake config for FFTW: pkg-config for the headers and the serial libraries,
+# find_library for the OpenMP-threaded companions.
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3 fftw3f)
+find_library(FFTW3_OMP_LIB fftw3_omp REQUIRED)
+find_library(FFTW3F_OMP_LIB fftw3f_omp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(Imath REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+find_package(Boost 1.74 REQUIRED)   # header-only: the Joe-Kuo Sobol' direction-number table
+
+file(GLOB ANISAMP_CORE_SOURCES CONFIGURE_DEPENDS
+  src/core/*.cpp src/io/*.cpp src/samplers/*.cpp src/spectra/*.cpp src/integrands/*.cpp
+  src/variance/*.cpp src/scenes/*.cpp)
+add_library(anisamp_core STATIC ${ANISAMP_CORE_SOURCES})
+target_include_directories(anisamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(anisamp_core PUBLIC
+  OpenMP::OpenMP_CXX PkgConfig::FFTW3 ${FFTW3_OMP_LIB} ${FFTW3F_OMP_LIB}
+  Eigen3::Eigen OpenEXR::OpenEXR Imath::Imath PNG::PNG nlohmann_json::nlohmann_json Boost::headers)
+target_compile_definitions(anisamp_core PUBLIC ANISAMP_VERSION="${PROJECT_VERSION}")
+
+file(GLOB ANISAMP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(anisamp ${ANISAMP_CLI_SOURCES})
+target_link_libraries(anisamp PRIVATE anisamp_core CLI11::CLI11)
+set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(ANISAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ANISAMP_BUILD_BENCH "Build the benchmarks under bench/" ON)
+if(ANISAMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ANISAMP_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

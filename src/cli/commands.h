@@ -1,0 +1,22 @@
+// The subcommands of the `anisamp` executable. Each add*Command registers its options and a
+// callback with CLI11; callbacks throw InputError for bad input (exit status 2, see main.cpp).
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include "io/point_io.h"
+
+namespace anisamp {
+
+void addSampleCommand(CLI::App& app);
+void addConvertCommand(CLI::App& app);
+
+// Options shared by every command that writes point sets.
+struct PointOutputOptions {
+  std::string path;  // empty: .txt on standard output
+  WriteOptions write;
+};
+void addPointOutputOptions(CLI::App& cmd, PointOutputOptions& o);
+// Writes to o.path atomically, or as text to standard output; reports on standard error.
+void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what);
+
+}  // namespace anisamp

@@ -1,0 +1,27 @@
+// anisamp convert IN... -o OUT [--wrap]: read point sets (all realizations of all inputs, which
+// must agree in N and d), check them, and write them in the format of OUT.
+#include "cli/commands.h"
+
+namespace anisamp {
+
+void addConvertCommand(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> inputs;
+    bool wrap = false;
+    PointOutputOptions out;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("convert", "convert and validate point-set files");
+  cmd->add_option("inputs", a->inputs, "input files (.txt .bin .npy)")->required();
+  cmd->add_flag("--wrap", a->wrap, "map coordinates outside [0,1) into it (mod 1)");
+  addPointOutputOptions(*cmd, a->out);
+  cmd->callback([a] {
+    PointSet all;
+    ReadOptions ro;
+    ro.wrap = a->wrap;
+    for (const auto& in : a->inputs) all.append(readPointSet(in, ro), in);
+    emitPoints(all, a->out, "points");
+  });
+}
+
+}  // namespace anisamp

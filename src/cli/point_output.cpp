@@ -1,0 +1,29 @@
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace anisamp {
+
+void addPointOutputOptions(CLI::App& cmd, PointOutputOptions& o) {
+  cmd.add_option("-o,--output", o.path,
+                 "output file; format by extension: .txt .bin .npy .h (default: .txt to stdout)");
+  cmd.add_option("--header-type", o.write.header.valueType, "value type of a .h table")
+      ->check(CLI::IsMember({"float", "double"}))
+      ->capture_default_str();
+  cmd.add_option("--header-namespace", o.write.header.nameSpace, "C++ namespace of a .h table")
+      ->capture_default_str();
+  cmd.add_option("--header-array", o.write.header.arrayName, "array name of a .h table")
+      ->capture_default_str();
+}
+
+void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what) {
+  if (o.path.empty()) {
+    std::cout << formatText(points);
+    std::cout.flush();
+    return;
+  }
+  writePointSet(o.path, points, o.write);
+  std::cerr << "anisamp: wrote " << what << " (" << points.describe() << ") to " << o.path << "\n";
+}
+
+}  // namespace anisamp

@@ -1,0 +1,145 @@
+#include "core/params.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace anisamp {
+
+bool parseDouble(const std::string& text, double& out) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, out);
+  return ec == std::errc() && ptr == end && begin != end && std::isfinite(out);
+}
+
+bool parseInt64(const std::string& text, int64_t& out) {
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, out);
+  return ec == std::errc() && ptr == end && begin != end;
+}
+
+ParamSet ParamSet::parse(const std::string& text, const std::string& context) {
+  ParamSet p(context);
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos
+                                                                      : comma - start);
+    if (!item.empty()) {
+      std::size_t eq = item.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw InputError(context + ": expected key=value, got '" + item + "'");
+      p.set(item.substr(0, eq), item.substr(eq + 1));
+    }
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return p;
+}
+
+void ParamSet::set(const std::string& key, const std::string& value) {
+  if (values_.count(key)) throw InputError(context_ + ": key '" + key + "' given twice");
+  values_[key] = value;
+}
+
+std::string ParamSet::getString(const std::string& key, const std::string& fallback) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  used_.insert(key);
+  return it->second;
+}
+
+double ParamSet::getDouble(const std::string& key, double fallback, double lo, double hi) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  used_.insert(key);
+  double v;
+  if (!parseDouble(it->second, v))
+    throw InputError(context_ + ": key '" + key + "': '" + it->second +
+                     "' is not a finite number");
+  if (v < lo || v > hi) {
+    std::ostringstream os;
+    os << context_ << ": key '" << key << "' = " << it->second << " is outside [" << lo << ", "
+       << hi << "]";
+    throw InputError(os.str());
+  }
+  return v;
+}
+
+int64_t ParamSet::getInt(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  used_.insert(key);
+  int64_t v;
+  if (!parseInt64(it->second, v))
+    throw InputError(context_ + ": key '" + key + "': '" + it->second + "' is not an integer");
+  if (v < lo || v > hi)
+    throw InputError(context_ + ": key '" + key + "' = " + it->second + " is outside [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+bool ParamSet::getBool(const std::string& key, bool fallback) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  used_.insert(key);
+  const std::string& v = it->second;
+  if (v == "1" || v == "true" || v == "yes" || v == "on") return true;
+  if (v == "0" || v == "false" || v == "no" || v == "off") return false;
+  throw InputError(context_ + ": key '" + key + "': '" + v + "' is not a boolean (true/false)");
+}
+
+std::vector<double> ParamSet::getDoubles(const std::string& key,
+                                         const std::vector<double>& fallback) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  used_.insert(key);
+  std::vector<double> out;
+  std::string item;
+  std::istringstream is(it->second);
+  while (std::getline(is, item, it->second.find(';') != std::string::npos ? ';' : ',')) {
+    double v;
+    if (!parseDouble(item, v))
+      throw InputError(context_ + ": key '" + key + "': '" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(context_ + ": key '" + key + "' is an empty list");
+  return out;
+}
+
+std::string ParamSet::getChoice(const std::string& key, const std::string& fallback,
+                                const std::vector<std::string>& allowed) const {
+  std::string v = getString(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw InputError(context_ + ": key '" + key + "': '" + v + "' is not one of: " + list);
+}
+
+ParamSet ParamSet::extractPrefixed(const std::string& prefix, const std::string& context) const {
+  ParamSet out(context);
+  const std::string p = prefix + ".";
+  for (const auto& [k, v] : values_)
+    if (k.compare(0, p.size(), p) == 0) {
+      out.set(k.substr(p.size()), v);
+      used_.insert(k);
+    }
+  return out;
+}
+
+void ParamSet::checkAllUsed() const {
+  std::string unused;
+  for (const auto& [k, v] : values_)
+    if (!used_.count(k)) unused += (unused.empty() ? "'" : ", '") + k + "'";
+  if (!unused.empty())
+    throw InputError(context_ + ": unknown or inapplicable key(s) " + unused);
+}
+
+}  // namespace anisamp

@@ -1,0 +1,68 @@
+#include "io/atomic_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace anisamp {
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+  std::string templ = path + ".tmp.XXXXXX";
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  int fd = mkstemp(buf.data());
+  if (fd < 0)
+    throw InputError(path + ": cannot create output file (" + std::strerror(errno) + ")");
+  fchmod(fd, 0644);
+  tempPath_ = buf.data();
+  file_ = fdopen(fd, "wb");
+  if (!file_) {
+    close(fd);
+    unlink(tempPath_.c_str());
+    throw InputError(path + ": cannot open output stream");
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (file_) std::fclose(file_);
+  if (!committed_) unlink(tempPath_.c_str());
+}
+
+void AtomicFile::write(const void* data, std::size_t bytes) {
+  if (bytes && std::fwrite(data, 1, bytes, file_) != bytes)
+    throw InputError(path_ + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void AtomicFile::commit() {
+  bool ok = std::fflush(file_) == 0 && fsync(fileno(file_)) == 0;
+  ok = (std::fclose(file_) == 0) && ok;
+  file_ = nullptr;
+  if (!ok) throw InputError(path_ + ": could not finish writing (" + std::strerror(errno) + ")");
+  if (std::rename(tempPath_.c_str(), path_.c_str()) != 0)
+    throw InputError(path_ + ": could not replace the file (" + std::strerror(errno) + ")");
+  committed_ = true;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& content) {
+  AtomicFile f(path);
+  f.write(content);
+  f.commit();
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace anisamp

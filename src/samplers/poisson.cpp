@@ -1,0 +1,113 @@
+// poisson: Poisson-disk sampling by dart throwing on the torus (toroidal distances), d = 1..4.
+// The minimum distance between points is radius x d_max(N, d), where d_max is the largest
+// minimum distance N points can have, from the densest lattice packing: 1/N (1D),
+// sqrt(2 / (sqrt(3) N)) (hexagonal, 2D), (sqrt(2)/N)^(1/3) (FCC, 3D), (2/N)^(1/4) (D4, 4D).
+// Default radius 0.75: random sequential adsorption jams near 0.78 in 2D, so dart throwing can
+// only reach values somewhat below that; a radius it cannot reach ends with an InputError after
+// a bounded number of throws (attempts = 2000 N + 10^6), never a hang.
+// A uniform grid of cells no smaller than the minimum distance makes each candidate test look at
+// 3^d cells, so N = 65536 in 2D takes a fraction of a second.
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "core/torus.h"
+#include "samplers/samplers.h"
+
+namespace anisamp {
+
+double poissonMaxMinDistance(std::size_t n, int d) {
+  const double N = double(n);
+  switch (d) {
+    case 1: return 1.0 / N;
+    case 2: return std::sqrt(2.0 / (std::sqrt(3.0) * N));
+    case 3: return std::cbrt(std::sqrt(2.0) / N);
+    default: return std::pow(2.0 / N, 0.25);
+  }
+}
+
+namespace {
+
+class PoissonSampler final : public Sampler {
+ public:
+  explicit PoissonSampler(double radius) : radius_(radius) {}
+  std::string name() const override { return "poisson"; }
+  DimensionRange dimensions() const override { return {1, 4}; }
+  void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
+    const double dmin = radius_ * poissonMaxMinDistance(n, d);
+    const double dmin2 = dmin * dmin;
+    // Cells per axis: side >= dmin, so every conflicting point is in a neighbouring cell.
+    std::size_t g = std::max<std::size_t>(1, std::size_t(std::floor(1.0 / dmin)));
+    std::size_t maxCells = std::size_t(1) << 24;
+    while (std::pow(double(g), d) > double(maxCells)) --g;
+    std::size_t cells = 1;
+    for (int j = 0; j < d; ++j) cells *= g;
+    std::vector<std::vector<uint32_t>> grid(cells);
+    const int reach = g >= 3 ? 1 : 0;  // with fewer than 3 cells per axis, one cell is the torus
+    Rng rng(seed);
+    std::size_t placed = 0;
+    const uint64_t maxAttempts = 2000ull * n + 1000000ull;
+    uint64_t attempts = 0;
+    std::vector<double> c(d);
+    std::vector<long> cell(d);
+    while (placed < n) {
+      if (++attempts > maxAttempts) {
+        std::ostringstream os;
+        os << "sampler poisson: placed only " << placed << " of " << n << " points at radius "
+           << radius_ << " (minimum distance " << dmin << ") after " << maxAttempts
+           << " throws; dart throwing cannot reach this radius, use a smaller --radius "
+              "(default 0.75)";
+        throw InputError(os.str());
+      }
+      for (int j = 0; j < d; ++j) {
+        c[j] = rng.uniform();
+        cell[j] = std::min<long>(long(g) - 1, long(c[j] * g));
+      }
+      if (!conflicts(c, cell, d, g, reach, grid, out, dmin2)) {
+        std::size_t idx = 0;
+        for (int j = 0; j < d; ++j) idx = idx * g + std::size_t(cell[j]);
+        grid[idx].push_back(uint32_t(placed));
+        for (int j = 0; j < d; ++j) out[placed * d + j] = c[j];
+        ++placed;
+      }
+    }
+  }
+
+ private:
+  static bool conflicts(const std::vector<double>& c, const std::vector<long>& cell, int d,
+                        std::size_t g, int reach, const std::vector<std::vector<uint32_t>>& grid,
+                        const double* pts, double dmin2) {
+    const int span = 2 * reach + 1;
+    int total = 1;
+    for (int j = 0; j < d; ++j) total *= span;
+    for (int o = 0; o < total; ++o) {
+      int rest = o;
+      std::size_t idx = 0;
+      for (int j = 0; j < d; ++j) {
+        long cj = cell[j] + (rest % span) - reach;
+        rest /= span;
+        cj = (cj % long(g) + long(g)) % long(g);
+        idx = idx * g + std::size_t(cj);
+      }
+      for (uint32_t p : grid[idx]) {
+        double dist2 = 0;
+        for (int j = 0; j < d; ++j) {
+          double t = torusDelta(pts[p * d + j], c[j]);
+          dist2 += t * t;
+        }
+        if (dist2 < dmin2) return true;
+      }
+    }
+    return false;
+  }
+  double radius_;
+};
+}  // namespace
+
+std::unique_ptr<Sampler> createPoissonSampler(const ParamSet& p) {
+  return std::make_unique<PoissonSampler>(p.getDouble("radius", 0.75, 1e-6, 1.0));
+}
+
+}  // namespace anisamp

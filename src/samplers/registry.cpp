@@ -1,0 +1,38 @@
+// The sampler registry: one line per sampler. The rest of the toolkit names no concrete sampler.
+#include "samplers/samplers.h"
+
+namespace anisamp {
+
+const std::vector<SamplerEntry>& samplerRegistry() {
+  static const std::vector<SamplerEntry> entries = {
+      {"random", "1..64", "any", "white noise", "", createRandomSampler},
+      {"jitter", "1..64", "m^d", "one uniform point per cell of an m^d grid", "",
+       createJitterSampler},
+      {"nrooks", "1..64", "any", "Latin hypercube: one point per stratum in every dimension", "",
+       createNRooksSampler},
+      {"mj", "2", "any (m x n, near square)", "multi-jittered (Chiu, Shirley & Wang 1994)", "",
+       createMultiJitterSampler},
+      {"cmj", "2", "any (m x n, near square)",
+       "correlated multi-jittered (Kensler 2013), stateless hashed permutations", "",
+       createCmjSampler},
+      {"poisson", "1..4", "any", "dart-throwing Poisson disk, toroidal distance",
+       "radius=(0,1] relative to max packing (0.75)", createPoissonSampler},
+      {"ccvt", "2", "any", "capacity-constrained Voronoi (Balzer et al. 2009), point swapping",
+       "capacity=64, iterations=100", createCcvtSampler},
+      {"halton", "1..32", "any", "radical inverses in the first d primes",
+       "randomize=none|cp|perm|owen (none)", createHaltonSampler},
+      {"sobol", "1..1024", "any (2^m for nets)", "Sobol' (Joe-Kuo directions), Gray-code order",
+       "randomize=none|cp|xor|owen (none)", createSobolSampler},
+      {"padded", "2k", "as the pair samplers", "Cook's padding: independent 2D pairs, permuted",
+       "pairs=SAMPLER[+SAMPLER...] (jitter)", createPaddedSampler},
+      {"xuyv", "4", "as the xu/yv samplers", "stratified XU and YV projections, permuted",
+       "xu=SAMPLER (jitter), yv=SAMPLER (jitter)", createXuyvSampler},
+      {"sheared", "2 (x,u), 4", "as the base sampler",
+       "x -= s u, y -= t v (mod 1) of a base set randomized before the shear",
+       "shear=s[,t] (required), base=SAMPLER (nrooks), randomize=cp|none (cp), base.KEY=V",
+       createShearedSampler},
+  };
+  return entries;
+}
+
+}  // namespace anisamp

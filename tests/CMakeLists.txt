@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per area of the core; each test case is its own CTest test.
+function(anisamp_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE anisamp_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    ANISAMP_EXE="$<TARGET_FILE:anisamp>" ANISAMP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    ANISAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} anisamp)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB ANISAMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${ANISAMP_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  anisamp_test(${name})
+endforeach()
+
+# A renderer embeds a sample table: generate a .h with the CLI and compile a program against it.
+set(TABLE_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/cmj_table.h)
+add_custom_command(OUTPUT ${TABLE_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND $<TARGET_FILE:anisamp> sample cmj -n 64 -m 3 -s 7 -o ${TABLE_HEADER}
+          --header-type float --header-namespace renderer::tables --header-array kCmj64
+  DEPENDS anisamp VERBATIM)
+add_executable(header_table_compiles header_table_compiles.cpp ${TABLE_HEADER})
+target_include_directories(header_table_compiles PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_test(NAME HeaderTable.CompilesAndHoldsStratifiedPoints COMMAND header_table_compiles)
+
+# numpy.load reads what we write (Debian's python3-numpy, installed by scripts/setup.sh; the
+# Debian interpreter is asked for by path because another python3 may come first on PATH).
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Npy.ReadableByNumpy
+  COMMAND ${CMAKE_COMMAND} -DANISAMP=$<TARGET_FILE:anisamp> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp
+          -DPYTHON=${DEBIAN_PYTHON3}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/npy_numpy_check.cmake)

@@ -1,0 +1,330 @@
+// Every sampler: count, range, determinism by seed (and across thread counts), and its
+// defining property checked exactly.
+#include <omp.h>
+
+#include <cstring>
+#include <numeric>
+
+#include "core/error.h"
+#include "core/torus.h"
+#include "samplers/samplers.h"
+#include "samplers/strata.h"
+#include "test_util.h"
+
+namespace anisamp {
+double poissonMaxMinDistance(std::size_t n, int d);
+namespace {
+
+using test::oneInEachCell;
+
+PointSet make(const std::string& name, std::size_t n, int d, std::size_t sets, uint64_t seed,
+              const std::string& params = "") {
+  auto s = makeSampler(name, ParamSet::parse(params, "sampler " + name));
+  return generatePointSet(*s, n, d, sets, seed);
+}
+
+struct Case {
+  std::string name, params;
+  std::size_t n;
+  int d;
+  bool stochastic;
+};
+
+const std::vector<Case> kConformance = {
+    {"random", "", 100, 3, true},        {"jitter", "", 64, 2, true},
+    {"jitter", "", 27, 3, true},         {"nrooks", "", 50, 5, true},
+    {"mj", "", 60, 2, true},             {"cmj", "", 60, 2, true},
+    {"poisson", "", 200, 2, true},       {"poisson", "", 100, 3, true},
+    {"ccvt", "capacity=16", 64, 2, true}, {"halton", "", 100, 5, false},
+    {"halton", "randomize=owen", 100, 5, true}, {"sobol", "", 128, 6, false},
+    {"sobol", "randomize=owen", 128, 6, true},  {"sobol", "randomize=xor", 128, 6, true},
+    {"padded", "", 64, 4, true},         {"padded", "pairs=mj", 60, 6, true},
+    {"xuyv", "", 64, 4, true},           {"sheared", "shear=0.5;0.25", 64, 4, true},
+    {"sheared", "shear=0.7", 64, 2, true},
+};
+
+TEST(SamplerConformance, CountRangeAndDeterminism) {
+  for (const auto& c : kConformance) {
+    SCOPED_TRACE(c.name + " " + c.params);
+    PointSet a = make(c.name, c.n, c.d, 3, 11, c.params);
+    ASSERT_EQ(a.sets(), 3u);
+    ASSERT_EQ(a.points(), c.n);
+    ASSERT_EQ(a.dims(), std::size_t(c.d));
+    for (double v : a.data()) ASSERT_TRUE(v >= 0.0 && v < 1.0) << v;
+    PointSet b = make(c.name, c.n, c.d, 3, 11, c.params);
+    EXPECT_EQ(0, std::memcmp(a.data().data(), b.data().data(), a.data().size() * 8))
+        << "same seed, different points";
+    PointSet other = make(c.name, c.n, c.d, 3, 12, c.params);
+    if (c.stochastic) {
+      EXPECT_NE(0, std::memcmp(a.data().data(), other.data().data(), a.data().size() * 8))
+          << "a different seed gave the same points";
+      EXPECT_NE(0, std::memcmp(a.set(0), a.set(1), c.n * c.d * 8))
+          << "two realizations of one batch are identical";
+    } else {
+      EXPECT_EQ(0, std::memcmp(a.data().data(), other.data().data(), a.data().size() * 8))
+          << "a deterministic construction depends on the seed";
+    }
+  }
+}
+
+TEST(SamplerConformance, BitIdenticalOnAnyThreadCount) {
+  for (const auto& c : kConformance) {
+    SCOPED_TRACE(c.name);
+    omp_set_num_threads(1);
+    PointSet one = make(c.name, c.n, c.d, 5, 3, c.params);
+    omp_set_num_threads(4);
+    PointSet four = make(c.name, c.n, c.d, 5, 3, c.params);
+    EXPECT_EQ(0, std::memcmp(one.data().data(), four.data().data(), one.data().size() * 8));
+  }
+}
+
+TEST(SamplerRegistry, RejectsUnknownNamesKeysAndInvalidSizes) {
+  EXPECT_THROW(makeSampler("nosuch"), InputError);
+  EXPECT_THROW(makeSampler("jitter", ParamSet::parse("radius=0.5", "x")), InputError);
+  EXPECT_THROW(makeSampler("halton", ParamSet::parse("randomize=xor", "x")), InputError);
+  EXPECT_THROW(makeSampler("sheared", ParamSet::parse("", "x")), InputError);
+  try {
+    make("jitter", 10, 2, 1, 1);
+    FAIL() << "jitter accepted N = 10 in 2D";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("9 (3^2) or 16 (4^2)"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make("mj", 16, 3, 1, 1), InputError);
+  EXPECT_THROW(make("padded", 16, 3, 1, 1), InputError);
+}
+
+TEST(Jitter, OnePointPerCell) {
+  for (int d : {1, 2, 3, 4}) {
+    long m = 4;
+    std::size_t n = 1;
+    for (int j = 0; j < d; ++j) n *= m;
+    PointSet ps = make("jitter", n, d, 2, 5);
+    std::vector<int> axes(d);
+    std::iota(axes.begin(), axes.end(), 0);
+    for (std::size_t s = 0; s < 2; ++s)
+      EXPECT_TRUE(oneInEachCell(ps, s, axes, std::vector<long>(d, m)));
+  }
+}
+
+TEST(NRooks, OnePointPerStratumInEveryDimension) {
+  for (std::size_t n : {1u, 7u, 64u, 1000u}) {
+    PointSet ps = make("nrooks", n, 4, 2, 9);
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(oneInEachCell(ps, 1, {j}, {long(n)})) << "axis " << j;
+  }
+}
+
+void expectMultiJittered(const std::string& name) {
+  for (std::size_t n : {1u, 12u, 64u, 97u, 100u, 1024u}) {
+    SCOPED_TRACE(name + " N=" + std::to_string(n));
+    auto [cols, rows] = nearSquareFactors(n);
+    PointSet ps = make(name, n, 2, 3, 21);
+    for (std::size_t s = 0; s < 3; ++s) {
+      EXPECT_TRUE(oneInEachCell(ps, s, {0, 1}, std::vector<long>{long(cols), long(rows)}));
+      EXPECT_TRUE(oneInEachCell(ps, s, {0}, {long(n)}));
+      EXPECT_TRUE(oneInEachCell(ps, s, {1}, {long(n)}));
+    }
+  }
+}
+
+TEST(MultiJitter, JitteredAndNRooks) { expectMultiJittered("mj"); }
+TEST(CorrelatedMultiJitter, JitteredAndNRooks) { expectMultiJittered("cmj"); }
+
+TEST(CorrelatedMultiJitter, SampleIsComputedOnItsOwnAndShuffleIsCorrelated) {
+  // Revisiting sample s of pattern p gives the same value, independent of other samples.
+  auto a = cmjSample(5, 8, 8, 1234), b = cmjSample(5, 8, 8, 1234);
+  EXPECT_EQ(a, b);
+  // Correlated: the x substratum depends only on the row, so points in one row, read in column
+  // order, have equal substratum offsets.
+  std::vector<int> sub(8);
+  for (uint32_t row = 0; row < 8; ++row) {
+    int first = -1;
+    for (uint32_t col = 0; col < 8; ++col) {
+      auto p = cmjSample(row * 8 + col, 8, 8, 99);
+      int stratum = int(std::floor(p[0] * 64)) - int(col) * 8;
+      if (first < 0) first = stratum;
+      EXPECT_EQ(stratum, first) << "row " << row << " col " << col;
+    }
+  }
+}
+
+TEST(Sobol, UnscrambledPointsEqualThePublishedSequence) {
+  // First eight points of the Joe-Kuo Sobol' sequence in three dimensions, as published
+  // (Joe & Kuo's generator, also scipy.stats.qmc.Sobol(scramble=False)).
+  const double published[8][3] = {{0, 0, 0},          {0.5, 0.5, 0.5},      {0.75, 0.25, 0.25},
+                                   {0.25, 0.75, 0.75}, {0.375, 0.375, 0.625}, {0.875, 0.875, 0.125},
+                                   {0.625, 0.125, 0.875}, {0.125, 0.625, 0.375}};
+  PointSet ps = make("sobol", 8, 3, 1, 1);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(ps.at(0, k, j), published[k][j]) << k << "," << j;
+}
+
+// Every elementary interval of volume 2^-m of dims (a, b) holds exactly one of 2^m points.
+::testing::AssertionResult isZeroMTwoNet(const PointSet& ps, std::size_t s, int m, int a, int b) {
+  for (int i = 0; i <= m; ++i) {
+    auto r = oneInEachCell(ps, s, {a, b}, {1L << i, 1L << (m - i)});
+    if (!r) return r << " (interval 2^-" << i << " x 2^-" << (m - i) << ")";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Sobol, FirstTwoDimensionsAreZeroMTwoNetsForEveryMUpTo12) {
+  for (const char* rnd : {"none", "owen", "xor"})
+    for (int m = 0; m <= 12; ++m) {
+      PointSet ps = make("sobol", std::size_t(1) << m, 2, 2, 77, std::string("randomize=") + rnd);
+      for (std::size_t s = 0; s < 2; ++s)
+        EXPECT_TRUE(isZeroMTwoNet(ps, s, m, 0, 1)) << rnd << " m=" << m;
+    }
+}
+
+TEST(Sobol, OwenScrambleIsABijectionPerLevel) {
+  // Nested scrambling maps each dyadic interval onto a dyadic interval of the same level:
+  // the 1D projection of 2^m scrambled points still has one point per 2^-m interval.
+  PointSet ps = make("sobol", 1024, 8, 1, 3, "randomize=owen");
+  for (int j = 0; j < 8; ++j) EXPECT_TRUE(oneInEachCell(ps, 0, {j}, {1024})) << "dim " << j;
+}
+
+// Independent reference: digit expansion with exact rational arithmetic in long double.
+long double referenceRadicalInverse(uint64_t i, uint32_t b) {
+  long double v = 0, f = 1.0L / b;
+  for (; i; i /= b, f /= b) v += (i % b) * f;
+  return v;
+}
+
+TEST(Halton, RadicalInversesMatchTheDigitExpansion) {
+  EXPECT_EQ(radicalInverse(1, 2), 0.5);
+  EXPECT_EQ(radicalInverse(6, 2), 0.375);          // 110b -> 0.011b
+  EXPECT_DOUBLE_EQ(radicalInverse(5, 3), 7.0 / 9);  // 12 in base 3 -> 0.21
+  PointSet ps = make("halton", 500, 6, 1, 1);
+  for (int k = 0; k < 500; ++k)
+    for (int j = 0; j < 6; ++j)
+      EXPECT_NEAR(ps.at(0, k, j), double(referenceRadicalInverse(k, nthPrime(j))), 1e-15);
+}
+
+TEST(Halton, ScrambledPrefixesStayStratifiedPerDimension) {
+  // The first b^k points have one point in each interval of length b^-k in the dimension of
+  // base b, with or without digit permutations (a CP shift moves the intervals, so it is left
+  // out here).
+  for (const char* rnd : {"none", "perm", "owen"}) {
+    PointSet ps = make("halton", 256, 3, 1, 8, std::string("randomize=") + rnd);
+    const std::size_t prefix[3] = {256, 243, 125};  // 2^8, 3^5, 5^3
+    for (int j = 0; j < 3; ++j) {
+      PointSet first(1, prefix[j], 3);
+      std::copy(ps.set(0), ps.set(0) + prefix[j] * 3, first.set(0));
+      EXPECT_TRUE(oneInEachCell(first, 0, {j}, {long(prefix[j])}, 1e-9) << " " << rnd << " dim " << j);
+    }
+  }
+}
+
+TEST(Padded, EachPairKeepsItsSamplersStratification) {
+  PointSet ps = make("padded", 64, 4, 2, 4);
+  for (std::size_t s = 0; s < 2; ++s) {
+    EXPECT_TRUE(oneInEachCell(ps, s, {0, 1}, {8, 8}));
+    EXPECT_TRUE(oneInEachCell(ps, s, {2, 3}, {8, 8}));
+  }
+  PointSet mixed = make("padded", 64, 6, 1, 4, "pairs=jitter+mj+nrooks");
+  EXPECT_TRUE(oneInEachCell(mixed, 0, {0, 1}, {8, 8}));
+  EXPECT_TRUE(oneInEachCell(mixed, 0, {2}, {64}));
+  EXPECT_TRUE(oneInEachCell(mixed, 0, {3}, {64}));
+  EXPECT_TRUE(oneInEachCell(mixed, 0, {4}, {64}));
+  // The cross projection XU is not stratified: the pairs are joined at random.
+  auto counts = test::cellCounts(ps, 0, {0, 2}, {8, 8});
+  EXPECT_NE(*std::max_element(counts.begin(), counts.end()), 1);
+}
+
+TEST(Xuyv, XuAndYvProjectionsAreStratified) {
+  PointSet ps = make("xuyv", 256, 4, 2, 4, "xu=jitter,yv=mj");
+  for (std::size_t s = 0; s < 2; ++s) {
+    EXPECT_TRUE(oneInEachCell(ps, s, {0, 2}, {16, 16}));
+    EXPECT_TRUE(oneInEachCell(ps, s, {1}, {256}));
+    EXPECT_TRUE(oneInEachCell(ps, s, {3}, {256}));
+    EXPECT_TRUE(oneInEachCell(ps, s, {1, 3}, {16, 16}));
+  }
+}
+
+TEST(Sheared, IsABijectionOfTheTorusBackToAStratifiedBase) {
+  const double s = 0.37, t = -1.25;
+  PointSet ps = make("sheared", 100, 4, 2, 6, "shear=0.37;-1.25");
+  for (std::size_t m = 0; m < 2; ++m) {
+    PointSet base(1, 100, 4);
+    for (std::size_t k = 0; k < 100; ++k) {
+      base.at(0, k, 0) = wrap01(ps.at(m, k, 0) + s * ps.at(m, k, 2));
+      base.at(0, k, 1) = wrap01(ps.at(m, k, 1) + t * ps.at(m, k, 3));
+      base.at(0, k, 2) = ps.at(m, k, 2);
+      base.at(0, k, 3) = ps.at(m, k, 3);
+    }
+    // The base is N-rooks (CP-shifted, which keeps one point per stratum of a shifted grid:
+    // count per stratum after undoing nothing is not exact, so test with randomize=none too).
+    for (int j = 0; j < 4; ++j) {
+      auto c = test::cellCounts(base, 0, {j}, {100});
+      EXPECT_LE(*std::max_element(c.begin(), c.end()), 2) << "axis " << j;
+    }
+  }
+  PointSet plain = make("sheared", 100, 4, 1, 6, "shear=0.37;-1.25,randomize=none");
+  PointSet base(1, 100, 4);
+  for (std::size_t k = 0; k < 100; ++k) {
+    base.at(0, k, 0) = wrap01(plain.at(0, k, 0) + s * plain.at(0, k, 2));
+    base.at(0, k, 1) = wrap01(plain.at(0, k, 1) + t * plain.at(0, k, 3));
+    base.at(0, k, 2) = plain.at(0, k, 2);
+    base.at(0, k, 3) = plain.at(0, k, 3);
+  }
+  for (int j = 0; j < 4; ++j) EXPECT_TRUE(oneInEachCell(base, 0, {j}, {100})) << "axis " << j;
+  // Randomization acts on the base: base.randomize reaches the base sampler.
+  PointSet owen = make("sheared", 64, 4, 1, 6, "shear=0.5,base=sobol,base.randomize=owen");
+  for (double v : owen.data()) EXPECT_TRUE(v >= 0 && v < 1);
+}
+
+TEST(Poisson, MinimumToroidalDistanceHolds) {
+  for (int d : {1, 2, 3, 4}) {
+    const std::size_t n = d == 1 ? 50 : 300;
+    PointSet ps = make("poisson", n, d, 1, 13, "radius=0.7");
+    const double dmin = 0.7 * poissonMaxMinDistance(n, d);
+    double closest = 1e9;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        double s = 0;
+        for (int j = 0; j < d; ++j) {
+          double t = torusDelta(ps.at(0, a, j), ps.at(0, b, j));
+          s += t * t;
+        }
+        closest = std::min(closest, std::sqrt(s));
+      }
+    EXPECT_GE(closest, dmin) << "d=" << d;
+  }
+}
+
+TEST(Poisson, UnattainableRadiusIsAClearErrorNotAHang) {
+  try {
+    make("poisson", 500, 2, 1, 1, "radius=0.99");
+    FAIL() << "radius 0.99 was reached by dart throwing";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot reach this radius"), std::string::npos);
+  }
+}
+
+TEST(Ccvt, CapacitiesAreEqualAndTheAssignmentIsStable) {
+  CcvtOptions o;
+  o.capacity = 24;
+  o.neighbours = 1000;  // all pairs, so stability can be checked exhaustively
+  o.maxIterations = 500;
+  CcvtResult r = runCcvt(20, 5, o);
+  ASSERT_TRUE(r.converged) << "after " << r.iterations << " rounds";
+  std::vector<int> count(20, 0);
+  for (uint32_t a : r.assignment) count[a]++;
+  for (int c : count) EXPECT_EQ(c, 24);
+  auto d2 = [&](std::size_t p, std::size_t s) {
+    double dx = torusDelta(r.points[2 * p], r.sites[2 * s]);
+    double dy = torusDelta(r.points[2 * p + 1], r.sites[2 * s + 1]);
+    return dx * dx + dy * dy;
+  };
+  const std::size_t total = r.assignment.size();
+  for (std::size_t p = 0; p < total; ++p)
+    for (std::size_t q = 0; q < total; ++q) {
+      std::size_t a = r.assignment[p], b = r.assignment[q];
+      if (a == b) continue;
+      double gain = d2(p, a) + d2(q, b) - d2(p, b) - d2(q, a);
+      ASSERT_LE(gain, 1e-12) << "swapping points " << p << " and " << q << " lowers the energy";
+    }
+}
+
+}  // namespace
+}  // namespace anisamp

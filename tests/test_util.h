@@ -1,0 +1,81 @@
+// Shared helpers for the test suite: brute-force references and stratification counters.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "core/point_set.h"
+
+namespace anisamp::test {
+
+// Number of points of set `s` in each cell of a grid with `cells[j]` cells along axes[j].
+// `nudge` is added to x * cells before flooring: points of exact constructions sit on k / cells,
+// and the rounding of x * cells may otherwise put them one cell down.
+inline std::vector<int> cellCounts(const PointSet& ps, std::size_t s, const std::vector<int>& axes,
+                                   const std::vector<long>& cells, double nudge = 0.0) {
+  long total = 1;
+  for (long c : cells) total *= c;
+  std::vector<int> count(total, 0);
+  for (std::size_t k = 0; k < ps.points(); ++k) {
+    long idx = 0;
+    for (std::size_t j = 0; j < axes.size(); ++j) {
+      long c = std::min(cells[j] - 1, long(std::floor(ps.at(s, k, axes[j]) * cells[j] + nudge)));
+      idx = idx * cells[j] + c;
+    }
+    count[idx]++;
+  }
+  return count;
+}
+
+// True (with a message naming the first offending cell) if every cell holds exactly one point.
+inline ::testing::AssertionResult oneInEachCell(const PointSet& ps, std::size_t s,
+                                                const std::vector<int>& axes,
+                                                const std::vector<long>& cells,
+                                                double nudge = 0.0) {
+  auto c = cellCounts(ps, s, axes, cells, nudge);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c[i] != 1) {
+      std::string grid;
+      for (long v : cells) grid += (grid.empty() ? "" : "x") + std::to_string(v);
+      return ::testing::AssertionFailure()
+             << "set " << s << ", grid " << grid << ": cell " << i << " holds " << c[i]
+             << " points (expected 1)";
+    }
+  return ::testing::AssertionSuccess();
+}
+
+inline std::string tempDir() {
+  std::string dir = ANISAMP_TEST_TMP;
+  ::mkdir(dir.c_str(), 0755);
+  return dir;
+}
+
+inline bool fileExists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+inline void writeRaw(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// Runs the anisamp executable with `args`; returns its exit status; output in `out` (stdout and
+// stderr together).
+inline int runAnisamp(const std::string& args, std::string* out = nullptr) {
+  std::string log = tempDir() + "/cli_output.log";
+  std::string cmd = std::string(ANISAMP_EXE) + " " + args + " > " + log + " 2>&1";
+  int rc = std::system(cmd.c_str());
+  if (out) {
+    std::ifstream in(log);
+    out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace anisamp::test
