@@ -1,0 +1,341 @@
+#include "spectra/nufft.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/torus.h"
+
+namespace anisamp {
+
+constexpr int kMaxKernelWidth = 24;
+
+void validateNufftOptions(const NufftOptions& o) {
+  if (!(o.eps >= 1e-12 && o.eps <= 1e-2)) {
+    std::ostringstream os;
+    os << "--eps " << o.eps << " is outside the accepted range [1e-12, 1e-2]";
+    throw InputError(os.str());
+  }
+  if (!(o.upsampling >= 1.25 && o.upsampling <= 2.0)) {
+    std::ostringstream os;
+    os << "--upsampling " << o.upsampling << " is outside [1.25, 2] (use 2 or 1.25)";
+    throw InputError(os.str());
+  }
+  if (o.upsampling < 2.0 && o.eps < kNufftTightestLowUpsampling) {
+    std::ostringstream os;
+    os << "--eps " << o.eps << " with --upsampling " << o.upsampling
+       << ": below 1e-9 the narrow grid's deconvolution amplifies rounding past the tolerance; "
+          "use --upsampling 2";
+    throw InputError(os.str());
+  }
+}
+
+double EsKernel::operator()(double z) const {
+  const double s = 1.0 - z * z;
+  return s >= 0.0 ? std::exp(beta * (std::sqrt(s) - 1.0)) : 0.0;
+}
+
+EsKernel esKernelFor(double eps, double sigma) {
+  EsKernel k;
+  if (sigma == 2.0) {
+    k.width = int(std::ceil(std::log10(10.0 / eps)));
+  } else {
+    k.width = int(std::ceil(-std::log(eps) / (M_PI * std::sqrt(1.0 - 1.0 / sigma))));
+  }
+  k.width = std::clamp(k.width, 2, kMaxKernelWidth);
+  double betaOverWidth = 2.30;
+  if (sigma == 2.0) {
+    if (k.width == 2) betaOverWidth = 2.20;
+    if (k.width == 3) betaOverWidth = 2.26;
+    if (k.width == 4) betaOverWidth = 2.38;
+  } else {
+    betaOverWidth = 0.97 * M_PI * (1.0 - 1.0 / (2.0 * sigma));
+  }
+  k.beta = betaOverWidth * k.width;
+  return k;
+}
+
+struct NufftPlan::Impl {
+  int D = 0, W = 0;
+  double halfWidth = 0;
+  EsKernel kernel;
+  std::vector<int> fine, modes, radius;
+  std::vector<std::size_t> stride;                 // C-order strides of the fine grid
+  std::vector<std::vector<double>> correction;      // per axis: 1 / (n_j phihat_j(nu))
+  std::size_t count = 0;                            // points
+  std::vector<double> sorted;                       // count x D, bin-sorted
+  std::vector<uint32_t> original;                   // sorted position -> original index
+  std::vector<std::size_t> slabStart;               // S + 1 boundaries into `sorted`
+  FftBuffer<double> realGrid;
+  FftBuffer<Complex> complexGrid, fftOut;
+
+  // Kernel weights and wrapped grid indices of one point along each axis.
+  void footprint(const double* x, int (*idx)[kMaxKernelWidth],
+                 double (*ker)[kMaxKernelWidth]) const {
+    for (int j = 0; j < D; ++j) {
+      const double u = x[j] * fine[j];
+      const int l0 = int(std::ceil(u - halfWidth));
+      for (int t = 0; t < W; ++t) {
+        ker[j][t] = kernel((l0 + t - u) / halfWidth);
+        int l = (l0 + t) % fine[j];
+        idx[j][t] = l < 0 ? l + fine[j] : l;
+      }
+    }
+  }
+
+  template <typename V>
+  void spreadRange(std::size_t begin, std::size_t end, const V* weights, V* grid) const {
+    int idx[4][kMaxKernelWidth];
+    double ker[4][kMaxKernelWidth];
+    for (std::size_t i = begin; i < end; ++i) {
+      footprint(&sorted[i * D], idx, ker);
+      const V v = weights ? weights[original[i]] : V(1.0);
+      if (D == 1) {
+        for (int a = 0; a < W; ++a) grid[idx[0][a]] += v * ker[0][a];
+      } else if (D == 2) {
+        for (int a = 0; a < W; ++a) {
+          V* row = grid + idx[0][a] * stride[0];
+          const V va = v * ker[0][a];
+          for (int b = 0; b < W; ++b) row[idx[1][b]] += va * ker[1][b];
+        }
+      } else if (D == 3) {
+        for (int a = 0; a < W; ++a)
+          for (int b = 0; b < W; ++b) {
+            V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
+            const V vb = v * (ker[0][a] * ker[1][b]);
+            for (int c = 0; c < W; ++c) row[idx[2][c]] += vb * ker[2][c];
+          }
+      } else {
+        for (int a = 0; a < W; ++a)
+          for (int b = 0; b < W; ++b)
+            for (int c = 0; c < W; ++c) {
+              V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
+              const V vc = v * (ker[0][a] * ker[1][b] * ker[2][c]);
+              for (int e = 0; e < W; ++e) row[idx[3][e]] += vc * ker[3][e];
+            }
+      }
+    }
+  }
+
+  // Race-free parallel spreading: even slabs, then odd slabs (see nufft.h).
+  template <typename V>
+  void spread(const V* weights, V* grid) const {
+    const int S = int(slabStart.size()) - 1;
+    if (S == 1) {
+      spreadRange(0, count, weights, grid);
+      return;
+    }
+    for (int parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1)
+      for (int s = parity; s < S; s += 2) spreadRange(slabStart[s], slabStart[s + 1], weights, grid);
+    }
+  }
+
+  Complex interpolate(const double* x, const Complex* grid) const {
+    int idx[4][kMaxKernelWidth];
+    double ker[4][kMaxKernelWidth];
+    footprint(x, idx, ker);
+    Complex sum = 0.0;
+    if (D == 1) {
+      for (int a = 0; a < W; ++a) sum += grid[idx[0][a]] * ker[0][a];
+    } else if (D == 2) {
+      for (int a = 0; a < W; ++a) {
+        const Complex* row = grid + idx[0][a] * stride[0];
+        Complex s = 0.0;
+        for (int b = 0; b < W; ++b) s += row[idx[1][b]] * ker[1][b];
+        sum += s * ker[0][a];
+      }
+    } else if (D == 3) {
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b < W; ++b) {
+          const Complex* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
+          Complex s = 0.0;
+          for (int c = 0; c < W; ++c) s += row[idx[2][c]] * ker[2][c];
+          sum += s * (ker[0][a] * ker[1][b]);
+        }
+    } else {
+      for (int a = 0; a < W; ++a)
+        for (int b = 0; b < W; ++b)
+          for (int c = 0; c < W; ++c) {
+            const Complex* row =
+                grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
+            Complex s = 0.0;
+            for (int e = 0; e < W; ++e) s += row[idx[3][e]] * ker[3][e];
+            sum += s * (ker[0][a] * ker[1][b] * ker[2][c]);
+          }
+    }
+    return sum;
+  }
+
+  // Visits every mode m (first axis fastest) with its fine-grid index, its mirror's fine index
+  // (for -nu) and its deconvolution factor.
+  template <typename F>
+  void forEachMode(F&& f) const {
+    std::size_t total = 1;
+    for (int m : modes) total *= std::size_t(m);
+#pragma omp parallel for schedule(static)
+    for (std::size_t m = 0; m < total; ++m) {
+      std::size_t rest = m, fineIdx = 0, mirrorIdx = 0;
+      double factor = 1.0;
+      int lastNu = 0;
+      for (int j = 0; j < D; ++j) {
+        const int nu = int(rest % modes[j]) - radius[j];
+        rest /= modes[j];
+        int l = nu < 0 ? nu + fine[j] : nu;
+        int lm = nu > 0 ? fine[j] - nu : -nu;
+        fineIdx += std::size_t(l) * stride[j];
+        mirrorIdx += std::size_t(lm) * stride[j];
+        factor *= correction[j][nu + radius[j]];
+        if (j == D - 1) lastNu = nu;
+      }
+      f(m, fineIdx, mirrorIdx, lastNu, factor);
+    }
+  }
+};
+
+NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& options)
+    : dims_(dims), modes_(std::move(modes)), options_(options), impl_(new Impl) {
+  validateNufftOptions(options_);
+  if (dims_ < 1 || dims_ > 4 || int(modes_.size()) != dims_)
+    throw InputError("nufft: dimension " + std::to_string(dims_) + " is not supported (1..4)");
+  kernel_ = esKernelFor(options_.eps, options_.upsampling);
+  Impl& im = *impl_;
+  im.D = dims_;
+  im.W = kernel_.width;
+  im.halfWidth = kernel_.width / 2.0;
+  im.kernel = kernel_;
+  im.modes = modes_;
+  modeCount_ = 1;
+  for (int j = 0; j < dims_; ++j) {
+    if (modes_[j] < 1 || modes_[j] % 2 == 0)
+      throw InputError("nufft: mode count " + std::to_string(modes_[j]) + " must be odd (2R+1)");
+    im.radius.push_back(modes_[j] / 2);
+    fine_.push_back(nextSmoothSize(std::max(int(std::ceil(options_.upsampling * modes_[j])),
+                                            2 * kernel_.width)));
+    modeCount_ *= std::size_t(modes_[j]);
+  }
+  im.fine = fine_;
+  im.stride.assign(dims_, 1);
+  for (int j = dims_ - 2; j >= 0; --j) im.stride[j] = im.stride[j + 1] * std::size_t(fine_[j + 1]);
+  fineCount_ = im.stride[0] * std::size_t(fine_[0]);
+  // Deconvolution factors: phihat(nu) = alpha int_{-1}^{1} phi(z) cos(2 pi nu alpha z) dz with
+  // alpha = (w/2) / n the kernel's half-width on the torus.
+  im.correction.resize(dims_);
+  for (int j = 0; j < dims_; ++j) {
+    const double alpha = im.halfWidth / fine_[j];
+    im.correction[j].resize(modes_[j]);
+    for (int nu = 0; nu <= im.radius[j]; ++nu) {
+      auto integrand = [&](double z) { return kernel_(z) * std::cos(2.0 * M_PI * nu * alpha * z); };
+      // Fixed 61-point Gauss-Kronrod rules on 8 pieces of [0, 1], the last pieces shorter
+      // where sqrt(1 - z^2) bends: converged to ~1e-16 for every width and frequency used.
+      static const double cuts[] = {0.0, 0.3, 0.55, 0.75, 0.88, 0.95, 0.985, 0.997, 1.0};
+      double half = 0.0;
+      for (int c = 0; c < 8; ++c)
+        half += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+            integrand, cuts[c], cuts[c + 1], 0, 0.0);
+      const double phihat = 2.0 * alpha * half;
+      const double c = 1.0 / (fine_[j] * phihat);
+      im.correction[j][im.radius[j] + nu] = c;
+      im.correction[j][im.radius[j] - nu] = c;
+    }
+  }
+  std::vector<int> half = fine_;
+  half.back() = fine_.back() / 2 + 1;
+  std::size_t halfCount = 1;
+  for (int h : half) halfCount *= std::size_t(h);
+  im.fftOut = FftBuffer<Complex>(std::max(fineCount_, halfCount));
+}
+
+NufftPlan::~NufftPlan() { delete impl_; }
+
+void NufftPlan::setPoints(const double* points, std::size_t n) {
+  Impl& im = *impl_;
+  const int D = dims_;
+  im.count = n;
+  // Slabs along axis 0, at least w cells thick, an even number of them (see nufft.h).
+  const int threads = omp_get_max_threads();
+  int S = std::min(fine_[0] / im.W, 8 * threads);
+  S -= S % 2;
+  if (S < 2 || threads == 1) S = 1;
+  const int thickness = fine_[0] / S;
+  // Sort key: slab, then 8-cell blocks in every axis (cache locality while spreading).
+  std::vector<std::size_t> blocks(D);
+  std::size_t blockCount = 1;
+  for (int j = 0; j < D; ++j) {
+    blocks[j] = std::size_t((fine_[j] + 7) / 8);
+    blockCount *= blocks[j];
+  }
+  std::vector<double> wrapped(n * D);
+  std::vector<std::size_t> key(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t b = 0;
+    for (int j = 0; j < D; ++j) {
+      const double x = wrap01(points[k * D + j]);
+      wrapped[k * D + j] = x;
+      const std::size_t cell = std::min<std::size_t>(fine_[j] - 1, std::size_t(x * fine_[j]));
+      b = b * blocks[j] + cell / 8;
+    }
+    const std::size_t cell0 = std::min<std::size_t>(fine_[0] - 1, std::size_t(wrapped[k * D] * fine_[0]));
+    const std::size_t slab = std::min<std::size_t>(S - 1, cell0 / thickness);
+    key[k] = slab * blockCount + b;
+  }
+  // Counting sort by key (stable: deterministic order within a bin).
+  std::vector<std::size_t> offsets(std::size_t(S) * blockCount + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) offsets[key[k] + 1]++;
+  for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
+  im.slabStart.resize(S + 1);
+  for (int s = 0; s <= S; ++s) im.slabStart[s] = offsets[std::size_t(s) * blockCount];
+  im.sorted.resize(n * D);
+  im.original.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t pos = offsets[key[k]]++;
+    im.original[pos] = uint32_t(k);
+    for (int j = 0; j < D; ++j) im.sorted[pos * D + j] = wrapped[k * D + j];
+  }
+}
+
+void NufftPlan::type1(const double* realWeights, Complex* out) {
+  Impl& im = *impl_;
+  if (im.realGrid.size() != fineCount_) im.realGrid = FftBuffer<double>(fineCount_);
+  im.realGrid.zero();
+  im.spread(realWeights, im.realGrid.data());
+  fftForwardRealToComplex(fine_, im.realGrid.data(), im.fftOut.data(), options_.planning);
+  // r2c keeps the last axis' non-negative half; F(-nu) = conj(F(nu)) for real weights.
+  const std::size_t halfLast = std::size_t(fine_.back() / 2 + 1);
+  const std::size_t lastFine = std::size_t(fine_.back());
+  const Complex* f = im.fftOut.data();
+  im.forEachMode([&](std::size_t m, std::size_t idx, std::size_t mirror, int lastNu, double c) {
+    // Half-layout index: replace the last axis' full stride (1) and the row length.
+    auto half = [&](std::size_t full) { return (full / lastFine) * halfLast + full % lastFine; };
+    out[m] = lastNu >= 0 ? f[half(idx)] * c : std::conj(f[half(mirror)]) * c;
+  });
+}
+
+void NufftPlan::type1(const Complex* weights, Complex* out) {
+  Impl& im = *impl_;
+  if (im.complexGrid.size() != fineCount_) im.complexGrid = FftBuffer<Complex>(fineCount_);
+  im.complexGrid.zero();
+  im.spread(weights, im.complexGrid.data());
+  fftForwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
+  const Complex* f = im.fftOut.data();
+  im.forEachMode([&](std::size_t m, std::size_t idx, std::size_t, int, double c) { out[m] = f[idx] * c; });
+}
+
+void NufftPlan::type2(const Complex* modes, Complex* out) {
+  Impl& im = *impl_;
+  if (im.complexGrid.size() != fineCount_) im.complexGrid = FftBuffer<Complex>(fineCount_);
+  im.complexGrid.zero();
+  Complex* g = im.complexGrid.data();
+  im.forEachMode([&](std::size_t m, std::size_t idx, std::size_t, int, double c) { g[idx] = modes[m] * c; });
+  fftBackwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
+  const Complex* grid = im.fftOut.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < im.count; ++i)
+    out[im.original[i]] = im.interpolate(&im.sorted[i * dims_], grid);
+}
+
+}  // namespace anisamp

@@ -1,0 +1,87 @@
+// Non-uniform FFT of types 1 and 2 on the torus [0,1)^d, d = 1..4, written on FFTW (FINUFFT and
+// NFFT3 are not packaged for Debian 12). Method of Barnett, Magland & af Klinteberg (2019):
+//   1. spread each point onto an upsampled uniform grid (n_j = sigma M_j rounded up to a
+//      2,3,5-smooth even size) with the "exponential of semicircle" kernel
+//      phi(z) = exp(beta (sqrt(1 - z^2) - 1)), |z| <= 1, of width w grid cells;
+//   2. FFT the grid (real-to-complex when the weights are real);
+//   3. divide each kept mode by the kernel's Fourier transform (computed by adaptive
+//      Gauss-Kronrod quadrature) and keep the M_j central modes.
+// Type 2 is the exact adjoint sequence (deconvolve, inverse FFT, interpolate).
+//
+// Accuracy: the relative l2 error over all modes, ||F_nufft - F||_2 / ||F||_2, is about the
+// requested eps (tested below 10 eps for eps in [1e-12, 1e-2] with sigma = 2, [1e-9, 1e-2]
+// with sigma = 1.25). Width from eps as in FINUFFT:
+// sigma = 2: w = ceil(log10(10/eps)), beta = 2.30 w (2.20, 2.26, 2.38 for w = 2, 3, 4);
+// sigma = 1.25: w = ceil(ln(1/eps) / (pi sqrt(1 - 1/sigma))), beta = 0.97 pi (1 - 1/(2 sigma)) w.
+//
+// Threads: points are bin-sorted into slabs of the slowest grid axis, each at least w cells
+// thick; even slabs are spread in parallel, then odd slabs, so no two threads touch the same
+// cell and the result does not depend on the thread count. Interpolation (type 2) is parallel
+// over points. A plan is not thread-safe; use one per thread.
+//
+// Example:
+//   NufftPlan plan(2, {2*R+1, 2*R+1}, NufftOptions{});
+//   plan.setPoints(xy, n);             // n x 2, row-major
+//   plan.type1(nullptr, F.data());     // F(nu) = sum_k exp(-2 pi i nu.x_k), first axis fastest
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "spectra/fft.h"
+
+namespace anisamp {
+
+// With upsampling below 2 the edge modes are divided by a kernel transform ~1e-4 of its peak
+// (per axis), which lifts double rounding to ~1e-11 in 2D: such plans accept eps >= 1e-9 only.
+constexpr double kNufftTightestLowUpsampling = 1e-9;
+
+struct NufftOptions {
+  double eps = 1e-6;         // requested relative tolerance, 1e-12 .. 1e-2
+  double upsampling = 2.0;   // sigma: 2 (default) or 1.25 (smaller grid, wider kernel)
+  FftPlanning planning = FftPlanning::Measure;
+};
+
+// Throws InputError naming the option when eps or upsampling is out of range.
+void validateNufftOptions(const NufftOptions& o);
+
+struct EsKernel {
+  int width = 0;       // w, grid cells
+  double beta = 0;     // shape parameter
+  double operator()(double z) const;  // phi(z), 0 outside [-1, 1]
+};
+EsKernel esKernelFor(double eps, double upsampling);
+
+class NufftPlan {
+ public:
+  // modes[j] = M_j = 2 R_j + 1 (odd), frequencies -R_j..R_j along axis j.
+  NufftPlan(int dims, std::vector<int> modes, const NufftOptions& options);
+  ~NufftPlan();
+  NufftPlan(const NufftPlan&) = delete;
+  NufftPlan& operator=(const NufftPlan&) = delete;
+
+  // `points` is n x dims, row-major; coordinates are taken mod 1. Sorts and keeps a copy.
+  void setPoints(const double* points, std::size_t n);
+
+  // Type 1: out[m] = sum_k w_k exp(-2 pi i nu_m . x_k) for every mode; modes stored with the
+  // first axis fastest: m = sum_j (nu_j + R_j) prod_{i<j} M_i. Null weights mean all ones.
+  void type1(const double* realWeights, Complex* out);
+  void type1(const Complex* weights, Complex* out);
+  // Type 2: out[k] = sum_m f[m] exp(+2 pi i nu_m . x_k), the adjoint of type 1.
+  void type2(const Complex* modes, Complex* out);
+
+  std::size_t modeCount() const { return modeCount_; }
+  const std::vector<int>& fineShape() const { return fine_; }
+  const EsKernel& kernel() const { return kernel_; }
+
+  struct Impl;
+
+ private:
+  int dims_;
+  std::vector<int> modes_, fine_;
+  std::size_t modeCount_ = 0, fineCount_ = 0;
+  NufftOptions options_;
+  EsKernel kernel_;
+  Impl* impl_;
+};
+
+}  // namespace anisamp

@@ -1,0 +1,376 @@
+// Spectrum engine: nufft against direct sums at every tolerance, adjointness, closed forms, and
+// the numerically hard cases, each a named test.
+#include <cmath>
+#include <complex>
+#include <numeric>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "samplers/sampler.h"
+#include "spectra/direct.h"
+#include "spectra/nufft.h"
+#include "spectra/spectrum.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+// Reference: one sincos per point and frequency, long double accumulation.
+std::vector<Complex> bruteForceSums(const std::vector<double>& pts, int d, int radius) {
+  const int side = 2 * radius + 1;
+  std::size_t total = 1;
+  for (int j = 0; j < d; ++j) total *= side;
+  std::vector<Complex> out(total);
+  const std::size_t n = pts.size() / d;
+  std::vector<int> nu(d);
+  for (std::size_t m = 0; m < total; ++m) {
+    std::size_t rest = m;
+    for (int j = 0; j < d; ++j) {
+      nu[j] = int(rest % side) - radius;
+      rest /= side;
+    }
+    long double sr = 0, si = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+      long double ph = 0;
+      for (int j = 0; j < d; ++j) ph += (long double)nu[j] * pts[p * d + j];
+      ph -= std::floor(ph);
+      sr += std::cos(-2.0L * M_PIl * ph);
+      si += std::sin(-2.0L * M_PIl * ph);
+    }
+    out[m] = Complex(double(sr), double(si));
+  }
+  return out;
+}
+
+double relativeL2(const std::vector<Complex>& a, const std::vector<Complex>& ref) {
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    num += std::norm(a[i] - ref[i]);
+    den += std::norm(ref[i]);
+  }
+  return std::sqrt(num / den);
+}
+
+std::vector<double> randomPoints(std::size_t n, int d, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<double> p(n * d);
+  for (auto& v : p) v = rng.uniform();
+  return p;
+}
+
+std::vector<double> clusteredPoints(std::size_t n, int d, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<double> p(n * d);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int j = 0; j < d; ++j) p[k * d + j] = 0.3 + 0.01 * rng.uniform();  // one tight cluster
+  return p;
+}
+
+std::vector<double> latticePoints(int m, int d) {
+  std::size_t n = 1;
+  for (int j = 0; j < d; ++j) n *= m;
+  std::vector<double> p(n * d);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t rest = k;
+    for (int j = 0; j < d; ++j) {
+      p[k * d + j] = double(rest % m) / m;
+      rest /= m;
+    }
+  }
+  return p;
+}
+
+std::vector<Complex> nufftSums(const std::vector<double>& pts, int d, int radius, double eps,
+                               double sigma = 2.0) {
+  NufftOptions o;
+  o.eps = eps;
+  o.upsampling = sigma;
+  o.planning = FftPlanning::Estimate;
+  NufftPlan plan(d, std::vector<int>(d, 2 * radius + 1), o);
+  plan.setPoints(pts.data(), pts.size() / d);
+  std::vector<Complex> out(plan.modeCount());
+  plan.type1(static_cast<const double*>(nullptr), out.data());
+  return out;
+}
+
+std::vector<Complex> directSums(const std::vector<double>& pts, int d, int radius) {
+  std::size_t total = 1;
+  for (int j = 0; j < d; ++j) total *= 2 * radius + 1;
+  std::vector<Complex> out(total);
+  directDenseSums(pts.data(), pts.size() / d, d, std::vector<int>(d, 2 * radius + 1), out.data());
+  return out;
+}
+
+// Tolerance the issue states for nufft: relative l2 error within 10 eps.
+constexpr double kNufftClearance = 10.0;
+// Direct sums against the long-double brute force.
+constexpr double kDirectTolerance = 1e-12;
+
+TEST(DirectSums, MatchBruteForceInEveryDimension) {
+  for (int d : {1, 2, 3, 4}) {
+    const int radius = d == 1 ? 300 : (d == 2 ? 70 : (d == 3 ? 6 : 3));  // 2R+1 > kReseedInterval: re-seeds
+    auto pts = randomPoints(300, d, 3 + d);
+    double err = relativeL2(directSums(pts, d, radius), bruteForceSums(pts, d, radius));
+    EXPECT_LT(err, kDirectTolerance) << "d=" << d;
+  }
+}
+
+TEST(DirectSums, ListMatchesDenseGrid) {
+  auto pts = randomPoints(200, 3, 9);
+  auto dense = directSums(pts, 3, 4);
+  std::vector<int> freqs = {0, 0, 0, 1, -2, 3, -4, 4, 4, 2, 0, -1};
+  std::vector<Complex> list(4);
+  directListSums(pts.data(), 200, 3, freqs, list.data());
+  for (int i = 0; i < 4; ++i) {
+    std::size_t m = 0, stride = 1;
+    for (int j = 0; j < 3; ++j, stride *= 9) m += (freqs[i * 3 + j] + 4) * stride;
+    EXPECT_LT(std::abs(list[i] - dense[m]), 1e-11) << i;
+  }
+}
+
+TEST(Nufft, Type1MatchesDirectWithin10EpsForEveryToleranceAndDimension) {
+  for (int d : {1, 2, 3, 4}) {
+    const int radius = d == 1 ? 300 : (d == 2 ? 40 : (d == 3 ? 8 : 4));
+    const std::size_t n = d == 4 ? 400 : 2000;
+    const std::vector<std::pair<std::string, std::vector<double>>> sets = {
+        {"random", randomPoints(n, d, 17)},
+        {"clustered", clusteredPoints(n, d, 18)},
+        {"lattice", latticePoints(d == 1 ? 1000 : (d == 2 ? 40 : (d == 3 ? 12 : 5)), d)}};
+    for (const auto& [name, pts] : sets) {
+      auto ref = directSums(pts, d, radius);
+      for (double eps : {1e-2, 1e-3, 1e-6, 1e-9, 1e-12}) {
+        for (double sigma : {2.0, 1.25}) {
+          if (sigma < 2.0 && eps < kNufftTightestLowUpsampling) continue;  // rejected, see below
+          double err = relativeL2(nufftSums(pts, d, radius, eps, sigma), ref);
+          EXPECT_LT(err, kNufftClearance * eps)
+              << name << " d=" << d << " eps=" << eps << " sigma=" << sigma << " err=" << err;
+        }
+      }
+    }
+  }
+}
+
+TEST(Nufft, Type2IsTheAdjointOfType1) {
+  for (int d : {1, 2, 3}) {
+    const int radius = d == 1 ? 50 : (d == 2 ? 12 : 5);
+    auto pts = randomPoints(500, d, 31);
+    NufftOptions o;
+    o.eps = 1e-12;
+    o.planning = FftPlanning::Estimate;
+    NufftPlan plan(d, std::vector<int>(d, 2 * radius + 1), o);
+    plan.setPoints(pts.data(), 500);
+    Rng rng(5);
+    std::vector<Complex> c(500), f(plan.modeCount()), Ac(plan.modeCount()), Bf(500);
+    for (auto& v : c) v = Complex(rng.uniform() - 0.5, rng.uniform() - 0.5);
+    for (auto& v : f) v = Complex(rng.uniform() - 0.5, rng.uniform() - 0.5);
+    plan.type1(c.data(), Ac.data());
+    plan.type2(f.data(), Bf.data());
+    // <A c, f> = <c, A^H f>, A^H = type 2.
+    Complex lhs = 0, rhs = 0;
+    for (std::size_t m = 0; m < f.size(); ++m) lhs += Ac[m] * std::conj(f[m]);
+    for (std::size_t k = 0; k < c.size(); ++k) rhs += c[k] * std::conj(Bf[k]);
+    EXPECT_LT(std::abs(lhs - rhs) / std::abs(lhs), 1e-12) << "d=" << d;
+  }
+}
+
+TEST(Nufft, Type2MatchesDirectSum) {
+  auto pts = randomPoints(300, 2, 41);
+  const int radius = 10, side = 21;
+  NufftOptions o;
+  o.eps = 1e-9;
+  o.planning = FftPlanning::Estimate;
+  NufftPlan plan(2, {side, side}, o);
+  plan.setPoints(pts.data(), 300);
+  Rng rng(8);
+  std::vector<Complex> f(side * side), out(300);
+  for (auto& v : f) v = Complex(rng.uniform() - 0.5, rng.uniform() - 0.5);
+  plan.type2(f.data(), out.data());
+  double num = 0, den = 0;
+  for (int k = 0; k < 300; ++k) {
+    Complex ref = 0;
+    for (int m = 0; m < side * side; ++m) {
+      int nu[2] = {m % side - radius, m / side - radius};
+      ref += f[m] * std::exp(Complex(0, 2 * M_PI * reducedPhase(nu, &pts[2 * k], 2)));
+    }
+    num += std::norm(out[k] - ref);
+    den += std::norm(ref);
+  }
+  EXPECT_LT(std::sqrt(num / den), kNufftClearance * 1e-9);
+}
+
+PointSet toPointSet(const std::vector<double>& pts, int d, std::size_t sets = 1) {
+  PointSet ps(sets, pts.size() / d / sets, d);
+  ps.data() = pts;
+  return ps;
+}
+
+TEST(SpectrumClosedForms, LatticeIsNOnMultiplesOfMAndZeroElsewhere) {
+  const int m = 16;
+  PointSet ps = toPointSet(latticePoints(m, 2), 2);
+  for (SpectrumMethod method : {SpectrumMethod::Direct, SpectrumMethod::Nufft}) {
+    SpectrumOptions o;
+    o.method = method;
+    o.nufft.eps = 1e-12;
+    o.nufft.planning = FftPlanning::Estimate;
+    DenseSpectrum s = computeDenseSpectrum(ps, {0, 1}, 40, o);
+    for (int a = -40; a <= 40; ++a)
+      for (int b = -40; b <= 40; ++b) {
+        const bool onLattice = a % m == 0 && b % m == 0;
+        EXPECT_NEAR(s.at({a, b}), onLattice ? double(m * m) : 0.0, 1e-9)
+            << toString(method) << " nu=(" << a << "," << b << ")";
+      }
+  }
+}
+
+TEST(SpectrumClosedForms, NRooksAxisSpectrumIs1MinusSincSquared) {
+  // E[P(k, 0)] = 1 - sinc^2(pi k / N); over M sets the periodogram mean has standard error
+  // about 1/sqrt(M) (exponential fluctuations), so compare within 5 standard errors.
+  const std::size_t n = 32, sets = 4000;
+  auto sampler = makeSampler("nrooks");
+  PointSet ps = generatePointSet(*sampler, n, 2, sets, 99);
+  DenseSpectrum s = computeDenseSpectrum(ps, {0, 1}, 64, SpectrumOptions{});
+  for (int k = 1; k <= 64; ++k) {
+    if (k % int(n) == 0) continue;
+    const double x = M_PI * k / n;
+    const double expected = 1.0 - std::pow(std::sin(x) / x, 2);
+    const double sigma = std::max(expected, 1e-3) / std::sqrt(double(sets));
+    EXPECT_NEAR(s.at({k, 0}), expected, 5 * sigma + 1e-12) << "k=" << k;
+  }
+}
+
+TEST(SpectrumClosedForms, WhiteNoiseAveragesOne) {
+  auto sampler = makeSampler("random");
+  PointSet ps = generatePointSet(*sampler, 256, 2, 200, 5);
+  DenseSpectrum s = computeDenseSpectrum(ps, {0, 1}, 20, SpectrumOptions{});
+  double sum = 0;
+  for (std::size_t m = 0; m < s.power.size(); ++m)
+    if (m != s.power.size() / 2) sum += s.power[m];
+  const double mean = sum / double(s.power.size() - 1);
+  // Mean of (41^2 - 1) x 200 unit exponentials: standard error 1/sqrt(336000).
+  EXPECT_NEAR(mean, 1.0, 5.0 / std::sqrt(1680.0 * 200.0));
+  EXPECT_NEAR(s.at({0, 0}), 256.0, 1e-9);
+}
+
+TEST(SpectrumHardCases, CoordinatesExactlyZeroAndWithin1e15OfOne) {
+  std::vector<double> pts = {0.0, 0.0, std::nextafter(1.0, 0.0), 1.0 - 1e-15, 0.0, 1.0 - 1e-15,
+                             1.0 - 1e-16, 0.5};
+  auto ref = bruteForceSums(pts, 2, 30);
+  EXPECT_LT(relativeL2(directSums(pts, 2, 30), ref), kDirectTolerance);
+  EXPECT_LT(relativeL2(nufftSums(pts, 2, 30, 1e-12), ref), kNufftClearance * 1e-12);
+}
+
+TEST(SpectrumHardCases, FrequenciesUpTo4096With1e5Points) {
+  // Phases nu x up to 4096 cycles: reduced mod 1 with exact products, so the error does not
+  // grow with nu. Compare the list path (reducedPhase + sincos) to long-double brute force on
+  // a few high frequencies, and the dense direct path at R = 4096 in 1D against the list.
+  auto pts = randomPoints(100000, 1, 61);
+  std::vector<int> freqs = {4096, 4095, -4093, 3001};
+  std::vector<Complex> list(4);
+  directListSums(pts.data(), pts.size(), 1, freqs, list.data());
+  for (int i = 0; i < 4; ++i) {
+    long double sr = 0, si = 0;
+    for (double x : pts) {
+      long double ph = (long double)freqs[i] * x;
+      ph -= std::floor(ph);
+      sr += std::cos(2.0L * M_PIl * ph);
+      si -= std::sin(2.0L * M_PIl * ph);
+    }
+    EXPECT_LT(std::abs(list[i] - Complex(double(sr), double(si))), 1e-9) << freqs[i];
+  }
+  std::vector<Complex> dense(8193);
+  directDenseSums(pts.data(), pts.size(), 1, {8193}, dense.data());
+  for (int i = 0; i < 4; ++i)
+    EXPECT_LT(std::abs(dense[freqs[i] + 4096] - list[i]), 1e-8) << freqs[i];
+  auto nufft = nufftSums(pts, 1, 4096, 1e-9);
+  EXPECT_LT(relativeL2(nufft, dense), kNufftClearance * 1e-9);
+}
+
+TEST(SpectrumHardCases, OnePointHasUnitPowerEverywhere) {
+  PointSet ps = toPointSet({0.123456789, 0.987654321}, 2);
+  for (SpectrumMethod method : {SpectrumMethod::Direct, SpectrumMethod::Nufft}) {
+    SpectrumOptions o;
+    o.method = method;
+    o.nufft.planning = FftPlanning::Estimate;
+    DenseSpectrum s = computeDenseSpectrum(ps, {0, 1}, 25, o);
+    for (double p : s.power) EXPECT_NEAR(p, 1.0, 1e-5) << toString(method);
+  }
+}
+
+TEST(SpectrumHardCases, CoincidentPointsHavePowerNEverywhere) {
+  std::vector<double> pts;
+  for (int k = 0; k < 500; ++k) pts.insert(pts.end(), {0.7071, 0.3333});
+  PointSet ps = toPointSet(pts, 2);
+  for (SpectrumMethod method : {SpectrumMethod::Direct, SpectrumMethod::Nufft}) {
+    SpectrumOptions o;
+    o.method = method;
+    o.nufft.planning = FftPlanning::Estimate;
+    DenseSpectrum s = computeDenseSpectrum(ps, {0, 1}, 25, o);
+    for (double p : s.power) EXPECT_NEAR(p / 500.0, 1.0, 1e-5) << toString(method);
+  }
+}
+
+TEST(SpectrumHardCases, NufftAtItsTightestTolerance) {
+  auto pts = randomPoints(5000, 2, 71);
+  auto ref = directSums(pts, 2, 64);
+  EXPECT_LT(relativeL2(nufftSums(pts, 2, 64, 1e-12, 2.0), ref), kNufftClearance * 1e-12);
+  EXPECT_LT(relativeL2(nufftSums(pts, 2, 64, kNufftTightestLowUpsampling, 1.25), ref),
+            kNufftClearance * kNufftTightestLowUpsampling);
+  // Tighter than a narrow grid can deliver: refused with a message, never a silent miss.
+  NufftOptions o;
+  o.eps = 1e-12;
+  o.upsampling = 1.25;
+  EXPECT_THROW(validateNufftOptions(o), InputError);
+  o.upsampling = 2.0;
+  o.eps = 1e-13;
+  EXPECT_THROW(validateNufftOptions(o), InputError);
+}
+
+TEST(SpectrumHardCases, FloatAndDoubleInputsAgree) {
+  // Coordinates that came from float32 files are exact doubles: the spectrum of the rounded
+  // set must match its own direct sum, and differ from the double set's by about the rounding.
+  auto pts = randomPoints(3000, 2, 81);
+  std::vector<double> rounded(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) rounded[i] = double(float(pts[i]));
+  auto refRounded = directSums(rounded, 2, 32);
+  EXPECT_LT(relativeL2(nufftSums(rounded, 2, 32, 1e-9), refRounded), kNufftClearance * 1e-9);
+  const double drift = relativeL2(refRounded, directSums(pts, 2, 32));
+  EXPECT_LT(drift, 1e-5);  // float rounding ~6e-8 times 2 pi |nu| <= 200 cycles
+  EXPECT_GT(drift, 0.0);
+}
+
+TEST(SpectrumEngine, ProjectionsAndAutoAgree) {
+  auto sampler = makeSampler("padded", ParamSet::parse("pairs=mj", "padded"));
+  PointSet ps = generatePointSet(*sampler, 256, 4, 3, 7);
+  SpectrumOptions direct;
+  direct.method = SpectrumMethod::Direct;
+  SpectrumOptions nufft;
+  nufft.method = SpectrumMethod::Nufft;
+  nufft.nufft.eps = 1e-10;
+  nufft.nufft.planning = FftPlanning::Estimate;
+  for (const char* proj : {"xy", "uv", "xu", "yv"}) {
+    auto axes = parseProjection(proj, 4);
+    DenseSpectrum a = computeDenseSpectrum(ps, axes, 30, direct);
+    DenseSpectrum b = computeDenseSpectrum(ps, axes, 30, nufft);
+    double worst = 0;
+    for (std::size_t m = 0; m < a.power.size(); ++m)
+      worst = std::max(worst, std::abs(a.power[m] - b.power[m]));
+    EXPECT_LT(worst, 1e-6) << proj;
+  }
+  EXPECT_THROW(parseProjection("xt", 4), InputError);
+  EXPECT_THROW(parseAxes("0,4", 4), InputError);
+}
+
+TEST(SpectrumEngine, DenseGridThatDoesNotFitIsAClearError) {
+  PointSet ps = toPointSet({0.1, 0.2, 0.3, 0.4}, 4);
+  SpectrumOptions o;
+  o.memoryLimit = std::size_t(1) << 30;
+  try {
+    computeDenseSpectrum(ps, {0, 1, 2, 3}, 200, o);
+    FAIL() << "a 401^4 grid was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace anisamp
