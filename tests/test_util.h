@@ -50,9 +50,16 @@ inline ::testing::AssertionResult oneInEachCell(const PointSet& ps, std::size_t 
   return ::testing::AssertionSuccess();
 }
 
+// A scratch directory of the running test case alone, so that tests run in parallel by CTest
+// never share files.
 inline std::string tempDir() {
   std::string dir = ANISAMP_TEST_TMP;
   ::mkdir(dir.c_str(), 0755);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (info) {
+    dir += std::string("/") + info->test_suite_name() + "." + info->name();
+    ::mkdir(dir.c_str(), 0755);
+  }
   return dir;
 }
 

@@ -9,6 +9,7 @@ namespace anisamp {
 
 void addSampleCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
+void addSpectrumCommand(CLI::App& app);
 
 // Options shared by every command that writes point sets.
 struct PointOutputOptions {

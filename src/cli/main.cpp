@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   anisamp::addSampleCommand(app);
   anisamp::addConvertCommand(app);
+  anisamp::addSpectrumCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -116,12 +116,15 @@ PointSet parseNpy(const std::string& content, const std::string& path, const Rea
   return ps;
 }
 
-std::string formatNpy(const PointSet& points) {
-  std::string shape = points.sets() == 1
-                          ? "(" + std::to_string(points.points()) + ", " + std::to_string(points.dims()) + ")"
-                          : "(" + std::to_string(points.sets()) + ", " + std::to_string(points.points()) +
-                                ", " + std::to_string(points.dims()) + ")";
-  std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': " + shape + ", }";
+std::string formatNpyArray(const std::vector<std::size_t>& shape, const double* data) {
+  std::string dims;
+  std::size_t count = 1;
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    dims += (i ? ", " : "") + std::to_string(shape[i]);
+    count *= shape[i];
+  }
+  if (shape.size() == 1) dims += ",";  // Python's 1-tuple
+  std::string dict = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + dims + "), }";
   std::size_t total = 10 + dict.size() + 1;
   std::size_t padded = (total + 63) / 64 * 64;
   dict.append(padded - total, ' ');
@@ -132,8 +135,16 @@ std::string formatNpy(const PointSet& points) {
   out += static_cast<char>(dict.size() & 0xff);
   out += static_cast<char>((dict.size() >> 8) & 0xff);
   out += dict;
-  out.append(reinterpret_cast<const char*>(points.data().data()), points.data().size() * sizeof(double));
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(double));
   return out;
+}
+
+std::string formatNpy(const PointSet& points) {
+  std::vector<std::size_t> shape;
+  if (points.sets() > 1) shape.push_back(points.sets());
+  shape.push_back(points.points());
+  shape.push_back(points.dims());
+  return formatNpyArray(shape, points.data().data());
 }
 
 }  // namespace anisamp

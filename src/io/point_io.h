@@ -15,6 +15,7 @@
 // Writing is atomic (io/atomic_file.h).
 #pragma once
 #include <string>
+#include <vector>
 
 #include "core/point_set.h"
 
@@ -52,6 +53,8 @@ PointSet parseUtkBinary(const std::string& content, const std::string& path,
 PointSet parseNpy(const std::string& content, const std::string& path, const ReadOptions& o);
 std::string formatUtkBinary(const PointSet& points);
 std::string formatNpy(const PointSet& points);
+// Any C-order float64 array (spectra, maps) in .npy format 1.0.
+std::string formatNpyArray(const std::vector<std::size_t>& shape, const double* data);
 std::string formatCppHeader(const PointSet& points, const HeaderOptions& options);
 
 // Shared check for all readers: a value must be finite and in [0,1) (or is wrapped). `where`

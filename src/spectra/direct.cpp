@@ -44,15 +44,20 @@ void rowRecurrence(double* cre, double* cim, const double* zre, const double* zi
 
 }  // namespace
 
-void directDenseSums(const double* points, std::size_t n, int d, const std::vector<int>& modes,
-                     Complex* out, const std::function<void(double)>& progress) {
+namespace {
+
+// Computes the rows listed in `rowList` (indices into the mixed-radix order of axes 1..d-1);
+// when `mirror` is set, also writes each row's mirror image F(-nu) = conj(F(nu)).
+void denseRows(const double* points, std::size_t n, int d, const std::vector<int>& modes,
+               const std::vector<std::size_t>& rowList, bool mirror, Complex* out,
+               const std::function<void(double)>& progress) {
   const int M0 = modes[0], R0 = M0 / 2;
   std::size_t rows = 1;
   for (int j = 1; j < d; ++j) rows *= std::size_t(modes[j]);
-  // F(-nu) = conj(F(nu)) for real points: compute rows r >= rows/2 (rest-frequency >= 0 in the
-  // mixed-radix order), mirror the others.
-  const std::size_t firstRow = rows / 2;
-  const std::size_t work = rows - firstRow;
+  // Stretches of equal length no longer than kReseedInterval, each seeded exactly.
+  const int stretches = (M0 + kReseedInterval - 1) / kReseedInterval;
+  const int stretch = (M0 + stretches - 1) / stretches;
+  const std::size_t work = rowList.size();
   std::size_t done = 0;
 #pragma omp parallel
   {
@@ -60,7 +65,8 @@ void directDenseSums(const double* points, std::size_t n, int d, const std::vect
     std::vector<double> accRe(M0), accIm(M0);
     std::vector<int> nu(d);
 #pragma omp for schedule(dynamic, 1)
-    for (std::size_t r = firstRow; r < rows; ++r) {
+    for (std::size_t ri = 0; ri < work; ++ri) {
+      const std::size_t r = rowList[ri];
       std::size_t rest = r;
       for (int j = 1; j < d; ++j) {
         nu[j] = int(rest % modes[j]) - modes[j] / 2;
@@ -75,23 +81,23 @@ void directDenseSums(const double* points, std::size_t n, int d, const std::vect
           zre[p] = std::cos(ang);
           zim[p] = std::sin(ang);
         }
-        for (int t0 = 0; t0 < M0; t0 += kReseedInterval) {
+        for (int t0 = 0; t0 < M0; t0 += stretch) {
           nu[0] = t0 - R0;
           for (std::size_t p = 0; p < b; ++p) {  // exact seed of this stretch
             const double ph = -2.0 * M_PI * reducedPhase(nu.data(), points + (p0 + p) * d, d);
             cre[p] = std::cos(ph);
             cim[p] = std::sin(ph);
           }
-          const int steps = std::min(kReseedInterval, M0 - t0);
+          const int steps = std::min(stretch, M0 - t0);
           rowRecurrence(cre.data(), cim.data(), zre.data(), zim.data(), b, steps,
                         accRe.data() + t0, accIm.data() + t0);
         }
       }
       Complex* row = out + r * M0;
-      Complex* mirror = out + (rows - 1 - r) * M0;
-      for (int t = 0; t < M0; ++t) {
-        row[t] = Complex(accRe[t], accIm[t]);
-        mirror[M0 - 1 - t] = Complex(accRe[t], -accIm[t]);
+      for (int t = 0; t < M0; ++t) row[t] = Complex(accRe[t], accIm[t]);
+      if (mirror && rows - 1 - r != r) {
+        Complex* image = out + (rows - 1 - r) * M0;
+        for (int t = 0; t < M0; ++t) image[M0 - 1 - t] = Complex(accRe[t], -accIm[t]);
       }
       if (progress && omp_get_thread_num() == 0) {
         std::size_t finished;
@@ -104,6 +110,24 @@ void directDenseSums(const double* points, std::size_t n, int d, const std::vect
       }
     }
   }
+}
+
+}  // namespace
+
+void directDenseSums(const double* points, std::size_t n, int d, const std::vector<int>& modes,
+                     Complex* out, const std::function<void(double)>& progress) {
+  std::size_t rows = 1;
+  for (int j = 1; j < d; ++j) rows *= std::size_t(modes[j]);
+  // F(-nu) = conj(F(nu)) for real points: compute rows r >= rows/2 (rest-frequency >= 0 in the
+  // mixed-radix order) and mirror them onto the others.
+  std::vector<std::size_t> rowList;
+  for (std::size_t r = rows / 2; r < rows; ++r) rowList.push_back(r);
+  denseRows(points, n, d, modes, rowList, true, out, progress);
+}
+
+void directDenseRows(const double* points, std::size_t n, int d, const std::vector<int>& modes,
+                     const std::vector<std::size_t>& rowList, Complex* out) {
+  denseRows(points, n, d, modes, rowList, false, out, {});
 }
 
 void directListSums(const double* points, std::size_t n, int d, const std::vector<int>& freqs,

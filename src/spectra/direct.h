@@ -27,9 +27,15 @@ constexpr int kReseedInterval = 128;
 double reducedPhase(const int* nu, const double* x, int d);
 
 // Dense grid: modes[j] = 2 R_j + 1 per axis; out[m] with m = sum_j (nu_j + R_j) prod_{i<j} M_i.
-// points: n x d row-major. `rowDone(rows)` (optional) reports progress from thread 0.
+// points: n x d row-major. `progress` (optional) receives the fraction done, from thread 0.
 void directDenseSums(const double* points, std::size_t n, int d, const std::vector<int>& modes,
                      Complex* out, const std::function<void(double)>& progress = {});
+
+// Only the listed rows of the same dense grid (row r = the frequencies of axes 1..d-1 with
+// mixed-radix index r, all nu_0): out has the full grid's layout, other rows are untouched.
+// For sampled references and benchmarks.
+void directDenseRows(const double* points, std::size_t n, int d, const std::vector<int>& modes,
+                     const std::vector<std::size_t>& rows, Complex* out);
 
 // Arbitrary integer frequencies: freqs is m x d row-major; out[i] = F(freqs[i]).
 void directListSums(const double* points, std::size_t n, int d, const std::vector<int>& freqs,

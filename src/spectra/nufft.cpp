@@ -245,9 +245,8 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
   }
   std::vector<int> half = fine_;
   half.back() = fine_.back() / 2 + 1;
-  std::size_t halfCount = 1;
-  for (int h : half) halfCount *= std::size_t(h);
-  im.fftOut = FftBuffer<Complex>(std::max(fineCount_, halfCount));
+  halfCount_ = 1;
+  for (int h : half) halfCount_ *= std::size_t(h);
 }
 
 NufftPlan::~NufftPlan() { delete impl_; }
@@ -303,6 +302,7 @@ void NufftPlan::type1(const double* realWeights, Complex* out) {
   if (im.realGrid.size() != fineCount_) im.realGrid = FftBuffer<double>(fineCount_);
   im.realGrid.zero();
   im.spread(realWeights, im.realGrid.data());
+  if (im.fftOut.size() < halfCount_) im.fftOut = FftBuffer<Complex>(halfCount_);
   fftForwardRealToComplex(fine_, im.realGrid.data(), im.fftOut.data(), options_.planning);
   // r2c keeps the last axis' non-negative half; F(-nu) = conj(F(nu)) for real weights.
   const std::size_t halfLast = std::size_t(fine_.back() / 2 + 1);
@@ -320,6 +320,7 @@ void NufftPlan::type1(const Complex* weights, Complex* out) {
   if (im.complexGrid.size() != fineCount_) im.complexGrid = FftBuffer<Complex>(fineCount_);
   im.complexGrid.zero();
   im.spread(weights, im.complexGrid.data());
+  if (im.fftOut.size() < fineCount_) im.fftOut = FftBuffer<Complex>(fineCount_);
   fftForwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
   const Complex* f = im.fftOut.data();
   im.forEachMode([&](std::size_t m, std::size_t idx, std::size_t, int, double c) { out[m] = f[idx] * c; });
@@ -331,6 +332,7 @@ void NufftPlan::type2(const Complex* modes, Complex* out) {
   im.complexGrid.zero();
   Complex* g = im.complexGrid.data();
   im.forEachMode([&](std::size_t m, std::size_t idx, std::size_t, int, double c) { g[idx] = modes[m] * c; });
+  if (im.fftOut.size() < fineCount_) im.fftOut = FftBuffer<Complex>(fineCount_);
   fftBackwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
   const Complex* grid = im.fftOut.data();
 #pragma omp parallel for schedule(static)

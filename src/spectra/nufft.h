@@ -17,7 +17,8 @@
 // Threads: points are bin-sorted into slabs of the slowest grid axis, each at least w cells
 // thick; even slabs are spread in parallel, then odd slabs, so no two threads touch the same
 // cell and the result does not depend on the thread count. Interpolation (type 2) is parallel
-// over points. A plan is not thread-safe; use one per thread.
+// over points. A plan is not thread-safe; use one per thread. A plan keeps its grids between
+// calls: reuse it (setPoints, then type1/type2) rather than making one per point set.
 //
 // Example:
 //   NufftPlan plan(2, {2*R+1, 2*R+1}, NufftOptions{});
@@ -78,7 +79,7 @@ class NufftPlan {
  private:
   int dims_;
   std::vector<int> modes_, fine_;
-  std::size_t modeCount_ = 0, fineCount_ = 0;
+  std::size_t modeCount_ = 0, fineCount_ = 0, halfCount_ = 0;
   NufftOptions options_;
   EsKernel kernel_;
   Impl* impl_;

@@ -71,7 +71,7 @@ std::vector<int> parseAxes(const std::string& text, int d) {
 }
 
 SpectrumMethod chooseMethod(std::size_t n, int k, std::size_t modes, double eps) {
-  if (k > 4) return SpectrumMethod::Direct;
+  if (k > 4 || eps < 1e-12) return SpectrumMethod::Direct;  // beyond what nufft delivers
   // Cost model fitted to bench/spectrum_bench on the reference machine (docs/performance.md):
   // direct ~ 1 ns per point-frequency pair; nufft ~ spreading w^k per point plus an FFT of the
   // upsampled grid.

@@ -1,0 +1,32 @@
+// Command-line flags that choose and configure a sampler, shared by every command that can
+// generate point sets in memory (sample, spectrum, and the commands built on them).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/point_set.h"
+
+namespace anisamp {
+
+struct SamplerFlags {
+  std::string name;
+  std::size_t n = 0, sets = 1;
+  int dims = 0;  // 0: the sampler's default
+  uint64_t seed = 1;
+  std::string randomize, pairs, xu, yv, base, shear;
+  double radius = 0;
+  int64_t capacity = 0, iterations = 0;
+  std::vector<std::string> params;  // KEY=VALUE
+};
+
+// Adds -n -d -m -s and the sampler option flags (not the sampler name itself).
+void addSamplerFlags(CLI::App& cmd, SamplerFlags& f);
+// The ParamSet made of the flags that were given; InputError for malformed --param.
+ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f);
+// Generates f.sets realizations of f.n points; InputError when -n is missing.
+PointSet generateFromFlags(const CLI::App& cmd, const SamplerFlags& f);
+
+}  // namespace anisamp

@@ -1,0 +1,248 @@
+// anisamp spectrum FILE... | --sampler NAME -n N [-m M] [-s SEED]
+//   [--proj P | --axes i,j[,...]] [--res R] [--method auto|direct|nufft] [--eps E]
+//   [-o spec.exr|spec.npy] [--png spec.png] [--radial radial.csv|.json] [--cones K --profiles
+//   prof.csv|.json] [--slice p,q [--slice-len T] --slice-out slice.csv] [--freqs list.txt
+//   --freqs-out power.csv] [--json] [--quiet]
+// Every realization of every input is averaged into one expected spectrum.
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "cli/sampler_flags.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "spectra/profiles.h"
+
+namespace anisamp {
+
+namespace {
+
+struct SpectrumArgs {
+  std::vector<std::string> inputs;
+  bool wrap = false;
+  SamplerFlags sampler;
+  std::string proj, axes, method = "auto", fftw = "measure", wisdom;
+  int radius = 64;
+  double eps = 1e-6, upsampling = 2.0, shellWidth = 1.0, pngMax = 2.0;
+  std::string output, png, radial, profiles, sliceSpec, sliceOut, freqs, freqsOut;
+  int cones = 0, sliceLength = -1;
+  bool json = false, quiet = false;
+};
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+nlohmann::json shellsJson(const std::vector<Shell>& shells) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& s : shells)
+    a.push_back({{"radius", s.radius}, {"count", s.count}, {"mean_power", s.mean},
+                 {"variance", s.variance}, {"anisotropy_db", s.anisotropyDb}});
+  return a;
+}
+
+nlohmann::json conesJson(const std::vector<ConeProfile>& cones) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& c : cones)
+    a.push_back({{"cone", c.cone}, {"angle_deg", c.angle * 180.0 / M_PI}, {"shells", shellsJson(c.shells)}});
+  return a;
+}
+
+// Integer frequency vectors, one per line (white space separated), '#' comments.
+std::vector<int> readFrequencyList(const std::string& path, int d) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open for reading");
+  std::vector<int> out;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    std::istringstream ls(line);
+    std::string tok;
+    int count = 0;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
+      continue;
+    while (ls >> tok) {
+      int64_t v;
+      if (!parseInt64(tok, v) || v < -(1 << 30) || v > (1 << 30))
+        throw InputError(path + ":" + std::to_string(lineNo) + ": '" + tok +
+                         "' is not an integer frequency");
+      out.push_back(int(v));
+      ++count;
+    }
+    if (count != d)
+      throw InputError(path + ":" + std::to_string(lineNo) + ": " + std::to_string(count) +
+                       " components, expected " + std::to_string(d) + " (the point dimension)");
+  }
+  if (out.empty()) throw InputError(path + ": no frequencies");
+  return out;
+}
+
+void run(CLI::App& cmd, SpectrumArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  // Inputs: files, or sets generated in memory.
+  PointSet points;
+  if (!a.sampler.name.empty()) {
+    if (!a.inputs.empty()) throw InputError("spectrum: give FILEs or --sampler, not both");
+    points = generateFromFlags(cmd, a.sampler);
+  } else {
+    if (a.inputs.empty()) throw InputError("spectrum: give point-set FILEs or --sampler NAME -n N");
+    ReadOptions ro;
+    ro.wrap = a.wrap;
+    for (const auto& in : a.inputs) points.append(readPointSet(in, ro), in);
+  }
+  const int d = int(points.dims());
+  if (!a.proj.empty() && !a.axes.empty()) throw InputError("spectrum: give --proj or --axes, not both");
+  std::vector<int> axes = !a.axes.empty() ? (a.axes == "all" ? parseProjection("all", d) : parseAxes(a.axes, d))
+                          : !a.proj.empty() ? parseProjection(a.proj, d)
+                          : d == 1 ? std::vector<int>{0} : std::vector<int>{0, 1};
+  SpectrumOptions options;
+  options.method = parseSpectrumMethod(a.method);
+  options.nufft.eps = a.eps;
+  options.nufft.upsampling = a.upsampling;
+  options.nufft.planning = a.fftw == "estimate" ? FftPlanning::Estimate : FftPlanning::Measure;
+  if (options.method != SpectrumMethod::Direct) validateNufftOptions(options.nufft);
+  if (a.radius < 0 || a.radius > 16384) throw InputError("--res: radius must be in 0..16384");
+  if (!a.wisdom.empty()) importFftWisdom(a.wisdom);
+  ProgressBar bar("spectrum", a.quiet);
+  options.progress = [&](double f) { bar.update(f); };
+  DenseSpectrum spec = computeDenseSpectrum(points, axes, a.radius, options);
+  bar.finish();
+  if (!a.wisdom.empty()) exportFftWisdom(a.wisdom);
+
+  nlohmann::json summary = {
+      {"sets", spec.sets}, {"points", spec.points}, {"dims", d}, {"axes", axes},
+      {"radius", spec.radius}, {"method", toString(spec.method)},
+      {"eps", spec.eps}, {"kernel_width", spec.kernelWidth}};
+  std::vector<std::string> written;
+  if (!a.output.empty()) {
+    if (endsWith(a.output, ".exr")) {
+      writeExr(a.output, spectrumImage(spec));
+    } else if (endsWith(a.output, ".npy")) {
+      // C order with axis 0 first: A[nu_0 + R][nu_1 + R]...; the grid stores axis 0 fastest.
+      const int k = int(axes.size()), side = spec.side();
+      std::vector<double> c(spec.power.size());
+      for (std::size_t m = 0; m < c.size(); ++m) {
+        std::size_t rest = m, idx = 0;
+        for (int j = 0; j < k; ++j) {
+          std::size_t i = rest % side;
+          rest /= side;
+          std::size_t stride = 1;
+          for (int t = j + 1; t < k; ++t) stride *= side;
+          idx += i * stride;
+        }
+        c[idx] = spec.power[m];
+      }
+      writeFileAtomically(a.output, formatNpyArray(std::vector<std::size_t>(k, side), c.data()));
+    } else {
+      throw InputError("-o " + a.output + ": spectra are written as .exr (2D) or .npy (any)");
+    }
+    written.push_back(a.output);
+  }
+  if (!a.png.empty()) {
+    GrayImage img = spectrumImage(spec);
+    writePng(a.png, img.width, img.height, toneMapSpectrum(img, a.pngMax));
+    written.push_back(a.png);
+  }
+  std::vector<Shell> radial = radialProfile(spec, a.shellWidth);
+  summary["radial"] = shellsJson(radial);
+  if (!a.radial.empty()) {
+    writeFileAtomically(a.radial, endsWith(a.radial, ".json") ? shellsJson(radial).dump(1) + "\n"
+                                                              : radialCsv(radial));
+    written.push_back(a.radial);
+  }
+  if (a.cones > 0) {
+    auto cones = coneProfiles(spec, a.cones, a.shellWidth);
+    summary["cones"] = conesJson(cones);
+    if (!a.profiles.empty()) {
+      writeFileAtomically(a.profiles, endsWith(a.profiles, ".json") ? conesJson(cones).dump(1) + "\n"
+                                                                    : conesCsv(cones));
+      written.push_back(a.profiles);
+    }
+  } else if (!a.profiles.empty()) {
+    throw InputError("--profiles needs --cones K");
+  }
+  if (!a.sliceSpec.empty()) {
+    auto parts = ParamSet::parse("p=" + a.sliceSpec.substr(0, a.sliceSpec.find(',')) + ",q=" +
+                                     (a.sliceSpec.find(',') == std::string::npos
+                                          ? std::string()
+                                          : a.sliceSpec.substr(a.sliceSpec.find(',') + 1)),
+                                 "--slice");
+    const int p = int(parts.getInt("p", 0, -100000, 100000));
+    const int q = int(parts.getInt("q", 0, -100000, 100000));
+    auto slice = exactSlice(points, axes, p, q, a.sliceLength >= 0 ? a.sliceLength : a.radius);
+    if (a.sliceOut.empty()) throw InputError("--slice needs --slice-out FILE");
+    writeFileAtomically(a.sliceOut, sliceCsv(slice));
+    written.push_back(a.sliceOut);
+  }
+  if (!a.freqs.empty()) {
+    auto freqs = readFrequencyList(a.freqs, d);
+    auto power = computeSpectrumAt(points, freqs);
+    std::string csv;
+    for (int j = 0; j < d; ++j) csv += "nu" + std::to_string(j) + ",";
+    csv += "power\n";
+    for (std::size_t i = 0; i < power.size(); ++i) {
+      for (int j = 0; j < d; ++j) csv += std::to_string(freqs[i * d + j]) + ",";
+      std::ostringstream os;
+      os.precision(17);
+      os << power[i];
+      csv += os.str() + "\n";
+    }
+    if (a.freqsOut.empty()) throw InputError("--freqs needs --freqs-out FILE");
+    writeFileAtomically(a.freqsOut, csv);
+    written.push_back(a.freqsOut);
+  }
+  summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary["written"] = written;
+  if (a.json) {
+    std::cout << summary.dump(1) << "\n";
+  } else {
+    std::cerr << "anisamp: spectrum of " << points.describe() << ", axes";
+    for (int j : axes) std::cerr << " " << j;
+    std::cerr << ", R = " << spec.radius << ", " << toString(spec.method);
+    if (spec.method == SpectrumMethod::Nufft) std::cerr << " (eps " << spec.eps << ", kernel width " << spec.kernelWidth << ")";
+    std::cerr << "\n";
+    for (const auto& w : written) std::cerr << "anisamp: wrote " << w << "\n";
+  }
+}
+
+}  // namespace
+
+void addSpectrumCommand(CLI::App& app) {
+  auto a = std::make_shared<SpectrumArgs>();
+  CLI::App* cmd = app.add_subcommand("spectrum", "power spectra of point sets and projections");
+  cmd->add_option("inputs", a->inputs, "point-set files (.txt .bin .npy); all sets are averaged");
+  cmd->add_flag("--wrap", a->wrap, "map input coordinates outside [0,1) into it (mod 1)");
+  cmd->add_option("--sampler", a->sampler.name, "generate the sets in memory with this sampler");
+  addSamplerFlags(*cmd, a->sampler);
+  cmd->add_option("--proj", a->proj, "projection: xy, uv, xu, yv (axes x y u v t), or all");
+  cmd->add_option("--axes", a->axes, "axes by index, e.g. 0,2, or all (dense d-D grid, d <= 4)");
+  cmd->add_option("--res", a->radius, "frequency radius R: grid -R..R per axis")->capture_default_str();
+  cmd->add_option("--method", a->method, "auto, direct (exact) or nufft")->capture_default_str();
+  cmd->add_option("--eps", a->eps, "nufft relative tolerance, 1e-12..1e-2")->capture_default_str();
+  cmd->add_option("--upsampling", a->upsampling, "nufft grid upsampling: 2 or 1.25")->capture_default_str();
+  cmd->add_option("--fftw", a->fftw, "FFTW planning: measure or estimate")
+      ->check(CLI::IsMember({"measure", "estimate"}))->capture_default_str();
+  cmd->add_option("--wisdom", a->wisdom, "FFTW wisdom file, read before and updated after");
+  cmd->add_option("-o,--output", a->output, "spectrum as .exr (2D, exact float values) or .npy");
+  cmd->add_option("--png", a->png, "tone-mapped PNG (2D): P/pmax as gray, DC suppressed");
+  cmd->add_option("--png-max", a->pngMax, "power shown as white in the PNG")->capture_default_str();
+  cmd->add_option("--radial", a->radial, "radial mean power and anisotropy (.csv or .json)");
+  cmd->add_option("--shell-width", a->shellWidth, "radial shell width")->capture_default_str();
+  cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle");
+  cmd->add_option("--profiles", a->profiles, "directional profiles file (.csv or .json)");
+  cmd->add_option("--slice", a->sliceSpec, "exact 1D slice along integer direction p,q");
+  cmd->add_option("--slice-len", a->sliceLength, "slice length in steps (default R)");
+  cmd->add_option("--slice-out", a->sliceOut, "slice CSV");
+  cmd->add_option("--freqs", a->freqs, "list of integer frequency vectors (one per line)");
+  cmd->add_option("--freqs-out", a->freqsOut, "exact power at the listed frequencies (CSV)");
+  cmd->add_flag("--json", a->json, "print a JSON summary (with the radial profile) to stdout");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->callback([cmd, a] { run(*cmd, *a); });
+}
+
+}  // namespace anisamp

@@ -1,0 +1,112 @@
+#include "io/image_io.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <csetjmp>
+#include <cstdio>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+
+namespace anisamp {
+
+namespace {
+// A temporary name beside `path`; the caller renames it into place when complete.
+std::string temporaryBeside(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+}  // namespace
+
+void writeExr(const std::string& path, const GrayImage& image) {
+  const std::string tmp = temporaryBeside(path);
+  try {
+    Imf::Header header(image.width, image.height);
+    header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(tmp.c_str(), header);
+    Imf::FrameBuffer fb;
+    fb.insert("Y", Imf::Slice(Imf::FLOAT, (char*)image.pixels.data(), sizeof(float),
+                              sizeof(float) * image.width));
+    file.setFrameBuffer(fb);
+    file.writePixels(image.height);
+  } catch (const std::exception& e) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot write EXR (" + e.what() + ")");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot replace the file");
+  }
+}
+
+GrayImage readExr(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    GrayImage img;
+    img.width = dw.max.x - dw.min.x + 1;
+    img.height = dw.max.y - dw.min.y + 1;
+    img.pixels.assign(std::size_t(img.width) * img.height, 0.0f);
+    std::string channel = "Y";
+    const Imf::ChannelList& channels = file.header().channels();
+    if (!channels.findChannel("Y")) {
+      auto it = channels.begin();
+      if (it == channels.end()) throw InputError(path + ": EXR has no channels");
+      channel = it.name();
+      if (++it != channels.end())
+        throw InputError(path + ": EXR has several channels and none is named Y");
+    }
+    Imf::FrameBuffer fb;
+    char* base = (char*)img.pixels.data() -
+                 (std::ptrdiff_t(dw.min.x) + std::ptrdiff_t(dw.min.y) * img.width) * sizeof(float);
+    fb.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * img.width));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return img;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read EXR (" + e.what() + ")");
+  }
+}
+
+namespace {
+void writePngRows(const std::string& path, int width, int height, int colorType, int channels,
+                  const std::vector<uint8_t>& data) {
+  AtomicFile out(path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    throw InputError(path + ": cannot initialize PNG writer");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw InputError(path + ": PNG write failed");
+  }
+  png_init_io(png, out.stream());
+  png_set_IHDR(png, info, width, height, 8, colorType, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, const_cast<png_bytep>(data.data() + std::size_t(y) * width * channels));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  out.commit();
+}
+}  // namespace
+
+void writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& gray) {
+  writePngRows(path, width, height, PNG_COLOR_TYPE_GRAY, 1, gray);
+}
+
+void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
+  writePngRows(path, width, height, PNG_COLOR_TYPE_RGB, 3, rgb);
+}
+
+}  // namespace anisamp

@@ -1,0 +1,176 @@
+#include "spectra/profiles.h"
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace anisamp {
+
+namespace {
+
+struct Accumulator {
+  std::size_t count = 0;
+  double sum = 0, sumSquares = 0;
+  void add(double v) {
+    ++count;
+    sum += v;
+    sumSquares += v * v;
+  }
+  Shell shell(double radius) const {
+    Shell s;
+    s.radius = radius;
+    s.count = count;
+    if (count) {
+      s.mean = sum / double(count);
+      s.variance = std::max(0.0, sumSquares / double(count) - s.mean * s.mean);
+      s.anisotropyDb = (s.variance > 0 && s.mean > 0)
+                           ? 10.0 * std::log10(s.variance / (s.mean * s.mean))
+                           : -300.0;
+    }
+    return s;
+  }
+};
+
+// Calls f(nu vector, radius, power) for every non-DC frequency of the grid.
+template <typename F>
+void forEachFrequency(const DenseSpectrum& spec, F&& f) {
+  const int k = int(spec.axes.size()), side = spec.side();
+  std::vector<int> nu(k);
+  for (std::size_t m = 0; m < spec.power.size(); ++m) {
+    std::size_t rest = m;
+    double r2 = 0;
+    for (int j = 0; j < k; ++j) {
+      nu[j] = int(rest % side) - spec.radius;
+      rest /= side;
+      r2 += double(nu[j]) * nu[j];
+    }
+    if (r2 == 0) continue;
+    f(nu, std::sqrt(r2), spec.power[m]);
+  }
+}
+
+}  // namespace
+
+std::vector<Shell> radialProfile(const DenseSpectrum& spec, double w) {
+  if (!(w > 0)) throw InputError("--shell-width must be positive");
+  const int shells = int(std::floor(spec.radius / w + 0.5));
+  std::vector<Accumulator> acc(shells + 1);
+  forEachFrequency(spec, [&](const std::vector<int>&, double r, double p) {
+    if (r > spec.radius) return;
+    const int i = int(std::floor(r / w + 0.5));
+    if (i <= shells) acc[i].add(p);
+  });
+  std::vector<Shell> out;
+  for (int i = 0; i <= shells; ++i)
+    if (acc[i].count) out.push_back(acc[i].shell(i * w));
+  return out;
+}
+
+std::vector<ConeProfile> coneProfiles(const DenseSpectrum& spec, int cones, double w) {
+  if (spec.axes.size() != 2) throw InputError("--cones: directional profiles need a 2D projection");
+  if (cones < 1) throw InputError("--cones must be at least 1");
+  if (!(w > 0)) throw InputError("--shell-width must be positive");
+  const int shells = int(std::floor(spec.radius / w + 0.5));
+  std::vector<std::vector<Accumulator>> acc(cones, std::vector<Accumulator>(shells + 1));
+  const double width = M_PI / cones;
+  forEachFrequency(spec, [&](const std::vector<int>& nu, double r, double p) {
+    if (r > spec.radius) return;
+    double theta = std::atan2(double(nu[1]), double(nu[0]));
+    theta = std::fmod(theta + 0.5 * width + 2.0 * M_PI, M_PI);
+    const int c = std::min(cones - 1, int(theta / width));
+    const int i = int(std::floor(r / w + 0.5));
+    if (i <= shells) acc[c][i].add(p);
+  });
+  std::vector<ConeProfile> out(cones);
+  for (int c = 0; c < cones; ++c) {
+    out[c].cone = c;
+    out[c].angle = c * width;
+    for (int i = 0; i <= shells; ++i)
+      if (acc[c][i].count) out[c].shells.push_back(acc[c][i].shell(i * w));
+  }
+  return out;
+}
+
+std::vector<SlicePoint> exactSlice(const PointSet& points, const std::vector<int>& axes, int p,
+                                   int q, int length) {
+  if (axes.size() != 2) throw InputError("--slice: needs a 2D projection");
+  if (p == 0 && q == 0) throw InputError("--slice: direction (0, 0) has no slope");
+  if (length < 0) throw InputError("--slice-len must be >= 0");
+  const int g = std::gcd(std::abs(p), std::abs(q));
+  p /= g;
+  q /= g;
+  const int d = int(points.dims());
+  std::vector<int> freqs;
+  for (int t = 0; t <= length; ++t) {
+    std::vector<int> nu(d, 0);
+    nu[axes[0]] = t * p;
+    nu[axes[1]] = t * q;
+    freqs.insert(freqs.end(), nu.begin(), nu.end());
+  }
+  std::vector<double> power = computeSpectrumAt(points, freqs);
+  std::vector<SlicePoint> out;
+  for (int t = 0; t <= length; ++t) out.push_back({t, {t * p, t * q}, power[t]});
+  return out;
+}
+
+GrayImage spectrumImage(const DenseSpectrum& spec) {
+  if (spec.axes.size() != 2) throw InputError("spectrum images need a 2D projection");
+  GrayImage img;
+  img.width = img.height = spec.side();
+  img.pixels.resize(std::size_t(img.width) * img.height);
+  for (int row = 0; row < img.height; ++row)
+    for (int col = 0; col < img.width; ++col) {
+      const int nu[2] = {col - spec.radius, spec.radius - row};
+      img.at(col, row) = float(spec.power[spec.index(nu)]);
+    }
+  return img;
+}
+
+std::vector<uint8_t> toneMapSpectrum(const GrayImage& image, double pmax) {
+  std::vector<uint8_t> out(image.pixels.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double v = std::clamp(double(image.pixels[i]) / pmax, 0.0, 1.0);
+    out[i] = uint8_t(std::lround(255.0 * v));
+  }
+  out[std::size_t(image.height / 2) * image.width + image.width / 2] = 0;  // the DC
+  return out;
+}
+
+namespace {
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+}  // namespace
+
+std::string radialCsv(const std::vector<Shell>& shells) {
+  std::string s = "radius,count,mean_power,variance,anisotropy_db\n";
+  for (const auto& sh : shells)
+    s += num(sh.radius) + "," + std::to_string(sh.count) + "," + num(sh.mean) + "," +
+         num(sh.variance) + "," + num(sh.anisotropyDb) + "\n";
+  return s;
+}
+
+std::string conesCsv(const std::vector<ConeProfile>& cones) {
+  std::string s = "cone,angle_deg,radius,count,mean_power,variance,anisotropy_db\n";
+  for (const auto& c : cones)
+    for (const auto& sh : c.shells)
+      s += std::to_string(c.cone) + "," + num(c.angle * 180.0 / M_PI) + "," + num(sh.radius) +
+           "," + std::to_string(sh.count) + "," + num(sh.mean) + "," + num(sh.variance) + "," +
+           num(sh.anisotropyDb) + "\n";
+  return s;
+}
+
+std::string sliceCsv(const std::vector<SlicePoint>& slice) {
+  std::string s = "t,nu_a,nu_b,power\n";
+  for (const auto& p : slice)
+    s += std::to_string(p.t) + "," + std::to_string(p.nu[0]) + "," + std::to_string(p.nu[1]) +
+         "," + num(p.power) + "\n";
+  return s;
+}
+
+}  // namespace anisamp

@@ -1,0 +1,60 @@
+// Profiles of dense spectra and their images.
+//
+// Radial shells: shell i holds the frequencies with (i - 1/2) w <= |nu| < (i + 1/2) w (w the
+// shell width in integer-frequency units, default 1), for shells that lie inside the grid
+// (|nu| <= R); the DC term is left out. Anisotropy of a shell, in dB, is 10 log10(variance /
+// mean^2) of the power over its frequencies (Lagae & Dutre 2008: a single white-noise
+// periodogram gives 0 dB, an average of M independent ones -10 log10 M).
+// Directional cones (2D grids): K cones over the half circle, cone c centred on the angle
+// c pi / K (cone 0 holds the first axis; for even K, cone K/2 holds the second), covering
+// [(c - 1/2) pi / K, (c + 1/2) pi / K) mod pi, because P(nu) = P(-nu); the cones of the
+// anisotropic variance formula.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "io/image_io.h"
+#include "spectra/spectrum.h"
+
+namespace anisamp {
+
+struct Shell {
+  double radius = 0;      // centre radius i w
+  std::size_t count = 0;  // frequencies in the shell
+  double mean = 0, variance = 0;
+  double anisotropyDb = 0;  // 10 log10(variance / mean^2); -inf shown as -300 when variance = 0
+};
+
+std::vector<Shell> radialProfile(const DenseSpectrum& spec, double shellWidth = 1.0);
+
+struct ConeProfile {
+  int cone = 0;
+  double angle = 0;  // centre angle, radians in [0, pi)
+  std::vector<Shell> shells;
+};
+// InputError unless the spectrum is 2D and cones >= 1.
+std::vector<ConeProfile> coneProfiles(const DenseSpectrum& spec, int cones, double shellWidth = 1.0);
+
+// Exact power along the integer direction (p, q) of the projection `axes` of `points`:
+// frequencies t (p, q) / gcd(p, q) for t = 0..length.
+struct SlicePoint {
+  int t = 0;
+  std::vector<int> nu;
+  double power = 0;
+};
+std::vector<SlicePoint> exactSlice(const PointSet& points, const std::vector<int>& axes, int p,
+                                   int q, int length);
+
+// The EXR image of a 2D spectrum (exact values, see io/image_io.h for the layout).
+GrayImage spectrumImage(const DenseSpectrum& spec);
+// The PNG tone map for eyes: gray = 255 * clamp(P / pmax, 0, 1), with the DC pixel set to 0 so
+// that P(0) = N does not hide the rest. pmax defaults to 2 (twice white noise), so white noise
+// is mid-gray and low-energy regions are dark.
+std::vector<uint8_t> toneMapSpectrum(const GrayImage& image, double pmax = 2.0);
+
+// CSV (header row) and JSON renderings.
+std::string radialCsv(const std::vector<Shell>& shells);
+std::string conesCsv(const std::vector<ConeProfile>& cones);
+std::string sliceCsv(const std::vector<SlicePoint>& slice);
+
+}  // namespace anisamp

@@ -1,0 +1,168 @@
+// `anisamp spectrum` end to end: image conventions, profiles, lists, slices, dense d-D output
+// and the errors for bad input (status 2).
+#include <cstring>
+#include <fstream>
+
+#include "io/image_io.h"
+#include "io/point_io.h"
+#include "spectra/profiles.h"
+#include "spectra/spectrum.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+using test::runAnisamp;
+using test::tempDir;
+using test::writeRaw;
+
+// Power of an 8-point set on the line x = y (k/8, k/8): 8 where nu_x + nu_y = 0 mod 8, else 0.
+std::string diagonalSet() {
+  std::string s;
+  for (int k = 0; k < 8; ++k) s += std::to_string(k / 8.0) + " " + std::to_string(k / 8.0) + "\n";
+  return s;
+}
+
+TEST(SpectrumCli, ImageHasDcAtCentreFirstAxisHorizontalSecondAxisUp) {
+  const std::string dir = tempDir();
+  writeRaw(dir + "/diag.txt", diagonalSet());
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/diag.txt --res 10 --method direct -o " + dir +
+                          "/diag.exr --png " + dir + "/diag.png -q"));
+  GrayImage img = readExr(dir + "/diag.exr");
+  ASSERT_EQ(img.width, 21);
+  ASSERT_EQ(img.height, 21);
+  const int R = 10;
+  auto pixel = [&](int nu0, int nu1) { return img.at(nu0 + R, R - nu1); };
+  EXPECT_FLOAT_EQ(pixel(0, 0), 8.0f);   // P(0) = N at the centre
+  EXPECT_NEAR(pixel(1, -1), 8.0, 1e-5);  // nu_x + nu_y = 0: bright
+  EXPECT_NEAR(pixel(1, 1), 0.0, 1e-5);   // nu_x + nu_y = 2: dark
+  EXPECT_NEAR(pixel(5, 3), 8.0, 1e-5);
+  EXPECT_NEAR(pixel(3, 4), 0.0, 1e-5);
+  EXPECT_TRUE(test::fileExists(dir + "/diag.png"));
+}
+
+TEST(SpectrumCli, ProfilesListAndSliceAgreeWithTheGrid) {
+  const std::string dir = tempDir();
+  ASSERT_EQ(0, runAnisamp("sample nrooks -n 256 -m 4 -s 3 -o " + dir + "/nr.npy"));
+  writeRaw(dir + "/freqs.txt", "# nu_x nu_y\n3 0\n0 -7\n12 5\n");
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/nr.npy --res 16 -o " + dir + "/nr.exr --radial " +
+                          dir + "/nr_radial.csv --cones 6 --profiles " + dir +
+                          "/nr_cones.json --slice 1,0 --slice-out " + dir + "/nr_slice.csv --freqs " +
+                          dir + "/freqs.txt --freqs-out " + dir + "/nr_freqs.csv -q"));
+  GrayImage img = readExr(dir + "/nr.exr");
+  PointSet ps = readPointSet(dir + "/nr.npy");
+  std::vector<double> exact = computeSpectrumAt(ps, {3, 0, 0, -7, 12, 5});
+  std::ifstream f(dir + "/nr_freqs.csv");
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(header, "nu0,nu1,power");
+  for (int i = 0; i < 3; ++i) {
+    std::getline(f, line);
+    double v = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_NEAR(v, exact[i], 1e-12 * std::max(1.0, exact[i]));
+  }
+  EXPECT_NEAR(img.at(16 + 3, 16), exact[0], 1e-5 * std::max(1.0, exact[0]));
+  EXPECT_NEAR(img.at(16 + 12, 16 - 5), exact[2], 1e-5 * std::max(1.0, exact[2]));
+  std::ifstream sl(dir + "/nr_slice.csv");
+  std::getline(sl, header);
+  EXPECT_EQ(header, "t,nu_a,nu_b,power");
+  for (int t = 0; t <= 16; ++t) {
+    std::getline(sl, line);
+    double v = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_NEAR(v, img.at(16 + t, 16), 1e-5 * std::max(1.0, v)) << "t=" << t;
+  }
+  std::ifstream rad(dir + "/nr_radial.csv");
+  std::getline(rad, header);
+  EXPECT_EQ(header, "radius,count,mean_power,variance,anisotropy_db");
+  std::size_t total = 0;
+  while (std::getline(rad, line)) total += std::stoul(line.substr(line.find(',') + 1));
+  std::size_t inside = 0;  // non-DC frequencies with |nu| < 16.5 and |nu| <= 16
+  for (int a = -16; a <= 16; ++a)
+    for (int b = -16; b <= 16; ++b)
+      if ((a || b) && a * a + b * b <= 256) ++inside;
+  EXPECT_EQ(total, inside);
+}
+
+TEST(SpectrumCli, DenseThreeDimensionalGridAsNpy) {
+  const std::string dir = tempDir();
+  ASSERT_EQ(0, runAnisamp("spectrum --sampler random -n 100 -d 3 -s 4 --axes all --res 3 -o " +
+                          dir + "/r3.npy -q"));
+  ASSERT_EQ(0, runAnisamp("sample random -n 100 -d 3 -s 4 -o " + dir + "/r3pts.bin"));
+  PointSet ps = readPointSet(dir + "/r3pts.bin");
+  std::ifstream in(dir + "/r3.npy", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 128u);
+  EXPECT_NE(bytes.find("'shape': (7, 7, 7)"), std::string::npos);
+  const std::size_t header = bytes.size() - 343 * 8;
+  auto value = [&](int a, int b, int c) {
+    double v;
+    std::memcpy(&v, &bytes[header + 8 * (((a + 3) * 7 + (b + 3)) * 7 + (c + 3))], 8);
+    return v;
+  };
+  auto exact = computeSpectrumAt(ps, {1, -2, 3, -3, 0, 2, 0, 0, 0});
+  EXPECT_NEAR(value(1, -2, 3), exact[0], 1e-5);
+  EXPECT_NEAR(value(-3, 0, 2), exact[1], 1e-5);
+  EXPECT_NEAR(value(0, 0, 0), 100.0, 1e-9);
+}
+
+TEST(SpectrumCli, BadInputGivesStatus2WithAMessage) {
+  const std::string dir = tempDir();
+  writeRaw(dir + "/two.txt", "0.1 0.2\n0.3 0.4\n");
+  std::string out;
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/two.txt --proj xu", &out));
+  EXPECT_NE(out.find("axis 'u'"), std::string::npos) << out;
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/two.txt --eps 1e-14", &out));
+  EXPECT_NE(out.find("[1e-12, 1e-2]"), std::string::npos) << out;
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/two.txt --method fast", &out));
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/missing.txt", &out));
+  EXPECT_NE(out.find("missing.txt"), std::string::npos) << out;
+  EXPECT_EQ(2, runAnisamp("spectrum --sampler padded -n 16 -d 4 --axes all --res 300", &out));
+  EXPECT_NE(out.find("GiB"), std::string::npos) << out;
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/two.txt -o " + dir + "/x.png", &out));
+  writeRaw(dir + "/badfreqs.txt", "1 2 3\n");
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/two.txt --freqs " + dir + "/badfreqs.txt --freqs-out " + dir + "/o.csv", &out));
+  EXPECT_NE(out.find("badfreqs.txt:1"), std::string::npos) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/o.csv"));
+}
+
+DenseSpectrum syntheticSpectrum(int R, double (*f)(int, int)) {
+  DenseSpectrum s;
+  s.axes = {0, 1};
+  s.radius = R;
+  s.power.resize(std::size_t(s.side()) * s.side());
+  for (int a = -R; a <= R; ++a)
+    for (int b = -R; b <= R; ++b) {
+      int nu[2] = {a, b};
+      s.power[s.index(nu)] = f(a, b);
+    }
+  return s;
+}
+
+TEST(SpectrumProfiles, RadialMeanOfAKnownSpectrumAndZeroAnisotropyForConstant) {
+  auto s = syntheticSpectrum(20, [](int a, int b) { return double(a * a + b * b); });
+  for (const Shell& sh : radialProfile(s)) {
+    // Shell i holds i-1/2 <= |nu| < i+1/2: its mean of |nu|^2 lies in that range squared.
+    EXPECT_GE(sh.mean, (sh.radius - 0.5) * (sh.radius - 0.5));
+    EXPECT_LT(sh.mean, (sh.radius + 0.5) * (sh.radius + 0.5));
+  }
+  auto flat = syntheticSpectrum(10, [](int, int) { return 1.0; });
+  for (const Shell& sh : radialProfile(flat)) {
+    EXPECT_DOUBLE_EQ(sh.mean, 1.0);
+    EXPECT_EQ(sh.anisotropyDb, -300.0);
+  }
+}
+
+TEST(SpectrumProfiles, ConesSeparateTheAxes) {
+  // Power only on the first axis: with 4 cones it lands in cone 0, never in cone 2 (second axis).
+  auto s = syntheticSpectrum(12, [](int a, int b) { return b == 0 ? 1.0 : 0.0; });
+  auto cones = coneProfiles(s, 4);
+  ASSERT_EQ(cones.size(), 4u);
+  EXPECT_DOUBLE_EQ(cones[0].angle, 0.0);
+  EXPECT_DOUBLE_EQ(cones[2].angle, M_PI / 2);
+  for (const Shell& sh : cones[0].shells) EXPECT_GT(sh.mean, 0.0);
+  for (int c = 1; c < 4; ++c)
+    for (const Shell& sh : cones[c].shells) EXPECT_EQ(sh.mean, 0.0) << "cone " << c;
+}
+
+}  // namespace
+}  // namespace anisamp
