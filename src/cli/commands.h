@@ -10,6 +10,8 @@ namespace anisamp {
 void addSampleCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addSpectrumCommand(CLI::App& app);
+void addVarianceCommand(CLI::App& app);
+void addConvergeCommand(CLI::App& app);
 
 // Options shared by every command that writes point sets.
 struct PointOutputOptions {

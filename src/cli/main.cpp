@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   anisamp::addSampleCommand(app);
   anisamp::addConvertCommand(app);
   anisamp::addSpectrumCommand(app);
+  anisamp::addVarianceCommand(app);
+  anisamp::addConvergeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,14 +5,15 @@
 
 namespace anisamp {
 
-void addSamplerFlags(CLI::App& cmd, SamplerFlags& f) {
+void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize) {
   cmd.add_option("-n,--points", f.n, "points per set")->check(CLI::Range(1ul, 1ul << 31));
   cmd.add_option("-d,--dims", f.dims, "dimension (default: the sampler's natural one)")
       ->check(CLI::Range(1, int(kMaxDimensions)));
   cmd.add_option("-m,--sets", f.sets, "number of realizations")->capture_default_str()
       ->check(CLI::Range(1ul, 1ul << 24));
   cmd.add_option("-s,--seed", f.seed, "random seed")->capture_default_str();
-  cmd.add_option("--randomize", f.randomize, "randomization (halton, sobol, sheared)");
+  if (withRandomize)
+    cmd.add_option("--randomize", f.randomize, "randomization (halton, sobol, sheared)");
   cmd.add_option("--radius", f.radius, "poisson: minimum distance relative to max packing");
   cmd.add_option("--capacity", f.capacity, "ccvt: density points per site");
   cmd.add_option("--iterations", f.iterations, "ccvt: maximum rounds");
@@ -24,12 +25,18 @@ void addSamplerFlags(CLI::App& cmd, SamplerFlags& f) {
   cmd.add_option("--param", f.params, "any sampler key as KEY=VALUE (repeatable)");
 }
 
+std::string samplerName(const SamplerFlags& f) { return f.name.substr(0, f.name.find(':')); }
+
 ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
-  ParamSet params("sampler " + f.name);
+  // A spec "NAME:KEY=V,..." carries its own keys; the flags add to them.
+  const std::size_t colon = f.name.find(':');
+  ParamSet params = colon == std::string::npos
+                        ? ParamSet("sampler " + f.name)
+                        : ParamSet::parse(f.name.substr(colon + 1), "sampler " + samplerName(f));
   auto flag = [&](const char* name, const std::string& key, const std::string& value) {
     if (cmd.count(name)) params.set(key, value);
   };
-  flag("--randomize", "randomize", f.randomize);
+  if (cmd.get_option_no_throw("--randomize")) flag("--randomize", "randomize", f.randomize);
   flag("--pairs", "pairs", f.pairs);
   flag("--xu", "xu", f.xu);
   flag("--yv", "yv", f.yv);
@@ -49,7 +56,7 @@ ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
 
 PointSet generateFromFlags(const CLI::App& cmd, const SamplerFlags& f) {
   if (cmd.count("-n") == 0) throw InputError("-n (number of points) is required with a sampler");
-  auto sampler = makeSampler(f.name, samplerParams(cmd, f));
+  auto sampler = makeSampler(samplerName(f), samplerParams(cmd, f));
   const int d = f.dims ? f.dims : sampler->defaultDimension();
   return generatePointSet(*sampler, f.n, d, f.sets, f.seed);
 }

@@ -12,7 +12,7 @@
 namespace anisamp {
 
 struct SamplerFlags {
-  std::string name;
+  std::string name;  // NAME or a spec NAME:KEY=VALUE,...
   std::size_t n = 0, sets = 1;
   int dims = 0;  // 0: the sampler's default
   uint64_t seed = 1;
@@ -22,9 +22,12 @@ struct SamplerFlags {
   std::vector<std::string> params;  // KEY=VALUE
 };
 
-// Adds -n -d -m -s and the sampler option flags (not the sampler name itself).
-void addSamplerFlags(CLI::App& cmd, SamplerFlags& f);
-// The ParamSet made of the flags that were given; InputError for malformed --param.
+// Adds -n -d -m -s and the sampler option flags (not the sampler name itself). Commands that
+// own the meaning of --randomize (variance) pass withRandomize = false.
+void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize = true);
+// The sampler's name without the keys of a spec.
+std::string samplerName(const SamplerFlags& f);
+// The ParamSet made of the spec's keys and the flags that were given; InputError for malformed --param.
 ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f);
 // Generates f.sets realizations of f.n points; InputError when -n is missing.
 PointSet generateFromFlags(const CLI::App& cmd, const SamplerFlags& f);

@@ -142,4 +142,34 @@ void ParamSet::checkAllUsed() const {
     throw InputError(context_ + ": unknown or inapplicable key(s) " + unused);
 }
 
+std::vector<std::string> splitSpecList(const std::string& list) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::size_t i = 0;
+  while (i < list.size()) {
+    const char c = list[i];
+    if (c == ';') {
+      out.push_back(cur);
+      cur.clear();
+      ++i;
+      continue;
+    }
+    if (c == ',') {
+      // A new spec starts if the next item is "NAME:" or "NAME" with no '=' before the next ','.
+      std::size_t j = i + 1, k = j;
+      while (k < list.size() && list[k] != ',' && list[k] != ';' && list[k] != '=' && list[k] != ':') ++k;
+      if (k == list.size() || list[k] == ':' || list[k] == ',' || list[k] == ';') {
+        out.push_back(cur);
+        cur.clear();
+        i = j;
+        continue;
+      }
+    }
+    cur += c;
+    ++i;
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
 }  // namespace anisamp

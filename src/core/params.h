@@ -52,6 +52,11 @@ class ParamSet {
   mutable std::set<std::string> used_;
 };
 
+// Splits a list of component specs "NAME[:KEY=V,...]" at the ',' or ';' that starts a new
+// item (one followed by a NAME with no '=' before the next separator), e.g.
+// "step:theta=30,c=0.4,disk:r=0.2" -> {"step:theta=30,c=0.4", "disk:r=0.2"}.
+std::vector<std::string> splitSpecList(const std::string& list);
+
 // Strict number parsing shared by the CLI, ParamSet and the file readers: the whole text must be
 // one finite number. Return false otherwise.
 bool parseDouble(const std::string& text, double& out);

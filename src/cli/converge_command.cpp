@@ -1,0 +1,193 @@
+// anisamp converge --sampler S[,S2...] [-d D] --integrand SPEC[,SPEC2...] --n 64,256,...
+//   [--trials T] [--method exact,empirical] [--fit-from N] [-o table.csv] [--plot plot.png]
+//   [--json]
+// Sweeps N, computes the variance by the chosen methods, fits the log-log slope with its
+// standard error on the asymptotic part (N >= --fit-from; default the upper half of the list),
+// and writes a CSV table, JSON, and a log-log plot drawn by gnuplot (one line per sampler,
+// integrand and method; the fitted O(N^-r) in the legend).
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "cli/variance_run.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+
+namespace anisamp {
+
+namespace {
+
+struct Series {
+  std::string sampler, integrand, method;
+  std::vector<double> n, variance, low, high;
+  SlopeFit fit;
+};
+
+std::vector<std::size_t> parseCounts(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    int64_t v;
+    if (!parseInt64(item, v) || v < 1 || v > (int64_t(1) << 31))
+      throw InputError("--n: '" + item + "' is not a point count");
+    out.push_back(std::size_t(v));
+  }
+  if (out.size() < 2) throw InputError("--n: give at least two point counts");
+  return out;
+}
+
+std::string gnuplotQuote(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '_') out += "\\\\";  // keep underscores literal in enhanced text
+    out += c;
+  }
+  return out;
+}
+
+void plot(const std::string& path, const std::vector<Series>& series) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
+  std::ostringstream script;
+  script << "set terminal pngcairo size 900,650 enhanced font ',10'\n"
+         << "set output \"" << tmp << "\"\n"
+         << "set logscale xy\nset format y '10^{%L}'\nset grid\n"
+         << "set xlabel 'N (samples)'\nset ylabel 'variance'\nset key outside bottom center vertical maxrows 6\n"
+         << "set title 'Convergence of Monte Carlo variance'\nplot ";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const Series& s = series[i];
+    std::ostringstream title;
+    title.precision(3);
+    title << s.sampler << " / " << s.integrand.substr(0, 40) << " (" << s.method << "): O(N^{"
+          << s.fit.slope << "})";
+    script << (i ? ", " : "") << "'-' using 1:2 with linespoints lw 2 title \"" << gnuplotQuote(title.str()) << "\"";
+  }
+  script << "\n";
+  for (const Series& s : series) {
+    for (std::size_t k = 0; k < s.n.size(); ++k) script << s.n[k] << " " << s.variance[k] << "\n";
+    script << "e\n";
+  }
+  FILE* gp = popen("gnuplot 2>&1", "w");
+  if (!gp) throw InputError("--plot: cannot run gnuplot (install gnuplot-nox; scripts/setup.sh does)");
+  const std::string text = script.str();
+  std::fwrite(text.data(), 1, text.size(), gp);
+  const int rc = pclose(gp);
+  if (rc != 0) {
+    std::remove(tmp.c_str());
+    throw InputError("--plot: gnuplot failed (status " + std::to_string(rc) + ")");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot write the plot");
+}
+
+}  // namespace
+
+void addConvergeCommand(CLI::App& app) {
+  struct Args {
+    SamplerFlags sampler;
+    VarianceRequest request;
+    std::string counts, output, plotPath, jsonPath;
+    std::size_t fitFrom = 0;
+    bool json = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  a->request.methods = "empirical";
+  CLI::App* cmd = app.add_subcommand("converge", "variance against N, fitted convergence rates");
+  cmd->add_option("--sampler", a->sampler.name, "samplers (specs), comma separated")->required();
+  addSamplerFlags(*cmd, a->sampler, false);
+  addVarianceRequestFlags(*cmd, a->request);
+  cmd->add_option("--n", a->counts, "point counts, e.g. 256,1024,4096,16384")->required();
+  cmd->add_option("--fit-from", a->fitFrom, "fit the slope on N >= this (default: upper half)");
+  cmd->add_option("-o,--output", a->output, "CSV table");
+  cmd->add_option("--plot", a->plotPath, "log-log plot (PNG, drawn by gnuplot)");
+  cmd->add_option("--json-out", a->jsonPath, "JSON file with every point and fit");
+  cmd->add_flag("--json", a->json, "print the JSON to stdout");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->callback([cmd, a] {
+    if (a->request.integrand.empty()) throw InputError("converge: --integrand SPEC is required");
+    const std::vector<std::size_t> counts = parseCounts(a->counts);
+    const auto samplers = splitSpecList(a->sampler.name);
+    const auto integrands = splitSpecList(a->request.integrand);
+    std::vector<Series> series;
+    ProgressBar bar("converge", a->quiet || a->json);
+    const double jobs = double(samplers.size() * integrands.size() * counts.size());
+    double done = 0;
+    for (const auto& s : samplers)
+      for (const auto& spec : integrands) {
+        std::vector<Series> local;
+        for (std::size_t n : counts) {
+          SamplerFlags flags = a->sampler;
+          flags.name = s;
+          VarianceRequest req = a->request;
+          req.integrand = spec;
+          ProgressBar quiet("", true);
+          VarianceReport r = runVarianceOnSampler(*cmd, flags, n, req, quiet);
+          bar.update(++done / jobs, s + " N=" + std::to_string(n));
+          auto add = [&](const std::string& method, double v, double lo, double hi) {
+            Series* target = nullptr;
+            for (auto& x : local)
+              if (x.method == method) target = &x;
+            if (!target) {
+              local.push_back({s, r.integrand, method, {}, {}, {}, {}, {}});
+              target = &local.back();
+            }
+            target->n.push_back(double(n));
+            target->variance.push_back(v);
+            target->low.push_back(lo);
+            target->high.push_back(hi);
+          };
+          if (r.hasExact) add("exact", r.exact.variance, r.exact.variance - 2 * r.exact.standardError,
+                              r.exact.variance + 2 * r.exact.standardError);
+          if (r.hasCones) add("cones" + std::to_string(r.cones.cones), r.cones.variance, r.cones.variance, r.cones.variance);
+          if (r.hasEmpirical) add("empirical", r.empirical.variance, r.empirical.ciLow, r.empirical.ciHigh);
+        }
+        for (auto& x : local) {
+          std::vector<double> fn, fv;
+          // Default asymptotic part: drop the first third of the sweep (pre-asymptotic N).
+          const std::size_t from = x.n.size() / 3;
+          for (std::size_t k = 0; k < x.n.size(); ++k)
+            if ((a->fitFrom && x.n[k] >= double(a->fitFrom)) || (!a->fitFrom && k >= from)) {
+              fn.push_back(x.n[k]);
+              fv.push_back(x.variance[k]);
+            }
+          x.fit = fitLogLogSlope(fn, fv);
+          series.push_back(x);
+        }
+      }
+    bar.finish();
+    nlohmann::json j = nlohmann::json::array();
+    std::string csv = "sampler,integrand,method,n,variance,low,high\n";
+    for (const auto& x : series) {
+      nlohmann::json pts = nlohmann::json::array();
+      for (std::size_t k = 0; k < x.n.size(); ++k) {
+        pts.push_back({{"n", x.n[k]}, {"variance", x.variance[k]}, {"low", x.low[k]}, {"high", x.high[k]}});
+        std::ostringstream row;
+        row.precision(10);
+        row << '"' << x.sampler << "\",\"" << x.integrand << "\"," << x.method << "," << x.n[k] << ","
+            << x.variance[k] << "," << x.low[k] << "," << x.high[k] << "\n";
+        csv += row.str();
+      }
+      j.push_back({{"sampler", x.sampler}, {"integrand", x.integrand}, {"method", x.method},
+                   {"slope", x.fit.slope}, {"slope_standard_error", x.fit.standardError},
+                   {"fit_points", x.fit.points}, {"randomization", a->request.randomize},
+                   {"trials", a->request.trials}, {"points", pts}});
+    }
+    if (!a->output.empty()) writeFileAtomically(a->output, csv);
+    if (!a->jsonPath.empty()) writeFileAtomically(a->jsonPath, j.dump(1) + "\n");
+    if (!a->plotPath.empty()) plot(a->plotPath, series);
+    if (a->json) {
+      std::cout << j.dump(1) << "\n";
+    } else {
+      for (const auto& x : series) {
+        std::printf("%-28s %-44s %-10s slope %+.3f +- %.3f (N %g..%g)\n", x.sampler.c_str(),
+                    x.integrand.substr(0, 44).c_str(), x.method.c_str(), x.fit.slope,
+                    x.fit.standardError, x.n.front(), x.n.back());
+      }
+    }
+  });
+}
+
+}  // namespace anisamp

@@ -1,0 +1,78 @@
+// anisamp variance FILE... | --sampler S -n N [-d D] [-m M] --integrand SPEC
+//   [--method exact|cones|empirical|all] [--cones K] [--shell-width W] [--radius K]
+//   [--trials T] [--randomize cp|base-cp|none] [--json] [--quiet]
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/progress.h"
+#include "cli/sampler_flags.h"
+#include "cli/variance_run.h"
+#include "core/error.h"
+
+namespace anisamp {
+
+nlohmann::json toJson(const VarianceReport& r) {
+  nlohmann::json j = {{"source", r.source}, {"integrand", r.integrand}, {"points", r.points},
+                      {"dims", r.dims}, {"sets", r.sets}, {"randomization", r.randomization},
+                      {"integral", r.integral}, {"identity", r.identity}};
+  if (r.hasExact)
+    j["exact"] = {{"variance", r.exact.variance}, {"standard_error", r.exact.standardError},
+                  {"truncation_bound", r.exact.truncationBound}, {"radius", r.exact.radius},
+                  {"tail_energy", r.exact.tailEnergy}, {"spectrum_method", r.spectrumMethod}};
+  if (r.hasCones) {
+    j["cones"] = {{"variance", r.cones.variance}, {"cones", r.cones.cones}, {"shell_width", r.shellWidth}};
+    j["isotropic"] = {{"variance", r.isotropic.variance}, {"cones", 1}};
+  }
+  if (r.hasEmpirical)
+    j["empirical"] = {{"variance", r.empirical.variance}, {"ci95", {r.empirical.ciLow, r.empirical.ciHigh}},
+                      {"trials", r.empirical.trials}, {"mean_estimate", r.empirical.mean}};
+  return j;
+}
+
+void printReport(const VarianceReport& r, std::ostream& os) {
+  os << "variance of " << r.source << " (N = " << r.points << ", " << r.dims << "D";
+  if (r.sets) os << ", " << r.sets << " sets for E[P_S]";
+  os << ") on " << r.integrand << "\n  randomization: " << r.randomization << " (" << r.identity << ")\n";
+  os.precision(6);
+  if (r.hasExact)
+    os << "  exact       " << r.exact.variance << "  (std. error " << r.exact.standardError
+       << ", truncation <= " << r.exact.truncationBound << ", K = " << r.exact.radius << ", "
+       << r.spectrumMethod << ")\n";
+  if (r.hasCones) {
+    os << "  cones(" << r.cones.cones << ")   " << r.cones.variance << "\n";
+    os << "  cones(1)    " << r.isotropic.variance << "  (isotropic, Pilleboue et al. 2015)\n";
+  }
+  if (r.hasEmpirical)
+    os << "  empirical   " << r.empirical.variance << "  (95% CI [" << r.empirical.ciLow << ", "
+       << r.empirical.ciHigh << "], " << r.empirical.trials << " trials)\n";
+}
+
+void addVarianceCommand(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> inputs;
+    SamplerFlags sampler;
+    VarianceRequest request;
+    bool json = false, quiet = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("variance", "predict and measure Monte Carlo variance");
+  cmd->add_option("inputs", a->inputs, "point-set files: their sets give E[P_S] and the trials");
+  cmd->add_option("--sampler", a->sampler.name, "sampler name or spec NAME:KEY=V,...");
+  addSamplerFlags(*cmd, a->sampler, false);
+  addVarianceRequestFlags(*cmd, a->request);
+  cmd->add_flag("--json", a->json, "print the result as JSON");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->callback([cmd, a] {
+    if (a->request.integrand.empty()) throw InputError("variance: --integrand SPEC is required");
+    ProgressBar bar("variance", a->quiet || a->json);
+    VarianceReport r = !a->inputs.empty()
+                           ? runVarianceOnFiles(a->inputs, a->request, bar)
+                           : runVarianceOnSampler(*cmd, a->sampler, a->sampler.n, a->request, bar);
+    bar.finish();
+    if (a->json) std::cout << toJson(r).dump(1) << "\n";
+    else printReport(r, std::cout);
+  });
+}
+
+}  // namespace anisamp

@@ -1,0 +1,46 @@
+// Shared by `variance` and `converge`: one variance computation, all methods, from a sampler or
+// from point-set files, with the randomization named.
+#pragma once
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/progress.h"
+#include "cli/sampler_flags.h"
+#include "variance/variance.h"
+
+namespace anisamp {
+
+struct VarianceRequest {
+  std::string integrand;
+  std::string methods = "all";  // exact, cones, empirical, all, or a comma list
+  int cones = 16;
+  double shellWidth = 1.0;
+  int radius = 0;
+  std::size_t trials = 1000;
+  std::string randomize = "cp";  // cp, base-cp, xor, owen, none
+  std::string spectrumMethod = "auto";
+  double eps = 1e-6;
+};
+void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r);
+
+struct VarianceReport {
+  std::string source, integrand, randomization, identity, spectrumMethod;
+  std::size_t points = 0, sets = 0;
+  int dims = 0;
+  double integral = 0, shellWidth = 1;
+  bool hasExact = false, hasCones = false, hasEmpirical = false;
+  SpectralVariance exact, cones, isotropic;
+  EmpiricalVariance empirical;
+};
+
+// Generates -m sets (default 16) for the spectral methods and T fresh ones for empirical.
+VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& flags, std::size_t n,
+                                    const VarianceRequest& request, ProgressBar& bar);
+VarianceReport runVarianceOnFiles(const std::vector<std::string>& files,
+                                  const VarianceRequest& request, ProgressBar& bar);
+
+nlohmann::json toJson(const VarianceReport& r);
+
+}  // namespace anisamp

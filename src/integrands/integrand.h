@@ -1,0 +1,66 @@
+// Integrand: a function on the unit torus [0,1)^d that Monte Carlo integrates, with what the
+// variance engine needs to know about it: its exact integral, the exact integral of its square
+// (so that sum_{nu != 0} |f^(nu)|^2 = int f^2 - (int f)^2 by Parseval), and its Fourier
+// coefficients f^(nu) = int f(x) exp(-2 pi i nu . x) dx on integer frequencies, in closed form
+// where one exists, otherwise from a numerically computed table (numeric_coefficients.h).
+//
+// Integrands are immutable after construction and thread-safe.
+//
+// Spec strings: NAME[:KEY=VALUE[,KEY=VALUE...]], e.g. "step:theta=30,c=0.37", "disk:r=0.3",
+// "gauss:sigma=0.08", "lightfield:tex=step,s=0.7". Keys of a nested texture are prefixed by
+// "tex." ("lightfield:tex=disk,tex.r=0.2,s=0.5,d=4"). An unknown name, key or a bad value is an
+// InputError naming it. A spec may also be a JSON file path (ending in .json) holding
+// {"integrand": NAME, KEY: VALUE, ...}.
+#pragma once
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+
+namespace anisamp {
+
+using Complex = std::complex<double>;
+
+class Integrand {
+ public:
+  virtual ~Integrand() = default;
+  // The canonical spec (name and every parameter, defaults included).
+  virtual std::string describe() const = 0;
+  virtual int dims() const = 0;
+  // f(x) for x in [0,1)^d.
+  virtual double eval(const double* x) const = 0;
+  virtual double integral() const = 0;
+  virtual double integralOfSquare() const = 0;
+  // True when coefficient() is a closed form; false when it comes from a numeric table.
+  virtual bool closedForm() const = 0;
+  // f^(nu) for integer nu (d entries).
+  virtual Complex coefficient(const int* nu) const = 0;
+  // For numeric tables: the largest |nu_j| the table holds (coefficient() is 0 beyond);
+  // closed forms: a very large number.
+  virtual int coefficientRadius() const { return 1 << 30; }
+
+  // Sum of |f^(nu)|^2 over nu != 0, by Parseval.
+  double spectralEnergy() const { return integralOfSquare() - integral() * integral(); }
+};
+
+struct IntegrandEntry {
+  std::string name, dims, summary, keys;
+  std::unique_ptr<Integrand> (*create)(const ParamSet&);
+};
+const std::vector<IntegrandEntry>& integrandRegistry();
+
+// Parses a spec string or a .json file; `dimsHint` is used by textures (1 or 2) and ignored
+// when 0.
+std::unique_ptr<Integrand> makeIntegrand(const std::string& spec);
+std::unique_ptr<Integrand> makeIntegrand(const std::string& name, const ParamSet& params);
+
+
+// E(w) = int_0^1 exp(-2 pi i w t) dt = exp(-pi i w) sinc(pi w), exactly 0 at non-zero integers
+// and by series near w = 0: the factor of lightfield coefficients and polygon edges.
+Complex unitIntervalTransform(double w);
+// sin(pi w) / (pi w), series near 0, exactly 0 at non-zero integers.
+double sincPi(double w);
+
+}  // namespace anisamp

@@ -1,0 +1,72 @@
+// lightfield: the defocus integrand of a textured plane (../shared/notes/theory.md, section 5).
+// 2D (XU): f(x, u) = g((x + s u) mod 1) with a 1D texture g; 4D (XYUV):
+// f(x, y, u, v) = g((x + s u) mod 1, (y + t v) mod 1) with a 2D texture g. On the torus
+//   f^(nu_x, nu_u) = g^(nu_x) E(nu_u - s nu_x),          E(w) = exp(-pi i w) sinc(pi w)
+// (4D: g^(nu_x, nu_y) E(nu_u - s nu_x) E(nu_v - t nu_y)); derivation: integrate over x with
+// x' = x + s u, which leaves g^(nu_x) exp(2 pi i nu_x s u), then over u. E is evaluated by its
+// series at w -> 0 and is exactly 0 at non-zero integer w, so s = 0 (in focus) puts all energy
+// on the nu_u = 0 axis. int f = int g and int f^2 = int g^2 because the shear preserves measure.
+// Keys: tex (step), tex.KEY (texture keys), s (0.5), t (= s), d (2 or 4).
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/torus.h"
+#include "integrands/analytic.h"
+
+namespace anisamp {
+
+namespace {
+class Lightfield final : public Integrand {
+ public:
+  Lightfield(std::unique_ptr<Integrand> tex, double s, double t)
+      : tex_(std::move(tex)), s_(s), t_(t), d_(2 * tex_->dims()) {}
+  std::string describe() const override {
+    std::ostringstream os;
+    os << "lightfield:d=" << d_ << ",s=" << s_;
+    if (d_ == 4) os << ",t=" << t_;
+    os << ",tex=[" << tex_->describe() << "]";
+    return os.str();
+  }
+  int dims() const override { return d_; }
+  double eval(const double* x) const override {
+    if (d_ == 2) {
+      const double a[4] = {wrap01(x[0] + s_ * x[1]), 0, 0, 0};  // 4 wide: any texture's read
+      return tex_->eval(a);
+    }
+    const double a[4] = {wrap01(x[0] + s_ * x[2]), wrap01(x[1] + t_ * x[3]), 0, 0};
+    return tex_->eval(a);
+  }
+  double integral() const override { return tex_->integral(); }
+  double integralOfSquare() const override { return tex_->integralOfSquare(); }
+  bool closedForm() const override { return tex_->closedForm(); }
+  Complex coefficient(const int* nu) const override {
+    if (d_ == 2) {
+      const Complex e = unitIntervalTransform(nu[1] - s_ * nu[0]);
+      return e == 0.0 ? Complex(0.0) : tex_->coefficient(nu) * e;
+    }
+    const Complex e = unitIntervalTransform(nu[2] - s_ * nu[0]) *
+                      unitIntervalTransform(nu[3] - t_ * nu[1]);
+    return e == 0.0 ? Complex(0.0) : tex_->coefficient(nu) * e;
+  }
+
+ private:
+  std::unique_ptr<Integrand> tex_;
+  double s_, t_;
+  int d_;
+};
+}  // namespace
+
+std::unique_ptr<Integrand> createLightfield(const ParamSet& p) {
+  const int d = int(p.getInt("d", 2, 2, 4));
+  if (d != 2 && d != 4) throw InputError(p.context() + ": key 'd' must be 2 (XU) or 4 (XYUV)");
+  const double s = p.getDouble("s", 0.5, -1e6, 1e6);
+  const double t = d == 4 ? p.getDouble("t", s, -1e6, 1e6) : s;
+  ParamSet texParams = p.extractPrefixed("tex", "texture");
+  if (texParams.has("d")) throw InputError(p.context() + ": the texture's dimension follows from 'd'");
+  texParams.set("d", std::to_string(d / 2));
+  auto tex = makeIntegrand(p.getString("tex", "step"), texParams);
+  return std::make_unique<Lightfield>(std::move(tex), s, t);
+}
+
+}  // namespace anisamp

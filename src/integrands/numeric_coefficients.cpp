@@ -1,0 +1,83 @@
+#include "integrands/numeric_coefficients.h"
+
+#include <cmath>
+
+#include "core/error.h"
+#include "spectra/fft.h"
+
+namespace anisamp {
+
+NumericCoefficients::NumericCoefficients(const Integrand& f, const NumericCoefficientOptions& o)
+    : dims_(f.dims()) {
+  grid_ = o.grid ? o.grid : (dims_ <= 2 ? 1024 : 32);
+  super_ = o.supersample ? o.supersample : (dims_ <= 2 ? 4 : 2);
+  if (grid_ < 8 || grid_ % 4) throw InputError("numeric coefficients: grid must be a multiple of 4, >= 8");
+  if (super_ < 1) throw InputError("numeric coefficients: supersampling must be >= 1");
+  radius_ = grid_ / 4;
+  const int d = dims_;
+  std::vector<int> shape(d, grid_);
+  std::size_t cells = 1;
+  for (int j = 0; j < d; ++j) cells *= std::size_t(grid_);
+  FftBuffer<Complex> in(cells), out(cells);
+  std::size_t subs = 1;
+  for (int j = 0; j < d; ++j) subs *= std::size_t(super_);
+  const double h = 1.0 / grid_, hs = h / super_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < cells; ++c) {
+    // C order: the last axis fastest.
+    int cell[4];
+    std::size_t rest = c;
+    for (int j = d - 1; j >= 0; --j) {
+      cell[j] = int(rest % grid_);
+      rest /= grid_;
+    }
+    double sum = 0, x[4];
+    for (std::size_t s = 0; s < subs; ++s) {
+      std::size_t r = s;
+      for (int j = 0; j < d; ++j) {
+        x[j] = cell[j] * h + (double(r % super_) + 0.5) * hs;
+        r /= super_;
+      }
+      sum += f.eval(x);
+    }
+    in[c] = sum / double(subs);
+  }
+  fftForwardComplex(shape, in.data(), out.data(), FftPlanning::Estimate);
+  const int side = 2 * radius_ + 1;
+  std::size_t total = 1;
+  for (int j = 0; j < d; ++j) total *= std::size_t(side);
+  table_.resize(total);
+  for (std::size_t m = 0; m < total; ++m) {
+    std::size_t rest = m, idx = 0, stride = 1;
+    int nu[4];
+    for (int j = 0; j < d; ++j) {
+      nu[j] = int(rest % side) - radius_;
+      rest /= side;
+    }
+    for (int j = d - 1; j >= 0; --j) {
+      idx += std::size_t((nu[j] + grid_) % grid_) * stride;
+      stride *= std::size_t(grid_);
+    }
+    // Cell averages sit at cell centres (i + 1/2) h: the FFT of samples taken at i h must be
+    // shifted by exp(-pi i nu / G) per axis, and the box filter's sinc divided out.
+    double filter = 1.0, shift = 0.0;
+    for (int j = 0; j < d; ++j) {
+      filter *= sincPi(double(nu[j]) / grid_);
+      shift += double(nu[j]) / grid_;
+    }
+    table_[m] = out[idx] / double(cells) * std::polar(1.0, -M_PI * shift) / filter;
+  }
+}
+
+Complex NumericCoefficients::at(const int* nu) const {
+  const int side = 2 * radius_ + 1;
+  std::size_t idx = 0, stride = 1;
+  for (int j = 0; j < dims_; ++j) {
+    if (std::abs(nu[j]) > radius_) return 0.0;
+    idx += std::size_t(nu[j] + radius_) * stride;
+    stride *= std::size_t(side);
+  }
+  return table_[idx];
+}
+
+}  // namespace anisamp
