@@ -12,6 +12,7 @@ void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize) {
   cmd.add_option("-m,--sets", f.sets, "number of realizations")->capture_default_str()
       ->check(CLI::Range(1ul, 1ul << 24));
   cmd.add_option("-s,--seed", f.seed, "random seed")->capture_default_str();
+  f.ownsRandomize = withRandomize;
   if (withRandomize)
     cmd.add_option("--randomize", f.randomize, "randomization (halton, sobol, sheared)");
   cmd.add_option("--radius", f.radius, "poisson: minimum distance relative to max packing");
@@ -36,7 +37,7 @@ ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
   auto flag = [&](const char* name, const std::string& key, const std::string& value) {
     if (cmd.count(name)) params.set(key, value);
   };
-  if (cmd.get_option_no_throw("--randomize")) flag("--randomize", "randomize", f.randomize);
+  if (f.ownsRandomize) flag("--randomize", "randomize", f.randomize);
   flag("--pairs", "pairs", f.pairs);
   flag("--xu", "xu", f.xu);
   flag("--yv", "yv", f.yv);

@@ -20,6 +20,7 @@ struct SamplerFlags {
   double radius = 0;
   int64_t capacity = 0, iterations = 0;
   std::vector<std::string> params;  // KEY=VALUE
+  bool ownsRandomize = true;        // --randomize is the sampler's (set by addSamplerFlags)
 };
 
 // Adds -n -d -m -s and the sampler option flags (not the sampler name itself). Commands that

@@ -34,6 +34,7 @@ class Cosine final : public Integrand {
   double integralOfSquare() const override {
     return zero() ? (c_ + a_) * (c_ + a_) : c_ * c_ + a_ * a_ / 2;
   }
+  double spectralEnergy() const override { return zero() ? 0.0 : a_ * a_ / 2; }
   bool closedForm() const override { return true; }
   Complex coefficient(const int* nu) const override {
     bool plus = true, minus = true, dc = true;

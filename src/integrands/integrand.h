@@ -41,8 +41,9 @@ class Integrand {
   // closed forms: a very large number.
   virtual int coefficientRadius() const { return 1 << 30; }
 
-  // Sum of |f^(nu)|^2 over nu != 0, by Parseval.
-  double spectralEnergy() const { return integralOfSquare() - integral() * integral(); }
+  // Sum of |f^(nu)|^2 over nu != 0 = int f^2 - (int f)^2 by Parseval. Integrands override it
+  // where that difference would cancel (a tiny ripple on a large mean).
+  virtual double spectralEnergy() const { return integralOfSquare() - integral() * integral(); }
 };
 
 struct IntegrandEntry {

@@ -39,6 +39,7 @@ class Lightfield final : public Integrand {
   }
   double integral() const override { return tex_->integral(); }
   double integralOfSquare() const override { return tex_->integralOfSquare(); }
+  double spectralEnergy() const override { return tex_->spectralEnergy(); }
   bool closedForm() const override { return tex_->closedForm(); }
   Complex coefficient(const int* nu) const override {
     if (d_ == 2) {

@@ -1,12 +1,13 @@
 // Fourier coefficients of integrands without a closed form, computed numerically: the torus is
 // cut into G^d cells, each cell's average is estimated with S^d midpoint samples, the cell
 // averages are transformed with one FFT, and the box filter of the averaging is divided out:
-//   f^(nu) ~= FFT[avg](nu) exp(pi i sum_j nu_j / G) / prod_j sinc(pi nu_j / G).
-// Kept for |nu_j| <= G / 4, where aliasing is small. Accuracy (measured against the closed
-// forms in tests/test_integrands.cpp): for a discontinuous 2D integrand with G = 1024, S = 4 the
-// absolute error is below 2e-5 of f^(0)... stated per table by `accuracyEstimate`, which is the
-// difference between the table and a second one at half the supersampling (S/2), an upper
-// estimate of the error.
+//   f^(nu) ~= FFT[avg](nu) exp(-pi i sum_j nu_j / G) / prod_j sinc(pi nu_j / G)
+// (the averages sit at cell centres). Kept for |nu_j| <= G / 4, where aliasing is small.
+// Accuracy, tested against every closed form (tests/test_integrands.cpp) at the 2D defaults
+// G = 1024, S = 4 for |nu_j| <= 32: absolute error below 1/(G S) = 2.4e-4 for unit jumps (the
+// worst case is an edge parallel to the grid, misplaced by up to half a sub-cell coherently in
+// every row: 1.2e-4 measured; oblique edges give ~1e-5), below 1e-7 for smooth integrands.
+// The 4D defaults (G = 32, S = 2) are correspondingly coarser: 1/(G S) = 1.6e-2.
 #pragma once
 #include <complex>
 #include <vector>

@@ -5,6 +5,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
 
 #include "core/error.h"
@@ -99,8 +100,16 @@ SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, i
   if (method == SpectrumMethod::Auto) method = chooseMethod(n, d, total, spectrum.nufft.eps);
   in.method = toString(method);
   std::vector<double> term(total);
+  std::unique_ptr<NufftPlan> plan;
+  if (method == SpectrumMethod::Nufft)
+    plan = std::make_unique<NufftPlan>(d, std::vector<int>(d, side), spectrum.nufft);
   for (std::size_t s = 0; s < sets.sets(); ++s) {
-    fourierSumsDense(sets.set(s), n, d, radius, method, spectrum.nufft, sums.data());
+    if (plan) {
+      plan->setPoints(sets.set(s), n);
+      plan->type1(static_cast<const double*>(nullptr), sums.data());
+    } else {
+      fourierSumsDense(sets.set(s), n, d, radius, method, spectrum.nufft, sums.data());
+    }
 #pragma omp parallel for schedule(static)
     for (std::size_t m = 0; m < total; ++m) {
       const double p = std::norm(sums[m]) / double(n);
@@ -114,9 +123,11 @@ SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, i
 }
 
 namespace {
-// |mean E[P_S] - 1| over the outermost shell K - 1 < |nu| <= K.
+// The deviation |E[P_S] - 1| on the outermost shell K - 1 < |nu| <= K, weighted by P_f: where
+// the integrand has its energy is where the truncated tail matters (for an edge along an axis,
+// the axis), so an anisotropic sampler's slow directions are not averaged away.
 double outerShellDeviation(const SpectralInputs& in) {
-  double sum = 0;
+  double weighted = 0, weights = 0, plain = 0;
   std::size_t count = 0;
   const int side = 2 * in.radius + 1;
   for (std::size_t m = 0; m < in.samplingPower.size(); ++m) {
@@ -129,11 +140,15 @@ double outerShellDeviation(const SpectralInputs& in) {
     }
     const double r = std::sqrt(r2);
     if (r > in.radius - 1 && r <= in.radius) {
-      sum += in.samplingPower[m];
+      const double dev = std::abs(in.samplingPower[m] - 1.0);
+      weighted += in.integrandPower[m] * dev;
+      weights += in.integrandPower[m];
+      plain += dev;
       ++count;
     }
   }
-  return count ? std::abs(sum / double(count) - 1.0) : 1.0;
+  if (weights > 0) return weighted / weights;
+  return count ? plain / double(count) : 1.0;
 }
 }  // namespace
 
@@ -334,6 +349,7 @@ class ShearPullBack final : public Integrand {
   }
   double integral() const override { return f_.integral(); }
   double integralOfSquare() const override { return f_.integralOfSquare(); }
+  double spectralEnergy() const override { return f_.spectralEnergy(); }
   bool closedForm() const override { return false; }
   Complex coefficient(const int* nu) const override { return table().at(nu); }
   int coefficientRadius() const override { return table().radius(); }

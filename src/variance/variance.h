@@ -5,9 +5,13 @@
 //              rotated sets. Evaluated as (1/N) [sigma_f^2 + sum_{0<|nu|<=K} P_f (E[P_S] - 1)]
 //              with sigma_f^2 = int f^2 - (int f)^2 exact (Parseval): the truncation at radius K
 //              then only drops P_f (E[P_S] - 1) beyond K, where every sampler tends to white
-//              noise. Reported: the estimated truncation bound tail_f(K) max_{outer shells}
-//              |E[P_S] - 1|, with tail_f(K) = sigma_f^2 - sum_{0<|nu|<=K} P_f exact, and the
-//              standard error from the finite number of realizations behind E[P_S].
+//              noise. Reported: the estimated truncation bound tail_f(K) D(K), with
+//              tail_f(K) = sigma_f^2 - sum_{0<|nu|<=K} P_f exact and D(K) the P_f-weighted mean
+//              of |E[P_S] - 1| on the outermost shell (an estimate: it assumes the deviation
+//              does not grow beyond K), and the standard error from the finite number of
+//              realizations behind E[P_S]. Samplers stratified along an axis (N-rooks, mj) keep
+//              E[P_S] < 1 on that axis up to |nu| ~ N, so there K should reach ~N; the weighted
+//              bound shows when it does not.
 //   cones      the anisotropic form of Singh & Jarosz: frequencies binned by (cone, radial
 //              shell); each bin adds count mean(P_S) mean(P_f) / N; beyond K, P_S = 1 as for
 //              exact. One cone is the isotropic formula of Pilleboue et al.; as cones and shells
