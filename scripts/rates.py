@@ -76,15 +76,14 @@ def main():
         print(rows[-1], flush=True)
     for group, cases in groups.items():
         plot = os.path.join(ROOT, "docs", "img", "rates-" + group + ".png")
-        samplers = ",".join(c[1] for c in cases) if len({c[2] for c in cases}) == 1 else None
         c = cases[0]
-        if samplers and len({tuple(x[5]) for x in cases}) == 1:
-            cmd = [EXE, "converge", "--sampler", samplers, "--integrand", c[2], "--n", c[3],
-                   "--trials", str(max(200, args.trials // 4)), "--method", "empirical", "--plot", plot, "-q"] + c[5]
-        else:
-            cmd = [EXE, "converge", "--sampler", c[1], "--integrand", ",".join(x[2] for x in cases), "--n", c[3],
-                   "--trials", str(max(200, args.trials // 4)), "--method", "empirical", "--plot", plot, "-q"] + c[5]
-        cmd = [a for a in cmd if a not in ("--trials-scale", "0.25")]
+        samplers = sorted({x[1] for x in cases}, key=[x[1] for x in cases].index)
+        integrands = sorted({x[2] for x in cases}, key=[x[2] for x in cases].index)
+        rnds = sorted({x[5][x[5].index("--randomize") + 1] if "--randomize" in x[5] else "cp" for x in cases})
+        dims = ["-d", "4"] if "-d" in c[5] else []
+        cmd = [EXE, "converge", "--sampler", ",".join(samplers), "--integrand", ",".join(integrands),
+               "--n", c[3], "--trials", str(max(200, args.trials // 4)), "--method", "empirical",
+               "--randomize", ",".join(rnds), "--plot", plot, "-q"] + dims
         subprocess.run(cmd, check=True, capture_output=True)
     cpu = "unknown CPU"
     for line in open("/proc/cpuinfo"):

@@ -1,5 +1,6 @@
 // anisamp converge --sampler S[,S2...] [-d D] --integrand SPEC[,SPEC2...] --n 64,256,...
-//   [--trials T] [--method exact,empirical] [--fit-from N] [-o table.csv] [--plot plot.png]
+//   [--trials T] [--method exact,empirical] [--randomize cp[,base-cp...]] [--fit-from N]
+//   [-o table.csv] [--plot plot.png]
 //   [--json]
 // Sweeps N, computes the variance by the chosen methods, fits the log-log slope with its
 // standard error on the asymptotic part (N >= --fit-from; default the upper half of the list),
@@ -21,7 +22,7 @@ namespace anisamp {
 namespace {
 
 struct Series {
-  std::string sampler, integrand, method;
+  std::string sampler, integrand, method, randomization;
   std::vector<double> n, variance, low, high;
   SlopeFit fit;
 };
@@ -62,7 +63,8 @@ void plot(const std::string& path, const std::vector<Series>& series) {
     const Series& s = series[i];
     std::ostringstream title;
     title.precision(3);
-    title << s.sampler << " / " << s.integrand.substr(0, 40) << " (" << s.method << "): O(N^{"
+    title << s.sampler << " / " << s.integrand.substr(0, 40) << " (" << s.method << ", "
+          << s.randomization << "): O(N^{"
           << s.fit.slope << "})";
     script << (i ? ", " : "") << "'-' using 1:2 with linespoints lw 2 title \"" << gnuplotQuote(title.str()) << "\"";
   }
@@ -113,8 +115,15 @@ void addConvergeCommand(CLI::App& app) {
     const auto integrands = splitSpecList(a->request.integrand);
     std::vector<Series> series;
     ProgressBar bar("converge", a->quiet || a->json);
-    const double jobs = double(samplers.size() * integrands.size() * counts.size());
     double done = 0;
+    std::vector<std::string> randomizations;
+    {
+      std::stringstream rs(a->request.randomize);
+      std::string item;
+      while (std::getline(rs, item, ',')) randomizations.push_back(item);
+    }
+    const double jobs = double(samplers.size() * integrands.size() * counts.size() * randomizations.size());
+    for (const auto& rnd : randomizations)
     for (const auto& s : samplers)
       for (const auto& spec : integrands) {
         std::vector<Series> local;
@@ -123,6 +132,7 @@ void addConvergeCommand(CLI::App& app) {
           flags.name = s;
           VarianceRequest req = a->request;
           req.integrand = spec;
+          req.randomize = rnd;
           ProgressBar quiet("", true);
           VarianceReport r = runVarianceOnSampler(*cmd, flags, n, req, quiet);
           bar.update(++done / jobs, s + " N=" + std::to_string(n));
@@ -131,7 +141,7 @@ void addConvergeCommand(CLI::App& app) {
             for (auto& x : local)
               if (x.method == method) target = &x;
             if (!target) {
-              local.push_back({s, r.integrand, method, {}, {}, {}, {}, {}});
+              local.push_back({s, r.integrand, method, r.randomization, {}, {}, {}, {}, {}});
               target = &local.back();
             }
             target->n.push_back(double(n));
@@ -159,20 +169,21 @@ void addConvergeCommand(CLI::App& app) {
       }
     bar.finish();
     nlohmann::json j = nlohmann::json::array();
-    std::string csv = "sampler,integrand,method,n,variance,low,high\n";
+    std::string csv = "sampler,integrand,method,randomization,n,variance,low,high\n";
     for (const auto& x : series) {
       nlohmann::json pts = nlohmann::json::array();
       for (std::size_t k = 0; k < x.n.size(); ++k) {
         pts.push_back({{"n", x.n[k]}, {"variance", x.variance[k]}, {"low", x.low[k]}, {"high", x.high[k]}});
         std::ostringstream row;
         row.precision(10);
-        row << '"' << x.sampler << "\",\"" << x.integrand << "\"," << x.method << "," << x.n[k] << ","
+        row << '"' << x.sampler << "\",\"" << x.integrand << "\"," << x.method << ",\"" << x.randomization
+            << "\"," << x.n[k] << ","
             << x.variance[k] << "," << x.low[k] << "," << x.high[k] << "\n";
         csv += row.str();
       }
       j.push_back({{"sampler", x.sampler}, {"integrand", x.integrand}, {"method", x.method},
                    {"slope", x.fit.slope}, {"slope_standard_error", x.fit.standardError},
-                   {"fit_points", x.fit.points}, {"randomization", a->request.randomize},
+                   {"fit_points", x.fit.points}, {"randomization", x.randomization},
                    {"trials", a->request.trials}, {"points", pts}});
     }
     if (!a->output.empty()) writeFileAtomically(a->output, csv);
@@ -182,8 +193,8 @@ void addConvergeCommand(CLI::App& app) {
       std::cout << j.dump(1) << "\n";
     } else {
       for (const auto& x : series) {
-        std::printf("%-28s %-44s %-10s slope %+.3f +- %.3f (N %g..%g)\n", x.sampler.c_str(),
-                    x.integrand.substr(0, 44).c_str(), x.method.c_str(), x.fit.slope,
+        std::printf("%-28s %-44s %-10s %-8s slope %+.3f +- %.3f (N %g..%g)\n", x.sampler.c_str(),
+                    x.integrand.substr(0, 44).c_str(), x.method.c_str(), x.randomization.c_str(), x.fit.slope,
                     x.fit.standardError, x.n.front(), x.n.back());
       }
     }
