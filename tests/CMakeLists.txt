@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per area of the core; each test case is its own CTest test.
 function(anisamp_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE anisamp_core GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE anisamp_core anisamp_targets GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ANISAMP_EXE="$<TARGET_FILE:anisamp>" ANISAMP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ANISAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -36,3 +36,10 @@ add_test(NAME Npy.ReadableByNumpy
   COMMAND ${CMAKE_COMMAND} -DANISAMP=$<TARGET_FILE:anisamp> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp
           -DPYTHON=${DEBIAN_PYTHON3}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/npy_numpy_check.cmake)
+
+# The user-project example of `anisamp check` in CTest (tests/check_example), built and run as a
+# project of its own, exactly as a user would.
+add_test(NAME CheckExample.UserProjectRunsAnisampCheckInCTest
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/check_example
+          ${CMAKE_CURRENT_BINARY_DIR}/check_example --build-generator ${CMAKE_GENERATOR}
+          --build-options -DANISAMP=$<TARGET_FILE:anisamp> --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)

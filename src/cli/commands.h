@@ -12,6 +12,11 @@ void addConvertCommand(CLI::App& app);
 void addSpectrumCommand(CLI::App& app);
 void addVarianceCommand(CLI::App& app);
 void addConvergeCommand(CLI::App& app);
+void addTargetCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
+// Exit status decided by `check` (0 pass, 1 fail); 0 for the other commands.
+int checkExitStatus();
 
 // Options shared by every command that writes point sets.
 struct PointOutputOptions {

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   anisamp::addSpectrumCommand(app);
   anisamp::addVarianceCommand(app);
   anisamp::addConvergeCommand(app);
+  anisamp::addTargetCommand(app);
+  anisamp::addCheckCommand(app);
+  anisamp::addEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -28,5 +31,5 @@ int main(int argc, char** argv) {
     std::cerr << "anisamp: internal error: " << e.what() << "\n";
     return 3;
   }
-  return 0;
+  return anisamp::checkExitStatus();
 }

@@ -4,6 +4,7 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
 #include <png.h>
 #include <unistd.h>
@@ -28,6 +29,7 @@ void writeExr(const std::string& path, const GrayImage& image) {
   try {
     Imf::Header header(image.width, image.height);
     header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
+    if (image.sets > 0) header.insert("anisampSets", Imf::IntAttribute(image.sets));
     Imf::OutputFile file(tmp.c_str(), header);
     Imf::FrameBuffer fb;
     fb.insert("Y", Imf::Slice(Imf::FLOAT, (char*)image.pixels.data(), sizeof(float),
@@ -52,6 +54,7 @@ GrayImage readExr(const std::string& path) {
     img.width = dw.max.x - dw.min.x + 1;
     img.height = dw.max.y - dw.min.y + 1;
     img.pixels.assign(std::size_t(img.width) * img.height, 0.0f);
+    if (const auto* a = file.header().findTypedAttribute<Imf::IntAttribute>("anisampSets")) img.sets = a->value();
     std::string channel = "Y";
     const Imf::ChannelList& channels = file.header().channels();
     if (!channels.findChannel("Y")) {

@@ -15,6 +15,7 @@ namespace anisamp {
 struct GrayImage {
   int width = 0, height = 0;
   std::vector<float> pixels;  // row-major, row 0 at the top
+  int sets = 0;  // realizations averaged into a spectrum image (EXR attribute "anisampSets"), 0 if unknown
   float& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
   float at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
 };

@@ -119,6 +119,7 @@ GrayImage spectrumImage(const DenseSpectrum& spec) {
   if (spec.axes.size() != 2) throw InputError("spectrum images need a 2D projection");
   GrayImage img;
   img.width = img.height = spec.side();
+  img.sets = int(spec.sets);
   img.pixels.resize(std::size_t(img.width) * img.height);
   for (int row = 0; row < img.height; ++row)
     for (int col = 0; col < img.width; ++col) {

@@ -73,36 +73,40 @@ void forEachGridFrequency(int d, int radius, F&& f) {
 
 }  // namespace
 
-SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
-                                     const SpectrumOptions& spectrum) {
-  const int d = f.dims();
-  if (int(sets.dims()) != d)
-    throw InputError("variance: the points are " + std::to_string(sets.dims()) +
-                     "D but the integrand " + f.describe() + " is " + std::to_string(d) + "D");
-  SpectralInputs in;
-  in.dims = d;
-  in.radius = radius;
-  in.points = sets.points();
-  in.sets = sets.sets();
+std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
+                                                  const std::vector<const Integrand*>& integrands,
+                                                  int radius, const SpectrumOptions& spectrum) {
+  const int d = int(sets.dims());
   const int side = 2 * radius + 1;
   std::size_t total = 1;
   for (int j = 0; j < d; ++j) total *= std::size_t(side);
-  in.integrandPower.assign(total, 0.0);
-  forEachGridFrequency(d, radius, [&](std::size_t m, const int* nu, double r) {
-    if (r > 0) in.integrandPower[m] = std::norm(f.coefficient(nu));
-  });
-  in.sigma2 = f.spectralEnergy();
-  in.tail = std::max(0.0, in.sigma2 - compensatedSum(in.integrandPower));
-  in.samplingPower.assign(total, 0.0);
-  std::vector<Complex> sums(total);
+  std::vector<SpectralInputs> all(integrands.size());
+  for (std::size_t i = 0; i < integrands.size(); ++i) {
+    const Integrand& f = *integrands[i];
+    if (f.dims() != d)
+      throw InputError("variance: the points are " + std::to_string(d) + "D but the integrand " +
+                       f.describe() + " is " + std::to_string(f.dims()) + "D");
+    SpectralInputs& in = all[i];
+    in.dims = d;
+    in.radius = radius;
+    in.points = sets.points();
+    in.sets = sets.sets();
+    in.integrandPower.assign(total, 0.0);
+    forEachGridFrequency(d, radius, [&](std::size_t m, const int* nu, double r) {
+      if (r > 0) in.integrandPower[m] = std::norm(f.coefficient(nu));
+    });
+    in.sigma2 = f.spectralEnergy();
+    in.tail = std::max(0.0, in.sigma2 - compensatedSum(in.integrandPower));
+    in.samplingPower.assign(total, 0.0);
+  }
   const std::size_t n = sets.points();
   SpectrumMethod method = spectrum.method;
   if (method == SpectrumMethod::Auto) method = chooseMethod(n, d, total, spectrum.nufft.eps);
-  in.method = toString(method);
-  std::vector<double> term(total);
   std::unique_ptr<NufftPlan> plan;
   if (method == SpectrumMethod::Nufft)
     plan = std::make_unique<NufftPlan>(d, std::vector<int>(d, side), spectrum.nufft);
+  std::vector<Complex> sums(total);
+  std::vector<double> power(total), term(total);
   for (std::size_t s = 0; s < sets.sets(); ++s) {
     if (plan) {
       plan->setPoints(sets.set(s), n);
@@ -111,15 +115,24 @@ SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, i
       fourierSumsDense(sets.set(s), n, d, radius, method, spectrum.nufft, sums.data());
     }
 #pragma omp parallel for schedule(static)
-    for (std::size_t m = 0; m < total; ++m) {
-      const double p = std::norm(sums[m]) / double(n);
-      in.samplingPower[m] += p / double(sets.sets());
-      term[m] = in.integrandPower[m] * (p - 1.0);
+    for (std::size_t m = 0; m < total; ++m) power[m] = std::norm(sums[m]) / double(n);
+    for (SpectralInputs& in : all) {
+      in.method = toString(method);
+#pragma omp parallel for schedule(static)
+      for (std::size_t m = 0; m < total; ++m) {
+        in.samplingPower[m] += power[m] / double(sets.sets());
+        term[m] = in.integrandPower[m] * (power[m] - 1.0);
+      }
+      in.perSetCorrection.push_back(compensatedSum(term));
     }
-    in.perSetCorrection.push_back(compensatedSum(term));
     if (spectrum.progress) spectrum.progress(double(s + 1) / double(sets.sets()));
   }
-  return in;
+  return all;
+}
+
+SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
+                                     const SpectrumOptions& spectrum) {
+  return std::move(prepareSpectralInputs(sets, std::vector<const Integrand*>{&f}, radius, spectrum)[0]);
 }
 
 namespace {

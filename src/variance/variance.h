@@ -77,6 +77,10 @@ struct SpectralInputs {
 };
 SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
                                      const SpectrumOptions& spectrum);
+// The same for several integrands, sharing one transform per set.
+std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
+                                                  const std::vector<const Integrand*>& integrands,
+                                                  int radius, const SpectrumOptions& spectrum);
 
 SpectralVariance exactVariance(const SpectralInputs& in);
 SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shellWidth = 1.0);

@@ -1,0 +1,205 @@
+#include "cli/evaluate_report.h"
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/progress.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "spectra/profiles.h"
+#include "targets/metrics.h"
+#include "variance/variance.h"
+#include "core/rng.h"
+
+namespace anisamp {
+
+void ensureDirectory(const std::string& dir);  // target_command.cpp
+
+namespace {
+
+struct Baseline {
+  std::string label, name, params;
+};
+
+std::vector<Baseline> baselinesFor(int d) {
+  if (d == 2) return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}};
+  return {{"random", "random", ""},
+          {"padded (mj pairs)", "padded", "pairs=mj"},
+          {"padded (cmj pairs)", "padded", "pairs=cmj"},
+          {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"}};
+}
+
+// Wedge slopes of the target's XU projection, if any: parsed back from the zone name.
+bool wedgeSlopes(const RenderedTarget& r, double& smin, double& smax) {
+  for (const auto& p : r.projections)
+    if (p.spec.label == "xu")
+      for (const auto& z : p.zones)
+        if (z.name.rfind("wedge s=[", 0) == 0) {
+          std::sscanf(z.name.c_str(), "wedge s=[%lf,%lf]", &smin, &smax);
+          return true;
+        }
+  return false;
+}
+
+std::vector<std::string> defaultIntegrands(int d, const RenderedTarget* r) {
+  if (d == 2) return {"disk:r=0.3", "step:theta=30,c=0.4", "gauss:sigma=0.1"};
+  double smin = 0.25, smax = 1.0;
+  if (!(r && wedgeSlopes(*r, smin, smax))) smin = smax = 0.5;
+  std::ostringstream in, out, occ;
+  in << "lightfield:d=4,tex=disk,tex.r=0.3,s=" << 0.5 * (smin + smax);
+  out << "lightfield:d=4,tex=disk,tex.r=0.3,s=" << smax + 1.5;
+  occ << "occluder:d=4,mask=disk,mask.r=0.25,s1=" << smax << ",s2=" << smin << ",bg=step,bg.c=0.45";
+  return {in.str(), out.str(), occ.str()};
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::string writeEvaluationReport(const PointSet& points, const EvaluationOptions& o) {
+  const int d = int(points.dims());
+  if (d != 2 && d != 4) throw InputError("evaluate: reports cover 2D and 4D point sets (these are " + std::to_string(d) + "D)");
+  ensureDirectory(o.dir);
+  ProgressBar bar("evaluate", o.quiet);
+  nlohmann::json report = {{"label", o.label}, {"sets", points.sets()}, {"points", points.points()}, {"dims", d}};
+  std::ostringstream md;
+  md << "# Evaluation of " << o.label << "\n\n" << points.describe() << ".\n\n";
+  // Target and projections.
+  std::unique_ptr<Target> target;
+  RenderedTarget rendered;
+  if (!o.target.empty()) {
+    target = std::make_unique<Target>(loadTarget(o.target));
+    rendered = renderTarget(*target, points.points(), 0);
+  }
+  std::vector<std::pair<std::string, std::vector<int>>> projections;
+  if (d == 2) projections = {{"xy", {0, 1}}};
+  else projections = {{"xy", {0, 1}}, {"uv", {2, 3}}, {"xu", {0, 2}}, {"yv", {1, 3}}};
+  const int radius = target ? rendered.projections.front().radius
+                            : std::max(32, int(std::ceil(2.0 * std::sqrt(double(points.points())))));
+  SpectrumOptions so;
+  so.nufft.eps = 1e-6;
+  so.nufft.planning = FftPlanning::Estimate;
+  // Spectra.
+  md << "## Spectra\n\nExpected power spectra (mean periodogram over the sets) on -" << radius << ".." << radius
+     << "; PNG gray = 255 min(P/2, 1), white noise mid-gray, DC black; EXR exact values.\n\n";
+  std::vector<std::pair<std::string, const PointSet*>> sources = {{o.label, &points}};
+  for (const auto& [label, ps] : o.extraSpectra) sources.push_back({label, &ps});
+  md << "| projection |";
+  for (const auto& src : sources) md << " " << src.first << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < sources.size(); ++i) md << "---|";
+  md << "\n";
+  nlohmann::json spectraJson = nlohmann::json::array();
+  for (const auto& [label, axes] : projections) {
+    md << "| " << label << " |";
+    for (std::size_t si = 0; si < sources.size(); ++si) {
+      DenseSpectrum spec = computeDenseSpectrum(*sources[si].second, axes, radius, so);
+      const std::string stem = (si == 0 ? std::string("spectrum") : "spectrum-" + std::to_string(si)) + "-" + label;
+      GrayImage img = spectrumImage(spec);
+      writeExr(o.dir + "/" + stem + ".exr", img);
+      writePng(o.dir + "/" + stem + ".png", img.width, img.height, toneMapSpectrum(img));
+      writeFileAtomically(o.dir + "/" + stem + "-radial.csv", radialCsv(radialProfile(spec)));
+      md << " ![" << sources[si].first << " " << label << "](" << stem << ".png) |";
+      spectraJson.push_back({{"source", sources[si].first}, {"projection", label}, {"exr", stem + ".exr"},
+                             {"png", stem + ".png"}, {"radial", stem + "-radial.csv"}});
+    }
+    md << "\n";
+  }
+  report["spectra"] = spectraJson;
+  bar.update(0.2);
+  // Matching metrics.
+  if (target) {
+    MatchReport m = matchPointSet(*target, points, so);
+    auto failures = checkAgainst(m, target->tolerances);
+    md << "\n## Target " << target->name << "\n\n" << target->description << "\n\n"
+       << "| projection | l2 | zero-region mean | zero-region max | zones (mean power, white noise = 1) |\n|---|---|---|---|---|\n";
+    nlohmann::json mj = nlohmann::json::array();
+    for (const auto& p : m.projections) {
+      std::string zones;
+      nlohmann::json zj = nlohmann::json::array();
+      for (const auto& z : p.zones) {
+        zones += z.name + ": " + fmt(z.meanPower) + "; ";
+        zj.push_back({{"name", z.name}, {"mean_power", z.meanPower}});
+      }
+      md << "| " << p.label << " | " << fmt(p.l2) << " | " << fmt(p.zeroMean) << " | " << fmt(p.zeroMax) << " | " << zones << " |\n";
+      mj.push_back({{"projection", p.label}, {"l2", p.l2}, {"zero_mean", p.zeroMean}, {"zero_max", p.zeroMax}, {"zones", zj}});
+    }
+    md << "\nTotal: l2 " << fmt(m.l2) << ", zero-region mean " << fmt(m.zeroMean) << "; "
+       << (failures.empty() ? "passes" : "fails") << " the target's tolerances (`anisamp check`).\n";
+    report["target"] = {{"name", target->name}, {"l2", m.l2}, {"zero_mean", m.zeroMean}, {"projections", mj},
+                        {"passes", failures.empty()}};
+  }
+  // Variance against the baselines.
+  std::vector<std::string> specs = o.integrands.empty() ? defaultIntegrands(d, target ? &rendered : nullptr) : o.integrands;
+  std::vector<std::unique_ptr<Integrand>> integrands;
+  std::vector<const Integrand*> ptrs;
+  for (const auto& s : specs) {
+    integrands.push_back(makeIntegrand(s));
+    ptrs.push_back(integrands.back().get());
+  }
+  SpectralVarianceOptions vo;
+  vo.maxRadius2D = 256;
+  vo.maxRadius4D = 10;
+  const int K = chooseVarianceRadius(points.points(), d, vo);
+  struct Row {
+    std::string label;
+    std::vector<SpectralVariance> exact, cones;
+    std::vector<EmpiricalVariance> empirical;
+  };
+  std::vector<Row> rows;
+  auto evaluateSets = [&](const std::string& label, const PointSet& sets, const Sampler* sampler) {
+    Row row{label, {}, {}, {}};
+    auto inputs = prepareSpectralInputs(sets, ptrs, K, so);
+    for (std::size_t i = 0; i < ptrs.size(); ++i) {
+      row.exact.push_back(exactVariance(inputs[i]));
+      row.cones.push_back(conesVariance(inputs[i], 16));
+      row.empirical.push_back(sampler ? empiricalVariance(*sampler, sets.points(), d, *ptrs[i], o.trials, o.seed,
+                                                          VarianceRandomization::CranleyPatterson)
+                                      : empiricalVarianceOfSets(sets, *ptrs[i], o.trials, o.seed,
+                                                                VarianceRandomization::CranleyPatterson));
+    }
+    rows.push_back(std::move(row));
+  };
+  evaluateSets(o.label, points, nullptr);
+  const auto baselines = baselinesFor(d);
+  for (std::size_t b = 0; b < baselines.size(); ++b) {
+    auto sampler = makeSampler(baselines[b].name, ParamSet::parse(baselines[b].params, baselines[b].name));
+    PointSet sets = generatePointSet(*sampler, points.points(), d, o.baselineSets, deriveSeed(o.seed, b));
+    evaluateSets(baselines[b].label, sets, sampler.get());
+    bar.update(0.3 + 0.7 * double(b + 1) / double(baselines.size()));
+  }
+  bar.finish();
+  md << "\n## Variance at N = " << points.points() << "\n\n"
+     << "Predicted by the exact identity (K = " << K << ", CP-rotated sets; " << o.label << ": its " << points.sets()
+     << " sets, baselines: " << o.baselineSets << " realizations each) and by the anisotropic cone formula (16 cones), "
+     << "and measured over " << o.trials << " CP-rotated trials (95% interval).\n\n";
+  nlohmann::json vj = nlohmann::json::array();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|\n";
+    double best = INFINITY;
+    for (std::size_t r = 1; r < rows.size(); ++r) best = std::min(best, rows[r].exact[i].variance);
+    for (const auto& row : rows) {
+      const auto& e = row.empirical[i];
+      md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " | " << fmt(row.cones[i].variance) << " | "
+         << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(row.exact[i].variance / best) << " |\n";
+      vj.push_back({{"sampler", row.label}, {"integrand", ptrs[i]->describe()}, {"exact", row.exact[i].variance},
+                    {"exact_standard_error", row.exact[i].standardError}, {"cones16", row.cones[i].variance},
+                    {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}});
+    }
+    md << "\n";
+  }
+  report["variance"] = vj;
+  report["variance_radius"] = K;
+  writeFileAtomically(o.dir + "/report.json", report.dump(1) + "\n");
+  writeFileAtomically(o.dir + "/report.md", md.str());
+  return o.dir + "/report.md";
+}
+
+}  // namespace anisamp

@@ -1,0 +1,31 @@
+// The evaluation report of a designed pattern (`anisamp evaluate`, and the last step of
+// `anisamp optimize`): spectra and profiles of every projection, the matching metrics against
+// a target, and the predicted variance (exact and cones) of the pattern beside the baseline
+// samplers at the same N on integrands chosen from the target (defocused lightfields with slopes
+// inside and outside its wedges, an occluder spanning them), written as report.md (with the
+// images) and report.json in one directory.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/point_set.h"
+
+namespace anisamp {
+
+struct EvaluationOptions {
+  std::string target;                   // preset or file; empty: none
+  std::vector<std::string> integrands;  // empty: defaults from the target / dimension
+  std::string dir = "evaluation";
+  std::string label = "pattern";        // how the report names the evaluated sets
+  std::size_t baselineSets = 16;        // realizations of each baseline sampler
+  std::size_t trials = 400;             // empirical trials (CP-rotated) per sampler and integrand
+  uint64_t seed = 1;
+  bool quiet = false;
+  // Extra point sets shown as spectra only (e.g. the optimizer's initial sets), with labels.
+  std::vector<std::pair<std::string, PointSet>> extraSpectra;
+};
+
+// Writes the report; returns the path of report.md.
+std::string writeEvaluationReport(const PointSet& points, const EvaluationOptions& options);
+
+}  // namespace anisamp

@@ -1,0 +1,77 @@
+// anisamp target PRESET|FILE [-n N] [--res R] [-o DIR] [--list]: each projection's T and W as
+// EXR (exact values) and PNG (T as spectra are shown: 255 min(T/2, 1); W scaled to its max),
+// with the realizability warnings on standard error.
+#include <sys/stat.h>
+
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "spectra/profiles.h"
+#include "targets/target.h"
+
+namespace anisamp {
+
+GrayImage gridImage(const std::vector<double>& values, int radius) {
+  GrayImage img;
+  img.width = img.height = 2 * radius + 1;
+  img.pixels.resize(std::size_t(img.width) * img.height);
+  const int side = img.width;
+  for (int row = 0; row < side; ++row)
+    for (int col = 0; col < side; ++col)
+      img.at(col, row) = float(values[std::size_t(radius - row + radius) * side + std::size_t(col)]);
+  return img;
+}
+
+void ensureDirectory(const std::string& dir) {
+  if (dir.empty()) return;
+  struct stat st;
+  if (::stat(dir.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw InputError(dir + ": exists and is not a directory");
+    return;
+  }
+  if (::mkdir(dir.c_str(), 0755) != 0) throw InputError(dir + ": cannot create the directory");
+}
+
+void addTargetCommand(CLI::App& app) {
+  struct Args {
+    std::string target, dir = ".";
+    std::size_t n = 4096;
+    int radius = 0;
+    bool list = false;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("target", "render a target spectrum (T and W per projection)");
+  cmd->add_option("target", a->target, "preset name or target JSON file");
+  cmd->add_option("-n,--points", a->n, "number of points the target is rendered for")->capture_default_str();
+  cmd->add_option("--res", a->radius, "grid radius R (default: what the target needs)");
+  cmd->add_option("-o,--output", a->dir, "output directory")->capture_default_str();
+  cmd->add_flag("--list", a->list, "list the preset targets");
+  cmd->callback([a] {
+    if (a->list) {
+      for (const auto& name : presetNames()) {
+        Target t = loadTarget(name);
+        std::cout << name << " (" << t.dims << "D): " << t.description << "\n";
+      }
+      return;
+    }
+    if (a->target.empty()) throw InputError("target: give a PRESET or FILE (see --list)");
+    Target t = loadTarget(a->target);
+    RenderedTarget r = renderTarget(t, a->n, a->radius);
+    for (const auto& w : realizabilityWarnings(t, r, a->n)) std::cerr << "anisamp: warning: " << w << "\n";
+    ensureDirectory(a->dir);
+    for (const auto& p : r.projections) {
+      const std::string base = a->dir + "/" + t.name + "-" + p.spec.label;
+      GrayImage T = gridImage(p.power, p.radius), W = gridImage(p.weight, p.radius);
+      writeExr(base + "-T.exr", T);
+      writeExr(base + "-W.exr", W);
+      writePng(base + "-T.png", T.width, T.height, toneMapSpectrum(T, 2.0));
+      float wmax = 0;
+      for (float v : W.pixels) wmax = std::max(wmax, v);
+      writePng(base + "-W.png", W.width, W.height, toneMapSpectrum(W, wmax > 0 ? wmax : 1.0));
+      std::cerr << "anisamp: wrote " << base << "-{T,W}.{exr,png} (R = " << p.radius << ")\n";
+    }
+  });
+}
+
+}  // namespace anisamp

@@ -1,0 +1,15 @@
+# targets/: target spectra, their presets and the matching metrics; a library on the core.
+file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.json)
+set(PRESET_ENTRIES "")
+foreach(f ${PRESET_FILES})
+  get_filename_component(name ${f} NAME_WE)
+  file(READ ${f} content)
+  string(APPEND PRESET_ENTRIES "      {\"${name}\", R\"anisamp_preset(${content})anisamp_preset\"},\n")
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PRESET_FILES})
+
+file(GLOB TARGET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(anisamp_targets STATIC ${TARGET_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
+target_include_directories(anisamp_targets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(anisamp_targets PUBLIC anisamp_core)

@@ -1,0 +1,30 @@
+// The shape variants (one file each) and their factories; shape.cpp dispatches by "type".
+#pragma once
+#include <cmath>
+#include <sstream>
+
+#include "targets/shape.h"
+#include "targets/shape_util.h"
+
+namespace anisamp {
+
+std::unique_ptr<Shape> makeBlueShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeJitterShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeHairlineShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeBandShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeImageShape(ShapeKeys& k, const std::string& baseDir);
+std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir);
+
+inline std::string num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// sin(pi x) / (pi x) with the limit 1 at 0.
+inline double sincPiShape(double x) {
+  return std::abs(x) < 1e-8 ? 1.0 : std::sin(M_PI * x) / (M_PI * x);
+}
+
+}  // namespace anisamp

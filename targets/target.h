@@ -1,0 +1,76 @@
+// Target spectra: the paper's design principles as concrete, checkable goals.
+//
+// A Target has, for each projection (a pair of axes of a d-D point set), a shape giving the
+// desired power T(nu) and weight W(nu) on the spectrum engine's integer frequency grid, and a
+// weight lambda of the projection in the objective and the total metrics. Targets are JSON:
+//   {"name": "dof-wedge", "dims": 4, "description": "...",
+//    "projections": [{"axes": "xu", "lambda": 1, "shape": {"type": "wedge", ...}}, ...],
+//    "tolerances": {"zero_mean": 0.1, "zone_energy": 0.1, "l2": 0.5}}
+// Presets (targets/presets/*.json) are compiled into the binary and found by name.
+//
+// Example:
+//   Target t = loadTarget("dof-wedge");
+//   RenderedTarget r = renderTarget(t, 4096, 0);   // T and W for every projection
+//   for (const auto& w : realizabilityWarnings(t, r, 4096)) std::cerr << w << "\n";
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "targets/shape.h"
+
+namespace anisamp {
+
+struct ProjectionTargetSpec {
+  std::string label;        // "xu", or "0,2"
+  std::vector<int> axes;    // two axes of the point set
+  double lambda = 1.0;
+  std::shared_ptr<Shape> shape;
+};
+
+struct Tolerances {
+  double zeroMean = 0.1;    // mean power inside zero regions, in white-noise units
+  double zoneEnergy = 0.1;  // mean power in each zero zone (band, wedge, disk)
+  double l2 = 0.5;          // weighted RMS of P - T over W, white-noise units
+};
+
+struct Target {
+  std::string name, description, source;  // source: the file, or "preset NAME"
+  int dims = 2;
+  std::vector<ProjectionTargetSpec> projections;
+  Tolerances tolerances;
+};
+
+// A preset name (blue, wide-cross, dof-wedge, dof-band, ...) or a JSON file path. InputError
+// naming the file and the key for malformed JSON, unknown shapes, out-of-range parameters.
+Target loadTarget(const std::string& nameOrPath);
+Target parseTarget(const std::string& jsonText, const std::string& source, const std::string& baseDir);
+std::vector<std::string> presetNames();
+std::string presetJson(const std::string& name);  // empty if unknown
+
+// T and W of one projection on the grid -R..R (first axis fastest, as DenseSpectrum).
+struct RenderedProjection {
+  ProjectionTargetSpec spec;
+  int radius = 0;
+  std::vector<double> power, weight;
+  std::vector<int> zone;         // zone index per frequency, -1 outside every zone
+  std::vector<Zone> zones;
+  int side() const { return 2 * radius + 1; }
+};
+struct RenderedTarget {
+  std::vector<RenderedProjection> projections;
+  std::size_t points = 0;
+};
+
+// The grid radius that covers every constrained frequency for N points (>= 8).
+int targetGridRadius(const Target& t, std::size_t n);
+// radius 0: targetGridRadius(t, n).
+RenderedTarget renderTarget(const Target& t, std::size_t n, int radius);
+
+// Warnings, each saying by how much: zero-constrained frequency pairs nu, -nu near the d N
+// degrees of freedom (Torquato's stealthiness ratio chi = pairs / (d N), warned above 0.5, the
+// limit of disordered stealthy sets), and projections whose T does not tend to 1 at high
+// frequency (outer-ring mean off by more than 0.1).
+std::vector<std::string> realizabilityWarnings(const Target& t, const RenderedTarget& r, std::size_t n);
+
+}  // namespace anisamp

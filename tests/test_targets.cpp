@@ -1,0 +1,219 @@
+// Targets: shapes agree with their definitions and are symmetric, depth and slope wedges agree,
+// the realizability warnings fire, bad target files name the file and key, and `anisamp check`
+// passes what matches and fails white noise with the expected message.
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/image_io.h"
+#include "targets/metrics.h"
+#include "targets/target.h"
+#include "test_util.h"
+
+namespace anisamp {
+double slopeFromDepth(double depth, double focus, double scale);
+namespace {
+
+Target fromJson(const std::string& json) { return parseTarget(json, "test.json", "."); }
+
+Target oneShape(const std::string& shape, int dims = 2, const std::string& axes = "xy") {
+  return fromJson("{\"name\": \"t\", \"dims\": " + std::to_string(dims) + ", \"projections\": [{\"axes\": \"" + axes +
+                  "\", \"shape\": " + shape + "}]}");
+}
+
+double T(const RenderedProjection& p, int a, int b) {
+  return p.power[std::size_t(b + p.radius) * p.side() + std::size_t(a + p.radius)];
+}
+double W(const RenderedProjection& p, int a, int b) {
+  return p.weight[std::size_t(b + p.radius) * p.side() + std::size_t(a + p.radius)];
+}
+
+::testing::AssertionResult symmetric(const RenderedProjection& p) {
+  for (int b = -p.radius; b <= p.radius; ++b)
+    for (int a = -p.radius; a <= p.radius; ++a)
+      if (T(p, a, b) != T(p, -a, -b) || W(p, a, b) != W(p, -a, -b))
+        return ::testing::AssertionFailure() << "T or W differs at (" << a << "," << b << ") and its mirror";
+  return ::testing::AssertionSuccess();
+}
+
+constexpr std::size_t kN = 1024;  // sqrt(N) = 32
+
+TEST(TargetShapes, BlueIsZeroInsideRhoSqrtNAndOneOutside) {
+  auto r = renderTarget(oneShape(R"({"type": "blue", "rho": 0.5})"), kN, 40);
+  const auto& p = r.projections[0];
+  EXPECT_TRUE(symmetric(p));
+  for (int b = -40; b <= 40; ++b)
+    for (int a = -40; a <= 40; ++a) {
+      if (a == 0 && b == 0) continue;
+      const bool inside = std::hypot(a, b) < 16.0;
+      EXPECT_EQ(T(p, a, b), inside ? 0.0 : 1.0) << a << "," << b;
+      EXPECT_EQ(W(p, a, b), inside ? 1.0 : 0.0);
+    }
+  EXPECT_EQ(W(p, 0, 0), 0.0);  // the DC is never constrained
+}
+
+TEST(TargetShapes, BandFollowsItsDirectionAndWidth) {
+  auto r = renderTarget(oneShape(R"({"type": "band", "angle": 90, "width": 0.125, "rho": 1})"), kN, 40);
+  const auto& p = r.projections[0];
+  EXPECT_TRUE(symmetric(p));
+  // Along the second axis: |a| <= 0.125 * 32 + 0.5 = 4.5, |b| <= 32.
+  EXPECT_EQ(T(p, 4, 30), 0.0);
+  EXPECT_EQ(T(p, 5, 30), 1.0);
+  EXPECT_EQ(T(p, 0, 33), 1.0);
+  EXPECT_EQ(T(p, -3, -32), 0.0);
+}
+
+TEST(TargetShapes, WedgeCoversItsSlopesOnly) {
+  auto r = renderTarget(oneShape(R"({"type": "wedge", "smin": 0.25, "smax": 1.0, "rho": 1, "width_freq": 0})", 4, "xu"), kN, 40);
+  const auto& p = r.projections[0];
+  EXPECT_TRUE(symmetric(p));
+  EXPECT_EQ(T(p, 20, 10), 0.0);   // slope 0.5
+  EXPECT_EQ(T(p, -20, -10), 0.0);  // the double wedge
+  EXPECT_EQ(T(p, 20, 4), 1.0);    // slope 0.2 < smin
+  EXPECT_EQ(T(p, 20, 21), 1.0);   // slope 1.05 > smax
+  EXPECT_EQ(T(p, 20, -10), 1.0);  // negative slope
+  EXPECT_EQ(T(p, 30, 25), 1.0);   // |nu| = 39 > rho sqrt(N)
+}
+
+TEST(TargetShapes, WedgeFromDepthsEqualsWedgeFromSlopes) {
+  // F = 2, depths 1.2 .. 1.6, aperture over pixel = 0.8: s = 0.8 (F/d - 1).
+  const double s1 = slopeFromDepth(1.6, 2.0, 0.8), s2 = slopeFromDepth(1.2, 2.0, 0.8);
+  EXPECT_NEAR(s1, 0.2, 1e-15);
+  EXPECT_NEAR(s2, 0.8 * (2.0 / 1.2 - 1.0), 1e-15);
+  auto depth = renderTarget(oneShape(R"({"type": "wedge", "dmin": 1.2, "dmax": 1.6, "focus": 2, "scale": 0.8})", 4, "xu"), kN, 40);
+  std::ostringstream slopes;
+  slopes.precision(17);
+  slopes << R"({"type": "wedge", "smin": )" << s1 << R"(, "smax": )" << s2 << "}";
+  auto slope = renderTarget(oneShape(slopes.str(), 4, "xu"), kN, 40);
+  EXPECT_EQ(depth.projections[0].power, slope.projections[0].power);
+}
+
+TEST(TargetShapes, JitterAndHairlineBaselinesFollowTheirClosedForms) {
+  auto j = renderTarget(oneShape(R"({"type": "jitter"})"), kN, 40).projections[0];
+  auto sinc = [](double x) { return std::sin(M_PI * x) / (M_PI * x); };
+  EXPECT_NEAR(T(j, 5, 7), 1 - std::pow(sinc(5 / 32.0) * sinc(7 / 32.0), 2), 1e-15);
+  auto h = renderTarget(oneShape(R"({"type": "hairline"})"), kN, 40).projections[0];
+  EXPECT_NEAR(T(h, 9, 0), 1 - std::pow(sinc(9 / 1024.0), 2), 1e-15);
+  EXPECT_EQ(T(h, 9, 1), 1.0);
+  EXPECT_TRUE(symmetric(j));
+  EXPECT_TRUE(symmetric(h));
+}
+
+TEST(TargetShapes, CompositionUnionMinMaxSum) {
+  const std::string a = R"({"type": "band", "angle": 0, "width": 0, "width_freq": 0.5, "rho": 1})";
+  const std::string b = R"({"type": "band", "angle": 90, "width": 0, "width_freq": 0.5, "rho": 1})";
+  auto u = renderTarget(oneShape(R"({"type": "union", "shapes": [)" + a + "," + b + "]}"), kN, 40).projections[0];
+  auto mx = renderTarget(oneShape(R"({"type": "max", "shapes": [)" + a + "," + b + "]}"), kN, 40).projections[0];
+  auto sum = renderTarget(oneShape(R"({"type": "sum", "weights": [1, 3], "shapes": [)" + a + "," + b + "]}"), kN, 40).projections[0];
+  EXPECT_EQ(T(u, 10, 0), 0.0);
+  EXPECT_EQ(T(u, 0, 10), 0.0);
+  EXPECT_EQ(T(mx, 10, 0), 1.0);
+  EXPECT_EQ(T(sum, 10, 0), 0.75);  // (1*0 + 3*1) / 4
+  EXPECT_EQ(u.zones.size(), 2u);
+}
+
+TEST(TargetShapes, ImageShapeReadsBackWhatTargetWrote) {
+  const std::string dir = test::tempDir();
+  ASSERT_EQ(0, test::runAnisamp("target wide-cross -n 1024 -o " + dir));
+  const std::string json = "{\"name\": \"img\", \"dims\": 2, \"projections\": [{\"axes\": \"xy\", \"shape\": "
+                           "{\"type\": \"image\", \"power\": \"wide-cross-xy-T.exr\", \"weight\": \"wide-cross-xy-W.exr\"}}]}";
+  test::writeRaw(dir + "/img.json", json);
+  auto fromImage = renderTarget(loadTarget(dir + "/img.json"), kN, 0).projections[0];
+  auto original = renderTarget(loadTarget("wide-cross"), kN, 0).projections[0];
+  ASSERT_EQ(fromImage.radius, original.radius);
+  for (std::size_t m = 0; m < original.power.size(); ++m) {
+    EXPECT_FLOAT_EQ(float(fromImage.power[m]), float(original.power[m]));
+    if (m != original.power.size() / 2) {
+      EXPECT_FLOAT_EQ(float(fromImage.weight[m]), float(original.weight[m]));
+    }
+  }
+}
+
+TEST(TargetRealizability, WarnsWhenZerosNearTheDegreesOfFreedomAndWhenTDoesNotTendToOne) {
+  Target big = oneShape(R"({"type": "blue", "rho": 1.2})");  // pi 1.44 N / 2 pairs vs 2N: chi 1.13
+  auto w = realizabilityWarnings(big, renderTarget(big, kN, 0), kN);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("degrees of freedom"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("ratio"), std::string::npos);
+  Target ok = loadTarget("blue");
+  EXPECT_TRUE(realizabilityWarnings(ok, renderTarget(ok, kN, 0), kN).empty());
+  Target low = oneShape(R"({"type": "sum", "shapes": [{"type": "blue", "rho": 0.3}, {"type": "band", "width": 10, "rho": 10, "outside": 1}]})");
+  auto w2 = realizabilityWarnings(low, renderTarget(low, kN, 40), kN);
+  bool found = false;
+  for (const auto& s : w2) found |= s.find("does not tend to 1") != std::string::npos;
+  EXPECT_TRUE(found);
+  for (const auto& name : presetNames()) {
+    Target t = loadTarget(name);
+    EXPECT_TRUE(realizabilityWarnings(t, renderTarget(t, 4096, 0), 4096).empty()) << name;
+  }
+}
+
+TEST(TargetFiles, BadFilesNameTheFileAndTheKey) {
+  auto expectError = [](const std::string& json, const std::string& fragment) {
+    try {
+      parseTarget(json, "bad.json", ".");
+      ADD_FAILURE() << json << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    }
+  };
+  expectError("{\"dims\": 2, \"projections\": [", "invalid JSON");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "spiral"}}]})", "unknown shape 'spiral'");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue", "rho": -1}}]})", "projections[0].shape.\"rho\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue", "radius": 1}}]})", "unknown key \"radius\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xu", "shape": {"type": "blue"}}]})", "projections[0].\"axes\"");
+  expectError(R"({"dims": 4, "projections": [{"axes": "xu", "shape": {"type": "wedge", "smin": 1, "smax": 0.5}}]})", "\"smax\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "union", "shapes": []}}]})", "\"shapes\"");
+  expectError(R"({"dims": 2, "colour": 1, "projections": []})", "unknown key \"colour\"");
+  EXPECT_THROW(loadTarget("no-such-preset"), InputError);
+}
+
+TEST(CheckCommand, PassesWhatMatchesAndFailsWhiteNoiseWithTheExpectedMessage) {
+  const std::string dir = test::tempDir();
+  std::string lattice;
+  for (int i = 0; i < 32; ++i)
+    for (int j = 0; j < 32; ++j) lattice += std::to_string(i / 32.0) + " " + std::to_string(j / 32.0) + "\n";
+  test::writeRaw(dir + "/lattice.txt", lattice);
+  std::string out;
+  EXPECT_EQ(0, test::runAnisamp("check " + dir + "/lattice.txt --target blue", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample random -n 1024 -m 4 -o " + dir + "/white.npy"));
+  EXPECT_EQ(1, test::runAnisamp("check " + dir + "/white.npy --target blue", &out));
+  EXPECT_NE(out.find("FAIL blue projection xy: zero_mean"), std::string::npos) << out;
+  EXPECT_NE(out.find("exceeds 0.1 by"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("check " + dir + "/white.npy --target blue.json", &out));
+  EXPECT_EQ(2, test::runAnisamp("check " + dir + "/white.npy --target dof-wedge", &out));  // 2D set, 4D target
+  EXPECT_NE(out.find("4D"), std::string::npos) << out;
+}
+
+TEST(CheckCommand, GoldenComparesRingsStatistically) {
+  const std::string dir = test::tempDir();
+  ASSERT_EQ(0, test::runAnisamp("spectrum --sampler nrooks -n 256 -m 64 -s 1 --res 24 -o " + dir + "/golden.exr -q"));
+  ASSERT_EQ(0, test::runAnisamp("sample nrooks -n 256 -m 64 -s 2 -o " + dir + "/other.npy"));
+  ASSERT_EQ(0, test::runAnisamp("sample jitter -n 256 -m 64 -s 2 -o " + dir + "/jitter.npy"));
+  std::string out;
+  EXPECT_EQ(0, test::runAnisamp("check " + dir + "/other.npy --golden " + dir + "/golden.exr", &out)) << out;
+  EXPECT_EQ(1, test::runAnisamp("check " + dir + "/jitter.npy --golden " + dir + "/golden.exr", &out)) << out;
+  EXPECT_NE(out.find("standard errors"), std::string::npos) << out;
+  EXPECT_EQ(sizeof(float), 4u);
+  GrayImage g = readExr(dir + "/golden.exr");
+  EXPECT_EQ(g.sets, 64);
+}
+
+TEST(EvaluateCommand, WritesTheReportWithMetricsAndBaselines) {
+  const std::string dir = test::tempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample xuyv --xu mj --yv mj -n 256 -m 4 -o " + dir + "/x.npy"));
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/x.npy --target dof-wedge --trials 100 --baseline-sets 4 -q -o " + dir + "/ev", &out)) << out;
+  std::ifstream in(dir + "/ev/report.md");
+  std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("## Target dof-wedge"), std::string::npos);
+  EXPECT_NE(md.find("padded (mj pairs)"), std::string::npos);
+  EXPECT_NE(md.find("spectrum-xu.png"), std::string::npos);
+  EXPECT_TRUE(test::fileExists(dir + "/ev/spectrum-yv.exr"));
+  EXPECT_TRUE(test::fileExists(dir + "/ev/report.json"));
+}
+
+}  // namespace
+}  // namespace anisamp
