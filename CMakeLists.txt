@@ -41,10 +41,11 @@ target_compile_definitions(anisamp_core PUBLIC ANISAMP_VERSION="${PROJECT_VERSIO
 
 # Libraries on top of the core, each in its own directory.
 add_subdirectory(targets)
+add_subdirectory(optimizers)
 
 file(GLOB ANISAMP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(anisamp ${ANISAMP_CLI_SOURCES})
-target_link_libraries(anisamp PRIVATE anisamp_core anisamp_targets CLI11::CLI11)
+target_link_libraries(anisamp PRIVATE anisamp_core anisamp_targets anisamp_optimizers CLI11::CLI11)
 set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(ANISAMP_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per area of the core; each test case is its own CTest test.
 function(anisamp_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE anisamp_core anisamp_targets GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE anisamp_core anisamp_targets anisamp_optimizers GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ANISAMP_EXE="$<TARGET_FILE:anisamp>" ANISAMP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ANISAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   anisamp::addTargetCommand(app);
   anisamp::addCheckCommand(app);
   anisamp::addEvaluateCommand(app);
+  anisamp::addOptimizeCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

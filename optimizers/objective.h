@@ -1,0 +1,52 @@
+// The spectrum-matching objective and its analytic gradient (../shared/notes/theory.md,
+// section 6):
+//   L(X) = sum_p lambda_p sum_nu W_p(nu) (P_p(nu) - T_p(nu))^2,   P = |F|^2 / N,
+//   F(nu) = sum_k exp(-2 pi i nu . x_k) over the projection's two coordinates,
+//   dL/dx_{j,a} = -(8 pi / N) sum_p lambda_p Im( sum_nu nu_a W (P - T) F(nu) exp(+2 pi i nu . x_j) )
+// (a the projection axis of coordinate x_{j,a}): one type-1 NUFFT for F and one type-2 NUFFT
+// per projection axis for the gradient, O(N + M log M) per evaluation. The same objective is
+// also evaluated by direct sums (O(N M)), for small problems and for the tests; both are checked
+// against finite differences. Points are taken mod 1: L is periodic.
+//
+// Not thread-safe (NUFFT plans and buffers are reused); one objective per thread.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "spectra/nufft.h"
+#include "targets/target.h"
+
+namespace anisamp {
+
+enum class ObjectiveMethod { Nufft, Direct };
+
+class SpectralObjective {
+ public:
+  // `target` rendered for n points of dimension d (= target.dims).
+  SpectralObjective(const Target& target, std::size_t n, const NufftOptions& nufft, ObjectiveMethod method);
+  ~SpectralObjective();
+
+  std::size_t points() const { return n_; }
+  int dims() const { return d_; }
+  // L(x) and, if gradient is not null, dL/dx (n x d). Returns false if L is not finite.
+  bool evaluate(const double* x, double* cost, double* gradient);
+  // Changes the NUFFT tolerance (new plans).
+  void setTolerance(double eps);
+  double tolerance() const { return nufft_.eps; }
+  const RenderedTarget& rendered() const { return rendered_; }
+  // Power spectra of the last evaluation, per projection.
+  const std::vector<std::vector<double>>& lastPower() const { return power_; }
+
+ private:
+  void evaluateProjection(std::size_t p, const double* x, double* cost, double* gradient);
+  RenderedTarget rendered_;
+  std::size_t n_;
+  int d_;
+  NufftOptions nufft_;
+  ObjectiveMethod method_;
+  std::vector<std::unique_ptr<NufftPlan>> plans_;
+  std::vector<std::vector<double>> power_;
+  std::vector<std::vector<int>> activeModes_;  // per projection: grid indices with W > 0
+};
+
+}  // namespace anisamp

@@ -1,0 +1,263 @@
+#include "optimizers/optimizer.h"
+
+#include <ceres/gradient_problem.h>
+#include <ceres/gradient_problem_solver.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/torus.h"
+#include "io/atomic_file.h"
+
+namespace anisamp {
+
+OptimizeMethod parseOptimizeMethod(const std::string& s) {
+  if (s == "lbfgs") return OptimizeMethod::Lbfgs;
+  if (s == "gd") return OptimizeMethod::GradientDescent;
+  throw InputError("--method: '" + s + "' is not one of lbfgs, gd");
+}
+
+std::string toString(OptimizeMethod m) { return m == OptimizeMethod::Lbfgs ? "lbfgs" : "gd"; }
+
+namespace {
+
+// Ceres adapter: the scaled objective of one set.
+class ScaledObjective final : public ceres::FirstOrderFunction {
+ public:
+  ScaledObjective(SpectralObjective& f, double scale) : f_(f), scale_(scale) {}
+  bool Evaluate(const double* x, double* cost, double* gradient) const override {
+    if (!f_.evaluate(x, cost, gradient)) return false;
+    *cost *= scale_;
+    if (gradient)
+      for (int i = 0; i < NumParameters(); ++i) gradient[i] *= scale_;
+    return true;
+  }
+  int NumParameters() const override { return int(f_.points() * f_.dims()); }
+
+ private:
+  SpectralObjective& f_;
+  double scale_;
+};
+
+class Callback final : public ceres::IterationCallback {
+ public:
+  explicit Callback(std::function<bool(const ceres::IterationSummary&)> f) : f_(std::move(f)) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    return f_(s) ? ceres::SOLVER_CONTINUE : ceres::SOLVER_ABORT;
+  }
+
+ private:
+  std::function<bool(const ceres::IterationSummary&)> f_;
+};
+
+double maxAbs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+}  // namespace
+
+Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options)
+    : target_(target), options_(options), objective_(target, n, options.nufft, options.objective) {
+  if (options_.iterations < 0) throw InputError("--iters must be >= 0");
+  if (options_.roundIterations < 1) throw InputError("round iterations must be >= 1");
+}
+
+bool Optimizer::run(OptimizeState& state, const std::function<void(const ProgressInfo&)>& progress,
+                    const std::function<void(const OptimizeState&)>& checkpoint,
+                    const std::function<bool()>& interrupted) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const std::size_t n = state.points.points(), d = state.points.dims(), sets = state.points.sets();
+  const double spacing = std::pow(double(n), -1.0 / double(d));
+  state.iterationsDone.resize(sets, 0);
+  state.results.resize(sets);
+  for (std::size_t s = state.currentSet; s < sets; ++s) {
+    state.currentSet = s;
+    double* x = state.points.set(s);
+    std::vector<double> grad(n * d);
+    double cost = 0;
+    if (!objective_.evaluate(x, &cost, grad.data()))
+      throw InputError("optimize: the objective is not finite at the initial points of set " + std::to_string(s));
+    SetResult& result = state.results[s];
+    if (state.iterationsDone[s] == 0) result.initialLoss = cost;
+    // Fixed scale from the initial gradient of this set's first round: the first step
+    // (gradient x scale) moves the points by ~0.1 spacing.
+    int& done = state.iterationsDone[s];
+    std::string reason = "iterations";
+    while (done < options_.iterations) {
+      if (interrupted && interrupted()) return false;
+      if (options_.timeLimit > 0 && elapsed() > options_.timeLimit) {
+        reason = "time limit";
+        break;
+      }
+      const int roundIters = std::min(options_.roundIterations, options_.iterations - done);
+      std::vector<double> saved(x, x + n * d);
+      double before = 0;
+      objective_.evaluate(x, &before, grad.data());
+      const double gmax = maxAbs(grad);
+      if (!(gmax > 0)) {
+        reason = "zero gradient (optimum)";
+        break;
+      }
+      const double scale = 0.1 * spacing / gmax;
+      bool lineSearchFailed = false, aborted = false;
+      int performed = 0;
+      if (options_.method == OptimizeMethod::Lbfgs) {
+        ceres::GradientProblem problem(new ScaledObjective(objective_, scale));
+        ceres::GradientProblemSolver::Options o;
+        o.line_search_direction_type = ceres::LBFGS;
+        o.max_num_iterations = roundIters;
+        o.function_tolerance = 0;   // the round decides about progress
+        o.gradient_tolerance = 0;
+        o.parameter_tolerance = 0;
+        o.logging_type = ceres::SILENT;
+        Callback cb([&](const ceres::IterationSummary& it) {
+          if (it.iteration > 0 && progress) {
+            ProgressInfo info{s, sets, done + it.iteration, options_.iterations, it.cost / scale, 0.0, elapsed()};
+            progress(info);
+          }
+          return !(interrupted && interrupted());
+        });
+        o.callbacks.push_back(&cb);
+        ceres::GradientProblemSolver::Summary summary;
+        ceres::Solve(o, problem, x, &summary);
+        performed = int(summary.iterations.size()) - 1;
+        aborted = summary.termination_type == ceres::USER_FAILURE;
+        lineSearchFailed = summary.termination_type == ceres::FAILURE;
+        if (performed < roundIters && !aborted && summary.termination_type != ceres::NO_CONVERGENCE &&
+            summary.message.find("line search") != std::string::npos)
+          lineSearchFailed = true;
+      } else {
+        for (int k = 0; k < roundIters; ++k) {
+          if (interrupted && interrupted()) {
+            aborted = true;
+            break;
+          }
+          double c = 0;
+          objective_.evaluate(x, &c, grad.data());
+          const double g = maxAbs(grad);
+          if (!(g > 0)) break;
+          const double eta = 0.1 * spacing / (1.0 + double(done + k) / 50.0);
+          for (std::size_t i = 0; i < n * d; ++i) x[i] -= eta * grad[i] / g;
+          ++performed;
+          if (progress) progress({s, sets, done + k + 1, options_.iterations, c, 0.0, elapsed()});
+        }
+      }
+      if (aborted) {
+        std::copy(saved.begin(), saved.end(), x);  // back to the round boundary
+        return false;
+      }
+      for (std::size_t i = 0; i < n * d; ++i) x[i] = wrap01(x[i]);
+      double after = 0;
+      objective_.evaluate(x, &after, nullptr);
+      if (lineSearchFailed && objective_.tolerance() > 1e-10) {
+        const double eps = std::max(1e-12, objective_.tolerance() * 1e-2);
+        result.events.push_back("line search failed at eps " + std::to_string(objective_.tolerance()) +
+                                " (iteration " + std::to_string(done + performed) + "): NUFFT tolerance tightened to " +
+                                std::to_string(eps));
+        objective_.setTolerance(eps);
+        std::copy(saved.begin(), saved.end(), x);  // repeat the round at the tighter tolerance
+        continue;
+      }
+      done += roundIters;  // a round counts in full, so rounds align on resume
+      if (checkpoint) checkpoint(state);
+      if (options_.stopZeroMean > 0) {
+        // Zero-region means on the objective's own grid (the last evaluation's power).
+        bool all = true;
+        const auto& rt = objective_.rendered();
+        for (std::size_t p = 0; p < rt.projections.size(); ++p) {
+          double sum = 0;
+          std::size_t count = 0;
+          for (std::size_t m = 0; m < rt.projections[p].power.size(); ++m)
+            if (rt.projections[p].power[m] < 0.05 && rt.projections[p].weight[m] > 0) {
+              sum += objective_.lastPower()[p][m];
+              ++count;
+            }
+          if (count && sum / double(count) > options_.stopZeroMean) all = false;
+        }
+        if (all) {
+          reason = "target metric reached";
+          break;
+        }
+      }
+      if (lineSearchFailed || performed == 0 || before - after <= options_.functionTolerance * before) {
+        reason = lineSearchFailed ? "line search failed at the tightest tolerance" : "no progress";
+        break;
+      }
+    }
+    double final = 0;
+    objective_.evaluate(x, &final, nullptr);
+    result.finalLoss = final;
+    result.iterations = done;
+    result.stopReason = reason;
+    if (!std::isfinite(final)) throw std::runtime_error("optimize: the loss became non-finite");
+  }
+  state.currentSet = sets;
+  return true;
+}
+
+void saveCheckpoint(const std::string& path, const OptimizeState& state, const std::string& settingsJson) {
+  nlohmann::json j;
+  j["sets"] = state.points.sets();
+  j["points"] = state.points.points();
+  j["dims"] = state.points.dims();
+  j["current_set"] = state.currentSet;
+  j["iterations_done"] = state.iterationsDone;
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& r : state.results)
+    results.push_back({{"iterations", r.iterations}, {"initial_loss", r.initialLoss}, {"final_loss", r.finalLoss},
+                       {"stop", r.stopReason}, {"events", r.events}});
+  j["results"] = results;
+  j["settings"] = settingsJson;
+  std::string text = "anisamp-checkpoint 1\n" + j.dump() + "\n";
+  const auto& data = state.points.data();
+  text.append(reinterpret_cast<const char*>(data.data()), data.size() * sizeof(double));
+  writeFileAtomically(path, text);
+}
+
+OptimizeState loadCheckpoint(const std::string& path, std::string* settingsJson) {
+  const std::string text = readWholeFile(path);
+  const std::string magic = "anisamp-checkpoint 1\n";
+  if (text.compare(0, magic.size(), magic) != 0) throw InputError(path + ": not an anisamp checkpoint");
+  const std::size_t eol = text.find('\n', magic.size());
+  if (eol == std::string::npos) throw InputError(path + ": truncated checkpoint header");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.substr(magic.size(), eol - magic.size()));
+  } catch (const std::exception& e) {
+    throw InputError(path + ": corrupted checkpoint header (" + e.what() + ")");
+  }
+  OptimizeState s;
+  try {
+    const std::size_t m = j.at("sets"), n = j.at("points"), d = j.at("dims");
+    if (m == 0 || n == 0 || d == 0 || d > kMaxDimensions || m > (1u << 24) || n > (1u << 31))
+      throw InputError(path + ": checkpoint sizes out of range");
+    if (text.size() - eol - 1 != m * n * d * sizeof(double))
+      throw InputError(path + ": checkpoint data is truncated (" + std::to_string(text.size() - eol - 1) + " bytes for " +
+                       std::to_string(m * n * d) + " coordinates)");
+    s.points = PointSet(m, n, d);
+    std::memcpy(s.points.data().data(), text.data() + eol + 1, m * n * d * sizeof(double));
+    s.currentSet = j.at("current_set");
+    s.iterationsDone = j.at("iterations_done").get<std::vector<int>>();
+    for (const auto& r : j.at("results")) {
+      SetResult sr;
+      sr.iterations = r.at("iterations");
+      sr.initialLoss = r.at("initial_loss");
+      sr.finalLoss = r.at("final_loss");
+      sr.stopReason = r.at("stop");
+      sr.events = r.at("events").get<std::vector<std::string>>();
+      s.results.push_back(sr);
+    }
+    if (settingsJson) *settingsJson = j.at("settings");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": checkpoint header is missing a key (" + e.what() + ")");
+  }
+  return s;
+}
+
+}  // namespace anisamp

@@ -1,0 +1,94 @@
+// Optimizing point sets toward a target spectrum.
+//
+// The run is a sequence of rounds of `roundIterations` iterations of the chosen method; between
+// rounds the coordinates are wrapped mod 1 (the objective is periodic), the target metrics are
+// measured, the stopping rules are applied and a checkpoint may be written. L-BFGS restarts its
+// history at each round, so a run resumed from a checkpoint (always a round boundary) ends at
+// exactly the points of an uninterrupted run with the same iteration count.
+//
+// Methods:
+//   lbfgs  Ceres GradientProblemSolver with L-BFGS and the analytic gradient (Debian's Ceres 2.1
+//          has no dynamically sized automatic differentiation for this objective).
+//   gd     gradient descent with a fixed schedule: step eta_k = eta_0 / (1 + k / 50) along
+//          -grad / max|grad|, eta_0 a tenth of the mean point spacing; a baseline to compare
+//          drivers against.
+// The objective is scaled so that the first line-search step moves points by about a tenth of
+// the mean point spacing.
+//
+// Stopping: iterations, wall time (makes the result depend on the machine; off by default),
+// target metric reached (every projection's zero-region mean below `stopZeroMean`), or no
+// progress (relative decrease below `functionTolerance` over a round).
+//
+// NUFFT tolerance: if a round's line search fails while eps is looser than 1e-10, eps is
+// tightened 100-fold and the round repeated; each tightening is recorded in the result.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/point_set.h"
+#include "optimizers/objective.h"
+#include "targets/target.h"
+
+namespace anisamp {
+
+enum class OptimizeMethod { Lbfgs, GradientDescent };
+OptimizeMethod parseOptimizeMethod(const std::string& s);
+std::string toString(OptimizeMethod m);
+
+struct OptimizeOptions {
+  OptimizeMethod method = OptimizeMethod::Lbfgs;
+  ObjectiveMethod objective = ObjectiveMethod::Nufft;
+  int iterations = 200;          // total iterations per set
+  int roundIterations = 25;      // iterations between wraps / metrics / checkpoints
+  double timeLimit = 0;          // seconds for the whole batch, 0 = none
+  double stopZeroMean = 0;       // stop when every zero-region mean is below this (0 = off)
+  double functionTolerance = 1e-7;
+  NufftOptions nufft;            // eps of the objective's transforms
+};
+
+struct ProgressInfo {
+  std::size_t set = 0, sets = 0;
+  int iteration = 0, iterations = 0;
+  double loss = 0, zeroMean = 0, elapsed = 0;
+};
+
+struct SetResult {
+  int iterations = 0;
+  double initialLoss = 0, finalLoss = 0;
+  std::string stopReason;
+  std::vector<std::string> events;  // tolerance tightenings, warnings
+};
+
+// State that a checkpoint holds: all sets, how far each got.
+struct OptimizeState {
+  PointSet points;                 // current points of every set
+  std::vector<int> iterationsDone; // per set
+  std::vector<SetResult> results;
+  std::size_t currentSet = 0;
+};
+
+class Optimizer {
+ public:
+  Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options);
+  // Runs (or continues) every set in `state` to completion, in order. `progress` is called after
+  // every iteration; `checkpoint` at every round boundary (the callee decides whether to write).
+  // `interrupted` is polled: when it returns true the run stops at the last round boundary and
+  // returns false (the state then is exactly that boundary's).
+  bool run(OptimizeState& state, const std::function<void(const ProgressInfo&)>& progress,
+           const std::function<void(const OptimizeState&)>& checkpoint,
+           const std::function<bool()>& interrupted);
+  SpectralObjective& objective() { return objective_; }
+
+ private:
+  const Target& target_;
+  OptimizeOptions options_;
+  SpectralObjective objective_;
+};
+
+// Checkpoint file: a text header line "anisamp-checkpoint 1", a JSON line (state and options),
+// then the points as little-endian doubles. Written atomically.
+void saveCheckpoint(const std::string& path, const OptimizeState& state, const std::string& settingsJson);
+OptimizeState loadCheckpoint(const std::string& path, std::string* settingsJson);
+
+}  // namespace anisamp

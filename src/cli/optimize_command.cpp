@@ -1,0 +1,189 @@
+// anisamp optimize [--target PRESET|FILE] [-n N] [-d D] [-m SETS] [--init SAMPLER|FILE]
+//   [--method lbfgs|gd] [--iters K] [--time-limit S] [--eps E] [--checkpoint F] [--resume F]
+//   [-o FILE] [--report DIR] [--log FILE.jsonl] [--quiet]
+// With no arguments: the main job, 4D points toward dof-wedge, written with their spectra
+// before and after and the evaluation report under out/optimize/.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/evaluate_report.h"
+#include "cli/progress.h"
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "optimizers/optimizer.h"
+#include "samplers/sampler.h"
+
+namespace anisamp {
+
+void ensureDirectory(const std::string& dir);
+
+namespace {
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onSignal(int) { gInterrupted = true; }
+
+struct Args {
+  std::string target = "dof-wedge", init, method = "lbfgs", objective = "nufft";
+  std::size_t n = 0, sets = 1;
+  int dims = 0, iters = 200, round = 25, interruptAfter = -1;
+  double timeLimit = 0, eps = 1e-6, stopZeroMean = 0, checkpointEvery = 5;
+  uint64_t seed = 1;
+  std::string checkpoint, resume, output = "out/optimize/points.npy", report = "out/optimize", log;
+  bool quiet = false, noReport = false;
+};
+
+// The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
+constexpr std::size_t kMainJobPoints = 2048;
+
+std::string defaultInit(int d) { return d == 2 ? "cmj" : "padded:pairs=mj"; }
+
+PointSet initialSets(const Args& a, int d, std::size_t n) {
+  const std::string init = a.init.empty() ? defaultInit(d) : a.init;
+  if (init.find('.') != std::string::npos && init.find(':') == std::string::npos) {
+    PointSet ps = readPointSet(init, ReadOptions{true});
+    if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
+    return ps;
+  }
+  const std::size_t colon = init.find(':');
+  const std::string name = init.substr(0, colon);
+  auto sampler = makeSampler(name, colon == std::string::npos ? ParamSet("sampler " + name)
+                                                              : ParamSet::parse(init.substr(colon + 1), "sampler " + name));
+  return generatePointSet(*sampler, n, d, a.sets, a.seed);
+}
+
+void run(Args& a) {
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  OptimizeState state;
+  nlohmann::json settings;
+  if (!a.resume.empty()) {
+    std::string text;
+    state = loadCheckpoint(a.resume, &text);
+    settings = nlohmann::json::parse(text);
+    a.target = settings.at("target");
+    a.method = settings.at("method");
+    a.objective = settings.at("objective");
+    a.round = settings.at("round");
+    a.eps = settings.at("eps");
+    a.stopZeroMean = settings.at("stop_zero_mean");
+    if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
+    std::cerr << "anisamp: resuming " << state.points.describe() << " from " << a.resume << "\n";
+  }
+  Target target = loadTarget(a.target);
+  const int d = a.dims ? a.dims : target.dims;
+  if (d != target.dims) throw InputError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
+  if (a.resume.empty()) {
+    const std::size_t n = a.n ? a.n : kMainJobPoints;
+    state.points = initialSets(a, d, n);
+  }
+  const std::size_t n = state.points.points();
+  PointSet initial = state.points;
+  settings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective}, {"round", a.round},
+              {"eps", a.eps}, {"iters", a.iters}, {"stop_zero_mean", a.stopZeroMean},
+              {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
+  RenderedTarget rendered = renderTarget(target, n, 0);
+  for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
+  OptimizeOptions o;
+  o.method = parseOptimizeMethod(a.method);
+  if (a.objective != "nufft" && a.objective != "direct") throw InputError("--objective: '" + a.objective + "' is not nufft or direct");
+  o.objective = a.objective == "direct" ? ObjectiveMethod::Direct : ObjectiveMethod::Nufft;
+  o.iterations = a.iters;
+  o.roundIterations = a.round;
+  o.timeLimit = a.timeLimit;
+  o.stopZeroMean = a.stopZeroMean;
+  o.nufft.eps = a.eps;
+  o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
+  Optimizer optimizer(target, n, o);
+  ProgressBar bar("optimize", a.quiet);
+  std::ofstream log;
+  if (!a.log.empty()) {
+    log.open(a.log, std::ios::app);
+    if (!log) throw InputError(a.log + ": cannot open the log");
+  }
+  const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
+  auto lastCheckpoint = std::chrono::steady_clock::now();
+  int totalIterations = 0;
+  auto progress = [&](const ProgressInfo& p) {
+    ++totalIterations;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "set %zu/%zu it %d/%d loss %.4g", p.set + 1, p.sets, p.iteration, p.iterations, p.loss);
+    const double frac = (double(p.set) + double(p.iteration) / std::max(1, p.iterations)) / double(p.sets);
+    bar.update(frac, detail);
+    if (log) log << nlohmann::json({{"set", p.set}, {"iteration", p.iteration}, {"loss", p.loss}, {"seconds", p.elapsed}}).dump() << "\n";
+    if (a.interruptAfter >= 0 && totalIterations >= a.interruptAfter) std::raise(SIGINT);
+  };
+  auto checkpoint = [&](const OptimizeState& s) {
+    if (a.checkpoint.empty()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - lastCheckpoint).count() < a.checkpointEvery) return;
+    saveCheckpoint(a.checkpoint, s, settings.dump());
+    lastCheckpoint = now;
+  };
+  const bool finished = optimizer.run(state, progress, checkpoint, [] { return gInterrupted.load(); });
+  bar.finish();
+  if (!finished) {
+    saveCheckpoint(checkpointPath, state, settings.dump());
+    std::cerr << "anisamp: interrupted; state at the last round boundary saved to " << checkpointPath
+              << " (continue with --resume " << checkpointPath << "); " << a.output << " was not written\n";
+    std::exit(130);
+  }
+  if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
+  const std::size_t slash = a.output.rfind('/');
+  if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
+  writePointSet(a.output, state.points);
+  for (std::size_t s = 0; s < state.results.size(); ++s) {
+    const auto& r = state.results[s];
+    std::cerr << "anisamp: set " << s << ": loss " << r.initialLoss << " -> " << r.finalLoss << " after " << r.iterations
+              << " iterations (" << r.stopReason << ")\n";
+    for (const auto& e : r.events) std::cerr << "anisamp:   " << e << "\n";
+  }
+  std::cerr << "anisamp: wrote " << state.points.describe() << " to " << a.output << "\n";
+  if (!a.noReport && !a.report.empty() && (d == 2 || d == 4)) {
+    EvaluationOptions eo;
+    eo.target = a.target;
+    eo.dir = a.report;
+    eo.label = "optimized";
+    eo.quiet = a.quiet;
+    eo.seed = a.seed;
+    eo.extraSpectra.push_back({"initial (" + settings.at("init").get<std::string>() + ")", initial});
+    std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
+              << writeEvaluationReport(state.points, eo) << "\n";
+  }
+}
+
+}  // namespace
+
+void addOptimizeCommand(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand("optimize", "optimize point sets toward a target spectrum (the main job)");
+  cmd->add_option("--target", a->target, "preset or target JSON")->capture_default_str();
+  cmd->add_option("-n,--points", a->n, "points per set (default 2048, the main job's size)");
+  cmd->add_option("-d,--dims", a->dims, "dimension (default: the target's)");
+  cmd->add_option("-m,--sets", a->sets, "independent sets (different seeds), for sample tables")->capture_default_str();
+  cmd->add_option("-s,--seed", a->seed, "seed of the initial sets and the report")->capture_default_str();
+  cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, padded:pairs=mj in 4D)");
+  cmd->add_option("--method", a->method, "lbfgs (Ceres) or gd (gradient descent)")->capture_default_str();
+  cmd->add_option("--objective", a->objective, "nufft or direct (exact sums, small problems)")->capture_default_str();
+  cmd->add_option("--iters", a->iters, "iterations per set")->capture_default_str();
+  cmd->add_option("--round", a->round, "iterations per round (wrap, metrics, checkpoint)")->capture_default_str();
+  cmd->add_option("--time-limit", a->timeLimit, "seconds for the whole run (0: none)")->capture_default_str();
+  cmd->add_option("--stop-zero-mean", a->stopZeroMean, "stop once every zero-region mean is below this")->capture_default_str();
+  cmd->add_option("--eps", a->eps, "NUFFT tolerance of the objective")->capture_default_str();
+  cmd->add_option("--checkpoint", a->checkpoint, "checkpoint file, written every few seconds and on SIGINT/SIGTERM");
+  cmd->add_option("--checkpoint-every", a->checkpointEvery, "seconds between checkpoints")->capture_default_str();
+  cmd->add_option("--resume", a->resume, "continue from a checkpoint");
+  cmd->add_option("-o,--output", a->output, "optimized points (.npy .txt .bin .h)")->capture_default_str();
+  cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
+  cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
+  cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
+  cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->callback([a] { run(*a); });
+}
+
+}  // namespace anisamp
