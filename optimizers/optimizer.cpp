@@ -5,10 +5,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
+#include <numeric>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "core/torus.h"
 #include "io/atomic_file.h"
 
@@ -53,6 +56,25 @@ class Callback final : public ceres::IterationCallback {
   std::function<bool(const ceres::IterationSummary&)> f_;
 };
 
+// Moves every exact duplicate (after the first of its group) by a seeded jitter of size `size`;
+// returns how many moved.
+std::size_t separateDuplicates(double* x, std::size_t n, std::size_t d, double size, uint64_t seed) {
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  auto less = [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(x + a * d, x + a * d + d, x + b * d, x + b * d + d);
+  };
+  std::sort(order.begin(), order.end(), less);
+  Rng rng(seed);
+  std::size_t moved = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (std::equal(x + order[i] * d, x + order[i] * d + d, x + order[i - 1] * d)) {
+      for (std::size_t j = 0; j < d; ++j) x[order[i] * d + j] = wrap01(x[order[i] * d + j] + size * (rng.uniform() - 0.5));
+      ++moved;
+    }
+  return moved;
+}
+
 double maxAbs(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -84,7 +106,16 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
     if (!objective_.evaluate(x, &cost, grad.data()))
       throw InputError("optimize: the objective is not finite at the initial points of set " + std::to_string(s));
     SetResult& result = state.results[s];
-    if (state.iterationsDone[s] == 0) result.initialLoss = cost;
+    if (state.iterationsDone[s] == 0) {
+      // Coincident points get identical gradients and would move as one forever: separate
+      // exact duplicates by a deterministic jitter of 1e-6 of the point spacing.
+      const std::size_t moved = separateDuplicates(x, n, d, spacing * 1e-6, deriveSeed(0xd0b1e, s));
+      if (moved) {
+        result.events.push_back(std::to_string(moved) + " duplicate points separated by a 1e-6-spacing jitter");
+        objective_.evaluate(x, &cost, grad.data());
+      }
+      result.initialLoss = cost;
+    }
     // Fixed scale from the initial gradient of this set's first round: the first step
     // (gradient x scale) moves the points by ~0.1 spacing.
     int& done = state.iterationsDone[s];
@@ -155,11 +186,13 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
       for (std::size_t i = 0; i < n * d; ++i) x[i] = wrap01(x[i]);
       double after = 0;
       objective_.evaluate(x, &after, nullptr);
-      if (lineSearchFailed && objective_.tolerance() > 1e-10) {
+      const bool stalled = lineSearchFailed || performed == 0 || before - after <= options_.functionTolerance * before;
+      if (stalled && options_.objective == ObjectiveMethod::Nufft && objective_.tolerance() > 1e-10) {
+        // A gradient only eps-accurate stalls the line search once the loss is small: tighten.
         const double eps = std::max(1e-12, objective_.tolerance() * 1e-2);
-        result.events.push_back("line search failed at eps " + std::to_string(objective_.tolerance()) +
-                                " (iteration " + std::to_string(done + performed) + "): NUFFT tolerance tightened to " +
-                                std::to_string(eps));
+        result.events.push_back(std::string(lineSearchFailed ? "line search failed" : "no progress") + " at eps " +
+                                std::to_string(objective_.tolerance()) + " (iteration " + std::to_string(done) +
+                                ", loss " + std::to_string(after) + "): NUFFT tolerance tightened to " + std::to_string(eps));
         objective_.setTolerance(eps);
         std::copy(saved.begin(), saved.end(), x);  // repeat the round at the tighter tolerance
         continue;
@@ -185,7 +218,7 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
           break;
         }
       }
-      if (lineSearchFailed || performed == 0 || before - after <= options_.functionTolerance * before) {
+      if (stalled) {
         reason = lineSearchFailed ? "line search failed at the tightest tolerance" : "no progress";
         break;
       }

@@ -19,8 +19,10 @@
 // target metric reached (every projection's zero-region mean below `stopZeroMean`), or no
 // progress (relative decrease below `functionTolerance` over a round).
 //
-// NUFFT tolerance: if a round's line search fails while eps is looser than 1e-10, eps is
-// tightened 100-fold and the round repeated; each tightening is recorded in the result.
+// NUFFT tolerance: if a round stalls (its line search fails or it makes no progress) while eps
+// is looser than 1e-10, eps is tightened 100-fold and the round repeated; each tightening is
+// recorded in the result. Exact duplicate points in the initial set are separated by a seeded
+// jitter of 1e-6 of the spacing (identical points get identical gradients and never part).
 #pragma once
 #include <functional>
 #include <string>

@@ -1,7 +1,7 @@
 // anisamp target PRESET|FILE [-n N] [--res R] [-o DIR] [--list]: each projection's T and W as
 // EXR (exact values) and PNG (T as spectra are shown: 255 min(T/2, 1); W scaled to its max),
 // with the realizability warnings on standard error.
-#include <sys/stat.h>
+#include <filesystem>
 
 #include <iostream>
 
@@ -23,14 +23,13 @@ GrayImage gridImage(const std::vector<double>& values, int radius) {
   return img;
 }
 
+// Creates `dir` and its parents (mkdir -p); InputError naming it when that fails.
 void ensureDirectory(const std::string& dir) {
   if (dir.empty()) return;
-  struct stat st;
-  if (::stat(dir.c_str(), &st) == 0) {
-    if (!S_ISDIR(st.st_mode)) throw InputError(dir + ": exists and is not a directory");
-    return;
-  }
-  if (::mkdir(dir.c_str(), 0755) != 0) throw InputError(dir + ": cannot create the directory");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(dir + ": cannot create the directory" + (ec ? " (" + ec.message() + ")" : ""));
 }
 
 void addTargetCommand(CLI::App& app) {

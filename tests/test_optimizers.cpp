@@ -1,0 +1,273 @@
+// Optimizers: the analytic gradient against finite differences (NUFFT and direct objectives),
+// a problem whose optimum is known, wrap invariance, checkpoint/resume identity, interruption,
+// and the numerically hard cases, each a named test.
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "core/torus.h"
+#include "io/point_io.h"
+#include "optimizers/optimizer.h"
+#include "samplers/sampler.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+Target targetFrom(const std::string& shapeJson, int dims = 2, const std::string& axes = "xy") {
+  return parseTarget("{\"name\": \"t\", \"dims\": " + std::to_string(dims) + ", \"projections\": [{\"axes\": \"" + axes +
+                         "\", \"shape\": " + shapeJson + "}]}",
+                     "test", ".");
+}
+
+PointSet start(const std::string& sampler, std::size_t n, int d, uint64_t seed, const std::string& params = "") {
+  auto s = makeSampler(sampler, ParamSet::parse(params, sampler));
+  return generatePointSet(*s, n, d, 1, seed);
+}
+
+NufftOptions tight() {
+  NufftOptions o;
+  o.eps = 1e-12;
+  o.planning = FftPlanning::Estimate;
+  return o;
+}
+
+// Central differences; relative error of the analytic gradient in the max norm.
+double gradientError(SpectralObjective& f, std::vector<double> x, double h) {
+  std::vector<double> g(x.size());
+  double c;
+  f.evaluate(x.data(), &c, g.data());
+  double worst = 0, scale = 0;
+  for (double v : g) scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < x.size(); i += std::max<std::size_t>(1, x.size() / 40)) {
+    const double keep = x[i];
+    double cp, cm;
+    x[i] = keep + h;
+    f.evaluate(x.data(), &cp, nullptr);
+    x[i] = keep - h;
+    f.evaluate(x.data(), &cm, nullptr);
+    x[i] = keep;
+    worst = std::max(worst, std::abs((cp - cm) / (2 * h) - g[i]));
+  }
+  return worst / scale;
+}
+
+// Finite differences with h = 1e-6 of a cost ~1e3 leave ~1e-7 relative; the analytic gradient
+// must agree to this.
+constexpr double kGradientTolerance = 1e-5;
+
+TEST(OptimizerGradient, MatchesFiniteDifferencesForNufftAndDirectAtSeveralSizes) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.6, "outside": 0.3})");
+  Target wedge = parseTarget(R"({"name": "w", "dims": 4, "projections": [
+      {"axes": "xu", "shape": {"type": "wedge", "smin": 0.2, "smax": 0.9, "rho": 0.8}},
+      {"axes": "xy", "lambda": 0.5, "shape": {"type": "blue", "rho": 0.4}}]})", "test", ".");
+  for (std::size_t n : {16u, 64u, 256u}) {
+    for (ObjectiveMethod m : {ObjectiveMethod::Nufft, ObjectiveMethod::Direct}) {
+      SpectralObjective f2(blue, n, tight(), m);
+      PointSet p2 = start("random", n, 2, n);
+      EXPECT_LT(gradientError(f2, p2.data(), 1e-6), kGradientTolerance) << "2D n=" << n;
+      SpectralObjective f4(wedge, n, tight(), m);
+      PointSet p4 = start("random", n, 4, n + 1);
+      EXPECT_LT(gradientError(f4, p4.data(), 1e-6), kGradientTolerance) << "4D n=" << n;
+    }
+  }
+}
+
+TEST(OptimizerGradient, NufftAndDirectObjectivesAgree) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  PointSet p = start("cmj", 100, 2, 4);
+  SpectralObjective a(blue, 100, tight(), ObjectiveMethod::Nufft), b(blue, 100, tight(), ObjectiveMethod::Direct);
+  std::vector<double> ga(200), gb(200);
+  double ca, cb;
+  a.evaluate(p.set(0), &ca, ga.data());
+  b.evaluate(p.set(0), &cb, gb.data());
+  EXPECT_NEAR(ca, cb, 1e-9 * cb);
+  for (int i = 0; i < 200; ++i) EXPECT_NEAR(ga[i], gb[i], 1e-8 * std::abs(gb[i]) + 1e-9);
+}
+
+TEST(OptimizerObjective, IsInvariantUnderWrappingModOne) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7, "outside": 0.5})");
+  PointSet p = start("random", 200, 2, 8);
+  std::vector<double> shifted = p.data();
+  for (std::size_t i = 0; i < shifted.size(); ++i) shifted[i] += (i % 3 == 0) ? 3.0 : -2.0;  // integers
+  SpectralObjective f(blue, 200, tight(), ObjectiveMethod::Nufft);
+  double c0, c1;
+  std::vector<double> g0(400), g1(400);
+  f.evaluate(p.set(0), &c0, g0.data());
+  f.evaluate(shifted.data(), &c1, g1.data());
+  EXPECT_NEAR(c0, c1, 1e-9 * c0);
+  for (int i = 0; i < 400; ++i) EXPECT_NEAR(g0[i], g1[i], 1e-7 * (std::abs(g0[i]) + 1));
+}
+
+OptimizeOptions options(int iters, int round = 10) {
+  OptimizeOptions o;
+  o.iterations = iters;
+  o.roundIterations = round;
+  o.nufft = tight();
+  o.nufft.eps = 1e-9;
+  o.functionTolerance = 0;  // run every iteration (comparisons below need equal counts)
+  return o;
+}
+
+TEST(Optimizer, ReachesTheKnownOptimumOfASmallProblem) {
+  // 16 points: a 4 x 4 lattice has P = 0 for every nu with |nu| < 4, so the blue target with a
+  // zero disk of radius 0.9 sqrt(16) = 3.6 has optimum L = 0. Start from jitter.
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.9})");
+  for (OptimizeMethod m : {OptimizeMethod::Lbfgs}) {
+    OptimizeOptions o = options(300, 50);
+    o.method = m;
+    o.functionTolerance = 1e-14;
+    Optimizer opt(blue, 16, o);
+    OptimizeState st{start("jitter", 16, 2, 3), {}, {}, 0};
+    ASSERT_TRUE(opt.run(st, {}, {}, {}));
+    EXPECT_LT(st.results[0].finalLoss, 1e-10 * st.results[0].initialLoss) << toString(m) << " " << st.results[0].stopReason;
+  }
+}
+
+TEST(Optimizer, GradientDescentDriverAlsoDecreasesTheLoss) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  OptimizeOptions o = options(60, 20);
+  o.method = OptimizeMethod::GradientDescent;
+  Optimizer opt(blue, 256, o);
+  OptimizeState st{start("random", 256, 2, 5), {}, {}, 0};
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  EXPECT_LT(st.results[0].finalLoss, 0.5 * st.results[0].initialLoss);
+}
+
+TEST(Optimizer, CheckpointAndResumeGiveBitIdenticalPoints) {
+  Target t = loadTarget("dof-wedge");
+  const std::size_t n = 128;
+  PointSet init = start("padded", n, 4, 7, "pairs=mj");
+  Optimizer whole(t, n, options(40, 10));
+  OptimizeState full{init, {}, {}, 0};
+  ASSERT_TRUE(whole.run(full, {}, {}, {}));
+  // Interrupt after the second round boundary, save, load, continue in a fresh optimizer.
+  const std::string path = test::tempDir() + "/run.ckpt";
+  int boundaries = 0;
+  Optimizer first(t, n, options(40, 10));
+  OptimizeState part{init, {}, {}, 0};
+  bool stop = false;
+  EXPECT_FALSE(first.run(part, {}, [&](const OptimizeState&) { stop = ++boundaries == 2; }, [&] { return stop; }));
+  saveCheckpoint(path, part, "{}");
+  std::string settings;
+  OptimizeState resumed = loadCheckpoint(path, &settings);
+  EXPECT_EQ(resumed.iterationsDone[0], 20);
+  Optimizer second(t, n, options(40, 10));
+  ASSERT_TRUE(second.run(resumed, {}, {}, {}));
+  ASSERT_EQ(resumed.points.data().size(), full.points.data().size());
+  EXPECT_EQ(0, std::memcmp(resumed.points.data().data(), full.points.data().data(), full.points.data().size() * 8))
+      << "resumed run differs from the uninterrupted one";
+}
+
+TEST(Optimizer, InterruptedCliRunLeavesAValidCheckpointAndNoOutput) {
+  const std::string dir = test::tempDir();
+  const std::string out = dir + "/opt.npy", ck = dir + "/opt.ckpt";
+  std::remove(out.c_str());
+  std::remove(ck.c_str());
+  std::string log;
+  const std::string common = "optimize --target blue -n 256 --iters 60 --round 10 --eps 1e-9 --no-report -q ";
+  const int rc = test::runAnisamp(common + "-o " + out + " --checkpoint " + ck + " --interrupt-after-iters 25", &log);
+  EXPECT_EQ(rc, 130) << log;
+  EXPECT_FALSE(test::fileExists(out)) << "an interrupted run wrote its output";
+  std::string settings;
+  OptimizeState st = loadCheckpoint(ck, &settings);  // valid, loadable
+  EXPECT_EQ(st.iterationsDone[0], 20);
+  ASSERT_EQ(0, test::runAnisamp(common + "-o " + out + " --resume " + ck, &log)) << log;
+  ASSERT_EQ(0, test::runAnisamp(common + "-o " + dir + "/straight.npy", &log)) << log;
+  PointSet a = readPointSet(out), b = readPointSet(dir + "/straight.npy");
+  EXPECT_EQ(0, std::memcmp(a.data().data(), b.data().data(), a.data().size() * 8));
+  // A corrupted checkpoint is an error naming the file, not a crash.
+  test::writeRaw(dir + "/bad.ckpt", "anisamp-checkpoint 1\n{\"sets\": 1}\n");
+  EXPECT_EQ(2, test::runAnisamp(common + "--resume " + dir + "/bad.ckpt", &log));
+  EXPECT_NE(log.find("bad.ckpt"), std::string::npos) << log;
+}
+
+TEST(OptimizerHardCases, DuplicatePointsInTheInitialSet) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.6})");
+  PointSet p = start("random", 64, 2, 1);
+  for (std::size_t k = 32; k < 64; ++k) {  // half the points duplicate the other half
+    p.at(0, k, 0) = p.at(0, k - 32, 0);
+    p.at(0, k, 1) = p.at(0, k - 32, 1);
+  }
+  Optimizer opt(blue, 64, options(50, 10));
+  OptimizeState st{p, {}, {}, 0};
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  for (double v : st.points.data()) ASSERT_TRUE(std::isfinite(v) && v >= 0 && v < 1);
+  EXPECT_LT(st.results[0].finalLoss, 0.1 * st.results[0].initialLoss);
+  double closest = 1;
+  for (int a = 0; a < 64; ++a)
+    for (int b = a + 1; b < 64; ++b)
+      closest = std::min(closest, std::hypot(torusDelta(st.points.at(0, a, 0), st.points.at(0, b, 0)),
+                                             torusDelta(st.points.at(0, a, 1), st.points.at(0, b, 1))));
+  // The blue loss only constrains low frequencies, which a close pair satisfies like one
+  // heavier point, so pairs need not drift apart; they must merely stop being identical.
+  EXPECT_GT(closest, 0.0) << "duplicates were not separated";
+  ASSERT_FALSE(st.results[0].events.empty());
+  EXPECT_NE(st.results[0].events[0].find("32 duplicate points separated"), std::string::npos) << st.results[0].events[0];
+}
+
+TEST(OptimizerHardCases, UnrealizableAllZeroTargetWarnsAndStaysFinite) {
+  Target zero = targetFrom(R"({"type": "blue", "rho": 3})");  // zero almost everywhere
+  auto warnings = realizabilityWarnings(zero, renderTarget(zero, 64, 0), 64);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("more than the points can satisfy"), std::string::npos) << warnings[0];
+  Optimizer opt(zero, 64, options(40, 10));
+  OptimizeState st{start("random", 64, 2, 2), {}, {}, 0};
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  EXPECT_TRUE(std::isfinite(st.results[0].finalLoss));
+  EXPECT_GT(st.results[0].finalLoss, 0.0);
+  for (double v : st.points.data()) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(OptimizerHardCases, WeightsSpanningTwelveDecades) {
+  Target t = targetFrom(R"({"type": "sum", "shapes": [{"type": "blue", "rho": 0.3, "inside": 1e6},
+                                                      {"type": "blue", "rho": 0.7, "inside": 1e-6}]})");
+  SpectralObjective f(t, 128, tight(), ObjectiveMethod::Nufft);
+  PointSet p = start("random", 128, 2, 3);
+  EXPECT_LT(gradientError(f, p.data(), 1e-6), kGradientTolerance);
+  Optimizer opt(t, 128, options(40, 10));
+  OptimizeState st{p, {}, {}, 0};
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  EXPECT_LT(st.results[0].finalLoss, 0.01 * st.results[0].initialLoss);
+}
+
+TEST(OptimizerHardCases, GradientNearZeroLoss) {
+  // At a 4 x 4 lattice the blue loss is 0 and so is its gradient; slightly off it, the analytic
+  // gradient still matches finite differences (no cancellation blow-up).
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.9})");
+  PointSet lattice(1, 16, 2);
+  for (int k = 0; k < 16; ++k) {
+    lattice.at(0, k, 0) = (k % 4) / 4.0 + 0.1;
+    lattice.at(0, k, 1) = (k / 4) / 4.0 + 0.2;
+  }
+  SpectralObjective f(blue, 16, tight(), ObjectiveMethod::Direct);
+  double c;
+  std::vector<double> g(32);
+  f.evaluate(lattice.set(0), &c, g.data());
+  EXPECT_LT(c, 1e-24);
+  for (double v : g) EXPECT_LT(std::abs(v), 1e-10);
+  lattice.at(0, 5, 0) += 1e-3;
+  EXPECT_LT(gradientError(f, lattice.data(), 1e-7), 1e-4);
+}
+
+TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
+  // At eps = 1e-2 the gradient is only ~1% accurate: once the loss is small the line search
+  // fails, the tolerance is tightened and the run continues to a much lower loss.
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  OptimizeOptions o = options(400, 20);
+  o.nufft.eps = 1e-2;
+  o.functionTolerance = 1e-12;
+  Optimizer opt(blue, 256, o);
+  OptimizeState st{start("cmj", 256, 2, 4), {}, {}, 0};
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  const auto& r = st.results[0];
+  ASSERT_FALSE(r.events.empty()) << "never detected; stop: " << r.stopReason;
+  EXPECT_NE(r.events[0].find("tightened"), std::string::npos) << r.events[0];
+  EXPECT_LT(opt.objective().tolerance(), 1e-2);
+  EXPECT_LT(r.finalLoss, 1e-3 * r.initialLoss);
+}
+
+}  // namespace
+}  // namespace anisamp
