@@ -101,18 +101,7 @@ PointSet parseNpy(const std::string& content, const std::string& path, const Rea
                      std::to_string(content.size() - dataStart) + " bytes, shape needs " +
                      std::to_string(count * width) + (content.size() - dataStart < count * width ? " (truncated)" : ""));
   PointSet ps(m, n, d);
-  for (uint64_t i = 0; i < count; ++i) {
-    const std::size_t at = dataStart + i * width;
-    double v;
-    if (width == 8) {
-      std::memcpy(&v, content.data() + at, 8);
-    } else {
-      float f;
-      std::memcpy(&f, content.data() + at, 4);
-      v = f;
-    }
-    ps.data()[i] = checkedCoordinate(v, o, path + ": byte " + std::to_string(at));
-  }
+  decodeCoordinates(content, dataStart, width, o, path, ps.data());
   return ps;
 }
 

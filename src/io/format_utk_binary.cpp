@@ -53,18 +53,7 @@ PointSet parseUtkBinary(const std::string& content, const std::string& path,
     throw InputError(path + ": byte " + std::to_string(need) + ": " +
                      std::to_string(content.size() - need) + " unexpected trailing bytes");
   PointSet ps(m, n, d);
-  for (uint64_t i = 0; i < count; ++i) {
-    const std::size_t at = kUtkHeaderBytes + i * width;
-    double v;
-    if (width == 8) {
-      std::memcpy(&v, content.data() + at, 8);
-    } else {
-      float f;
-      std::memcpy(&f, content.data() + at, 4);
-      v = f;
-    }
-    ps.data()[i] = checkedCoordinate(v, o, path + ": byte " + std::to_string(at));
-  }
+  decodeCoordinates(content, kUtkHeaderBytes, width, o, path, ps.data());
   return ps;
 }
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "core/error.h"
@@ -36,6 +37,22 @@ double checkedCoordinate(double v, const ReadOptions& o, const std::string& wher
     v = wrap01(v);
   }
   return v;
+}
+
+void decodeCoordinates(const std::string& content, std::size_t offset, std::size_t width,
+                       const ReadOptions& o, const std::string& path, std::vector<double>& out) {
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::size_t at = offset + i * width;
+    double v;
+    if (width == 8) {
+      std::memcpy(&v, content.data() + at, 8);
+    } else {
+      float f;
+      std::memcpy(&f, content.data() + at, 4);
+      v = f;
+    }
+    out[i] = checkedCoordinate(v, o, path + ": byte " + std::to_string(at));
+  }
 }
 
 PointSet readPointSet(const std::string& path, const ReadOptions& options) {

@@ -60,5 +60,9 @@ std::string formatCppHeader(const PointSet& points, const HeaderOptions& options
 // Shared check for all readers: a value must be finite and in [0,1) (or is wrapped). `where`
 // locates it ("file.txt:12" or "file.bin: byte 44").
 double checkedCoordinate(double v, const ReadOptions& o, const std::string& where);
+// Decodes out.size() little-endian float32 (width 4) or float64 (width 8) values starting at
+// byte `offset`, each checked by checkedCoordinate with its byte offset.
+void decodeCoordinates(const std::string& content, std::size_t offset, std::size_t width,
+                       const ReadOptions& o, const std::string& path, std::vector<double>& out);
 
 }  // namespace anisamp

@@ -36,16 +36,10 @@ struct Accumulator {
 // Calls f(nu vector, radius, power) for every non-DC frequency of the grid.
 template <typename F>
 void forEachFrequency(const DenseSpectrum& spec, F&& f) {
-  const int k = int(spec.axes.size()), side = spec.side();
+  const int k = int(spec.axes.size());
   std::vector<int> nu(k);
   for (std::size_t m = 0; m < spec.power.size(); ++m) {
-    std::size_t rest = m;
-    double r2 = 0;
-    for (int j = 0; j < k; ++j) {
-      nu[j] = int(rest % side) - spec.radius;
-      rest /= side;
-      r2 += double(nu[j]) * nu[j];
-    }
+    const double r2 = gridFrequency(m, k, spec.radius, nu.data());
     if (r2 == 0) continue;
     f(nu, std::sqrt(r2), spec.power[m]);
   }

@@ -44,6 +44,19 @@ struct DenseSpectrum {
   double at(const std::vector<int>& nu) const { return power[index(nu.data())]; }
 };
 
+// Decodes grid index m of a dense k-axis grid -R..R (first axis fastest) into nu[0..k) and
+// returns |nu|^2: the one place that knows the layout, for every loop over grid frequencies.
+inline double gridFrequency(std::size_t m, int k, int radius, int* nu) {
+  const std::size_t side = std::size_t(2 * radius + 1);
+  double r2 = 0;
+  for (int j = 0; j < k; ++j) {
+    nu[j] = int(m % side) - radius;
+    m /= side;
+    r2 += double(nu[j]) * nu[j];
+  }
+  return r2;
+}
+
 // Parses --proj xy|uv|xu|yv|all or --axes i,j[,...] for a set of dimension d.
 std::vector<int> parseProjection(const std::string& proj, int d);
 std::vector<int> parseAxes(const std::string& axes, int d);

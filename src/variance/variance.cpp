@@ -60,13 +60,7 @@ void forEachGridFrequency(int d, int radius, F&& f) {
 #pragma omp parallel for schedule(static)
   for (std::size_t m = 0; m < total; ++m) {
     int nu[8];
-    std::size_t rest = m;
-    double r2 = 0;
-    for (int j = 0; j < d; ++j) {
-      nu[j] = int(rest % side) - radius;
-      rest /= side;
-      r2 += double(nu[j]) * nu[j];
-    }
+    const double r2 = gridFrequency(m, d, radius, nu);
     f(m, nu, std::sqrt(r2));
   }
 }
@@ -142,15 +136,9 @@ namespace {
 double outerShellDeviation(const SpectralInputs& in) {
   double weighted = 0, weights = 0, plain = 0;
   std::size_t count = 0;
-  const int side = 2 * in.radius + 1;
+  int nu[8];
   for (std::size_t m = 0; m < in.samplingPower.size(); ++m) {
-    std::size_t rest = m;
-    double r2 = 0;
-    for (int j = 0; j < in.dims; ++j) {
-      const int nu = int(rest % side) - in.radius;
-      rest /= side;
-      r2 += double(nu) * nu;
-    }
+    const double r2 = gridFrequency(m, in.dims, in.radius, nu);
     const double r = std::sqrt(r2);
     if (r > in.radius - 1 && r <= in.radius) {
       const double dev = std::abs(in.samplingPower[m] - 1.0);
@@ -184,7 +172,7 @@ SpectralVariance exactVariance(const SpectralInputs& in) {
 SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shellWidth) {
   if (cones < 1) throw InputError("--cones must be at least 1");
   if (!(shellWidth > 0)) throw InputError("--shell-width must be positive");
-  const int d = in.dims, side = 2 * in.radius + 1;
+  const int d = in.dims;
   const int shells = int(std::floor(in.radius * std::sqrt(double(d)) / shellWidth + 0.5)) + 1;
   std::size_t coneCount = 1;
   if (d == 2) coneCount = cones;
@@ -199,13 +187,7 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
   };
   for (std::size_t m = 0; m < in.integrandPower.size(); ++m) {
     int nu[8];
-    std::size_t rest = m;
-    double r2 = 0;
-    for (int j = 0; j < d; ++j) {
-      nu[j] = int(rest % side) - in.radius;
-      rest /= side;
-      r2 += double(nu[j]) * nu[j];
-    }
+    const double r2 = gridFrequency(m, d, in.radius, nu);
     if (r2 == 0) continue;
     const double r = std::sqrt(r2);
     std::size_t cone = 0;
