@@ -16,6 +16,7 @@ void addTargetCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addOptimizeCommand(CLI::App& app);
+void addSceneCommand(CLI::App& app);
 // Exit status decided by `check` (0 pass, 1 fail); 0 for the other commands.
 int checkExitStatus();
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   anisamp::addCheckCommand(app);
   anisamp::addEvaluateCommand(app);
   anisamp::addOptimizeCommand(app);
+  anisamp::addSceneCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -67,8 +67,11 @@ std::unique_ptr<Integrand> makeIntegrand(const std::string& spec) {
   }
   const std::size_t colon = spec.find(':');
   const std::string name = spec.substr(0, colon);
-  ParamSet p = colon == std::string::npos ? ParamSet("integrand " + name)
-                                          : ParamSet::parse(spec.substr(colon + 1), "integrand " + name);
+  std::string keys = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  // A bare first item is the value of key "file" ("scene:FILE,px=3,py=4").
+  const std::size_t firstComma = keys.find(',');
+  if (!keys.empty() && keys.substr(0, firstComma).find('=') == std::string::npos) keys = "file=" + keys;
+  ParamSet p = ParamSet::parse(keys, "integrand " + name);
   return makeIntegrand(name, p);
 }
 

@@ -9,7 +9,8 @@ namespace anisamp {
 
 NumericCoefficients::NumericCoefficients(const Integrand& f, const NumericCoefficientOptions& o)
     : dims_(f.dims()) {
-  grid_ = o.grid ? o.grid : (dims_ <= 2 ? 1024 : 32);
+  grid_ = o.grid ? o.grid : (dims_ <= 2 ? 1024 : (dims_ <= 4 ? 32 : 12));
+  if (dims_ > 5) throw InputError("numeric coefficients: at most 5 dimensions");
   super_ = o.supersample ? o.supersample : (dims_ <= 2 ? 4 : 2);
   if (grid_ < 8 || grid_ % 4) throw InputError("numeric coefficients: grid must be a multiple of 4, >= 8");
   if (super_ < 1) throw InputError("numeric coefficients: supersampling must be >= 1");
@@ -19,37 +20,48 @@ NumericCoefficients::NumericCoefficients(const Integrand& f, const NumericCoeffi
   std::size_t cells = 1;
   for (int j = 0; j < d; ++j) cells *= std::size_t(grid_);
   FftBuffer<Complex> in(cells), out(cells);
+  std::vector<double> squares(cells);
   std::size_t subs = 1;
   for (int j = 0; j < d; ++j) subs *= std::size_t(super_);
   const double h = 1.0 / grid_, hs = h / super_;
 #pragma omp parallel for schedule(static)
   for (std::size_t c = 0; c < cells; ++c) {
     // C order: the last axis fastest.
-    int cell[4];
+    int cell[5];
     std::size_t rest = c;
     for (int j = d - 1; j >= 0; --j) {
       cell[j] = int(rest % grid_);
       rest /= grid_;
     }
-    double sum = 0, x[4];
+    double sum = 0, sum2 = 0, x[5];
     for (std::size_t s = 0; s < subs; ++s) {
       std::size_t r = s;
       for (int j = 0; j < d; ++j) {
         x[j] = cell[j] * h + (double(r % super_) + 0.5) * hs;
         r /= super_;
       }
-      sum += f.eval(x);
+      const double v = f.eval(x);
+      sum += v;
+      sum2 += v * v;
     }
     in[c] = sum / double(subs);
+    squares[c] = sum2 / double(subs);
   }
+  double total = 0, total2 = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    total += in[c].real();
+    total2 += squares[c];
+  }
+  mean_ = total / double(cells);
+  meanSquare_ = total2 / double(cells);
   fftForwardComplex(shape, in.data(), out.data(), FftPlanning::Estimate);
   const int side = 2 * radius_ + 1;
-  std::size_t total = 1;
-  for (int j = 0; j < d; ++j) total *= std::size_t(side);
-  table_.resize(total);
-  for (std::size_t m = 0; m < total; ++m) {
+  std::size_t modes = 1;
+  for (int j = 0; j < d; ++j) modes *= std::size_t(side);
+  table_.resize(modes);
+  for (std::size_t m = 0; m < modes; ++m) {
     std::size_t rest = m, idx = 0, stride = 1;
-    int nu[4];
+    int nu[5];
     for (int j = 0; j < d; ++j) {
       nu[j] = int(rest % side) - radius_;
       rest /= side;

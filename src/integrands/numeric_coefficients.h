@@ -17,7 +17,7 @@
 namespace anisamp {
 
 struct NumericCoefficientOptions {
-  int grid = 0;         // G cells per axis; 0 = 1024 in 1D/2D, 32 in 3D/4D
+  int grid = 0;         // G cells per axis; 0 = 1024 in 1D/2D, 32 in 3D/4D, 12 beyond
   int supersample = 0;  // S midpoint samples per cell and axis; 0 = 4 in 1D/2D, 2 in 3D/4D
 };
 
@@ -28,10 +28,14 @@ class NumericCoefficients {
   int radius() const { return radius_; }
   Complex at(const int* nu) const;  // 0 beyond radius()
   int grid() const { return grid_; }
+  // Means of f and f^2 over the (G S)^d midpoint samples.
+  double mean() const { return mean_; }
+  double meanSquare() const { return meanSquare_; }
   int supersample() const { return super_; }
 
  private:
   int dims_, grid_, super_, radius_;
+  double mean_ = 0, meanSquare_ = 0;
   std::vector<Complex> table_;  // (2 radius + 1)^d, first axis fastest
 };
 

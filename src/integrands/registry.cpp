@@ -1,5 +1,6 @@
 // The integrand registry: one line per integrand.
 #include "integrands/analytic.h"
+#include "scenes/pixel_integrand.h"
 
 namespace anisamp {
 
@@ -18,6 +19,8 @@ const std::vector<IntegrandEntry>& integrandRegistry() {
       {"occluder", "2, 4", "masked front card at s1 over a background at s2 (double wedge)",
        "mask=box mask.KEY front=0 s1=0.8 s2=0.2 bg=step bg.KEY d=2 grid super", createOccluder},
       {"cosine", "any", "c + a cos(2 pi k.x): one frequency pair", "k=1;0 a=1 c=0", createCosine},
+      {"scene", "2, 4, 5", "pixel (px, py) of a scene file, over its declared effects", "FILE px py grid super",
+       createSceneIntegrand},
   };
   return entries;
 }

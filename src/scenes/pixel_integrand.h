@@ -1,0 +1,22 @@
+// The integrand of one pixel of a scene, over exactly the dimensions its declared effects give
+// (scene.h), as an Integrand that `variance` and `converge` accept:
+//   --integrand scene:FILE,px=X,py=Y
+// Its coefficients come from a numeric table (integrands/numeric_coefficients.h: G cells per
+// axis, S^d midpoint samples per cell; defaults 256 x 4 in 2D, 32 x 2 in 4D, 12 x 2 in 5D), and
+// its integral and integral of the square are the means of f and f^2 over the same (G S)^d
+// midpoint samples: for piecewise-constant radiance their error is bounded by the measure of the
+// cells that edges cross, about (number of edges) / (G S) per unit jump.
+#pragma once
+#include <memory>
+
+#include "core/params.h"
+#include "integrands/integrand.h"
+#include "scenes/scene.h"
+
+namespace anisamp {
+
+std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p);
+std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid = 0,
+                                              int supersample = 0);
+
+}  // namespace anisamp

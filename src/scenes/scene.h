@@ -1,0 +1,98 @@
+// Scenes: a thin-lens camera looking at fronto-parallel textured cards, the setting of the
+// paper's depth-of-field study, simulated exactly and cheaply.
+//
+// Model. The camera focuses at distance F. A sample of pixel (px, py) has screen position
+// X = ((px + x) / W, (py + y) / W) (x, y in [0,1) inside the pixel; one pixel = 1/W), a lens
+// position U = A (u - 1/2, v - 1/2) for aperture size A (A = 0: a pinhole), and a time t in the
+// shutter interval. A card at depth d, moving with velocity V (screen units per unit time), is
+// hit at card coordinates
+//     c = X + s U - V t,   s = F / d - 1
+// (the ray through the lens point U and the focal-plane point X, in coordinates where a card in
+// focus maps X to itself; ../shared/notes/theory.md section 5). In the pixel's sample
+// coordinates the slope of c against u is s A W: the defocus shear, scaled by aperture over
+// pixel footprint. The radiance is that of the nearest card whose mask covers c (cards without
+// a mask are opaque walls), or the background value. Everything is closed form per sample.
+//
+// Effects. A scene declares the effects it simulates: `pixel` (x, y), `defocus` (u, v),
+// `motion` (t). They fix the integrand's dimension and axis order, (x, y, u, v, t) restricted to
+// the declared ones: pixel alone 2D (x, y), pixel + defocus 4D, all three 5D, defocus alone 2D
+// (u, v). An undeclared effect is never evaluated: the pixel centre, the lens centre and the
+// shutter's start stand in for it, with no sampling and no work.
+//
+// JSON:
+//   {"camera": {"width": 64, "height": 48, "focus": 2, "aperture": 0.02, "shutter": [0, 1]},
+//    "effects": ["pixel", "defocus"], "background": 0,
+//    "cards": [{"name": "wall", "depth": 4, "texture": {"type": "checker", "scale": 16},
+//               "mask": {"type": "disk", "cx": 0.5, "cy": 0.4, "r": 0.2}, "velocity": [0.01, 0]}]}
+// Textures (card coordinates): step (angle, offset, low, high), checker (scale, low, high),
+// stripes (angle, period, duty, low, high), disk (cx, cy, r, low, high), noise (scale, seed:
+// bilinear value noise), constant (value). Masks: disk (cx, cy, r), box (x0, y0, x1, y1), step
+// (angle, offset). Errors name the file and the JSON path of the bad key.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace anisamp {
+
+enum class Effect { Pixel, Defocus, Motion };
+
+struct Texture {
+  std::string type = "constant";
+  double a = 0, b = 0, c = 0, d = 0;  // shape parameters (meaning per type, see scene.cpp)
+  double low = 0, high = 1;
+  uint64_t seed = 0;
+  double eval(double cx, double cy) const;
+};
+
+struct Mask {
+  std::string type;  // "" = no mask (opaque)
+  double a = 0, b = 0, c = 0, d = 0;
+  bool covers(double cx, double cy) const;
+};
+
+struct Card {
+  std::string name;
+  double depth = 1;
+  Texture texture;
+  Mask mask;
+  double vx = 0, vy = 0;
+};
+
+struct Camera {
+  int width = 64, height = 48;
+  double focus = 1, aperture = 0, shutterOpen = 0, shutterClose = 1;
+};
+
+class Scene {
+ public:
+  static Scene load(const std::string& path);
+  static Scene parse(const std::string& json, const std::string& source);
+
+  const Camera& camera() const { return camera_; }
+  const std::vector<Card>& cards() const { return cards_; }
+  bool has(Effect e) const;
+  // The integrand's dimension and its axis names in order, e.g. {"x","y","u","v"}.
+  int dims() const { return int(axes_.size()); }
+  const std::vector<std::string>& axes() const { return axes_; }
+  const std::string& source() const { return source_; }
+
+  // Radiance of pixel (px, py) at sample coordinates `s` (dims() values in [0,1)); `depth`, if
+  // not null, receives the depth of the visible card (0 for the background).
+  double radiance(int px, int py, const double* s, double* depth = nullptr) const;
+  // Defocus slope of depth d in the pixel's sample coordinates: (F/d - 1) A W.
+  double pixelSlope(double depth) const;
+  // Number of texture evaluations so far (for the test that undeclared effects cost nothing).
+  static std::size_t motionEvaluations();
+
+ private:
+  Camera camera_;
+  std::vector<Card> cards_;  // sorted nearest first
+  std::vector<Effect> effects_;
+  std::vector<std::string> axes_;
+  int axisX_ = -1, axisU_ = -1, axisT_ = -1;
+  double background_ = 0;
+  std::string source_;
+};
+
+}  // namespace anisamp

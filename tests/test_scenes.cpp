@@ -1,0 +1,166 @@
+// Scenes: effects fix the dimension and nothing else, the light field of a card is its texture
+// at x + s u, the oracle's slopes for known depths, an in-focus scene renders to the
+// box-filtered texture, the pixel integrand works with the variance engine, and bad scene files
+// name the JSON path and leave no output.
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "integrands/integrand.h"
+#include "scenes/oracle.h"
+#include "scenes/pixel_integrand.h"
+#include "scenes/render.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+std::string sceneJson(const std::string& effects, double aperture = 0.05, const std::string& extraCards = "") {
+  return R"({"camera": {"width": 16, "height": 8, "focus": 2, "aperture": )" + std::to_string(aperture) +
+         R"(, "shutter": [0, 1]}, "effects": )" + effects + R"(, "cards": [)" + extraCards +
+         R"({"name": "wall", "depth": 4, "texture": {"type": "stripes", "angle": 30, "period": 0.05}, "velocity": [0.02, 0]}]})";
+}
+
+TEST(Scenes, DeclaringOrRemovingAnEffectChangesTheDimensionAndNothingElse) {
+  Scene p = Scene::parse(sceneJson(R"(["pixel"])"), "a");
+  Scene pd = Scene::parse(sceneJson(R"(["pixel", "defocus"])"), "b");
+  Scene pdm = Scene::parse(sceneJson(R"(["pixel", "defocus", "motion"])"), "c");
+  Scene d = Scene::parse(sceneJson(R"(["defocus"])"), "d");
+  EXPECT_EQ(p.dims(), 2);
+  EXPECT_EQ(pd.dims(), 4);
+  EXPECT_EQ(pdm.dims(), 5);
+  EXPECT_EQ(d.dims(), 2);
+  EXPECT_EQ(pdm.axes(), (std::vector<std::string>{"x", "y", "u", "v", "t"}));
+  EXPECT_EQ(d.axes(), (std::vector<std::string>{"u", "v"}));
+  // Removing an effect = evaluating at its neutral value (pixel centre, lens centre, shutter open).
+  const std::size_t motionBefore = Scene::motionEvaluations();
+  for (double x : {0.1, 0.37, 0.8})
+    for (double u : {0.2, 0.5, 0.9}) {
+      const double s2[2] = {x, 0.6}, s4[4] = {x, 0.6, 0.5, 0.5}, s5[5] = {x, 0.6, u, 0.3, 0.0};
+      const double s4u[4] = {x, 0.6, u, 0.3}, su[2] = {u, 0.3}, s4c[4] = {0.5, 0.5, u, 0.3};
+      EXPECT_EQ(p.radiance(3, 2, s2), pd.radiance(3, 2, s4));
+      EXPECT_EQ(d.radiance(3, 2, su), pd.radiance(3, 2, s4c));
+      EXPECT_EQ(pdm.radiance(3, 2, s5), pd.radiance(3, 2, s4u));  // t = 0: no motion yet
+    }
+  // Scenes without `motion` never evaluate it (pdm did, 9 times).
+  EXPECT_EQ(Scene::motionEvaluations() - motionBefore, 9u);
+  const std::size_t before = Scene::motionEvaluations();
+  const double s4[4] = {0.3, 0.3, 0.3, 0.3};
+  for (int i = 0; i < 100; ++i) pd.radiance(1, 1, s4);
+  EXPECT_EQ(Scene::motionEvaluations(), before);
+  // The pixel integrands have exactly the declared dimensions.
+  auto f = makePixelIntegrand(std::make_shared<Scene>(pd), 3, 2);
+  EXPECT_EQ(f->dims(), 4);
+}
+
+TEST(Scenes, LightFieldOfOneCardIsItsTextureAtXPlusSU) {
+  Scene s = Scene::parse(sceneJson(R"(["pixel", "defocus"])"), "one");
+  Texture tex;
+  tex.type = "stripes";
+  tex.a = 30 * M_PI / 180;
+  tex.b = 0.05;
+  tex.c = 0.5;
+  const double F = 2, d = 4, A = 0.05, W = 16, sl = F / d - 1;
+  EXPECT_DOUBLE_EQ(s.pixelSlope(4), sl * A * W);
+  for (double x : {0.1, 0.6})
+    for (double u : {0.05, 0.5, 0.95}) {
+      const double smp[4] = {x, 0.25, u, 0.7};
+      const double X = (5 + x) / W, Y = (3 + 0.25) / W;
+      EXPECT_EQ(s.radiance(5, 3, smp), tex.eval(X + sl * A * (u - 0.5), Y + sl * A * (0.7 - 0.5)));
+    }
+}
+
+TEST(Scenes, OracleSlopesForKnownDepths) {
+  const std::string occ = R"({"name": "occ", "depth": 1, "texture": {"type": "constant", "value": 0}, "mask": {"type": "box", "x0": 0.5, "y0": 0, "x1": 2, "y1": 2}},)";
+  Scene s = Scene::parse(sceneJson(R"(["pixel", "defocus"])", 0.05, occ), "oracle");
+  PixelOracle far = oracleAt(s, 1, 3);  // X ~ 0.09: only the wall
+  EXPECT_EQ(far.kind, PixelClass::Line);
+  EXPECT_DOUBLE_EQ(far.slopeMin, s.pixelSlope(4));
+  EXPECT_DOUBLE_EQ(far.slopeMax, s.pixelSlope(4));
+  PixelOracle edge = oracleAt(s, 8, 3);  // X ~ 0.5: the occluder's edge through the lens
+  EXPECT_EQ(edge.kind, PixelClass::Wedge);
+  EXPECT_DOUBLE_EQ(edge.slopeMin, std::min(s.pixelSlope(4), s.pixelSlope(1)));
+  EXPECT_DOUBLE_EQ(edge.slopeMax, std::max(s.pixelSlope(4), s.pixelSlope(1)));
+  EXPECT_DOUBLE_EQ(edge.depthMin, 1.0);
+  EXPECT_DOUBLE_EQ(edge.depthMax, 4.0);
+}
+
+TEST(Scenes, InFocusSceneRendersToTheBoxFilteredTexture) {
+  const std::string json = R"({"camera": {"width": 8, "height": 4, "focus": 3, "aperture": 0.1},
+    "effects": ["pixel", "defocus"], "cards": [{"depth": 3, "texture": {"type": "checker", "scale": 13}}]})";
+  Scene s = Scene::parse(json, "focus");
+  RenderOptions o;
+  o.sampler = "padded";
+  o.spp = 4096;  // 64 x 64 jitter in (x, y)
+  RenderResult r = renderScene(s, o);
+  for (int py = 0; py < 4; ++py)
+    for (int px = 0; px < 8; ++px) {
+      // Box filter of the checker over the pixel, by a 400 x 400 midpoint rule.
+      double sum = 0;
+      for (int i = 0; i < 400; ++i)
+        for (int j = 0; j < 400; ++j) {
+          const double X = (px + (i + 0.5) / 400) / 8, Y = (py + (j + 0.5) / 400) / 8;
+          sum += (int64_t(std::floor(X * 13)) + int64_t(std::floor(Y * 13))) % 2 == 0 ? 0.0 : 1.0;
+        }
+      EXPECT_NEAR(r.mean[std::size_t(py) * 8 + px], sum / 160000, 0.01) << px << "," << py;
+    }
+}
+
+TEST(Scenes, PixelIntegrandFeedsTheVarianceEngine) {
+  const std::string dir = test::tempDir();
+  test::writeRaw(dir + "/s.json", sceneJson(R"(["pixel", "defocus"])"));
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler padded:pairs=mj -n 64 --integrand scene:" + dir +
+                                "/s.json,px=5,py=3 --method exact,empirical --trials 2000 --json -q", &out)) << out;
+  const auto j = nlohmann::json::parse(out);
+  const double exact = j["exact"]["variance"], lo = j["empirical"]["ci95"][0], hi = j["empirical"]["ci95"][1];
+  const double slack = 3 * double(j["exact"]["standard_error"]) + double(j["exact"]["truncation_bound"]);
+  EXPECT_GT(exact, lo - slack - 0.2 * lo) << out;  // the 4D numeric table is coarse (1/(G S) ~ 1.6e-2)
+  EXPECT_LT(exact, hi + slack + 0.2 * hi) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler random -n 64 --integrand scene:" + dir + "/s.json,px=99,py=0", &out));
+  EXPECT_NE(out.find("outside"), std::string::npos) << out;
+}
+
+TEST(Scenes, BadSceneFilesNameTheJsonPathAndWriteNothing) {
+  const std::string dir = test::tempDir();
+  struct Bad {
+    std::string json, fragment;
+  };
+  const std::vector<Bad> cases = {
+      {sceneJson(R"(["pixel", "blur"])"), "effects[1]: unknown effect 'blur'"},
+      {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": 0, "texture": {"type": "checker"}}]})", "cards[0].depth: must be > 0"},
+      {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": -3, "texture": {"type": "checker"}}]})", "cards[0].depth"},
+      {R"({"camera": {"focus": 2, "aperture": -1}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "checker"}}]})", "camera.aperture"},
+      {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": 1}]})", "cards[0].texture: is required"},
+      {R"({"camera": {"focus": 2, "width": "wide"}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "checker"}}]})", "camera.width"},
+      {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "marble"}}]})", "cards[0].texture.type"},
+      {R"({"camera": {"focus": 2}, "effects": "pixel", "cards": []})", "effects"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = dir + "/bad" + std::to_string(i) + ".json";
+    test::writeRaw(path, cases[i].json);
+    std::string out;
+    const std::string outDir = dir + "/never" + std::to_string(i);
+    EXPECT_EQ(2, test::runAnisamp("scene " + path + " oracle -o " + outDir, &out)) << cases[i].json;
+    EXPECT_NE(out.find(cases[i].fragment), std::string::npos) << out;
+    EXPECT_NE(out.find(path), std::string::npos) << out;
+    EXPECT_FALSE(test::fileExists(outDir)) << "partial output for " << cases[i].json;
+  }
+}
+
+TEST(Scenes, StockSceneRendersOracleAndTarget) {
+  const std::string dir = test::tempDir(), scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " oracle -o " + dir + "/oracle", &out)) << out;
+  EXPECT_NE(out.find("wedge pixels"), std::string::npos);
+  EXPECT_TRUE(test::fileExists(dir + "/oracle/class.exr"));
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " render --sampler padded:pairs=mj --spp 16 --shear oracle -o " + dir +
+                                "/r.exr --png " + dir + "/r.png --variance-map " + dir + "/var --trials 4 -q", &out)) << out;
+  EXPECT_TRUE(test::fileExists(dir + "/var/variance.exr"));
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " target -o " + dir + "/t.json", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("target " + dir + "/t.json -n 1024 -o " + dir + "/tt", &out)) << out;
+}
+
+}  // namespace
+}  // namespace anisamp
