@@ -41,7 +41,7 @@ uint32_t owenScramble32(uint32_t v, uint64_t seed) {
   return out;
 }
 
-double binaryFractionToDouble(uint32_t v, double fill) {
+double binaryFractionAsDouble(uint32_t v, double fill) {
   // Keep only 20 bits of fill so that v + fill is exact in a double (33 + 20 bits < 53) and
   // stays below 2^32.
   double f = std::floor(fill * 1048576.0) / 1048576.0;

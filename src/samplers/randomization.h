@@ -30,7 +30,7 @@ uint32_t owenScramble32(uint32_t v, uint64_t seed);
 
 // A 32-bit binary fraction as a double in [0,1); `fill` in [0,1) supplies the digits below
 // 2^-32 (random for scrambled sequences, 0 otherwise). Never returns 1.0.
-double binaryFractionToDouble(uint32_t v, double fill);
+double binaryFractionAsDouble(uint32_t v, double fill);
 
 // Applies one Cranley-Patterson shift, drawn from `seed`, to n points of dimension d in place.
 void cranleyPattersonShift(double* points, std::size_t n, int d, uint64_t seed);

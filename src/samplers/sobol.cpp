@@ -65,7 +65,7 @@ class SobolSampler final : public Sampler {
           v = owenScramble32(v, dimSeed);
           low = fill.uniform();
         }
-        out[k * d + j] = binaryFractionToDouble(v, low);
+        out[k * d + j] = binaryFractionAsDouble(v, low);
       }
     }
     if (randomization_ == Randomization::CranleyPatterson) cranleyPattersonShift(out, n, d, seed);
