@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up, builds, and runs the toolkit's main job: the README's first quick-start command.
-# The main job optimizes 32768 4D points toward the dof-wedge target (wedges in XU and YV,
+# The main job optimizes 49152 4D points toward the dof-wedge target (wedges in XU and YV,
 # blue noise in XY and UV) and writes the points, their spectra before and after, and the
 # evaluation report (variance against the baselines on defocused and occluded lightfields).
 set -euo pipefail

@@ -38,7 +38,7 @@ struct Args {
 };
 
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
-constexpr std::size_t kMainJobPoints = 32768;
+constexpr std::size_t kMainJobPoints = 49152;
 
 std::string defaultInit(int d) { return d == 2 ? "cmj" : "padded:pairs=mj"; }
 
@@ -162,7 +162,7 @@ void addOptimizeCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("optimize", "optimize point sets toward a target spectrum (the main job)");
   cmd->add_option("--target", a->target, "preset or target JSON")->capture_default_str();
-  cmd->add_option("-n,--points", a->n, "points per set (default 32768, the main job's size)");
+  cmd->add_option("-n,--points", a->n, "points per set (default 49152, the main job's size)");
   cmd->add_option("-d,--dims", a->dims, "dimension (default: the target's)");
   cmd->add_option("-m,--sets", a->sets, "independent sets (different seeds), for sample tables")->capture_default_str();
   cmd->add_option("-s,--seed", a->seed, "seed of the initial sets and the report")->capture_default_str();
