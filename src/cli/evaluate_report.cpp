@@ -179,15 +179,18 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   md << "\n## Variance at N = " << points.points() << "\n\n"
      << "Predicted by the exact identity (K = " << K << ", CP-rotated sets; " << o.label << ": its " << points.sets()
      << " sets, baselines: " << o.baselineSets << " realizations each) and by the anisotropic cone formula (16 cones), "
-     << "and measured over " << o.trials << " CP-rotated trials (95% interval).\n\n";
+     << "and measured over " << o.trials << " CP-rotated trials (95% interval). In 4D, K is capped at "
+     << vo.maxRadius4D << " for speed: where a sampler's spectrum stays away from 1 beyond K the exact values carry a "
+     << "truncation error, and the empirical column is the one to trust.\n\n";
   nlohmann::json vj = nlohmann::json::array();
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|\n";
+    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|\n";
     double best = INFINITY;
     for (std::size_t r = 1; r < rows.size(); ++r) best = std::min(best, rows[r].exact[i].variance);
     for (const auto& row : rows) {
       const auto& e = row.empirical[i];
-      md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " | " << fmt(row.cones[i].variance) << " | "
+      md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " +- " << fmt(row.exact[i].standardError) << " | "
+         << fmt(row.cones[i].variance) << " | "
          << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(row.exact[i].variance / best) << " |\n";
       vj.push_back({{"sampler", row.label}, {"integrand", ptrs[i]->describe()}, {"exact", row.exact[i].variance},
                     {"exact_standard_error", row.exact[i].standardError}, {"cones16", row.cones[i].variance},
