@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       {"axes": "xu", "shape": {"type": "wedge", "smin": 0.25, "smax": 1.0, "rho": 0.9}},
       {"axes": "yv", "shape": {"type": "wedge", "smin": 0.25, "smax": 1.0, "rho": 0.9}}]})", "bench", ".");
   md << "### Objective and gradient evaluation, 4D, wedges in XU and YV\n\n"
-     << "| N | grid radius | constrained modes | nufft s/eval | direct s/eval | direct/nufft |\n|---|---|---|---|---|---|\n";
+     << "| N | grid radius | constrained modes | nufft s/eval | s/iteration (L-BFGS) | direct s/eval | direct/nufft |\n|---|---|---|---|---|---|---|\n";
   std::cout << md.str();
   for (std::size_t n : {1000u, 10000u, 100000u, 1000000u}) {
     auto s = makeSampler("random");
@@ -58,6 +58,15 @@ int main(int argc, char** argv) {
     std::size_t active = 0;
     for (const auto& proj : f.rendered().projections)
       for (double w : proj.weight) active += w > 0;
+    // Per iteration: 10 L-BFGS iterations from the same points (line searches included).
+    OptimizeOptions oo;
+    oo.iterations = 10;
+    oo.roundIterations = 10;
+    oo.functionTolerance = 0;
+    oo.nufft = o;
+    Optimizer opt(wedges, n, oo);
+    OptimizeState st{p, {}, {}, 0};
+    const double tIter = bench::seconds([&] { opt.run(st, {}, {}, {}); }) / 10.0;
     std::string direct = "-", ratio = "-";
     if (n <= 10000) {
       SpectralObjective fd(wedges, n, o, ObjectiveMethod::Direct);
@@ -66,7 +75,8 @@ int main(int argc, char** argv) {
       ratio = std::to_string(td / tn);
     }
     std::ostringstream row;
-    row << "| " << n << " | " << f.rendered().projections[0].radius << " | " << active << " | " << tn << " | " << direct
+    row << "| " << n << " | " << f.rendered().projections[0].radius << " | " << active << " | " << tn << " | " << tIter
+        << " | " << direct
         << " | " << ratio << " |\n";
     std::cout << row.str();
     std::cout.flush();
