@@ -36,12 +36,14 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
   const RenderedProjection& p = rendered_.projections[pi];
   const int side = p.side(), R = p.radius;
   const std::size_t modes = std::size_t(side) * side;
-  std::vector<double> coords(2 * n_);
+  std::vector<double>& coords = coords_;
+  coords.resize(2 * n_);
   for (std::size_t k = 0; k < n_; ++k) {
     coords[2 * k] = x[k * d_ + p.spec.axes[0]];
     coords[2 * k + 1] = x[k * d_ + p.spec.axes[1]];
   }
-  std::vector<Complex> F(modes);
+  std::vector<Complex>& F = sums_;
+  F.resize(modes);
   if (method_ == ObjectiveMethod::Nufft) {
     plans_[pi]->setPoints(coords.data(), n_);
     plans_[pi]->type1(static_cast<const double*>(nullptr), F.data());
@@ -51,7 +53,8 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
   const double invN = 1.0 / double(n_), lambda = p.spec.lambda;
   std::vector<double>& P = power_[pi];
   double sum = 0, c = 0;  // compensated, fixed order: deterministic
-  std::vector<double> r(modes, 0.0);
+  std::vector<double>& r = residual_;
+  r.assign(modes, 0.0);
   for (int m : activeModes_[pi]) {
     P[m] = std::norm(F[m]) * invN;
     const double diff = P[m] - p.power[m];
@@ -65,12 +68,14 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
   if (!gradient) return;
   const double scale = -8.0 * M_PI * invN * lambda;
   for (int axis = 0; axis < 2; ++axis) {
-    std::vector<Complex> g(modes, 0.0);
+    std::vector<Complex>& g = weighted_;
+    g.assign(modes, 0.0);
     for (int m : activeModes_[pi]) {
       const int nu = axis == 0 ? (m % side) - R : (m / side) - R;
       g[m] = double(nu) * r[m] * F[m];
     }
-    std::vector<Complex> out(n_);
+    std::vector<Complex>& out = atPoints_;
+    out.resize(n_);
     if (method_ == ObjectiveMethod::Nufft) {
       plans_[pi]->type2(g.data(), out.data());
     } else {

@@ -47,6 +47,9 @@ class SpectralObjective {
   std::vector<std::unique_ptr<NufftPlan>> plans_;
   std::vector<std::vector<double>> power_;
   std::vector<std::vector<int>> activeModes_;  // per projection: grid indices with W > 0
+  // Work buffers reused by every evaluation (the hot path of an optimization).
+  std::vector<double> coords_, residual_;
+  std::vector<Complex> sums_, weighted_, atPoints_;
 };
 
 }  // namespace anisamp

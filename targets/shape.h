@@ -18,8 +18,10 @@ struct ShapeValue {
 
 // A named region of the projection's frequency plane.
 struct Zone {
-  std::string name;     // e.g. "wedge[0.2,0.8]"
+  std::string name;     // e.g. "wedge s=[0.2,0.8]"
   bool zero = false;    // the target wants (near) zero power there
+  bool wedge = false;   // a double wedge of slopes [slopeMin, slopeMax]
+  double slopeMin = 0, slopeMax = 0;
 };
 
 class Shape {

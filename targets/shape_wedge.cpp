@@ -33,7 +33,7 @@ class Wedge final : public Shape {
     return inside(a, b, unit) ? ShapeValue{0.0, inside_} : ShapeValue{1.0, outside_};
   }
   std::vector<Zone> zones() const override {
-    return {{"wedge s=[" + num(smin_) + "," + num(smax_) + "]", true}};
+    return {{"wedge s=[" + num(smin_) + "," + num(smax_) + "]", true, true, smin_, smax_}};
   }
   int zoneOf(double a, double b, double unit) const override { return inside(a, b, unit) ? 0 : -1; }
   double extent() const override { return rho_; }

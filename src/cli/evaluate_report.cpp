@@ -15,8 +15,6 @@
 
 namespace anisamp {
 
-void ensureDirectory(const std::string& dir);  // target_command.cpp
-
 namespace {
 
 struct Baseline {
@@ -31,13 +29,14 @@ std::vector<Baseline> baselinesFor(int d) {
           {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"}};
 }
 
-// Wedge slopes of the target's XU projection, if any: parsed back from the zone name.
+// Wedge slopes of the target's XU projection, if any.
 bool wedgeSlopes(const RenderedTarget& r, double& smin, double& smax) {
   for (const auto& p : r.projections)
     if (p.spec.label == "xu")
       for (const auto& z : p.zones)
-        if (z.name.rfind("wedge s=[", 0) == 0) {
-          std::sscanf(z.name.c_str(), "wedge s=[%lf,%lf]", &smin, &smax);
+        if (z.wedge) {
+          smin = z.slopeMin;
+          smax = z.slopeMax;
           return true;
         }
   return false;

@@ -20,8 +20,6 @@
 
 namespace anisamp {
 
-void ensureDirectory(const std::string& dir);
-
 namespace {
 
 std::atomic<bool> gInterrupted{false};
@@ -49,11 +47,7 @@ PointSet initialSets(const Args& a, int d, std::size_t n) {
     if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
     return ps;
   }
-  const std::size_t colon = init.find(':');
-  const std::string name = init.substr(0, colon);
-  auto sampler = makeSampler(name, colon == std::string::npos ? ParamSet("sampler " + name)
-                                                              : ParamSet::parse(init.substr(colon + 1), "sampler " + name));
-  return generatePointSet(*sampler, n, d, a.sets, a.seed);
+  return generatePointSet(*makeSamplerFromSpec(init), n, d, a.sets, a.seed);
 }
 
 void run(Args& a) {

@@ -15,8 +15,6 @@
 
 namespace anisamp {
 
-void ensureDirectory(const std::string& dir);
-
 namespace {
 
 GrayImage imageOf(const std::vector<double>& v, int W, int H) {

@@ -1,7 +1,7 @@
 // anisamp target PRESET|FILE [-n N] [--res R] [-o DIR] [--list]: each projection's T and W as
 // EXR (exact values) and PNG (T as spectra are shown: 255 min(T/2, 1); W scaled to its max),
 // with the realizability warnings on standard error.
-#include <filesystem>
+#include "io/atomic_file.h"
 
 #include <iostream>
 
@@ -21,15 +21,6 @@ GrayImage gridImage(const std::vector<double>& values, int radius) {
     for (int col = 0; col < side; ++col)
       img.at(col, row) = float(values[std::size_t(radius - row + radius) * side + std::size_t(col)]);
   return img;
-}
-
-// Creates `dir` and its parents (mkdir -p); InputError naming it when that fails.
-void ensureDirectory(const std::string& dir) {
-  if (dir.empty()) return;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(dir + ": cannot create the directory" + (ec ? " (" + ec.message() + ")" : ""));
 }
 
 void addTargetCommand(CLI::App& app) {

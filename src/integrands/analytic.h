@@ -15,9 +15,6 @@ std::unique_ptr<Integrand> createLightfield(const ParamSet&);
 std::unique_ptr<Integrand> createOccluder(const ParamSet&);
 std::unique_ptr<Integrand> createCosine(const ParamSet&);
 
-// Integrands that are 0/1 indicators (so f^2 = f); textures of occluders must be.
-bool isIndicator(const Integrand& f);
-
 // Parseval sum of |f^|^2 over a box of frequencies, for smooth closed forms whose coefficients
 // decay fast (stops when a shell adds less than 1e-18 of the total).
 double parsevalSumOfSquares(const Integrand& f, int maxRadius);

@@ -43,6 +43,7 @@ class Box final : public Integrand {
   double integral() const override { return d_ == 1 ? b_ - a_ : poly_.area(); }
   double integralOfSquare() const override { return integral(); }
   bool closedForm() const override { return true; }
+  bool indicator() const override { return true; }
   Complex coefficient(const int* nu) const override {
     if (d_ == 1) {
       double ph = nu[0] * a_;

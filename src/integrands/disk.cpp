@@ -42,6 +42,7 @@ class Disk final : public Integrand {
   double integral() const override { return d_ == 1 ? 2 * r_ : M_PI * r_ * r_; }
   double integralOfSquare() const override { return integral(); }
   bool closedForm() const override { return true; }
+  bool indicator() const override { return true; }
   Complex coefficient(const int* nu) const override {
     double ph = nu[0] * cx_ + (d_ == 2 ? nu[1] * cy_ : 0.0);
     ph -= std::floor(ph);

@@ -37,6 +37,8 @@ class Integrand {
   virtual bool closedForm() const = 0;
   // f^(nu) for integer nu (d entries).
   virtual Complex coefficient(const int* nu) const = 0;
+  // True for 0/1 indicators (f^2 = f), which occluder masks and backgrounds must be.
+  virtual bool indicator() const { return false; }
   // For numeric tables: the largest |nu_j| the table holds (coefficient() is 0 beyond);
   // closed forms: a very large number.
   virtual int coefficientRadius() const { return 1 << 30; }

@@ -103,7 +103,7 @@ std::unique_ptr<Integrand> createOccluder(const ParamSet& p) {
     if (q.has("d")) throw InputError(p.context() + ": the " + key + "'s dimension follows from 'd'");
     q.set("d", std::to_string(d / 2));
     auto f = makeIntegrand(p.getString(key, fallback), q);
-    if (!isIndicator(*f))
+    if (!f->indicator())
       throw InputError(p.context() + ": key '" + key + "' must be an indicator (step, box, disk)");
     return f;
   };

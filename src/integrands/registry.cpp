@@ -4,11 +4,6 @@
 
 namespace anisamp {
 
-bool isIndicator(const Integrand& f) {
-  const std::string d = f.describe();
-  return d.rfind("step:", 0) == 0 || d.rfind("box:", 0) == 0 || d.rfind("disk:", 0) == 0;
-}
-
 const std::vector<IntegrandEntry>& integrandRegistry() {
   static const std::vector<IntegrandEntry> entries = {
       {"step", "1, 2", "half-plane indicator [x cos(theta) + y sin(theta) < c]", "theta=0 c=0.5 d=2", createStep},

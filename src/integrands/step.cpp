@@ -32,6 +32,7 @@ class Step final : public Integrand {
   double integral() const override { return d_ == 1 ? c_ : poly_.area(); }
   double integralOfSquare() const override { return integral(); }
   bool closedForm() const override { return true; }
+  bool indicator() const override { return true; }
   Complex coefficient(const int* nu) const override {
     if (d_ == 1) return c_ * unitIntervalTransform(nu[0] * c_);
     return poly_.fourier(nu[0], nu[1]);

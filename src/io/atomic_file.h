@@ -32,6 +32,9 @@ class AtomicFile {
 // Convenience: the whole content at once.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+// Creates `dir` and its parents (mkdir -p); InputError naming it when that fails.
+void ensureDirectory(const std::string& dir);
+
 // Reads a whole file; InputError naming the path if it cannot be opened.
 std::string readWholeFile(const std::string& path);
 

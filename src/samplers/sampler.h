@@ -57,6 +57,8 @@ const std::vector<SamplerEntry>& samplerRegistry();
 // Creates a sampler by name; InputError for an unknown name or for keys it does not use.
 std::unique_ptr<Sampler> makeSampler(const std::string& name, const ParamSet& params);
 std::unique_ptr<Sampler> makeSampler(const std::string& name);
+// A spec "NAME[:KEY=VALUE,...]" (the form every command accepts), e.g. "padded:pairs=mj".
+std::unique_ptr<Sampler> makeSamplerFromSpec(const std::string& spec);
 
 // `sets` realizations; realization m uses seed deriveSeed(seed, m). Threads over realizations
 // (OpenMP); the result is bit-identical for any thread count.

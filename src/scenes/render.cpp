@@ -13,15 +13,6 @@
 
 namespace anisamp {
 
-namespace {
-std::unique_ptr<Sampler> samplerFromSpec(const std::string& spec) {
-  const std::size_t colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
-  return makeSampler(name, colon == std::string::npos ? ParamSet("sampler " + name)
-                                                      : ParamSet::parse(spec.substr(colon + 1), "sampler " + name));
-}
-}  // namespace
-
 RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
   const int W = scene.camera().width, H = scene.camera().height, d = scene.dims();
   if (o.spp < 1) throw InputError("--spp must be at least 1");
@@ -29,7 +20,7 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
     throw InputError("--shear oracle: the scene declares no defocus, there is nothing to shear");
   if (o.oracleShear && (d != 4 && d != 2))
     throw InputError("--shear oracle: shearing needs the (x,y,u,v) or (u,v)-free 4D/2D pixel integrand");
-  auto plain = samplerFromSpec(o.sampler);
+  auto plain = makeSamplerFromSpec(o.sampler);
   plain->validate(o.spp, d);
   std::vector<PixelOracle> oracle;
   if (o.oracleShear) oracle = runOracle(scene);
