@@ -22,6 +22,25 @@ std::string presetJson(const std::string& name) {
   return "";
 }
 
+namespace {
+void setWedgeSlopes(nlohmann::json& shape, double smin, double smax) {
+  if (shape.value("type", "") == "wedge") {
+    shape["smin"] = smin;
+    shape["smax"] = smax;
+  }
+  if (shape.contains("shapes"))
+    for (auto& child : shape["shapes"]) setWedgeSlopes(child, smin, smax);
+}
+}  // namespace
+
+std::string defocusTargetJson(double smin, double smax, const std::string& name, const std::string& description) {
+  nlohmann::json t = nlohmann::json::parse(presetJson("dof-wedge"));
+  t["name"] = name;
+  t["description"] = description;
+  for (auto& p : t["projections"]) setWedgeSlopes(p["shape"], smin, smax);
+  return t.dump(1) + "\n";
+}
+
 Target parseTarget(const std::string& text, const std::string& source, const std::string& baseDir) {
   nlohmann::json j;
   try {
@@ -49,7 +68,7 @@ Target parseTarget(const std::string& text, const std::string& source, const std
     const auto& p = projs[i];
     if (!p.is_object()) throw InputError(where + ": must be an object");
     for (auto it = p.begin(); it != p.end(); ++it)
-      if (it.key() != "axes" && it.key() != "lambda" && it.key() != "shape")
+      if (it.key() != "axes" && it.key() != "lambda" && it.key() != "shape" && it.key() != "low_frequency_boost")
         throw InputError(where + ": unknown key \"" + it.key() + "\"");
     if (!p.contains("axes") || !p["axes"].is_string()) throw InputError(where + ": key \"axes\" must be a string (\"xu\" or \"0,2\")");
     ProjectionTargetSpec spec;
@@ -64,6 +83,20 @@ Target parseTarget(const std::string& text, const std::string& source, const std
       if (!p["lambda"].is_number() || p["lambda"].get<double>() < 0)
         throw InputError(where + ".\"lambda\": must be a number >= 0");
       spec.lambda = p["lambda"].get<double>();
+    }
+    if (p.contains("low_frequency_boost")) {
+      const auto& b = p["low_frequency_boost"];
+      const std::string bw = where + ".low_frequency_boost";
+      if (!b.is_object()) throw InputError(bw + ": must be an object {\"radius\": R, \"power\": p}");
+      for (auto it = b.begin(); it != b.end(); ++it) {
+        if (it.key() != "radius" && it.key() != "power") throw InputError(bw + ": unknown key \"" + it.key() + "\"");
+        if (!it->is_number()) throw InputError(bw + ".\"" + it.key() + "\": must be a number");
+      }
+      spec.boost.radius = b.value("radius", 0.0);
+      spec.boost.power = b.value("power", 2.0);
+      if (!(spec.boost.radius >= 0 && spec.boost.radius <= 1e6))
+        throw InputError(bw + ".\"radius\": must be in [0, 1e6] integer frequencies");
+      if (!(spec.boost.power > 0 && spec.boost.power <= 8)) throw InputError(bw + ".\"power\": must be in (0, 8]");
     }
     if (!p.contains("shape")) throw InputError(where + ": key \"shape\" is required");
     spec.shape = parseShape(p["shape"], where + ".shape", baseDir);
@@ -128,7 +161,7 @@ RenderedTarget renderTarget(const Target& t, std::size_t n, int radius) {
         // Symmetrize: T(nu) = T(-nu) even for shapes that are not (image).
         const ShapeValue v = spec.shape->at(a, b, unit), w = spec.shape->at(-a, -b, unit);
         p.power[m] = 0.5 * (v.power + w.power);
-        p.weight[m] = 0.5 * (v.weight + w.weight);
+        p.weight[m] = 0.5 * (v.weight + w.weight) * spec.boost.factor(a, b);
         p.zone[m] = (a == 0 && b == 0) ? -1 : spec.shape->zoneOf(a, b, unit);
         if (a == 0 && b == 0) p.weight[m] = 0.0;  // P(0) = N whatever the target says
       }

@@ -4,7 +4,8 @@
 // desired power T(nu) and weight W(nu) on the spectrum engine's integer frequency grid, and a
 // weight lambda of the projection in the objective and the total metrics. Targets are JSON:
 //   {"name": "dof-wedge", "dims": 4, "description": "...",
-//    "projections": [{"axes": "xu", "lambda": 1, "shape": {"type": "wedge", ...}}, ...],
+//    "projections": [{"axes": "xu", "lambda": 1, "shape": {"type": "wedge", ...},
+//                     "low_frequency_boost": {"radius": 8, "power": 2}}, ...],
 //    "tolerances": {"zero_mean": 0.1, "zone_energy": 0.1, "l2": 0.5}}
 // Presets (targets/presets/*.json) are compiled into the binary and found by name.
 //
@@ -13,6 +14,7 @@
 //   RenderedTarget r = renderTarget(t, 4096, 0);   // T and W for every projection
 //   for (const auto& w : realizabilityWarnings(t, r, 4096)) std::cerr << w << "\n";
 #pragma once
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,10 +23,26 @@
 
 namespace anisamp {
 
+// Low-frequency emphasis of a projection's weights: W(nu) *= 1 + (radius / |nu|)^power for
+// nu != 0, radius in integer frequencies (not sqrt(N) units: an integrand's spectrum sits at
+// fixed frequencies whatever N is). Why: the variance is sum P_f P_S and integrand spectra
+// fall like a power of |nu| (a disk texture's like |nu|^-3), so a handful of the lowest modes
+// carry most of the variance; with equal weights the least-squares objective trades them for
+// the many high ones. JSON: "low_frequency_boost": {"radius": 8, "power": 2}.
+struct LowFrequencyBoost {
+  double radius = 0.0;  // 0: no boost
+  double power = 2.0;
+  double factor(double a, double b) const {
+    const double r = std::hypot(a, b);
+    return radius > 0 && r > 0 ? 1.0 + std::pow(radius / r, power) : 1.0;
+  }
+};
+
 struct ProjectionTargetSpec {
   std::string label;        // "xu", or "0,2"
   std::vector<int> axes;    // two axes of the point set
   double lambda = 1.0;
+  LowFrequencyBoost boost;
   std::shared_ptr<Shape> shape;
 };
 
@@ -46,6 +64,9 @@ struct Target {
 Target loadTarget(const std::string& nameOrPath);
 Target parseTarget(const std::string& jsonText, const std::string& source, const std::string& baseDir);
 std::vector<std::string> presetNames();
+// The dof-wedge preset with its XU and YV wedges moved to the slopes [smin, smax] (a scene's
+// depth range), as JSON text: one design of defocus targets whatever the slopes.
+std::string defocusTargetJson(double smin, double smax, const std::string& name, const std::string& description);
 std::string presetJson(const std::string& name);  // empty if unknown
 
 // T and W of one projection on the grid -R..R (first axis fastest, as DenseSpectrum).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -267,6 +268,40 @@ TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
   EXPECT_NE(r.events[0].find("tightened"), std::string::npos) << r.events[0];
   EXPECT_LT(opt.objective().tolerance(), 1e-2);
   EXPECT_LT(r.finalLoss, 1e-3 * r.initialLoss);
+}
+
+// Item 3 of the optimizer's contract, at a size a test can afford: the main job's defaults
+// (dof-wedge, padded multi-jitter start, 200 L-BFGS iterations) at N = 1024 must beat padded
+// and xuyv multi-jitter on defocused textures whose slopes lie inside the wedge. The exact
+// variance is truncated at K = 16; the comparison adds each side's truncation bound and two
+// standard errors of the baselines' 16-set estimates against the optimized set, so it fails
+// only if the optimized set is worse beyond every stated error.
+TEST(OptimizerAcceptance, DofWedgeBeatsPaddedAndXuyvOnInWedgeLightfields) {
+  const std::string dir = test::tempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 -q --no-report -o " + dir + "/opt.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample xuyv --xu mj --yv mj -n 1024 -d 4 -m 16 -s 3 -o " + dir + "/xuyv.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample padded --pairs mj -n 1024 -d 4 -m 16 -s 3 -o " + dir + "/padded.npy", &out)) << out;
+  struct Estimate {
+    double value, bound, se;
+  };
+  auto exact = [&](const std::string& file, double slope) {
+    std::string json;
+    const std::string cmd = "variance " + dir + "/" + file + " --integrand lightfield:d=4,tex=disk,tex.r=0.3,s=" +
+                            std::to_string(slope) + " --method exact --kmax 16 --json -q";
+    EXPECT_EQ(0, test::runAnisamp(cmd, &json)) << json;
+    const auto e = nlohmann::json::parse(json)["exact"];
+    return Estimate{e["variance"].get<double>(), e["truncation_bound"].get<double>(), e["standard_error"].get<double>()};
+  };
+  for (double slope : {0.3, 0.625, 0.95}) {
+    const Estimate opt = exact("opt.npy", slope);
+    for (const std::string baseline : {"xuyv.npy", "padded.npy"}) {
+      const Estimate b = exact(baseline, slope);
+      EXPECT_LT(opt.value + opt.bound, b.value - b.bound - 2 * b.se)
+          << "slope " << slope << ": optimized " << opt.value << " (truncation " << opt.bound << ") against "
+          << baseline << " " << b.value << " (truncation " << b.bound << ", std. error " << b.se << ")";
+    }
+  }
 }
 
 }  // namespace

@@ -130,6 +130,49 @@ TEST(TargetShapes, ImageShapeReadsBackWhatTargetWrote) {
   }
 }
 
+TEST(TargetFiles, LowFrequencyBoostScalesTheWeightsByItsClosedForm) {
+  const std::string shape = R"({"type": "blue", "rho": 0.5, "outside": 0.25})";
+  auto plain = renderTarget(oneShape(shape), kN, 40);
+  auto boosted = renderTarget(
+      fromJson(R"({"name": "t", "dims": 2, "projections": [{"axes": "xy", "shape": )" + shape +
+               R"(, "low_frequency_boost": {"radius": 6, "power": 3}}]})"),
+      kN, 40);
+  const auto &p = plain.projections[0], &b = boosted.projections[0];
+  EXPECT_TRUE(symmetric(b));
+  constexpr double kRelTol = 1e-12;  // the factor is computed once per frequency, no sums
+  for (auto [x, y] : {std::pair{1, 0}, {1, 1}, {3, -4}, {6, 0}, {20, 15}, {-40, 2}}) {
+    const double expected = W(p, x, y) * (1.0 + std::pow(6.0 / std::hypot(x, y), 3.0));
+    EXPECT_NEAR(W(b, x, y), expected, kRelTol * expected) << "at (" << x << "," << y << ")";
+    EXPECT_EQ(T(b, x, y), T(p, x, y)) << "the boost must leave T alone";
+  }
+  EXPECT_EQ(W(b, 0, 0), 0.0);  // DC stays unweighted
+}
+
+TEST(TargetFiles, DefocusTargetMovesTheWedgesAndKeepsTheDesign) {
+  const Target preset = loadTarget("dof-wedge");
+  const Target moved = parseTarget(defocusTargetJson(-0.5, 1.5, "scene-x", "moved"), "scene-x.json", ".");
+  EXPECT_EQ(moved.name, "scene-x");
+  ASSERT_EQ(moved.projections.size(), preset.projections.size());
+  const RenderedTarget rp = renderTarget(preset, kN, 0), rm = renderTarget(moved, kN, 0);
+  for (std::size_t i = 0; i < rp.projections.size(); ++i) {
+    const auto &a = rp.projections[i], &b = rm.projections[i];
+    EXPECT_EQ(a.spec.label, b.spec.label);
+    EXPECT_EQ(a.spec.boost.radius, b.spec.boost.radius) << a.spec.label;
+    ASSERT_EQ(a.zones.size(), b.zones.size()) << a.spec.label;
+    for (std::size_t z = 0; z < a.zones.size(); ++z) {
+      EXPECT_EQ(a.zones[z].wedge, b.zones[z].wedge);
+      if (b.zones[z].wedge) {
+        EXPECT_EQ(b.zones[z].slopeMin, -0.5) << b.spec.label;
+        EXPECT_EQ(b.zones[z].slopeMax, 1.5) << b.spec.label;
+      }
+    }
+  }
+  // Slope -0.45 at |nu| ~ 0.7 sqrt(N): outside the preset's wedge and its low disk, inside the moved one.
+  const int a = 20, b = -9;
+  EXPECT_EQ(T(rp.projections[0], a, b), 1.0);
+  EXPECT_EQ(T(rm.projections[0], a, b), 0.0);
+}
+
 TEST(TargetRealizability, WarnsWhenZerosNearTheDegreesOfFreedomAndWhenTDoesNotTendToOne) {
   Target big = oneShape(R"({"type": "blue", "rho": 1.2})");  // pi 1.44 N / 2 pairs vs 2N: chi 1.13
   auto w = realizabilityWarnings(big, renderTarget(big, kN, 0), kN);
@@ -167,6 +210,12 @@ TEST(TargetFiles, BadFilesNameTheFileAndTheKey) {
   expectError(R"({"dims": 4, "projections": [{"axes": "xu", "shape": {"type": "wedge", "smin": 1, "smax": 0.5}}]})", "\"smax\"");
   expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "union", "shapes": []}}]})", "\"shapes\"");
   expectError(R"({"dims": 2, "colour": 1, "projections": []})", "unknown key \"colour\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}, "low_frequency_boost": {"radius": -1}}]})",
+              "projections[0].low_frequency_boost.\"radius\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}, "low_frequency_boost": {"r": 4}}]})",
+              "low_frequency_boost: unknown key \"r\"");
+  expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}, "low_frequency_boost": {"power": 0}}]})",
+              "low_frequency_boost.\"power\"");
   EXPECT_THROW(loadTarget("no-such-preset"), InputError);
 }
 

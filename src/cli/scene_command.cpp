@@ -12,6 +12,7 @@
 #include "io/image_io.h"
 #include "scenes/oracle.h"
 #include "scenes/render.h"
+#include "targets/target.h"
 
 namespace anisamp {
 
@@ -126,15 +127,11 @@ void addSceneCommand(CLI::App& app) {
       lo = std::min(lo, s.pixelSlope(c.depth));
       hi = std::max(hi, s.pixelSlope(c.depth));
     }
-    nlohmann::json wedge = {{"type", "wedge"}, {"smin", lo}, {"smax", hi}, {"rho", 0.7}};
     std::string stem = a->file.substr(a->file.rfind('/') == std::string::npos ? 0 : a->file.rfind('/') + 1);
     stem = stem.substr(0, stem.rfind('.'));
-    nlohmann::json t = {{"name", "scene-" + stem}, {"dims", 4},
-                        {"description", "Wedges in XU and YV spanning the pixel slopes of the scene's depths"},
-                        {"projections", {{{"axes", "xu"}, {"shape", wedge}}, {{"axes", "yv"}, {"shape", wedge}},
-                                         {{"axes", "xy"}, {"shape", {{"type", "blue"}, {"rho", 0.4}}}},
-                                         {{"axes", "uv"}, {"shape", {{"type", "blue"}, {"rho", 0.4}}}}}}};
-    writeFileAtomically(a->targetOut, t.dump(1) + "\n");
+    writeFileAtomically(a->targetOut,
+                        defocusTargetJson(lo, hi, "scene-" + stem,
+                                          "The dof-wedge design with XU/YV wedges spanning the pixel slopes of the scene's depths"));
     std::cerr << "anisamp: wrote " << a->targetOut << " (wedge slopes " << lo << " .. " << hi
               << "); use it with anisamp optimize --target " << a->targetOut << "\n";
   });
