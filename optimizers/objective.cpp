@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "spectra/direct.h"
+#include "spectra/spectrum.h"
 
 namespace anisamp {
 
@@ -29,26 +30,24 @@ void SpectralObjective::setTolerance(double eps) {
   plans_.clear();
   if (method_ == ObjectiveMethod::Nufft)
     for (const auto& p : rendered_.projections)
-      plans_.push_back(std::make_unique<NufftPlan>(2, std::vector<int>{p.side(), p.side()}, nufft_));
+      plans_.push_back(std::make_unique<NufftPlan>(p.axes(), std::vector<int>(p.axes(), p.side()), nufft_));
 }
 
 void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, double* cost, double* gradient) {
   const RenderedProjection& p = rendered_.projections[pi];
-  const int side = p.side(), R = p.radius;
-  const std::size_t modes = std::size_t(side) * side;
+  const int k = p.axes(), R = p.radius;
+  const std::size_t modes = p.power.size();
   std::vector<double>& coords = coords_;
-  coords.resize(2 * n_);
-  for (std::size_t k = 0; k < n_; ++k) {
-    coords[2 * k] = x[k * d_ + p.spec.axes[0]];
-    coords[2 * k + 1] = x[k * d_ + p.spec.axes[1]];
-  }
+  coords.resize(std::size_t(k) * n_);
+  for (std::size_t i = 0; i < n_; ++i)
+    for (int j = 0; j < k; ++j) coords[k * i + j] = x[i * d_ + p.spec.axes[j]];
   std::vector<Complex>& F = sums_;
   F.resize(modes);
   if (method_ == ObjectiveMethod::Nufft) {
     plans_[pi]->setPoints(coords.data(), n_);
     plans_[pi]->type1(static_cast<const double*>(nullptr), F.data());
   } else {
-    directDenseSums(coords.data(), n_, 2, {side, side}, F.data());
+    directDenseSums(coords.data(), n_, k, std::vector<int>(k, p.side()), F.data());
   }
   const double invN = 1.0 / double(n_), lambda = p.spec.lambda;
   std::vector<double>& P = power_[pi];
@@ -67,34 +66,43 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
   *cost += lambda * (sum + c);
   if (!gradient) return;
   const double scale = -8.0 * M_PI * invN * lambda;
-  for (int axis = 0; axis < 2; ++axis) {
+  // h = r F is Hermitian (r and the active set are symmetric, F(-nu) = conj F(nu)), so each
+  // S_a = sum_nu nu_a h(nu) exp(+2 pi i nu . x) is purely imaginary and two axes share one
+  // type-2 transform: sum (nu_a + i nu_b) h exp(...) = -Im S_b + i Im S_a.
+  int nu[4];
+  for (int axis = 0; axis < k; axis += 2) {
+    const bool pair = axis + 1 < k;
     std::vector<Complex>& g = weighted_;
     g.assign(modes, 0.0);
     for (int m : activeModes_[pi]) {
-      const int nu = axis == 0 ? (m % side) - R : (m / side) - R;
-      g[m] = double(nu) * r[m] * F[m];
+      gridFrequency(std::size_t(m), k, R, nu);
+      g[m] = Complex(double(nu[axis]), pair ? double(nu[axis + 1]) : 0.0) * (r[m] * F[m]);
     }
     std::vector<Complex>& out = atPoints_;
     out.resize(n_);
     if (method_ == ObjectiveMethod::Nufft) {
       plans_[pi]->type2(g.data(), out.data());
     } else {
-      // sum_nu g(nu) exp(+2 pi i nu . x_k) over the active modes, exact.
-      for (std::size_t k = 0; k < n_; ++k) {
+      // sum_nu g(nu) exp(+2 pi i nu . x_i) over the active modes, exact.
+      for (std::size_t i = 0; i < n_; ++i) {
         double sr = 0, si = 0;
         for (int m : activeModes_[pi]) {
-          const int nu[2] = {(m % side) - R, (m / side) - R};
-          const double ph = 2.0 * M_PI * reducedPhase(nu, &coords[2 * k], 2);
+          gridFrequency(std::size_t(m), k, R, nu);
+          const double ph = 2.0 * M_PI * reducedPhase(nu, &coords[k * i], k);
           const Complex e(std::cos(ph), std::sin(ph));
           const Complex v = g[m] * e;
           sr += v.real();
           si += v.imag();
         }
-        out[k] = Complex(sr, si);
+        out[i] = Complex(sr, si);
       }
     }
-    const int coord = p.spec.axes[axis];
-    for (std::size_t k = 0; k < n_; ++k) gradient[k * d_ + coord] += scale * out[k].imag();
+    const int first = p.spec.axes[axis];
+    for (std::size_t i = 0; i < n_; ++i) gradient[i * d_ + first] += scale * out[i].imag();
+    if (pair) {
+      const int second = p.spec.axes[axis + 1];
+      for (std::size_t i = 0; i < n_; ++i) gradient[i * d_ + second] -= scale * out[i].real();
+    }
   }
 }
 

@@ -1,10 +1,12 @@
 // The spectrum-matching objective and its analytic gradient (../shared/notes/theory.md,
 // section 6):
 //   L(X) = sum_p lambda_p sum_nu W_p(nu) (P_p(nu) - T_p(nu))^2,   P = |F|^2 / N,
-//   F(nu) = sum_k exp(-2 pi i nu . x_k) over the projection's two coordinates,
+//   F(nu) = sum_k exp(-2 pi i nu . x_k) over the projection's coordinates (two, or three or
+//   four for a joint term such as the sheared planes of xyuv),
 //   dL/dx_{j,a} = -(8 pi / N) sum_p lambda_p Im( sum_nu nu_a W (P - T) F(nu) exp(+2 pi i nu . x_j) )
 // (a the projection axis of coordinate x_{j,a}): one type-1 NUFFT for F and one type-2 NUFFT
-// per projection axis for the gradient, O(N + M log M) per evaluation. The same objective is
+// per two projection axes for the gradient (the sums of two axes are packed into the real and
+// imaginary parts of one transform), O(N w^k + M log M) per evaluation. The same objective is
 // also evaluated by direct sums (O(N M)), for small problems and for the tests; both are checked
 // against finite differences. Points are taken mod 1: L is periodic.
 //

@@ -1,9 +1,7 @@
 // wedge: a double wedge through the origin between slopes s_min and s_max, up to radius rho
 // (units of sqrt(N)), for the XU and YV projections: a defocused texture at slope s puts its
 // energy on nu_b = s nu_a (lightfield integrand), so zero power there removes its variance. The
-// slopes are given directly (`smin`, `smax`) or from a depth range with the thin-lens shear
-// s = scale (F / d - 1) (../shared/notes/theory.md, section 5): `dmin`, `dmax`, `focus` F and
-// `scale` = aperture size over pixel footprint. The wedge is widened by `width_freq` integer
+// slopes: readSlopeRange (shapes.h). The wedge is widened by `width_freq` integer
 // frequencies (default 0.5) so that a single slope still covers its lattice line.
 // T = 0 inside, 1 outside; W = `inside` / `outside`.
 #include <algorithm>
@@ -43,25 +41,30 @@ class Wedge final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k) {
-  double smin, smax;
+SlopeRange readSlopeRange(ShapeKeys& k) {
+  SlopeRange r;
   const bool slopes = k.has("smin") || k.has("smax");
   const bool depths = k.has("dmin") || k.has("dmax");
   if (slopes == depths)
     throw InputError(k.where() + ": give the slopes (smin, smax) or the depths (dmin, dmax, focus, scale)");
   if (slopes) {
-    smin = k.number("smin", 0.0, -1e6, 1e6);
-    smax = k.number("smax", smin, -1e6, 1e6);
+    r.min = k.number("smin", 0.0, -1e6, 1e6);
+    r.max = k.number("smax", r.min, -1e6, 1e6);
   } else {
     const double dmin = k.number("dmin", 1.0, 1e-9, 1e12), dmax = k.number("dmax", dmin, 1e-9, 1e12);
     const double focus = k.number("focus", 1.0, 1e-9, 1e12), scale = k.number("scale", 1.0, -1e6, 1e6);
     if (dmax < dmin) throw InputError(k.where() + ".\"dmax\": must not be below dmin");
     const double a = slopeFromDepth(dmin, focus, scale), b = slopeFromDepth(dmax, focus, scale);
-    smin = std::min(a, b);
-    smax = std::max(a, b);
+    r.min = std::min(a, b);
+    r.max = std::max(a, b);
   }
-  if (smax < smin) throw InputError(k.where() + ".\"smax\": must not be below smin");
-  auto s = std::make_unique<Wedge>(smin, smax, k.number("rho", 1.0, 0, 10), k.number("width_freq", 0.5, 0, 1e6),
+  if (r.max < r.min) throw InputError(k.where() + ".\"smax\": must not be below smin");
+  return r;
+}
+
+std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k) {
+  const SlopeRange r = readSlopeRange(k);
+  auto s = std::make_unique<Wedge>(r.min, r.max, k.number("rho", 1.0, 0, 10), k.number("width_freq", 0.5, 0, 1e6),
                                    k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));
   k.done();
   return s;

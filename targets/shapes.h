@@ -16,6 +16,18 @@ std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeImageShape(ShapeKeys& k, const std::string& baseDir);
 std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir);
 
+class JointShape;
+std::unique_ptr<JointShape> makeShearedPlanesShape(ShapeKeys& k, int axes);
+std::unique_ptr<JointShape> makeJointBlueShape(ShapeKeys& k, int axes);
+
+// A range of defocus slopes, given directly (`smin`, `smax`) or from a depth range with the
+// thin-lens shear s = scale (F / d - 1) (../shared/notes/theory.md, section 5): `dmin`, `dmax`,
+// `focus` F and `scale` = aperture size over pixel footprint. Shared by the shapes of defocus.
+struct SlopeRange {
+  double min = 0, max = 0;
+};
+SlopeRange readSlopeRange(ShapeKeys& k);
+
 inline std::string num(double v) {
   std::ostringstream os;
   os << v;

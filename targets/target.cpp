@@ -24,7 +24,8 @@ std::string presetJson(const std::string& name) {
 
 namespace {
 void setWedgeSlopes(nlohmann::json& shape, double smin, double smax) {
-  if (shape.value("type", "") == "wedge") {
+  const std::string type = shape.value("type", "");
+  if (type == "wedge" || type == "sheared_planes") {
     shape["smin"] = smin;
     shape["smax"] = smax;
   }
@@ -37,7 +38,7 @@ std::string defocusTargetJson(double smin, double smax, const std::string& name,
   nlohmann::json t = nlohmann::json::parse(presetJson("dof-wedge"));
   t["name"] = name;
   t["description"] = description;
-  for (auto& p : t["projections"]) setWedgeSlopes(p["shape"], smin, smax);
+  for (auto& p : t["projections"]) setWedgeSlopes(p["shape"], smin, smax);  // wedges and sheared planes
   return t.dump(1) + "\n";
 }
 
@@ -70,7 +71,8 @@ Target parseTarget(const std::string& text, const std::string& source, const std
     for (auto it = p.begin(); it != p.end(); ++it)
       if (it.key() != "axes" && it.key() != "lambda" && it.key() != "shape" && it.key() != "low_frequency_boost")
         throw InputError(where + ": unknown key \"" + it.key() + "\"");
-    if (!p.contains("axes") || !p["axes"].is_string()) throw InputError(where + ": key \"axes\" must be a string (\"xu\" or \"0,2\")");
+    if (!p.contains("axes") || !p["axes"].is_string())
+      throw InputError(where + ": key \"axes\" must be a string (\"xu\", \"xyuv\" or \"0,2\")");
     ProjectionTargetSpec spec;
     spec.label = p["axes"].get<std::string>();
     try {
@@ -78,7 +80,8 @@ Target parseTarget(const std::string& text, const std::string& source, const std
     } catch (const InputError& e) {
       throw InputError(where + ".\"axes\": " + e.what());
     }
-    if (spec.axes.size() != 2) throw InputError(where + ".\"axes\": a projection has two axes");
+    if (spec.axes.size() < 2 || spec.axes.size() > 4)
+      throw InputError(where + ".\"axes\": a projection has two axes, or three or four for a joint term");
     if (p.contains("lambda")) {
       if (!p["lambda"].is_number() || p["lambda"].get<double>() < 0)
         throw InputError(where + ".\"lambda\": must be a number >= 0");
@@ -99,7 +102,10 @@ Target parseTarget(const std::string& text, const std::string& source, const std
       if (!(spec.boost.power > 0 && spec.boost.power <= 8)) throw InputError(bw + ".\"power\": must be in (0, 8]");
     }
     if (!p.contains("shape")) throw InputError(where + ": key \"shape\" is required");
-    spec.shape = parseShape(p["shape"], where + ".shape", baseDir);
+    if (spec.axes.size() == 2)
+      spec.shape = parseShape(p["shape"], where + ".shape", baseDir);
+    else
+      spec.joint = parseJointShape(p["shape"], where + ".shape", int(spec.axes.size()));
     t.projections.push_back(spec);
   }
   if (j.contains("tolerances")) {
@@ -135,36 +141,52 @@ int targetGridRadius(const Target& t, std::size_t n) {
   const double unit = std::sqrt(double(n));
   int r = 8;
   for (const auto& p : t.projections) {
+    if (!p.shape) continue;
     r = std::max(r, int(std::ceil(p.shape->extent() * unit)) + 2);
     r = std::max(r, p.shape->minimumGridRadius());
   }
   return r;
 }
 
+int jointGridRadius(const ProjectionTargetSpec& p, std::size_t n) {
+  const double unit = std::pow(double(n), 1.0 / double(p.axes.size()));
+  return std::max(1, int(std::ceil(p.joint->extent() * unit)));
+}
+
+int RenderedTarget::planeRadius() const {
+  for (const auto& p : projections)
+    if (p.axes() == 2) return p.radius;
+  return 0;
+}
+
 RenderedTarget renderTarget(const Target& t, std::size_t n, int radius) {
   if (radius <= 0) radius = targetGridRadius(t, n);
   RenderedTarget out;
   out.points = n;
-  const double unit = std::sqrt(double(n));
   for (const auto& spec : t.projections) {
     RenderedProjection p;
     p.spec = spec;
-    p.radius = radius;
-    p.zones = spec.shape->zones();
-    const int side = p.side();
-    p.power.resize(std::size_t(side) * side);
-    p.weight.resize(p.power.size());
-    p.zone.resize(p.power.size());
-    for (int b = -radius; b <= radius; ++b)
-      for (int a = -radius; a <= radius; ++a) {
-        const std::size_t m = std::size_t(b + radius) * side + std::size_t(a + radius);
-        // Symmetrize: T(nu) = T(-nu) even for shapes that are not (image).
-        const ShapeValue v = spec.shape->at(a, b, unit), w = spec.shape->at(-a, -b, unit);
-        p.power[m] = 0.5 * (v.power + w.power);
-        p.weight[m] = 0.5 * (v.weight + w.weight) * spec.boost.factor(a, b);
-        p.zone[m] = (a == 0 && b == 0) ? -1 : spec.shape->zoneOf(a, b, unit);
-        if (a == 0 && b == 0) p.weight[m] = 0.0;  // P(0) = N whatever the target says
-      }
+    const int k = int(spec.axes.size());
+    p.radius = k == 2 ? radius : jointGridRadius(spec, n);
+    p.zones = k == 2 ? spec.shape->zones() : spec.joint->zones();
+    const double unit = std::pow(double(n), 1.0 / double(k));
+    std::size_t modes = 1;
+    for (int j = 0; j < k; ++j) modes *= std::size_t(p.side());
+    p.power.resize(modes);
+    p.weight.resize(modes);
+    p.zone.resize(modes);
+    std::vector<int> nu(k), minus(k);
+    for (std::size_t m = 0; m < modes; ++m) {
+      const double r2 = gridFrequency(m, k, p.radius, nu.data());
+      for (int j = 0; j < k; ++j) minus[j] = -nu[j];
+      // Symmetrize: T(nu) = T(-nu) even for shapes that are not (image).
+      const ShapeValue v = k == 2 ? spec.shape->at(nu[0], nu[1], unit) : spec.joint->at(nu.data(), unit);
+      const ShapeValue w = k == 2 ? spec.shape->at(-nu[0], -nu[1], unit) : spec.joint->at(minus.data(), unit);
+      p.power[m] = 0.5 * (v.power + w.power);
+      p.weight[m] = 0.5 * (v.weight + w.weight) * spec.boost.factor(std::sqrt(r2));
+      p.zone[m] = r2 == 0 ? -1 : (k == 2 ? spec.shape->zoneOf(nu[0], nu[1], unit) : spec.joint->zoneOf(nu.data(), unit));
+      if (r2 == 0) p.weight[m] = 0.0;  // P(0) = N whatever the target says
+    }
     out.projections.push_back(std::move(p));
   }
   return out;
@@ -190,6 +212,7 @@ std::vector<std::string> realizabilityWarnings(const Target& t, const RenderedTa
     warnings.push_back(os.str());
   }
   for (const auto& p : r.projections) {
+    if (p.axes() != 2) continue;  // joint terms constrain low frequencies only, by design
     double sum = 0;
     std::size_t count = 0;
     const int side = p.side();

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "targets/joint_shape.h"
 #include "targets/shape.h"
 
 namespace anisamp {
@@ -32,18 +33,20 @@ namespace anisamp {
 struct LowFrequencyBoost {
   double radius = 0.0;  // 0: no boost
   double power = 2.0;
-  double factor(double a, double b) const {
-    const double r = std::hypot(a, b);
-    return radius > 0 && r > 0 ? 1.0 + std::pow(radius / r, power) : 1.0;
+  double factor(double frequencyNorm) const {
+    return radius > 0 && frequencyNorm > 0 ? 1.0 + std::pow(radius / frequencyNorm, power) : 1.0;
   }
 };
 
+// A projection is two axes of the point set with a 2D shape, or three or more axes (a joint
+// term, e.g. "xyuv") with a joint shape (targets/joint_shape.h) on its own, smaller grid.
 struct ProjectionTargetSpec {
-  std::string label;        // "xu", or "0,2"
-  std::vector<int> axes;    // two axes of the point set
+  std::string label;        // "xu", "xyuv", or "0,2"
+  std::vector<int> axes;    // the axes of the point set, 2..4
   double lambda = 1.0;
   LowFrequencyBoost boost;
-  std::shared_ptr<Shape> shape;
+  std::shared_ptr<Shape> shape;       // two axes
+  std::shared_ptr<JointShape> joint;  // three or more axes
 };
 
 struct Tolerances {
@@ -69,7 +72,7 @@ std::vector<std::string> presetNames();
 std::string defocusTargetJson(double smin, double smax, const std::string& name, const std::string& description);
 std::string presetJson(const std::string& name);  // empty if unknown
 
-// T and W of one projection on the grid -R..R (first axis fastest, as DenseSpectrum).
+// T and W of one projection on the k-axis grid -R..R (first axis fastest, as DenseSpectrum).
 struct RenderedProjection {
   ProjectionTargetSpec spec;
   int radius = 0;
@@ -77,15 +80,20 @@ struct RenderedProjection {
   std::vector<int> zone;         // zone index per frequency, -1 outside every zone
   std::vector<Zone> zones;
   int side() const { return 2 * radius + 1; }
+  int axes() const { return int(spec.axes.size()); }
 };
 struct RenderedTarget {
   std::vector<RenderedProjection> projections;
   std::size_t points = 0;
+  // The grid radius shared by the two-axis projections (0 if there are none).
+  int planeRadius() const;
 };
 
-// The grid radius that covers every constrained frequency for N points (>= 8).
+// The grid radius that covers every constrained frequency of the two-axis projections for N
+// points (>= 8); a joint projection's radius is ceil(extent N^(1/k)) (>= 1).
 int targetGridRadius(const Target& t, std::size_t n);
-// radius 0: targetGridRadius(t, n).
+int jointGridRadius(const ProjectionTargetSpec& p, std::size_t n);
+// radius 0: targetGridRadius(t, n). `radius` applies to the two-axis projections only.
 RenderedTarget renderTarget(const Target& t, std::size_t n, int radius);
 
 // Warnings, each saying by how much: zero-constrained frequency pairs nu, -nu near the d N

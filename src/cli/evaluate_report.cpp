@@ -80,7 +80,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   std::vector<std::pair<std::string, std::vector<int>>> projections;
   if (d == 2) projections = {{"xy", {0, 1}}};
   else projections = {{"xy", {0, 1}}, {"uv", {2, 3}}, {"xu", {0, 2}}, {"yv", {1, 3}}};
-  const int radius = target ? rendered.projections.front().radius
+  const int radius = target && rendered.planeRadius() > 0 ? rendered.planeRadius()
                             : std::max(32, int(std::ceil(2.0 * std::sqrt(double(points.points())))));
   SpectrumOptions so;
   so.nufft.eps = 1e-6;

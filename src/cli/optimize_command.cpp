@@ -29,7 +29,7 @@ struct Args {
   std::string target = "dof-wedge", init, method = "lbfgs", objective = "nufft";
   std::size_t n = 0, sets = 1;
   int dims = 0, iters = 200, round = 25, interruptAfter = -1;
-  double timeLimit = 0, eps = 1e-6, stopZeroMean = 0, checkpointEvery = 5;
+  double timeLimit = 0, eps = 1e-3, stopZeroMean = 0, checkpointEvery = 5;
   uint64_t seed = 1;
   std::string checkpoint, resume, output = "out/optimize/points.npy", report = "out/optimize", log;
   bool quiet = false, noReport = false;

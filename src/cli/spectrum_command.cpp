@@ -123,20 +123,8 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
     if (endsWith(a.output, ".exr")) {
       writeExr(a.output, spectrumImage(spec));
     } else if (endsWith(a.output, ".npy")) {
-      // C order with axis 0 first: A[nu_0 + R][nu_1 + R]...; the grid stores axis 0 fastest.
       const int k = int(axes.size()), side = spec.side();
-      std::vector<double> c(spec.power.size());
-      for (std::size_t m = 0; m < c.size(); ++m) {
-        std::size_t rest = m, idx = 0;
-        for (int j = 0; j < k; ++j) {
-          std::size_t i = rest % side;
-          rest /= side;
-          std::size_t stride = 1;
-          for (int t = j + 1; t < k; ++t) stride *= side;
-          idx += i * stride;
-        }
-        c[idx] = spec.power[m];
-      }
+      const std::vector<double> c = gridInNumpyOrder(spec.power, k, spec.radius);
       writeFileAtomically(a.output, formatNpyArray(std::vector<std::size_t>(k, side), c.data()));
     } else {
       throw InputError("-o " + a.output + ": spectra are written as .exr (2D) or .npy (any)");

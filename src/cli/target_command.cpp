@@ -7,6 +7,8 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "io/point_io.h"
+#include "spectra/spectrum.h"
 #include "spectra/profiles.h"
 #include "targets/target.h"
 
@@ -52,6 +54,13 @@ void addTargetCommand(CLI::App& app) {
     ensureDirectory(a->dir);
     for (const auto& p : r.projections) {
       const std::string base = a->dir + "/" + t.name + "-" + p.spec.label;
+      if (p.axes() > 2) {  // a joint term: its k-D grid as data (numpy indexes it by frequency)
+        const std::vector<std::size_t> shape(p.axes(), std::size_t(p.side()));
+        writeFileAtomically(base + "-T.npy", formatNpyArray(shape, gridInNumpyOrder(p.power, p.axes(), p.radius).data()));
+        writeFileAtomically(base + "-W.npy", formatNpyArray(shape, gridInNumpyOrder(p.weight, p.axes(), p.radius).data()));
+        std::cerr << "anisamp: wrote " << base << "-{T,W}.npy (" << p.axes() << "D grid, R = " << p.radius << ")\n";
+        continue;
+      }
       GrayImage T = gridImage(p.power, p.radius), W = gridImage(p.weight, p.radius);
       writeExr(base + "-T.exr", T);
       writeExr(base + "-W.exr", W);

@@ -1,5 +1,6 @@
 #include "spectra/spectrum.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -35,6 +36,23 @@ std::size_t DenseSpectrum::index(const int* nu) const {
   return idx;
 }
 
+std::vector<double> gridInNumpyOrder(const std::vector<double>& grid, int k, int radius) {
+  const std::size_t side = std::size_t(2 * radius + 1);
+  std::vector<double> c(grid.size());
+  for (std::size_t m = 0; m < c.size(); ++m) {
+    std::size_t rest = m, idx = 0;
+    for (int j = 0; j < k; ++j) {
+      const std::size_t i = rest % side;
+      rest /= side;
+      std::size_t stride = 1;
+      for (int t = j + 1; t < k; ++t) stride *= side;
+      idx += i * stride;
+    }
+    c[idx] = grid[m];
+  }
+  return c;
+}
+
 std::vector<int> parseProjection(const std::string& proj, int d) {
   if (proj == "all") {
     std::vector<int> a(d);
@@ -42,14 +60,18 @@ std::vector<int> parseProjection(const std::string& proj, int d) {
     return a;
   }
   static const std::string names = "xyuvt";
-  if (proj.size() != 2 || names.find(proj[0]) == std::string::npos ||
-      names.find(proj[1]) == std::string::npos || proj[0] == proj[1])
-    throw InputError("--proj: '" + proj + "' is not a projection (xy, uv, xu, yv, ... or all)");
-  std::vector<int> a = {int(names.find(proj[0])), int(names.find(proj[1]))};
-  for (int j : a)
-    if (j >= d)
+  if (proj.size() < 2 || proj.size() > names.size())
+    throw InputError("--proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)");
+  std::vector<int> a;
+  for (char c : proj) {
+    const std::size_t j = names.find(c);
+    if (j == std::string::npos || std::find(a.begin(), a.end(), int(j)) != a.end())
+      throw InputError("--proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)");
+    if (int(j) >= d)
       throw InputError("--proj " + proj + ": axis '" + names[j] + "' (dim " + std::to_string(j) +
                        ") does not exist in " + std::to_string(d) + "D points");
+    a.push_back(int(j));
+  }
   return a;
 }
 

@@ -57,7 +57,12 @@ inline double gridFrequency(std::size_t m, int k, int radius, int* nu) {
   return r2;
 }
 
-// Parses --proj xy|uv|xu|yv|all or --axes i,j[,...] for a set of dimension d.
+// The same grid reordered for numpy's C order with axis 0 first (A[nu_0 + R][nu_1 + R]...):
+// what .npy files hold, so that numpy indexes them by frequency in the axes' order.
+std::vector<double> gridInNumpyOrder(const std::vector<double>& grid, int k, int radius);
+
+// Parses --proj xy|uv|xu|yv|xyuv|...|all (axis letters x y u v t) or --axes i,j[,...] for a set
+// of dimension d.
 std::vector<int> parseProjection(const std::string& proj, int d);
 std::vector<int> parseAxes(const std::string& axes, int d);
 

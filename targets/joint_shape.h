@@ -1,0 +1,35 @@
+// Joint shapes: target spectra over k >= 3 axes at once (the whole 4D set), for what no 2D
+// projection sees. A defocused texture at slope s puts its energy on the 4D planes
+// nu_u = s nu_x, nu_v = s nu_y, where (nu_x, nu_y) and (nu_u, nu_v) are both non-zero: the XU
+// and YV projections only hold the lines nu_y = nu_v = 0 and nu_x = nu_u = 0 of those planes,
+// so only a joint term can lower the power where most of that energy lies.
+//
+// Frequencies are integer vectors nu[0..k) in the order of the projection's axes; radii are in
+// units of N^(1/k) (the inverse mean spacing of N points in k dimensions; sqrt(N) for k = 2,
+// as for 2D shapes). A joint term is meant for the low frequencies, where the variance of
+// smooth integrands lies: its grid is dense in k dimensions, (2R+1)^k modes.
+#pragma once
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "targets/shape.h"
+
+namespace anisamp {
+
+class JointShape {
+ public:
+  virtual ~JointShape() = default;
+  virtual std::string kind() const = 0;
+  virtual ShapeValue at(const int* nu, double unit) const = 0;
+  virtual std::vector<Zone> zones() const = 0;
+  virtual int zoneOf(const int* nu, double unit) const = 0;
+  // Largest radius (units of N^(1/k)) where the shape constrains anything.
+  virtual double extent() const = 0;
+};
+
+// Builds a joint shape for `axes` axes from its JSON object; errors name `where` and the key.
+std::unique_ptr<JointShape> parseJointShape(const nlohmann::json& j, const std::string& where, int axes);
+
+}  // namespace anisamp
