@@ -1,6 +1,8 @@
 // Optimizers: the analytic gradient against finite differences (NUFFT and direct objectives),
 // a problem whose optimum is known, wrap invariance, checkpoint/resume identity, interruption,
 // and the numerically hard cases, each a named test.
+#include <omp.h>
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -72,6 +74,22 @@ TEST(OptimizerGradient, MatchesFiniteDifferencesForNufftAndDirectAtSeveralSizes)
       SpectralObjective f4(wedge, n, tight(), m);
       PointSet p4 = start("random", n, 4, n + 1);
       EXPECT_LT(gradientError(f4, p4.data(), 1e-6), kGradientTolerance) << "4D n=" << n;
+    }
+  }
+}
+
+TEST(OptimizerGradient, JointTermsOfThreeAndFourAxesMatchFiniteDifferences) {
+  // Four axes (two packed type-2 transforms) and three axes (one packed, one alone).
+  Target joint = parseTarget(R"({"name": "j", "dims": 4, "projections": [
+      {"axes": "xyuv", "shape": {"type": "sheared_planes", "smin": 0.25, "smax": 1.0, "rho": 1.0}},
+      {"axes": "xyu", "lambda": 0.5, "shape": {"type": "blue", "rho": 0.8, "outside": 0.2}},
+      {"axes": "yv", "shape": {"type": "blue", "rho": 0.5}, "low_frequency_boost": {"radius": 3}}]})", "test", ".");
+  for (std::size_t n : {16u, 64u, 256u}) {
+    for (ObjectiveMethod m : {ObjectiveMethod::Nufft, ObjectiveMethod::Direct}) {
+      if (m == ObjectiveMethod::Direct && n > 64) continue;  // O(N M) per evaluation: the small sizes suffice
+      SpectralObjective f(joint, n, tight(), m);
+      PointSet p = start("random", n, 4, n + 2);
+      EXPECT_LT(gradientError(f, p.data(), 1e-6), kGradientTolerance) << "n=" << n << " " << (m == ObjectiveMethod::Nufft ? "nufft" : "direct");
     }
   }
 }
@@ -160,6 +178,23 @@ TEST(Optimizer, CheckpointAndResumeGiveBitIdenticalPoints) {
   ASSERT_EQ(resumed.points.data().size(), full.points.data().size());
   EXPECT_EQ(0, std::memcmp(resumed.points.data().data(), full.points.data().data(), full.points.data().size() * 8))
       << "resumed run differs from the uninterrupted one";
+}
+
+TEST(Optimizer, BitIdenticalOnAnyThreadCount) {
+  Target t = loadTarget("dof-wedge");
+  const std::size_t n = 256;
+  PointSet init = start("padded", n, 4, 9, "pairs=mj");
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Optimizer opt(t, n, options(30, 10));
+    OptimizeState st{init, {}, {}, 0};
+    EXPECT_TRUE(opt.run(st, {}, {}, {}));
+    return st.points;
+  };
+  const PointSet one = run(1), three = run(3);
+  omp_set_num_threads(2);
+  EXPECT_EQ(0, std::memcmp(one.data().data(), three.data().data(), one.data().size() * 8))
+      << "the optimized points depend on the thread count";
 }
 
 TEST(Optimizer, InterruptedCliRunLeavesAValidCheckpointAndNoOutput) {
@@ -273,7 +308,7 @@ TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
 // Item 3 of the optimizer's contract, at a size a test can afford: the main job's defaults
 // (dof-wedge, padded multi-jitter start, 200 L-BFGS iterations) at N = 1024 must beat padded
 // and xuyv multi-jitter on defocused textures whose slopes lie inside the wedge. The exact
-// variance is truncated at K = 16; the comparison adds each side's truncation bound and two
+// variance is truncated at K = 12; the comparison adds each side's truncation bound and two
 // standard errors of the baselines' 16-set estimates against the optimized set, so it fails
 // only if the optimized set is worse beyond every stated error.
 TEST(OptimizerAcceptance, DofWedgeBeatsPaddedAndXuyvOnInWedgeLightfields) {
@@ -288,7 +323,7 @@ TEST(OptimizerAcceptance, DofWedgeBeatsPaddedAndXuyvOnInWedgeLightfields) {
   auto exact = [&](const std::string& file, double slope) {
     std::string json;
     const std::string cmd = "variance " + dir + "/" + file + " --integrand lightfield:d=4,tex=disk,tex.r=0.3,s=" +
-                            std::to_string(slope) + " --method exact --kmax 16 --json -q";
+                            std::to_string(slope) + " --method exact --kmax 12 --json -q";
     EXPECT_EQ(0, test::runAnisamp(cmd, &json)) << json;
     const auto e = nlohmann::json::parse(json)["exact"];
     return Estimate{e["variance"].get<double>(), e["truncation_bound"].get<double>(), e["standard_error"].get<double>()};

@@ -1,6 +1,9 @@
 // Spectrum engine: nufft against direct sums at every tolerance, adjointness, closed forms, and
 // the numerically hard cases, each a named test.
+#include <omp.h>
+
 #include <cmath>
+#include <cstring>
 #include <complex>
 #include <numeric>
 
@@ -170,6 +173,34 @@ TEST(Nufft, Type2IsTheAdjointOfType1) {
     for (std::size_t m = 0; m < f.size(); ++m) lhs += Ac[m] * std::conj(f[m]);
     for (std::size_t k = 0; k < c.size(); ++k) rhs += c[k] * std::conj(Bf[k]);
     EXPECT_LT(std::abs(lhs - rhs) / std::abs(lhs), 1e-12) << "d=" << d;
+  }
+}
+
+TEST(Nufft, BitIdenticalOnAnyThreadCount) {
+  // The slab partition and FFTW's result must not depend on the number of threads: optimizer
+  // runs and spectra are deterministic by seed on any machine.
+  for (int d : {2, 4}) {
+    const int radius = d == 2 ? 40 : 6;
+    auto pts = randomPoints(20000, d, 32);
+    auto run = [&](int threads, std::vector<Complex>& F, std::vector<Complex>& back) {
+      omp_set_num_threads(threads);
+      NufftOptions o;
+      o.eps = 1e-6;
+      o.planning = FftPlanning::Estimate;
+      NufftPlan plan(d, std::vector<int>(d, 2 * radius + 1), o);
+      plan.setPoints(pts.data(), 20000);
+      F.resize(plan.modeCount());
+      back.resize(20000);
+      plan.type1(static_cast<const double*>(nullptr), F.data());
+      plan.type2(F.data(), back.data());
+    };
+    std::vector<Complex> F1, B1, F3, B3;
+    run(1, F1, B1);
+    run(3, F3, B3);
+    omp_set_num_threads(2);
+    ASSERT_EQ(F1.size(), F3.size());
+    EXPECT_EQ(0, std::memcmp(F1.data(), F3.data(), F1.size() * sizeof(Complex))) << "type 1, d=" << d;
+    EXPECT_EQ(0, std::memcmp(B1.data(), B3.data(), B1.size() * sizeof(Complex))) << "type 2, d=" << d;
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/image_io.h"
+#include "spectra/spectrum.h"
 #include "targets/metrics.h"
 #include "targets/target.h"
 #include "test_util.h"
@@ -74,6 +75,67 @@ TEST(TargetShapes, WedgeCoversItsSlopesOnly) {
   EXPECT_EQ(T(p, 20, 21), 1.0);   // slope 1.05 > smax
   EXPECT_EQ(T(p, 20, -10), 1.0);  // negative slope
   EXPECT_EQ(T(p, 30, 25), 1.0);   // |nu| = 39 > rho sqrt(N)
+}
+
+// The sheared-planes rule by brute force: the slopes s allowed by each pair form an interval,
+// so the intersection, if not empty, contains one of the interval ends; try them all.
+bool onShearedPlanes(const int* nu, double smin, double smax, double width, double radius) {
+  const double r = std::sqrt(double(nu[0]) * nu[0] + double(nu[1]) * nu[1] + double(nu[2]) * nu[2] + double(nu[3]) * nu[3]);
+  if (r == 0 || r > radius) return false;
+  std::vector<double> candidates = {smin, smax};
+  for (int pair = 0; pair < 2; ++pair)
+    if (nu[pair] != 0)
+      for (double w : {-width, width}) candidates.push_back((nu[pair + 2] + w) / nu[pair]);
+  for (double s : candidates) {
+    if (s < smin - 1e-12 || s > smax + 1e-12) continue;
+    if (std::abs(nu[2] - s * nu[0]) <= width + 1e-9 && std::abs(nu[3] - s * nu[1]) <= width + 1e-9) return true;
+  }
+  return false;
+}
+
+TEST(TargetShapes, ShearedPlanesHoldTheDefocusPlanesOnly) {
+  // N = 4096: N^(1/4) = 8, rho 1 -> radius 8.
+  auto r = renderTarget(fromJson(R"({"name": "t", "dims": 4, "projections": [{"axes": "xyuv",
+      "shape": {"type": "sheared_planes", "smin": 0.25, "smax": 1.0, "rho": 1.0, "width_freq": 1}}]})"), 4096, 0);
+  const auto& p = r.projections[0];
+  ASSERT_EQ(p.axes(), 4);
+  ASSERT_EQ(p.radius, 8);
+  auto Tj = [&](int a, int b, int c, int e) {
+    const int nu[4] = {a, b, c, e};
+    std::size_t m = 0, stride = 1;
+    for (int j = 0; j < 4; ++j, stride *= p.side()) m += std::size_t(nu[j] + p.radius) * stride;
+    return p.power[m];
+  };
+  EXPECT_EQ(Tj(4, 2, 2, 1), 0.0);    // s = 0.5 in both pairs
+  EXPECT_EQ(Tj(-4, -2, -2, -1), 0.0);  // the mirror
+  EXPECT_EQ(Tj(4, 0, 4, 0), 0.0);    // s = 1, the XU line of the plane
+  EXPECT_EQ(Tj(4, 4, 4, -4), 1.0);   // s = 1 in one pair, -1 in the other: no single depth
+  EXPECT_EQ(Tj(4, 0, -3, 0), 1.0);   // negative slope
+  EXPECT_EQ(Tj(6, 0, 0, 0), 1.0);    // s = 0 (in focus) is below smin, beyond the width
+  EXPECT_EQ(Tj(6, 4, 6, 4), 1.0);    // |nu| = 10.2 > 8
+  std::size_t inside = 0;
+  int nu[4];
+  for (std::size_t m = 0; m < p.power.size(); ++m) {
+    gridFrequency(m, 4, p.radius, nu);
+    const bool expected = onShearedPlanes(nu, 0.25, 1.0, 1.0, 8.0);
+    ASSERT_EQ(p.power[m] == 0.0, expected) << "at (" << nu[0] << "," << nu[1] << "," << nu[2] << "," << nu[3] << ")";
+    ASSERT_EQ(p.zone[m] == 0, expected);
+    inside += expected;
+  }
+  EXPECT_GT(inside, 100u);
+}
+
+TEST(TargetShapes, JointBlueIsAZeroBallInKDimensions) {
+  auto r = renderTarget(fromJson(R"({"name": "t", "dims": 3, "projections": [{"axes": "xyu",
+      "shape": {"type": "blue", "rho": 0.5}}]})"), 1000, 0);  // N^(1/3) = 10: ball radius 5
+  const auto& p = r.projections[0];
+  ASSERT_EQ(p.radius, 5);
+  int nu[3];
+  for (std::size_t m = 0; m < p.power.size(); ++m) {
+    const double r2 = gridFrequency(m, 3, p.radius, nu);
+    const double expected = r2 > 0 && std::sqrt(r2) < 5.0 ? 0.0 : 1.0;
+    ASSERT_EQ(p.power[m], expected) << "at |nu|^2 = " << r2;
+  }
 }
 
 TEST(TargetShapes, WedgeFromDepthsEqualsWedgeFromSlopes) {
@@ -210,6 +272,15 @@ TEST(TargetFiles, BadFilesNameTheFileAndTheKey) {
   expectError(R"({"dims": 4, "projections": [{"axes": "xu", "shape": {"type": "wedge", "smin": 1, "smax": 0.5}}]})", "\"smax\"");
   expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "union", "shapes": []}}]})", "\"shapes\"");
   expectError(R"({"dims": 2, "colour": 1, "projections": []})", "unknown key \"colour\"");
+  expectError(R"({"dims": 4, "projections": [{"axes": "xyuv", "shape": {"type": "wedge", "smin": 0}}]})",
+              "unknown shape 'wedge' for 4 axes");
+  expectError(R"({"dims": 4, "projections": [{"axes": "xu", "shape": {"type": "sheared_planes", "smin": 0}}]})",
+              "unknown shape 'sheared_planes'");
+  expectError(R"({"dims": 4, "projections": [{"axes": "xyu", "shape": {"type": "sheared_planes", "smin": 0}}]})",
+              "needs four axes");
+  expectError(R"({"dims": 4, "projections": [{"axes": "xyuv", "shape": {"type": "sheared_planes", "smax": 1}, "lambda": -1}]})",
+              "projections[0].\"lambda\"");
+  expectError(R"({"dims": 5, "projections": [{"axes": "xyuvt", "shape": {"type": "blue"}}]})", "three or four");
   expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}, "low_frequency_boost": {"radius": -1}}]})",
               "projections[0].low_frequency_boost.\"radius\"");
   expectError(R"({"dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}, "low_frequency_boost": {"r": 4}}]})",

@@ -59,6 +59,9 @@ EsKernel esKernelFor(double eps, double sigma) {
   return k;
 }
 
+// Enough slabs to keep 2 x 8 threads busy in each parity pass.
+constexpr int kNufftSlabs = 32;
+
 struct NufftPlan::Impl {
   int D = 0, W = 0;
   double halfWidth = 0;
@@ -255,11 +258,12 @@ void NufftPlan::setPoints(const double* points, std::size_t n) {
   Impl& im = *impl_;
   const int D = dims_;
   im.count = n;
-  // Slabs along axis 0, at least w cells thick, an even number of them (see nufft.h).
-  const int threads = omp_get_max_threads();
-  int S = std::min(fine_[0] / im.W, 8 * threads);
+  // Slabs along axis 0, at least w cells thick, an even number of them (see nufft.h). Their
+  // count does not depend on the thread count: the sort order, and so the order in which each
+  // cell accumulates, is the same on any number of threads (bit-identical results).
+  int S = std::min(fine_[0] / im.W, kNufftSlabs);
   S -= S % 2;
-  if (S < 2 || threads == 1) S = 1;
+  if (S < 2) S = 1;
   const int thickness = fine_[0] / S;
   // Sort key: slab, then 8-cell blocks in every axis (cache locality while spreading).
   std::vector<std::size_t> blocks(D);
