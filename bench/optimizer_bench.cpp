@@ -2,6 +2,8 @@
 //  1. time per objective-and-gradient evaluation against N (4D, two wedge projections XU and YV,
 //     the frequency radius growing with sqrt(N) so the constrained modes grow with N), NUFFT
 //     against the direct-sum gradient (O(N M); timed where affordable);
+//  1b. the main job's objective (dof-wedge, N = 49152) by part: the four 2D projections, the
+//     joint XYUV term, and both, at eps 1e-3 and 1e-6;
 //  2. the NUFFT tolerance used during optimization against the final metric and the time
 //     (2D blue, N = 4096, 100 L-BFGS iterations);
 //  3. large run: N points in 2D optimized toward blue until the zero-region mean is below 0.1
@@ -82,6 +84,38 @@ int main(int argc, char** argv) {
     std::cout.flush();
     md << row.str();
   }
+  // 1b. The main job's objective by part: what the joint XYUV term costs beside the 2D terms.
+  {
+    const std::size_t n = 49152;
+    const Target full = loadTarget("dof-wedge");
+    Target planes = full, joint = full;
+    planes.projections.clear();
+    joint.projections.clear();
+    for (const auto& p : full.projections) (p.axes.size() == 2 ? planes : joint).projections.push_back(p);
+    auto s = makeSampler("padded", ParamSet::parse("pairs=mj", "padded"));
+    PointSet p = generatePointSet(*s, n, 4, 1, 1);
+    md << "\n### The main job's objective by part: dof-wedge, N = " << n << ", padded mj points\n\n"
+       << "| eps | four 2D projections s/eval | joint XYUV term s/eval (grid radius) | whole objective s/eval |\n|---|---|---|---|\n";
+    for (double eps : {1e-3, 1e-6}) {
+      NufftOptions o;
+      o.eps = eps;
+      o.planning = FftPlanning::Estimate;
+      std::vector<double> g(n * 4);
+      double c;
+      auto perEval = [&](const Target& t) {
+        SpectralObjective f(t, n, o, ObjectiveMethod::Nufft);
+        f.evaluate(p.set(0), &c, g.data());
+        return bench::medianSeconds(3, [&] { f.evaluate(p.set(0), &c, g.data()); });
+      };
+      const int radius = renderTarget(joint, n, 0).projections[0].radius;
+      std::ostringstream row;
+      row << "| " << eps << " | " << perEval(planes) << " | " << perEval(joint) << " (" << radius << ") | "
+          << perEval(full) << " |\n";
+      std::cout << row.str();
+      std::cout.flush();
+      md << row.str();
+    }
+  }
   // 2. Tolerance during optimization.
   Target blue = loadTarget("blue");
   md << "\n### NUFFT tolerance during optimization: 2D blue, N = 4096, 100 L-BFGS iterations from cmj\n\n"
@@ -110,7 +144,7 @@ int main(int argc, char** argv) {
     OptimizeOptions o;
     o.iterations = 300;
     o.stopZeroMean = 0.1;
-    o.nufft.eps = 1e-6;
+    o.nufft.eps = 1e-3;  // anisamp optimize's default
     o.nufft.planning = FftPlanning::Estimate;
     auto s = makeSampler("cmj");
     OptimizeState st{generatePointSet(*s, large, 2, 1, 5), {}, {}, 0};
