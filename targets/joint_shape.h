@@ -7,7 +7,8 @@
 // Frequencies are integer vectors nu[0..k) in the order of the projection's axes; radii are in
 // units of N^(1/k) (the inverse mean spacing of N points in k dimensions; sqrt(N) for k = 2,
 // as for 2D shapes). A joint term is meant for the low frequencies, where the variance of
-// smooth integrands lies: its grid is dense in k dimensions, (2R+1)^k modes.
+// smooth integrands lies: its grid is dense in k dimensions, (2R+1)^k modes, so its radius is
+// capped (key "radius_max", integer frequencies, default 16).
 #pragma once
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -27,7 +28,13 @@ class JointShape {
   virtual int zoneOf(const int* nu, double unit) const = 0;
   // Largest radius (units of N^(1/k)) where the shape constrains anything.
   virtual double extent() const = 0;
+  // Cap on the grid radius in integer frequencies, whatever N: the grid has (2R+1)^k modes and
+  // its FFT (2 (2R+1))^k cells (16 in 4D: 1.2 million modes, 0.3 GiB of FFT grid).
+  virtual int maximumGridRadius() const = 0;
 };
+
+// The JSON key of every joint shape for that cap, and its default.
+constexpr int kJointDefaultMaxRadius = 16;
 
 // Builds a joint shape for `axes` axes from its JSON object; errors name `where` and the key.
 std::unique_ptr<JointShape> parseJointShape(const nlohmann::json& j, const std::string& where, int axes);

@@ -1,6 +1,6 @@
 // blue (any number of axes): zero power inside the ball |nu| < rho N^(1/k), 1 outside: the
 // joint form of step blue noise (a stealthy set in k dimensions). W = `inside` in the ball,
-// `outside` beyond. Keys: rho (0.5), inside (1), outside (0).
+// `outside` beyond. Keys: rho (0.5), radius_max (16), inside (1), outside (0).
 #include <cmath>
 
 #include "targets/joint_shape.h"
@@ -11,8 +11,8 @@ namespace anisamp {
 namespace {
 class JointBlue final : public JointShape {
  public:
-  JointBlue(int axes, double rho, double inside, double outside)
-      : axes_(axes), rho_(rho), inside_(inside), outside_(outside) {}
+  JointBlue(int axes, double rho, int radiusMax, double inside, double outside)
+      : axes_(axes), rho_(rho), radiusMax_(radiusMax), inside_(inside), outside_(outside) {}
   std::string kind() const override { return "blue"; }
   bool inside(const int* nu, double unit) const {
     double r2 = 0;
@@ -25,16 +25,20 @@ class JointBlue final : public JointShape {
   std::vector<Zone> zones() const override { return {{"zero ball rho=" + num(rho_), true}}; }
   int zoneOf(const int* nu, double unit) const override { return inside(nu, unit) ? 0 : -1; }
   double extent() const override { return rho_; }
+  int maximumGridRadius() const override { return radiusMax_; }
 
  private:
   int axes_;
-  double rho_, inside_, outside_;
+  double rho_;
+  int radiusMax_;
+  double inside_, outside_;
 };
 }  // namespace
 
 std::unique_ptr<JointShape> makeJointBlueShape(ShapeKeys& k, int axes) {
-  auto s = std::make_unique<JointBlue>(axes, k.number("rho", 0.5, 0, 10), k.number("inside", 1, 0, 1e12),
-                                       k.number("outside", 0, 0, 1e12));
+  auto s = std::make_unique<JointBlue>(axes, k.number("rho", 0.5, 0, 10),
+                                       int(k.number("radius_max", kJointDefaultMaxRadius, 1, 64)),
+                                       k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));
   k.done();
   return s;
 }

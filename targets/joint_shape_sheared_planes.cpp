@@ -4,8 +4,8 @@
 // (default 1 integer frequency) covers the main lobe of the lens box's sinc, which spreads a
 // slope's energy around its plane (the lightfield integrand's E(nu_u - s nu_x), theory notes
 // section 5). Slopes are given as for the 2D wedge: smin/smax or dmin/dmax/focus/scale.
-// T = 0 inside, 1 outside; W = `inside` / `outside`. Keys: rho (0.6), width_freq (1), inside (1),
-// outside (0).
+// T = 0 inside, 1 outside; W = `inside` / `outside`. Keys: rho (0.6), radius_max (16), width_freq
+// (1), inside (1), outside (0).
 #include <algorithm>
 #include <cmath>
 
@@ -17,8 +17,8 @@ namespace anisamp {
 namespace {
 class ShearedPlanes final : public JointShape {
  public:
-  ShearedPlanes(SlopeRange s, double rho, double width, double inside, double outside)
-      : slopes_(s), rho_(rho), width_(width), inside_(inside), outside_(outside) {}
+  ShearedPlanes(SlopeRange s, double rho, int radiusMax, double width, double inside, double outside)
+      : slopes_(s), rho_(rho), radiusMax_(radiusMax), width_(width), inside_(inside), outside_(outside) {}
   std::string kind() const override { return "sheared_planes"; }
   bool inside(const int* nu, double unit) const {
     const double r2 = double(nu[0]) * nu[0] + double(nu[1]) * nu[1] + double(nu[2]) * nu[2] + double(nu[3]) * nu[3];
@@ -46,17 +46,22 @@ class ShearedPlanes final : public JointShape {
   }
   int zoneOf(const int* nu, double unit) const override { return inside(nu, unit) ? 0 : -1; }
   double extent() const override { return rho_; }
+  int maximumGridRadius() const override { return radiusMax_; }
 
  private:
   SlopeRange slopes_;
-  double rho_, width_, inside_, outside_;
+  double rho_;
+  int radiusMax_;
+  double width_, inside_, outside_;
 };
 }  // namespace
 
 std::unique_ptr<JointShape> makeShearedPlanesShape(ShapeKeys& k, int axes) {
   if (axes != 4) throw InputError(k.where() + ": sheared_planes needs four axes (x, y, u, v), not " + std::to_string(axes));
   const SlopeRange s = readSlopeRange(k);
-  auto shape = std::make_unique<ShearedPlanes>(s, k.number("rho", 0.6, 0, 10), k.number("width_freq", 1.0, 0, 1e6),
+  auto shape = std::make_unique<ShearedPlanes>(s, k.number("rho", 0.6, 0, 10),
+                                               int(k.number("radius_max", kJointDefaultMaxRadius, 1, 64)),
+                                               k.number("width_freq", 1.0, 0, 1e6),
                                                k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));
   k.done();
   return shape;

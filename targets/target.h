@@ -90,7 +90,8 @@ struct RenderedTarget {
 };
 
 // The grid radius that covers every constrained frequency of the two-axis projections for N
-// points (>= 8); a joint projection's radius is ceil(extent N^(1/k)) (>= 1).
+// points (>= 8); a joint projection's radius is ceil(extent N^(1/k)), at least 1 and at most
+// its shape's maximumGridRadius().
 int targetGridRadius(const Target& t, std::size_t n);
 int jointGridRadius(const ProjectionTargetSpec& p, std::size_t n);
 // radius 0: targetGridRadius(t, n). `radius` applies to the two-axis projections only.

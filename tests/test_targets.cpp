@@ -2,7 +2,9 @@
 // the realizability warnings fire, bad target files name the file and key, and `anisamp check`
 // passes what matches and fails white noise with the expected message.
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "core/error.h"
@@ -138,6 +140,14 @@ TEST(TargetShapes, JointBlueIsAZeroBallInKDimensions) {
   }
 }
 
+TEST(TargetShapes, JointGridRadiusIsCappedWhateverN) {
+  // N = 1e9 in 3 axes: rho N^(1/3) = 500, far beyond a dense 3D grid's reach.
+  const std::string base = R"({"name": "t", "dims": 3, "projections": [{"axes": "xyu", "shape": {"type": "blue", "rho": 0.5)";
+  EXPECT_EQ(renderTarget(fromJson(base + "}}]}"), 1000000000, 0).projections[0].radius, kJointDefaultMaxRadius);
+  EXPECT_EQ(renderTarget(fromJson(base + R"(, "radius_max": 5}}]})"), 1000000000, 0).projections[0].radius, 5);
+  EXPECT_THROW(fromJson(base + R"(, "radius_max": 0}}]})"), InputError);
+}
+
 TEST(TargetShapes, WedgeFromDepthsEqualsWedgeFromSlopes) {
   // F = 2, depths 1.2 .. 1.6, aperture over pixel = 0.8: s = 0.8 (F/d - 1).
   const double s1 = slopeFromDepth(1.6, 2.0, 0.8), s2 = slopeFromDepth(1.2, 2.0, 0.8);
@@ -173,6 +183,38 @@ TEST(TargetShapes, CompositionUnionMinMaxSum) {
   EXPECT_EQ(T(mx, 10, 0), 1.0);
   EXPECT_EQ(T(sum, 10, 0), 0.75);  // (1*0 + 3*1) / 4
   EXPECT_EQ(u.zones.size(), 2u);
+}
+
+TEST(TargetCommand, JointTermIsWrittenAsANumpyGridIndexedByFrequency) {
+  const std::string dir = test::tempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("target dof-wedge -n 4096 -o " + dir, &out)) << out;
+  const RenderedTarget r = renderTarget(loadTarget("dof-wedge"), 4096, 0);
+  const RenderedProjection& joint = r.projections.back();
+  ASSERT_EQ(joint.spec.label, "xyuv");
+  std::ifstream f(dir + "/dof-wedge-xyuv-T.npy", std::ios::binary);
+  ASSERT_TRUE(f) << "no dof-wedge-xyuv-T.npy";
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::size_t side = joint.side(), count = side * side * side * side;
+  ASSERT_GT(bytes.size(), count * 8);
+  EXPECT_EQ(bytes.substr(0, 6), "\x93NUMPY");
+  const std::string shape = "(" + std::to_string(side) + ", " + std::to_string(side) + ", " + std::to_string(side) + ", " +
+                            std::to_string(side) + ")";
+  EXPECT_NE(bytes.find(shape), std::string::npos) << "header lacks the shape " << shape;
+  std::vector<double> data(count);
+  std::memcpy(data.data(), bytes.data() + bytes.size() - count * 8, count * 8);
+  // numpy C order with axis 0 first: A[nu_x + R][nu_y + R][nu_u + R][nu_v + R].
+  const int R = joint.radius;
+  std::size_t zeros = 0;
+  int nu[4];
+  for (std::size_t m = 0; m < joint.power.size(); ++m) {
+    gridFrequency(m, 4, R, nu);
+    const std::size_t c = ((std::size_t(nu[0] + R) * side + std::size_t(nu[1] + R)) * side + std::size_t(nu[2] + R)) * side +
+                          std::size_t(nu[3] + R);
+    ASSERT_EQ(data[c], joint.power[m]) << "at (" << nu[0] << "," << nu[1] << "," << nu[2] << "," << nu[3] << ")";
+    zeros += joint.power[m] == 0.0;
+  }
+  EXPECT_GT(zeros, 100u);
 }
 
 TEST(TargetShapes, ImageShapeReadsBackWhatTargetWrote) {
