@@ -175,16 +175,18 @@ RenderedTarget renderTarget(const Target& t, std::size_t n, int radius) {
     p.power.resize(modes);
     p.weight.resize(modes);
     p.zone.resize(modes);
+    // The one place that tells 2D shapes from joint ones.
+    auto valueAt = [&](const int* v) { return k == 2 ? spec.shape->at(v[0], v[1], unit) : spec.joint->at(v, unit); };
+    auto zoneAt = [&](const int* v) { return k == 2 ? spec.shape->zoneOf(v[0], v[1], unit) : spec.joint->zoneOf(v, unit); };
     std::vector<int> nu(k), minus(k);
     for (std::size_t m = 0; m < modes; ++m) {
       const double r2 = gridFrequency(m, k, p.radius, nu.data());
       for (int j = 0; j < k; ++j) minus[j] = -nu[j];
       // Symmetrize: T(nu) = T(-nu) even for shapes that are not (image).
-      const ShapeValue v = k == 2 ? spec.shape->at(nu[0], nu[1], unit) : spec.joint->at(nu.data(), unit);
-      const ShapeValue w = k == 2 ? spec.shape->at(-nu[0], -nu[1], unit) : spec.joint->at(minus.data(), unit);
+      const ShapeValue v = valueAt(nu.data()), w = valueAt(minus.data());
       p.power[m] = 0.5 * (v.power + w.power);
       p.weight[m] = 0.5 * (v.weight + w.weight) * spec.boost.factor(std::sqrt(r2));
-      p.zone[m] = r2 == 0 ? -1 : (k == 2 ? spec.shape->zoneOf(nu[0], nu[1], unit) : spec.joint->zoneOf(nu.data(), unit));
+      p.zone[m] = r2 == 0 ? -1 : zoneAt(nu.data());
       if (r2 == 0) p.weight[m] = 0.0;  // P(0) = N whatever the target says
     }
     out.projections.push_back(std::move(p));
