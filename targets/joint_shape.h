@@ -2,7 +2,7 @@
 // projection sees. A defocused texture at slope s puts its energy on the 4D planes
 // nu_u = s nu_x, nu_v = s nu_y, where (nu_x, nu_y) and (nu_u, nu_v) are both non-zero: the XU
 // and YV projections only hold the lines nu_y = nu_v = 0 and nu_x = nu_u = 0 of those planes,
-// so only a joint term can lower the power where most of that energy lies.
+// so only a joint term can lower the power where much of that energy lies.
 //
 // Frequencies are integer vectors nu[0..k) in the order of the projection's axes; radii are in
 // units of N^(1/k) (the inverse mean spacing of N points in k dimensions; sqrt(N) for k = 2,
