@@ -13,10 +13,16 @@ SpectralObjective::SpectralObjective(const Target& target, std::size_t n, const 
     : rendered_(renderTarget(target, n, 0)), n_(n), d_(target.dims), nufft_(nufft), method_(method) {
   validateNufftOptions(nufft_);
   for (const auto& p : rendered_.projections) {
-    std::vector<int> active;
+    std::vector<int> active, nus;
+    int nu[4];
     for (std::size_t m = 0; m < p.weight.size(); ++m)
-      if (p.weight[m] > 0) active.push_back(int(m));
+      if (p.weight[m] > 0) {
+        active.push_back(int(m));
+        gridFrequency(m, p.axes(), p.radius, nu);
+        nus.insert(nus.end(), nu, nu + p.axes());
+      }
     activeModes_.push_back(active);
+    activeNu_.push_back(nus);
     power_.emplace_back(p.power.size(), 0.0);
   }
   setTolerance(nufft_.eps);
@@ -35,7 +41,7 @@ void SpectralObjective::setTolerance(double eps) {
 
 void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, double* cost, double* gradient) {
   const RenderedProjection& p = rendered_.projections[pi];
-  const int k = p.axes(), R = p.radius;
+  const int k = p.axes();
   const std::size_t modes = p.power.size();
   std::vector<double>& coords = coords_;
   coords.resize(std::size_t(k) * n_);
@@ -69,13 +75,15 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
   // h = r F is Hermitian (r and the active set are symmetric, F(-nu) = conj F(nu)), so each
   // S_a = sum_nu nu_a h(nu) exp(+2 pi i nu . x) is purely imaginary and two axes share one
   // type-2 transform: sum (nu_a + i nu_b) h exp(...) = -Im S_b + i Im S_a.
-  int nu[4];
+  const std::vector<int>& active = activeModes_[pi];
+  const int* nus = activeNu_[pi].data();
   for (int axis = 0; axis < k; axis += 2) {
     const bool pair = axis + 1 < k;
     std::vector<Complex>& g = weighted_;
     g.assign(modes, 0.0);
-    for (int m : activeModes_[pi]) {
-      gridFrequency(std::size_t(m), k, R, nu);
+    for (std::size_t a = 0; a < active.size(); ++a) {
+      const int* nu = nus + a * k;
+      const int m = active[a];
       g[m] = Complex(double(nu[axis]), pair ? double(nu[axis + 1]) : 0.0) * (r[m] * F[m]);
     }
     std::vector<Complex>& out = atPoints_;
@@ -86,11 +94,10 @@ void SpectralObjective::evaluateProjection(std::size_t pi, const double* x, doub
       // sum_nu g(nu) exp(+2 pi i nu . x_i) over the active modes, exact.
       for (std::size_t i = 0; i < n_; ++i) {
         double sr = 0, si = 0;
-        for (int m : activeModes_[pi]) {
-          gridFrequency(std::size_t(m), k, R, nu);
-          const double ph = 2.0 * M_PI * reducedPhase(nu, &coords[k * i], k);
+        for (std::size_t a = 0; a < active.size(); ++a) {
+          const double ph = 2.0 * M_PI * reducedPhase(nus + a * k, &coords[k * i], k);
           const Complex e(std::cos(ph), std::sin(ph));
-          const Complex v = g[m] * e;
+          const Complex v = g[active[a]] * e;
           sr += v.real();
           si += v.imag();
         }

@@ -49,6 +49,7 @@ class SpectralObjective {
   std::vector<std::unique_ptr<NufftPlan>> plans_;
   std::vector<std::vector<double>> power_;
   std::vector<std::vector<int>> activeModes_;  // per projection: grid indices with W > 0
+  std::vector<std::vector<int>> activeNu_;     // their frequency vectors, k per mode, decoded once
   // Work buffers reused by every evaluation (the hot path of an optimization).
   std::vector<double> coords_, residual_;
   std::vector<Complex> sums_, weighted_, atPoints_;

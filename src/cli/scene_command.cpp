@@ -3,7 +3,6 @@
 //   [--variance-map DIR --trials T]
 #include <cmath>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/progress.h"

@@ -1,6 +1,5 @@
 #include "spectra/nufft.h"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
