@@ -31,7 +31,8 @@ Predicted predict(const std::string& sampler, const std::string& params, std::si
   PointSet ps = generatePointSet(*s, n, d, sets, 77);
   SpectralVarianceOptions so;
   so.radius = radius;
-  SpectralInputs in = prepareSpectralInputs(ps, *f, chooseVarianceRadius(n, d, so), exactSpectrum());
+  so.spectrum = exactSpectrum();
+  SpectralInputs in = convergedSpectralInputs(ps, *f, so);
   return {exactVariance(in), empiricalVariance(*s, n, d, *f, trials, 5, VarianceRandomization::CranleyPatterson)};
 }
 

@@ -151,6 +151,8 @@ void addConvergeCommand(CLI::App& app) {
           };
           if (r.hasExact) add("exact", r.exact.variance, r.exact.variance - 2 * r.exact.standardError,
                               r.exact.variance + 2 * r.exact.standardError);
+          if (r.hasPairs) add("pairs", r.pairs.variance, r.pairs.variance - 2 * r.pairs.standardError,
+                              r.pairs.variance + 2 * r.pairs.standardError);
           if (r.hasCones) add("cones" + std::to_string(r.cones.cones), r.cones.variance, r.cones.variance, r.cones.variance);
           if (r.hasEmpirical) add("empirical", r.empirical.variance, r.empirical.ciLow, r.empirical.ciHigh);
         }

@@ -143,10 +143,15 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
     integrands.push_back(makeIntegrand(s));
     ptrs.push_back(integrands.back().get());
   }
+  // The report's time budget: planes to at most 1024 (2D) / 384 (4D), the generic 4D part to 10,
+  // grown within those caps; cones need every component.
   SpectralVarianceOptions vo;
-  vo.maxRadius2D = 256;
-  vo.maxRadius4D = 10;
-  const int K = chooseVarianceRadius(points.points(), d, vo);
+  vo.caps.plane = d <= 2 ? 1024 : 384;
+  vo.caps.generic = 10;
+  vo.timeBudget = 20;
+  vo.everyComponent = true;
+  vo.spectrum = so;
+  const FrequencyRadii radii0 = initialFrequencyRadii(points.points(), d, vo);
   struct Row {
     std::string label;
     std::vector<SpectralVariance> exact, cones;
@@ -155,7 +160,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   std::vector<Row> rows;
   auto evaluateSets = [&](const std::string& label, const PointSet& sets, const Sampler* sampler) {
     Row row{label, {}, {}, {}};
-    auto inputs = prepareSpectralInputs(sets, ptrs, K, so);
+    auto inputs = convergedSpectralInputs(sets, ptrs, vo);
     for (std::size_t i = 0; i < ptrs.size(); ++i) {
       row.exact.push_back(exactVariance(inputs[i]));
       row.cones.push_back(conesVariance(inputs[i], 16));
@@ -176,29 +181,32 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   }
   bar.finish();
   md << "\n## Variance at N = " << points.points() << "\n\n"
-     << "Predicted by the exact identity (K = " << K << ", CP-rotated sets; " << o.label << ": its " << points.sets()
+     << "Predicted by the exact identity (frequency set from " << describe(radii0, d) << ", grown while the remainder "
+     << "bound exceeds 1% of the value; CP-rotated sets; " << o.label << ": its " << points.sets()
      << " sets, baselines: " << o.baselineSets << " realizations each) and by the anisotropic cone formula (16 cones), "
-     << "and measured over " << o.trials << " CP-rotated trials (95% interval). In 4D, K is capped at "
-     << vo.maxRadius4D << " for speed: where a sampler's spectrum stays away from 1 beyond K the exact values carry a "
-     << "truncation error, and the empirical column is the one to trust.\n\n";
+     << "and measured over " << o.trials << " CP-rotated trials (95% interval). The remainder column bounds what the "
+     << "frequency set leaves out; where it is above 1% of the value (marked *) the empirical column is the one to trust.\n\n";
   nlohmann::json vj = nlohmann::json::array();
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|\n";
+    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | remainder bound | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|---|\n";
     double best = INFINITY;
     for (std::size_t r = 1; r < rows.size(); ++r) best = std::min(best, rows[r].exact[i].variance);
     for (const auto& row : rows) {
       const auto& e = row.empirical[i];
       md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " +- " << fmt(row.exact[i].standardError) << " | "
+         << fmt(row.exact[i].truncationBound) << (row.exact[i].converged ? "" : " *") << " | "
          << fmt(row.cones[i].variance) << " | "
          << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(row.exact[i].variance / best) << " |\n";
       vj.push_back({{"sampler", row.label}, {"integrand", ptrs[i]->describe()}, {"exact", row.exact[i].variance},
-                    {"exact_standard_error", row.exact[i].standardError}, {"cones16", row.cones[i].variance},
+                    {"exact_standard_error", row.exact[i].standardError},
+                    {"exact_remainder_bound", row.exact[i].truncationBound}, {"exact_converged", row.exact[i].converged},
+                    {"cones16", row.cones[i].variance},
                     {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}});
     }
     md << "\n";
   }
   report["variance"] = vj;
-  report["variance_radius"] = K;
+  report["variance_frequency_set"] = describe(radii0, d);
   writeFileAtomically(o.dir + "/report.json", report.dump(1) + "\n");
   writeFileAtomically(o.dir + "/report.md", md.str());
   return o.dir + "/report.md";

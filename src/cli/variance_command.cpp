@@ -19,7 +19,17 @@ nlohmann::json toJson(const VarianceReport& r) {
   if (r.hasExact)
     j["exact"] = {{"variance", r.exact.variance}, {"standard_error", r.exact.standardError},
                   {"truncation_bound", r.exact.truncationBound}, {"radius", r.exact.radius},
+                  {"radii", {{"axis", r.exact.radii.axis}, {"plane", r.exact.radii.plane}, {"generic", r.exact.radii.generic}}},
+                  {"frequencies", r.exact.frequencies}, {"converged", r.exact.converged},
+                  {"warning", r.exact.warning},
                   {"tail_energy", r.exact.tailEnergy}, {"spectrum_method", r.spectrumMethod}};
+  if (r.hasPairs)
+    j["pairs"] = {{"variance", r.pairs.variance}, {"standard_error", r.pairs.standardError},
+                  {"pairs_per_set", r.pairs.pairs}};
+  else if (!r.pairsSkipped.empty())
+    j["pairs"] = {{"skipped", r.pairsSkipped}};
+  if (r.hasDifference)
+    j["exact_minus_pairs"] = {{"mean", r.exactMinusPairs.mean}, {"standard_error", r.exactMinusPairs.standardError}};
   if (r.hasCones) {
     j["cones"] = {{"variance", r.cones.variance}, {"cones", r.cones.cones}, {"shell_width", r.shellWidth}};
     j["isotropic"] = {{"variance", r.isotropic.variance}, {"cones", 1}};
@@ -35,10 +45,20 @@ void printReport(const VarianceReport& r, std::ostream& os) {
   if (r.sets) os << ", " << r.sets << " sets for E[P_S]";
   os << ") on " << r.integrand << "\n  randomization: " << r.randomization << " (" << r.identity << ")\n";
   os.precision(6);
-  if (r.hasExact)
+  if (r.hasExact) {
     os << "  exact       " << r.exact.variance << "  (std. error " << r.exact.standardError
-       << ", truncation <= " << r.exact.truncationBound << ", K = " << r.exact.radius << ", "
-       << r.spectrumMethod << ")\n";
+       << ", remainder <= " << r.exact.truncationBound << "; " << describe(r.exact.radii, r.dims) << ", "
+       << r.exact.frequencies << " frequencies, " << r.spectrumMethod << ")\n";
+    if (!r.exact.converged) os << "  warning: exact: " << r.exact.warning << "\n";
+  }
+  if (r.hasPairs)
+    os << "  pairs       " << r.pairs.variance << "  (std. error " << r.pairs.standardError
+       << ", pair sum with no truncation, " << r.pairs.pairs << " pairs per set)\n";
+  else if (!r.pairsSkipped.empty())
+    os << "  pairs       n/a (" << r.pairsSkipped << ")\n";
+  if (r.hasDifference)
+    os << "  exact - pairs  " << r.exactMinusPairs.mean << "  (std. error " << r.exactMinusPairs.standardError
+       << ", same sets: what the frequency set leaves out)\n";
   if (r.hasCones) {
     os << "  cones(" << r.cones.cones << ")   " << r.cones.variance << "\n";
     os << "  cones(1)    " << r.isotropic.variance << "  (isotropic, Pilleboue et al. 2015)\n";
@@ -70,6 +90,7 @@ void addVarianceCommand(CLI::App& app) {
                            ? runVarianceOnFiles(a->inputs, a->request, bar)
                            : runVarianceOnSampler(*cmd, a->sampler, a->sampler.n, a->request, bar);
     bar.finish();
+    // The warning is part of the report: a line of the text, "converged"/"warning" in JSON.
     if (a->json) std::cout << toJson(r).dump(1) << "\n";
     else printReport(r, std::cout);
   });

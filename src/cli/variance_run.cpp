@@ -10,12 +10,25 @@ namespace anisamp {
 
 void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--integrand", r.integrand, "integrand spec NAME:KEY=V,... or a .json file");
-  cmd.add_option("--method", r.methods, "exact, cones, empirical or all (comma list allowed)")
+  cmd.add_option("--method", r.methods,
+                 "exact, cones, pairs, empirical or all (comma list allowed; all includes pairs "
+                 "where the integrand has a closed-form autocovariance)")
       ->capture_default_str();
   cmd.add_option("--cones", r.cones, "cones K of the anisotropic formula")->capture_default_str();
   cmd.add_option("--shell-width", r.shellWidth, "radial shell width of the cones")->capture_default_str();
-  cmd.add_option("--kmax", r.radius, "frequency radius K of exact/cones (0: automatic)")
+  cmd.add_option("--kmax", r.radius,
+                 "one frequency radius K (the box -K..K) for exact/cones; 0: automatic frequency "
+                 "set grown until the remainder bound is below 1% of the value")
       ->capture_default_str();
+  cmd.add_option("--kmax-axis", r.caps.axis, "cap on the axis lines' radius (0: 2^21)")->capture_default_str();
+  cmd.add_option("--kmax-plane", r.caps.plane, "cap on the coordinate planes' radius (0: 1024 in 2D, 512 beyond)")
+      ->capture_default_str();
+  cmd.add_option("--kmax-rest", r.caps.generic,
+                 "cap on the radius of frequencies with 3+ non-zero entries (0: 64 in 3D, 20 in 4D, 8 in 5D)")
+      ->capture_default_str();
+  cmd.add_option("--remainder", r.remainder, "grow the frequency set until the remainder bound is below this fraction")
+      ->capture_default_str();
+  cmd.add_option("--time-budget", r.timeBudget, "seconds the frequency set may take to grow")->capture_default_str();
   cmd.add_option("--trials", r.trials, "empirical trials T")->capture_default_str();
   cmd.add_option("--randomize", r.randomize,
                  "cp (shift after any warp), base-cp (shift the base before the shear), xor or "
@@ -29,7 +42,7 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
 namespace {
 
 struct Methods {
-  bool exact = false, cones = false, empirical = false;
+  bool exact = false, cones = false, empirical = false, pairs = false, pairsIfAvailable = false;
 };
 
 Methods parseMethods(const std::string& text) {
@@ -37,11 +50,12 @@ Methods parseMethods(const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item == "all") m.exact = m.cones = m.empirical = true;
+    if (item == "all") m.exact = m.cones = m.empirical = m.pairsIfAvailable = true;
     else if (item == "exact") m.exact = true;
+    else if (item == "pairs") m.pairs = true;
     else if (item == "cones") m.cones = true;
     else if (item == "empirical") m.empirical = true;
-    else throw InputError("--method: '" + item + "' is not one of exact, cones, empirical, all");
+    else throw InputError("--method: '" + item + "' is not one of exact, cones, pairs, empirical, all");
   }
   return m;
 }
@@ -57,14 +71,29 @@ SpectrumOptions spectrumOptions(const VarianceRequest& r, ProgressBar& bar, doub
 
 void spectral(VarianceReport& rep, const Methods& m, const PointSet& sets, const Integrand& f,
               const VarianceRequest& r, ProgressBar& bar) {
+  if (m.pairs || (m.pairsIfAvailable && f.hasAutocovariance())) {
+    rep.pairs = pairVariance(sets, f);
+    rep.hasPairs = true;
+  } else if (m.pairsIfAvailable) {
+    rep.pairsSkipped = "no closed-form autocovariance for " + f.describe();
+  }
+  if (!m.exact && !m.cones) return;
   SpectralVarianceOptions so;
   so.radius = r.radius;
-  const int K = chooseVarianceRadius(sets.points(), int(sets.dims()), so);
-  SpectralInputs in = prepareSpectralInputs(sets, f, K, spectrumOptions(r, bar, 0.0, m.empirical ? 0.5 : 1.0));
+  so.caps = r.caps;
+  so.relativeRemainder = r.remainder;
+  so.timeBudget = r.timeBudget;
+  so.everyComponent = m.cones;
+  so.spectrum = spectrumOptions(r, bar, 0.0, m.empirical ? 0.5 : 1.0);
+  SpectralInputs in = convergedSpectralInputs(sets, f, so);
   rep.spectrumMethod = in.method;
   if (m.exact) {
-    rep.exact = exactVariance(in);
+    rep.exact = exactVariance(in, r.remainder);
     rep.hasExact = true;
+    if (rep.hasPairs) {
+      rep.exactMinusPairs = exactMinusPairs(exactVariancePerSet(in), rep.pairs);
+      rep.hasDifference = true;
+    }
   }
   if (m.cones) {
     rep.cones = conesVariance(in, r.cones, r.shellWidth);
@@ -112,7 +141,7 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
   rep.randomization = digital ? r.randomize + (sheared ? " (base, before the shear)" : " (digital, in the sampler)")
                               : toString(rnd);
   const std::size_t sets = cmd.count("-m") ? flagsIn.sets : 16;
-  if (m.exact || m.cones) {
+  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) {
     rep.sets = sets;
     if (rnd == VarianceRandomization::BaseCranleyPatterson) {
       // Randomize-then-warp: the base set's spectrum against h = f o shear.
@@ -165,7 +194,7 @@ VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const V
   rep.randomization = toString(rnd);
   rep.sets = sets.sets();
   rep.identity = "exact: CP identity over the file's sets";
-  if (m.exact || m.cones) spectral(rep, m, sets, *f, r, bar);
+  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) spectral(rep, m, sets, *f, r, bar);
   if (m.empirical) {
     rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, 0xe11, rnd);
     rep.hasEmpirical = true;

@@ -8,16 +8,19 @@
 
 #include "cli/progress.h"
 #include "cli/sampler_flags.h"
+#include "variance/pair_variance.h"
 #include "variance/variance.h"
 
 namespace anisamp {
 
 struct VarianceRequest {
   std::string integrand;
-  std::string methods = "all";  // exact, cones, empirical, all, or a comma list
+  std::string methods = "all";  // exact, cones, pairs, empirical, all, or a comma list
   int cones = 16;
   double shellWidth = 1.0;
   int radius = 0;
+  FrequencyRadii caps{0, 0, 0};  // 0: the library's caps
+  double remainder = 0.01, timeBudget = 120;
   std::size_t trials = 1000;
   std::string randomize = "cp";  // cp, base-cp, xor, owen, none
   std::string spectrumMethod = "auto";
@@ -30,8 +33,12 @@ struct VarianceReport {
   std::size_t points = 0, sets = 0;
   int dims = 0;
   double integral = 0, shellWidth = 1;
-  bool hasExact = false, hasCones = false, hasEmpirical = false;
+  bool hasExact = false, hasCones = false, hasEmpirical = false, hasPairs = false;
   SpectralVariance exact, cones, isotropic;
+  PairVariance pairs;
+  bool hasDifference = false;  // exact and pairs on the same sets
+  VarianceDifference exactMinusPairs;
+  std::string pairsSkipped;  // why `all` left the pair sum out
   EmpiricalVariance empirical;
 };
 

@@ -1,11 +1,13 @@
 // box: a rectangle indicator. 2D: centre (cx, cy), half-sizes (w, h), rotated by `angle` degrees,
 // clipped to the unit square (no wrap-around); 1D (d=1): the interval [a, b). Closed-form
 // coefficients (polygon.h). Keys: cx, cy (0.5), w, h (0.25), angle (0); 1D: a (0.25), b (0.75); d (2).
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "core/error.h"
 #include "integrands/analytic.h"
+#include "integrands/autocovariance.h"
 #include "integrands/polygon.h"
 
 namespace anisamp {
@@ -27,6 +29,14 @@ class Box final : public Integrand {
                 .clip(-ux_, -uy_, w - ux_ * cx - uy_ * cy)
                 .clip(-uy_, ux_, h - uy_ * cx + ux_ * cy)
                 .clip(uy_, -ux_, h + uy_ * cx - ux_ * cy);
+    // Axis-aligned (angle a multiple of 90 degrees): the clipped box is a product of intervals.
+    if (std::abs(uy_) < 1e-15 || std::abs(ux_) < 1e-15) {
+      const bool swap = std::abs(ux_) < 1e-15;
+      const double hw = swap ? h : w, hh = swap ? w : h;
+      lengthX_ = std::max(0.0, std::min(1.0, cx + hw) - std::max(0.0, cx - hw));
+      lengthY_ = std::max(0.0, std::min(1.0, cy + hh) - std::max(0.0, cy - hh));
+      product_ = true;
+    }
   }
   std::string describe() const override {
     std::ostringstream os;
@@ -52,11 +62,27 @@ class Box final : public Integrand {
     }
     return poly_.fourier(nu[0], nu[1]);
   }
+  bool hasAutocovariance() const override { return true; }
+  void autocovariance(std::size_t count, const double* deltas, double* out) const override {
+    const double mean2 = integral() * integral();
+    if (d_ == 1) {
+      for (std::size_t i = 0; i < count; ++i) out[i] = periodicIntervalOverlap(b_ - a_, deltas[i]) - mean2;
+    } else if (product_) {
+      for (std::size_t i = 0; i < count; ++i)
+        out[i] = periodicIntervalOverlap(lengthX_, deltas[2 * i]) *
+                     periodicIntervalOverlap(lengthY_, deltas[2 * i + 1]) - mean2;
+    } else {
+      for (std::size_t i = 0; i < count; ++i)
+        out[i] = poly_.periodicAutocorrelation(deltas[2 * i], deltas[2 * i + 1]) - mean2;
+    }
+  }
 
  private:
   int d_;
   double a_ = 0, b_ = 0, cx_ = 0, cy_ = 0, w_ = 0, h_ = 0, angle_ = 0, ux_ = 1, uy_ = 0;
   ConvexPolygon poly_;
+  bool product_ = false;              // axis-aligned: the indicator of an interval product
+  double lengthX_ = 0, lengthY_ = 0;  // its side lengths inside the square
 };
 }  // namespace
 

@@ -46,6 +46,30 @@ class Cosine final : public Integrand {
     if (zero()) return dc ? c_ + a_ : 0.0;
     return dc ? c_ : (plus || minus ? a_ / 2 : 0.0);
   }
+  bool energyOnSupport(unsigned axes) const override {
+    unsigned mask = 0;
+    for (std::size_t j = 0; j < k_.size(); ++j)
+      if (k_[j]) mask |= 1u << j;
+    return axes == mask;
+  }
+  bool hasAutocovariance() const override { return true; }
+  // (a^2 / 2) cos(2 pi k . delta), the phase reduced mod 1 term by term as in eval(): no
+  // cancellation against the mean, so tiny ripples on a large c keep their digits.
+  void autocovariance(std::size_t count, const double* deltas, double* out) const override {
+    const std::size_t d = k_.size();
+    for (std::size_t i = 0; i < count; ++i) {
+      if (zero()) {
+        out[i] = 0.0;
+        continue;
+      }
+      double ph = 0;
+      for (std::size_t j = 0; j < d; ++j) {
+        const double p = k_[j] * deltas[i * d + j];
+        ph += p - std::floor(p);
+      }
+      out[i] = 0.5 * a_ * a_ * std::cos(2 * M_PI * ph);
+    }
+  }
 
  private:
   bool zero() const {

@@ -1,14 +1,16 @@
 // disk: a disk indicator on the torus (it wraps across the edges), centre (cx, cy), radius
 // r < 1/2. Closed form f^(nu) = r J1(2 pi r |nu|) / |nu| exp(-2 pi i nu . c), via
-// std::cyl_bessel_j; the radial factor 2 J1(z) / z is evaluated by its series for z < 1e-3, so
+// Boost.Math's cyl_bessel_j; the radial factor 2 J1(z) / z is evaluated by its series for z < 1e-3, so
 // it is smooth at nu -> 0 (f^(0) = pi r^2). 1D (d=1): the interval of half-width r around cx,
 // wrapped: f^ = 2 r sinc(2 pi r nu) exp(-2 pi i nu cx). Keys: cx, cy (0.5), r (0.3), d (2).
+#include <boost/math/special_functions/bessel.hpp>
 #include <cmath>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/torus.h"
 #include "integrands/analytic.h"
+#include "integrands/autocovariance.h"
 
 namespace anisamp {
 
@@ -18,7 +20,11 @@ double besselJ1Ratio(double z) {
     const double z2 = z * z;  // 1 - z^2/8 + z^4/192 - ...: truncation error < 1e-16
     return 1.0 - z2 / 8.0 + z2 * z2 / 192.0;
   }
-  return 2.0 * std::cyl_bessel_j(1.0, z) / z;
+  // Boost's J1 (minimax rational approximations, full double accuracy) is ~8x faster than
+  // libstdc++'s std::cyl_bessel_j, and the variance engine evaluates millions of coefficients.
+  // Double precision throughout: Boost's default policy promotes to long double, 4x slower.
+  static const auto inDouble = boost::math::policies::make_policy(boost::math::policies::promote_double<false>());
+  return 2.0 * boost::math::cyl_bessel_j(1, z, inDouble) / z;
 }
 
 namespace {
@@ -50,6 +56,26 @@ class Disk final : public Integrand {
     if (d_ == 1) return 2.0 * r_ * sincPi(2.0 * r_ * nu[0]) * phase;
     const double k = std::hypot(double(nu[0]), double(nu[1]));
     return M_PI * r_ * r_ * besselJ1Ratio(2.0 * M_PI * r_ * k) * phase;
+  }
+  bool hasAutocovariance() const override { return true; }
+  // Periodized lens areas: with delta reduced to [-1/2, 1/2)^2 and 2r < 1, only the images
+  // m in {-1, 0, 1}^2 come within 2r of the origin.
+  void autocovariance(std::size_t count, const double* deltas, double* out) const override {
+    const double mean2 = integral() * integral();
+    for (std::size_t i = 0; i < count; ++i) {
+      if (d_ == 1) {
+        out[i] = periodicIntervalOverlap(2.0 * r_, deltas[i]) - mean2;
+        continue;
+      }
+      const double dx = torusDelta(deltas[2 * i], 0.0), dy = torusDelta(deltas[2 * i + 1], 0.0);
+      double sum = 0;
+      for (int mx = -1; mx <= 1; ++mx)
+        for (int my = -1; my <= 1; ++my) {
+          const double ex = dx + mx, ey = dy + my, d2 = ex * ex + ey * ey;
+          if (d2 < 4.0 * r_ * r_) sum += diskLensArea(r_, std::sqrt(d2));
+        }
+      out[i] = sum - mean2;
+    }
   }
 
  private:

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/torus.h"
 #include "integrands/analytic.h"
 
 namespace anisamp {
@@ -86,6 +87,43 @@ class Gauss final : public Integrand {
     if (d_ == 1) return integral() * std::exp(-2 * M_PI * M_PI * sx_ * sx_ * nu[0] * nu[0]) * phase;
     const double q = s00_ * nu[0] * nu[0] + 2 * s01_ * nu[0] * nu[1] + s11_ * nu[1] * nu[1];
     return integral() * std::exp(-2 * M_PI * M_PI * q) * phase;
+  }
+  bool hasAutocovariance() const override { return true; }
+  // The autocorrelation of a periodized Gaussian is the periodized Gaussian of twice the
+  // covariance: int phi(z) phi(z + a) dz = pi sqrt(det S) exp(-a^T S^-1 a / 4) (1D: sqrt(pi)
+  // sigma exp(-a^2 / (4 sigma^2))), summed over the images of delta reduced to [-1/2, 1/2).
+  void autocovariance(std::size_t count, const double* deltas, double* out) const override {
+    const double mean2 = integral() * integral();
+    // Images beyond |delta + m| > 12.7 sigma_max + 1/2 add below 1e-17 of the peak.
+    const int images = int(std::ceil(12.7 * std::max(sx_, sy_) + 0.5));
+    for (std::size_t i = 0; i < count; ++i) {
+      const double dx0 = torusDelta(deltas[i * d_], 0.0);
+      double sum = 0;
+      if (d_ == 1) {
+        for (int m = -images; m <= images; ++m) {
+          const double dx = dx0 + m;
+          sum += std::exp(-0.25 * dx * dx / (sx_ * sx_));
+        }
+        out[i] = std::sqrt(M_PI) * sx_ * sum - mean2;
+        continue;
+      }
+      const double dy0 = torusDelta(deltas[2 * i + 1], 0.0);
+      if (s01_ == 0) {  // axis-aligned: the image sum factors into two 1D sums
+        double sumX = 0, sumY = 0;
+        for (int m = -images; m <= images; ++m) {
+          sumX += std::exp(-0.25 * i00_ * (dx0 + m) * (dx0 + m));
+          sumY += std::exp(-0.25 * i11_ * (dy0 + m) * (dy0 + m));
+        }
+        out[i] = M_PI * sx_ * sy_ * sumX * sumY - mean2;
+        continue;
+      }
+      for (int m = -images; m <= images; ++m)
+        for (int n = -images; n <= images; ++n) {
+          const double dx = dx0 + m, dy = dy0 + n;
+          sum += std::exp(-0.25 * (i00_ * dx * dx + 2 * i01_ * dx * dy + i11_ * dy * dy));
+        }
+      out[i] = M_PI * sx_ * sy_ * sum - mean2;
+    }
   }
 
  private:

@@ -20,6 +20,10 @@ double sincPi(double w) {
   return std::sin(M_PI * r) / (M_PI * w);
 }
 
+void Integrand::autocovariance(std::size_t, const double*, double*) const {
+  throw std::logic_error("integrand " + describe() + " has no closed-form autocovariance");
+}
+
 Complex unitIntervalTransform(double w) {
   const double s = sincPi(w);
   if (s == 0.0) return 0.0;

@@ -46,6 +46,22 @@ class Integrand {
   // Sum of |f^(nu)|^2 over nu != 0 = int f^2 - (int f)^2 by Parseval. Integrands override it
   // where that difference would cancel (a tiny ripple on a large mean).
   virtual double spectralEnergy() const { return integralOfSquare() - integral() * integral(); }
+
+  // Where the spectral energy lies, for the variance engine's frequency sets
+  // (variance/frequency_set.h). `axes` is a bit mask over the d axes; the answer is false only
+  // when P_f(nu) = |f^(nu)|^2 is exactly 0 at every frequency whose non-zero components are
+  // exactly those axes (an axis-aligned step has energy on one axis only). The default, true
+  // everywhere, is always correct, only slower.
+  virtual bool energyOnSupport(unsigned axes) const { return true; }
+
+  // The periodic autocovariance  C_f(delta) = int f(x) f(x + delta) dx - (int f)^2  (delta
+  // taken mod 1 per axis), for the pair-sum variance identity (variance/pair_variance.h):
+  //   Var = (1/N^2) sum_j sum_k C_f(x_j - x_k)  for a Cranley-Patterson-rotated set.
+  // C_f(0) = spectralEnergy() and C_f(delta) = sum_{nu != 0} P_f(nu) cos(2 pi nu . delta).
+  // hasAutocovariance() says whether autocovariance() is a closed form; the batch call fills
+  // out[i] = C_f(deltas[i*d .. i*d + d)) and throws InternalError where there is none.
+  virtual bool hasAutocovariance() const { return false; }
+  virtual void autocovariance(std::size_t count, const double* deltas, double* out) const;
 };
 
 struct IntegrandEntry {

@@ -8,6 +8,7 @@
 // on the nu_u = 0 axis. int f = int g and int f^2 = int g^2 because the shear preserves measure.
 // Keys: tex (step), tex.KEY (texture keys), s (0.5), t (= s), d (2 or 4).
 #include <cmath>
+#include <vector>
 #include <sstream>
 
 #include "core/error.h"
@@ -49,6 +50,61 @@ class Lightfield final : public Integrand {
     const Complex e = unitIntervalTransform(nu[2] - s_ * nu[0]) *
                       unitIntervalTransform(nu[3] - t_ * nu[1]);
     return e == 0.0 ? Complex(0.0) : tex_->coefficient(nu) * e;
+  }
+  // P_f = |g^(nu_x)|^2 |E(nu_u - s nu_x)|^2 (and the same in y, v): zero unless the texture has
+  // energy on the image axes; nu_u may be non-zero only with nu_x (E(nu_u) = 0 at non-zero
+  // integers); s = 0 forces nu_u = 0, a non-zero integer s forces nu_u != 0 with nu_x.
+  bool energyOnSupport(unsigned axes) const override {
+    const int half = d_ / 2;
+    unsigned texMask = 0;
+    for (int j = 0; j < half; ++j) {
+      const bool image = axes >> j & 1u, lens = axes >> (j + half) & 1u;
+      const double slope = j == 0 ? s_ : t_;
+      if (lens && !image) return false;
+      if (image && slope == 0 && lens) return false;
+      if (image && slope != 0 && slope == std::round(slope) && !lens) return false;
+      if (image) texMask |= 1u << j;
+    }
+    return texMask != 0 && tex_->energyOnSupport(texMask);
+  }
+  bool hasAutocovariance() const override { return tex_->hasAutocovariance(); }
+  // The lens coordinate wraps on the torus, and with it the texture argument jumps by s: for
+  // r = delta_u mod 1, a fraction 1 - r of the lens sees x + s u shifted by s r and a fraction r
+  // by s (r - 1), so
+  //   c_f(delta) = (1 - r) c_g(delta_x + s r) + r c_g(delta_x + s (r - 1)),
+  // and in 4D the product of those weights over (u, v) with the four combinations. (The Fourier
+  // side says the same: |E(nu_u - s nu_x)|^2 is the transform of the triangle 1 - |r|.)
+  void autocovariance(std::size_t count, const double* deltas, double* out) const override {
+    const int half = d_ / 2;
+    const int combos = half == 1 ? 2 : 4;
+    std::vector<double> texDeltas(count * combos * half), weights(count * combos), values(count * combos);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* dl = deltas + i * d_;
+      double r[2] = {0, 0}, w[2][2];
+      for (int j = 0; j < half; ++j) {
+        r[j] = dl[half + j] - std::floor(dl[half + j]);
+        if (r[j] >= 1.0) r[j] = 0.0;
+        w[j][0] = 1.0 - r[j];
+        w[j][1] = r[j];
+      }
+      for (int c = 0; c < combos; ++c) {
+        const int wu = c & 1, wv = c >> 1;
+        double* td = &texDeltas[(i * combos + c) * half];
+        td[0] = dl[0] + s_ * (r[0] - wu);
+        double weight = w[0][wu];
+        if (half == 2) {
+          td[1] = dl[1] + t_ * (r[1] - wv);
+          weight *= w[1][wv];
+        }
+        weights[i * combos + c] = weight;
+      }
+    }
+    tex_->autocovariance(count * combos, texDeltas.data(), values.data());
+    for (std::size_t i = 0; i < count; ++i) {
+      double sum = 0;
+      for (int c = 0; c < combos; ++c) sum += weights[i * combos + c] * values[i * combos + c];
+      out[i] = sum;
+    }
   }
 
  private:

@@ -19,6 +19,13 @@ struct ConvexPolygon {
   ConvexPolygon clip(double a, double b, double c) const;
   double area() const;
   std::complex<double> fourier(int nu0, int nu1) const;
+  // Area of the intersection with this polygon translated by (tx, ty) (clipped by each edge of
+  // the translated copy).
+  double overlapWithTranslate(double tx, double ty) const;
+  // The periodic autocorrelation of the indicator of a polygon inside the unit square:
+  // sum over integer m of area(P and P + delta + m). With delta reduced to [0,1)^2 only
+  // m in {-1, 0}^2 can meet P, so four overlaps.
+  double periodicAutocorrelation(double dx, double dy) const;
 };
 
 }  // namespace anisamp

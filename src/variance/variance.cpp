@@ -2,17 +2,24 @@
 
 #include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <chrono>
 #include <cmath>
+#include <map>
+#include <sstream>
 #include <exception>
 #include <memory>
 #include <mutex>
 
+#include "core/compensated_sum.h"
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/torus.h"
 #include "integrands/numeric_coefficients.h"
 #include "samplers/randomization.h"
+#include "spectra/direct.h"
 
 namespace anisamp {
 
@@ -33,48 +40,137 @@ VarianceRandomization parseVarianceRandomization(const std::string& s) {
 }
 
 double compensatedSum(const std::vector<double>& v) {
-  double sum = 0, c = 0;
-  for (double x : v) {
-    const double t = sum + x;
-    c += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
-    sum = t;
-  }
-  return sum + c;
+  CompensatedSum sum;
+  for (double x : v) sum.add(x);
+  return sum.value();
 }
 
-int chooseVarianceRadius(std::size_t n, int d, const SpectralVarianceOptions& o) {
-  if (o.radius > 0) return o.radius;
-  const int cap = d <= 2 ? o.maxRadius2D : o.maxRadius4D;
-  const int k = int(std::ceil(8.0 * std::pow(double(n), 1.0 / d)));
-  return std::min(cap, std::max(d <= 2 ? 32 : 8, k));
+FrequencyRadii frequencyRadiusCaps(int d, const SpectralVarianceOptions& o) {
+  FrequencyRadii c = o.caps;
+  if (c.axis <= 0) c.axis = 1 << 21;
+  if (c.plane <= 0) c.plane = d <= 2 ? 1024 : 512;
+  if (c.generic <= 0) c.generic = d <= 3 ? 64 : d == 4 ? 20 : d == 5 ? 8 : 4;
+  return c;
+}
+
+FrequencyRadii initialFrequencyRadii(std::size_t n, int d, const SpectralVarianceOptions& o) {
+  if (o.radius > 0) return {o.radius, o.radius, o.radius};
+  const FrequencyRadii cap = frequencyRadiusCaps(d, o);
+  const double N = double(std::max<std::size_t>(n, 1));
+  auto pick = [](double r, int lo, int hi) { return std::min(hi, std::max(lo, int(std::ceil(r)))); };
+  return {pick(8.0 * N, 64, cap.axis), pick(8.0 * std::sqrt(N), 32, cap.plane),
+          pick(4.0 * std::pow(N, 1.0 / std::max(d, 1)), 8, cap.generic)};
 }
 
 namespace {
 
-// Visits the K-grid: m (first axis fastest), nu, |nu|.
-template <typename F>
-void forEachGridFrequency(int d, int radius, F&& f) {
-  const int side = 2 * radius + 1;
-  std::size_t total = 1;
-  for (int j = 0; j < d; ++j) total *= std::size_t(side);
-#pragma omp parallel for schedule(static)
-  for (std::size_t m = 0; m < total; ++m) {
-    int nu[8];
-    const double r2 = gridFrequency(m, d, radius, nu);
-    f(m, nu, std::sqrt(r2));
+// Whether the integrand may have energy on the component.
+bool active(const Integrand& f, const FrequencyComponent& c, int d) {
+  if (c.kind == FrequencyComponent::Kind::Subspace) return f.energyOnSupport(c.mask);
+  for (unsigned mask = 1; mask < (1u << d); ++mask)
+    if (__builtin_popcount(mask) >= 3 && f.energyOnSupport(mask)) return true;
+  return false;
+}
+
+// Grids smaller than this are looped over by one thread: a parallel region costs more.
+constexpr std::size_t kParallelGrid = std::size_t(1) << 16;
+
+// Which radius of FrequencyRadii a component uses: 0 axis, 1 plane, 2 generic (slabs grow with
+// the planes' radius but are the generic part's extension: 2).
+int radiusKind(const FrequencyComponent& c) {
+  if (c.kind != FrequencyComponent::Kind::Subspace) return 2;
+  return c.axes.size() == 1 ? 0 : 1;
+}
+
+
+// Fourier sums on a slab (one long axis, short others): for every combination of the short
+// frequencies, one 1D type-1 transform along the long axis with the short axes' phases as
+// complex weights. (2r+1)^(k-1) transforms of 2R+1 modes cost far less than one k-D transform
+// of the upsampled (2R+1)(2r+1)^(k-1) grid. The combinations are spread over threads, each
+// with its own 1D plan (each combination's result does not depend on the thread).
+void slabFourierSums(const double* coords, std::size_t n, const FrequencyComponent& comp,
+                     const NufftOptions& nufft, Complex* out) {
+  const int k = int(comp.axes.size());
+  const int g = comp.longAxis;
+  std::vector<double> longCoords(n);
+  for (std::size_t p = 0; p < n; ++p) longCoords[p] = coords[p * k + g];
+  // Per short axis: exp(-2 pi i a x_p) for a = -r..r, the phase reduced mod 1 exactly.
+  std::vector<int> shortAxes;
+  for (int a = 0; a < k; ++a)
+    if (a != g) shortAxes.push_back(a);
+  std::vector<std::vector<Complex>> phase(shortAxes.size());
+  for (std::size_t s = 0; s < shortAxes.size(); ++s) {
+    const int r = comp.radius[shortAxes[s]], side = 2 * r + 1;
+    phase[s].assign(n * side, 0.0);
+    for (std::size_t p = 0; p < n; ++p) {
+      const double x = coords[p * k + shortAxes[s]];
+      Complex* row = &phase[s][p * side];
+      row[r] = 1.0;
+      for (int a = 1; a <= r; ++a) {
+        const double arg = double(a) * x;
+        const Complex e = std::polar(1.0, -2.0 * M_PI * (arg - std::floor(arg)));
+        row[r + a] = e;
+        row[r - a] = std::conj(e);
+      }
+    }
   }
+  const int L = 2 * comp.radius[g] + 1;
+  std::vector<std::size_t> stride(k, 1);
+  for (int a = 1; a < k; ++a) stride[a] = stride[a - 1] * std::size_t(2 * comp.radius[a - 1] + 1);
+  std::size_t combos = 1;
+  for (int a : shortAxes) combos *= std::size_t(2 * comp.radius[a] + 1);
+  std::exception_ptr failure;
+#pragma omp parallel
+  {
+    try {
+      NufftPlan plan(1, {L}, nufft);
+      plan.setPoints(longCoords.data(), n);
+      std::vector<Complex> weights(n), line(L);
+      std::vector<int> idx(shortAxes.size());
+#pragma omp for schedule(static)
+      for (std::size_t c = 0; c < combos; ++c) {
+        std::size_t rest = c, base = 0;
+        for (std::size_t s = 0; s < shortAxes.size(); ++s) {
+          const int side = 2 * comp.radius[shortAxes[s]] + 1;
+          idx[s] = int(rest % side);
+          rest /= side;
+          base += std::size_t(idx[s]) * stride[shortAxes[s]];
+        }
+        for (std::size_t p = 0; p < n; ++p) {
+          Complex w = 1.0;
+          for (std::size_t s = 0; s < shortAxes.size(); ++s)
+            w *= phase[s][p * (2 * comp.radius[shortAxes[s]] + 1) + idx[s]];
+          weights[p] = w;
+        }
+        plan.type1(weights.data(), line.data());
+        for (int l = 0; l < L; ++l) out[base + std::size_t(l) * stride[g]] = line[l];
+      }
+    } catch (...) {
+#pragma omp critical
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace
 
 std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
                                                   const std::vector<const Integrand*>& integrands,
-                                                  int radius, const SpectrumOptions& spectrum) {
+                                                  const FrequencyRadii& radii,
+                                                  const SpectrumOptions& spectrum,
+                                                  bool everyComponent) {
   const int d = int(sets.dims());
-  const int side = 2 * radius + 1;
-  std::size_t total = 1;
-  for (int j = 0; j < d; ++j) total *= std::size_t(side);
+  const std::size_t n = sets.points();
+  const std::vector<FrequencyComponent> components = frequencyComponents(d, radii);
+  std::size_t budget = 0;
+  for (const auto& c : components) budget += c.gridSize() * sizeof(double) * (2 + integrands.size());
+  if (budget > spectrum.memoryLimit)
+    throw InputError("variance: the frequency set (" + describe(radii, d) + ") needs " +
+                     std::to_string(budget >> 20) + " MiB, over the limit of " +
+                     std::to_string(spectrum.memoryLimit >> 20) + " MiB");
   std::vector<SpectralInputs> all(integrands.size());
+  std::vector<char> needed(components.size(), 0);
   for (std::size_t i = 0; i < integrands.size(); ++i) {
     const Integrand& f = *integrands[i];
     if (f.dims() != d)
@@ -82,82 +178,147 @@ std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
                        f.describe() + " is " + std::to_string(f.dims()) + "D");
     SpectralInputs& in = all[i];
     in.dims = d;
-    in.radius = radius;
-    in.points = sets.points();
+    in.radii = radii;
+    in.points = n;
     in.sets = sets.sets();
-    in.integrandPower.assign(total, 0.0);
-    forEachGridFrequency(d, radius, [&](std::size_t m, const int* nu, double r) {
-      if (r > 0) in.integrandPower[m] = std::norm(f.coefficient(nu));
-    });
     in.sigma2 = f.spectralEnergy();
-    in.tail = std::max(0.0, in.sigma2 - compensatedSum(in.integrandPower));
-    in.samplingPower.assign(total, 0.0);
-  }
-  const std::size_t n = sets.points();
-  SpectrumMethod method = spectrum.method;
-  if (method == SpectrumMethod::Auto) method = chooseMethod(n, d, total, spectrum.nufft.eps);
-  std::unique_ptr<NufftPlan> plan;
-  if (method == SpectrumMethod::Nufft)
-    plan = std::make_unique<NufftPlan>(d, std::vector<int>(d, side), spectrum.nufft);
-  std::vector<Complex> sums(total);
-  std::vector<double> power(total), term(total);
-  for (std::size_t s = 0; s < sets.sets(); ++s) {
-    if (plan) {
-      plan->setPoints(sets.set(s), n);
-      plan->type1(static_cast<const double*>(nullptr), sums.data());
-    } else {
-      fourierSumsDense(sets.set(s), n, d, radius, method, spectrum.nufft, sums.data());
-    }
-#pragma omp parallel for schedule(static)
-    for (std::size_t m = 0; m < total; ++m) power[m] = std::norm(sums[m]) / double(n);
-    for (SpectralInputs& in : all) {
-      in.method = toString(method);
-#pragma omp parallel for schedule(static)
-      for (std::size_t m = 0; m < total; ++m) {
-        in.samplingPower[m] += power[m] / double(sets.sets());
-        term[m] = in.integrandPower[m] * (power[m] - 1.0);
+    CompensatedSum energy;
+    for (std::size_t c = 0; c < components.size(); ++c) {
+      if (!active(f, components[c], d)) {
+        // No energy here: exact skips it; cones still needs its E[P_S] for the bin means.
+        if (everyComponent) {
+          needed[c] = 1;
+          in.components.push_back({components[c], {}, nullptr});
+        }
+        continue;
       }
-      in.perSetCorrection.push_back(compensatedSum(term));
+      needed[c] = 1;
+      ComponentPower cp{components[c], {}, nullptr};
+      cp.integrandPower.assign(cp.component.gridSize(), 0.0);
+      const FrequencyComponent& comp = cp.component;
+#pragma omp parallel for schedule(static)
+      for (std::size_t m = 0; m < cp.integrandPower.size(); ++m) {
+        int nu[8];
+        if (comp.member(m, d, nu)) cp.integrandPower[m] = std::norm(f.coefficient(nu));
+      }
+      for (double p : cp.integrandPower) energy.add(p);
+      for (double p : cp.integrandPower) in.frequencies += p > 0;
+      in.components.push_back(std::move(cp));
     }
-    if (spectrum.progress) spectrum.progress(double(s + 1) / double(sets.sets()));
+    in.tail = std::max(0.0, in.sigma2 - energy.value());
+    if (in.tail <= 1e-15 * std::abs(in.sigma2)) in.tail = 0.0;
+    in.perSetCorrection.assign(sets.sets(), 0.0);
+  }
+  // E[P_S] per needed component, from the projection of each set onto the component's axes.
+  std::vector<std::shared_ptr<std::vector<double>>> sampling(components.size());
+  std::string methods;
+  std::size_t work = 0, done = 0;
+  for (std::size_t c = 0; c < components.size(); ++c) work += needed[c] ? components[c].gridSize() : 0;
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (!needed[c]) continue;
+    const FrequencyComponent& comp = components[c];
+    const int k = int(comp.axes.size());
+    const std::size_t total = comp.gridSize();
+    const bool slab = comp.kind == FrequencyComponent::Kind::Slab;
+    SpectrumMethod method = spectrum.method;
+    if (slab && method != SpectrumMethod::Direct) method = SpectrumMethod::Nufft;
+    if (method == SpectrumMethod::Auto) method = chooseMethod(n, k, total, spectrum.nufft.eps);
+    if (methods.find(toString(method)) == std::string::npos) methods += (methods.empty() ? "" : "+") + toString(method);
+    std::unique_ptr<NufftPlan> plan;
+    if (method == SpectrumMethod::Nufft && !slab) plan = std::make_unique<NufftPlan>(k, comp.modes(), spectrum.nufft);
+    auto mean = std::make_shared<std::vector<double>>(total, 0.0);
+    std::vector<Complex> sums(total);
+    std::vector<double> coords(n * k), power(total), term(total);
+    for (std::size_t s = 0; s < sets.sets(); ++s) {
+      const double* x = sets.set(s);
+      for (std::size_t p = 0; p < n; ++p)
+        for (int j = 0; j < k; ++j) coords[p * k + j] = x[p * d + comp.axes[j]];
+      if (slab && method == SpectrumMethod::Nufft) {
+        slabFourierSums(coords.data(), n, comp, spectrum.nufft, sums.data());
+      } else if (plan) {
+        plan->setPoints(coords.data(), n);
+        plan->type1(static_cast<const double*>(nullptr), sums.data());
+      } else {
+        directDenseSums(coords.data(), n, k, comp.modes(), sums.data());
+      }
+#pragma omp parallel for schedule(static) if (total > kParallelGrid)
+      for (std::size_t m = 0; m < total; ++m) {
+        power[m] = std::norm(sums[m]) / double(n);
+        (*mean)[m] += power[m] / double(sets.sets());
+      }
+      for (SpectralInputs& in : all)
+        for (const ComponentPower& cp : in.components) {
+          if (!cp.component.sameAs(comp)) continue;
+          if (cp.integrandPower.empty()) continue;
+#pragma omp parallel for schedule(static) if (total > kParallelGrid)
+          for (std::size_t m = 0; m < total; ++m) term[m] = cp.integrandPower[m] * (power[m] - 1.0);
+          in.perSetCorrection[s] += compensatedSum(term);
+        }
+      if (spectrum.progress && work) spectrum.progress((double(done) + double(total) * double(s + 1) / double(sets.sets())) / double(work));
+    }
+    done += total;
+    sampling[c] = mean;
+  }
+  // Attach E[P_S] and measure the deviation on the outer halves of the components.
+  for (SpectralInputs& in : all) {
+    in.method = methods.empty() ? "none" : methods;
+    for (ComponentPower& cp : in.components)
+      for (std::size_t c = 0; c < components.size(); ++c)
+        if (components[c].sameAs(cp.component)) cp.samplingPower = sampling[c];
+    // Visits (P_f, E[P_S] - 1, component) of every outer-half member with energy.
+    auto forEachOuter = [&](auto&& visit) {
+      for (const ComponentPower& cp : in.components) {
+        int nu[8];
+        for (std::size_t m = 0; m < cp.integrandPower.size(); ++m) {
+          const double pf = cp.integrandPower[m];
+          if (pf == 0) continue;
+          cp.component.member(m, d, nu);
+          if (cp.component.outer(nu)) visit(pf, (*cp.samplingPower)[m] - 1.0, cp.component);
+        }
+      }
+    };
+    double w = 0, wd = 0;
+    in.outerScore = {0, 0, 0};
+    forEachOuter([&](double pf, double dev, const FrequencyComponent& c) {
+      w += pf;
+      wd += pf * dev;
+      in.outerScore[radiusKind(c)] += pf * std::abs(dev);
+    });
+    if (w > 0) {
+      in.outerDeviation = wd / w;
+      double var = 0;
+      forEachOuter([&](double pf, double dev, const FrequencyComponent&) {
+        const double e = dev - in.outerDeviation;
+        var += pf * pf * e * e;
+      });
+      in.outerDeviationError = std::sqrt(var) / w;
+    } else {
+      // Nothing of the integrand on the outer halves: no measured deviation, so the bound
+      // falls back to white noise's |E[P_S] - 1| <= 1 for whatever tail there is.
+      in.outerDeviation = in.tail > 0 ? 1.0 : 0.0;
+    }
   }
   return all;
 }
 
 SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
                                      const SpectrumOptions& spectrum) {
-  return std::move(prepareSpectralInputs(sets, std::vector<const Integrand*>{&f}, radius, spectrum)[0]);
+  return std::move(prepareSpectralInputs(sets, std::vector<const Integrand*>{&f},
+                                         FrequencyRadii{radius, radius, radius}, spectrum, true)[0]);
 }
 
-namespace {
-// The deviation |E[P_S] - 1| on the outermost shell K - 1 < |nu| <= K, weighted by P_f: where
-// the integrand has its energy is where the truncated tail matters (for an edge along an axis,
-// the axis), so an anisotropic sampler's slow directions are not averaged away.
-double outerShellDeviation(const SpectralInputs& in) {
-  double weighted = 0, weights = 0, plain = 0;
-  std::size_t count = 0;
-  int nu[8];
-  for (std::size_t m = 0; m < in.samplingPower.size(); ++m) {
-    const double r2 = gridFrequency(m, in.dims, in.radius, nu);
-    const double r = std::sqrt(r2);
-    if (r > in.radius - 1 && r <= in.radius) {
-      const double dev = std::abs(in.samplingPower[m] - 1.0);
-      weighted += in.integrandPower[m] * dev;
-      weights += in.integrandPower[m];
-      plain += dev;
-      ++count;
-    }
-  }
-  if (weights > 0) return weighted / weights;
-  return count ? plain / double(count) : 1.0;
+std::vector<double> exactVariancePerSet(const SpectralInputs& in) {
+  std::vector<double> v;
+  for (double c : in.perSetCorrection) v.push_back((in.sigma2 + c) / double(in.points));
+  return v;
 }
-}  // namespace
 
-SpectralVariance exactVariance(const SpectralInputs& in) {
+SpectralVariance exactVariance(const SpectralInputs& in, double relativeRemainder) {
   SpectralVariance v;
-  v.radius = in.radius;
+  v.radii = in.radii;
+  v.radius = std::max({in.radii.axis, in.dims >= 2 ? in.radii.plane : 0, in.dims >= 3 ? in.radii.generic : 0});
   v.tailEnergy = in.tail;
-  v.frequencies = in.integrandPower.size();
+  v.frequencies = in.frequencies;
   const double M = double(in.perSetCorrection.size());
   const double mean = compensatedSum(in.perSetCorrection) / M;
   double ss = 0;
@@ -165,71 +326,132 @@ SpectralVariance exactVariance(const SpectralInputs& in) {
   const double N = double(in.points);
   v.variance = (in.sigma2 + mean) / N;
   v.standardError = M > 1 ? std::sqrt(ss / (M - 1) / M) / N : 0.0;
-  v.truncationBound = in.tail * outerShellDeviation(in) / N;
+  v.truncationBound = in.tail * (std::abs(in.outerDeviation) + 2.0 * in.outerDeviationError) / N;
+  v.converged = v.truncationBound <= relativeRemainder * std::abs(v.variance);
+  if (!v.converged) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "the remainder bound " << v.truncationBound << " is " << v.truncationBound / std::abs(v.variance)
+       << " of the value (frequency set: " << describe(in.radii, in.dims) << "); use --method pairs for a value without truncation";
+    v.warning = os.str();
+  }
   return v;
+}
+
+std::vector<SpectralInputs> convergedSpectralInputs(const PointSet& sets,
+                                                    const std::vector<const Integrand*>& integrands,
+                                                    const SpectralVarianceOptions& o) {
+  const int d = int(sets.dims());
+  const auto start = std::chrono::steady_clock::now();
+  FrequencyRadii radii = initialFrequencyRadii(sets.points(), d, o);
+  FrequencyRadii cap = frequencyRadiusCaps(d, o);
+  // Numeric coefficient tables end at their radius: nothing beyond it has energy to sum.
+  int reach = 0;
+  for (const Integrand* f : integrands) reach = std::max(reach, f->coefficientRadius());
+  if (o.radius <= 0 && reach > 0) {
+    for (int* r : {&radii.axis, &radii.plane, &radii.generic}) *r = std::min(*r, reach);
+    for (int* r : {&cap.axis, &cap.plane, &cap.generic}) *r = std::min(*r, reach);
+  }
+  SpectrumOptions spectrum = o.spectrum;
+  for (;;) {
+    std::vector<SpectralInputs> inputs = prepareSpectralInputs(sets, integrands, radii, spectrum, o.everyComponent);
+    if (o.radius > 0) return inputs;
+    bool converged = true;
+    // Grow the kinds of component whose outer halves hold a tenth or more of the deviation
+    // that the bound of the unconverged integrands measures.
+    std::array<bool, 3> grow{false, false, false};
+    for (const auto& in : inputs) {
+      if (exactVariance(in, o.relativeRemainder).converged) continue;
+      converged = false;
+      const double top = std::max({in.outerScore[0], in.outerScore[1], in.outerScore[2]});
+      for (int k = 0; k < 3; ++k) grow[k] = grow[k] || top == 0 || in.outerScore[k] >= 0.1 * top;
+    }
+    if (converged) return inputs;
+    FrequencyRadii next = radii;
+    if (grow[0]) next.axis = std::min(cap.axis, 2 * radii.axis);
+    if (grow[1]) next.plane = std::min(cap.plane, 2 * radii.plane);
+    if (grow[2]) next.generic = std::min(cap.generic, 2 * radii.generic);
+    if (d < 2) next.plane = radii.plane;
+    if (d < 3) next.generic = radii.generic;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool grows = next.axis != radii.axis || next.plane != radii.plane || next.generic != radii.generic;
+    // A doubling costs about 2^dims of the pass just made: stop when it would not fit.
+    if (!grows || elapsed * (1 + (1 << std::min(d, 4))) > o.timeBudget) return inputs;
+    radii = next;
+  }
+}
+
+SpectralInputs convergedSpectralInputs(const PointSet& sets, const Integrand& f,
+                                       const SpectralVarianceOptions& o) {
+  return std::move(convergedSpectralInputs(sets, std::vector<const Integrand*>{&f}, o)[0]);
 }
 
 SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shellWidth) {
   if (cones < 1) throw InputError("--cones must be at least 1");
   if (!(shellWidth > 0)) throw InputError("--shell-width must be positive");
   const int d = in.dims;
-  const int shells = int(std::floor(in.radius * std::sqrt(double(d)) / shellWidth + 0.5)) + 1;
   std::size_t coneCount = 1;
   if (d == 2) coneCount = cones;
   else if (d == 3) coneCount = std::size_t(cones) * cones;
   else if (d == 4) coneCount = std::size_t(cones) * cones * cones;
-  const std::size_t bins = coneCount * std::size_t(shells);
-  std::vector<double> sumS(bins, 0.0), sumF(bins, 0.0);
-  std::vector<std::size_t> count(bins, 0);
+  struct Bin {
+    double sumS = 0, sumF = 0;
+    std::size_t count = 0;
+  };
+  // Sparse bins: axis lines reach radius 8 N, where a dense cone x shell table would be huge.
+  std::map<uint64_t, Bin> bins;
   auto sector = [](double angle, double range, int k) {
     int i = int(std::floor(angle / range * k));
     return std::clamp(i, 0, k - 1);
   };
-  for (std::size_t m = 0; m < in.integrandPower.size(); ++m) {
-    int nu[8];
-    const double r2 = gridFrequency(m, d, in.radius, nu);
-    if (r2 == 0) continue;
-    const double r = std::sqrt(r2);
-    std::size_t cone = 0;
-    if (d == 2) {
-      const double width = M_PI / cones;
-      double theta = std::fmod(std::atan2(double(nu[1]), double(nu[0])) + 0.5 * width + 2 * M_PI, M_PI);
-      cone = std::size_t(sector(theta, M_PI, cones));
-    } else if (d == 3) {
-      double x = nu[0], y = nu[1], z = nu[2];
-      if (z < 0 || (z == 0 && (y < 0 || (y == 0 && x < 0)))) { x = -x; y = -y; z = -z; }
-      const double az = std::fmod(std::atan2(y, x) + 2 * M_PI, 2 * M_PI);
-      const double polar = std::acos(std::clamp(z / r, -1.0, 1.0));
-      cone = std::size_t(sector(az, 2 * M_PI, cones)) * cones + sector(polar, M_PI / 2 + 1e-12, cones);
-    } else if (d == 4) {
-      // (x, y, u, v) = dims 0..3: pairs (x, u) = (0, 2) and (y, v) = (1, 3).
-      double a0 = nu[0], a1 = nu[2], b0 = nu[1], b1 = nu[3];
-      if (a1 < 0 || (a1 == 0 && (a0 < 0 || (a0 == 0 && (b1 < 0 || (b1 == 0 && b0 < 0)))))) {
-        a0 = -a0; a1 = -a1; b0 = -b0; b1 = -b1;  // fold nu ~ -nu
+  for (const ComponentPower& cp : in.components) {
+    const std::size_t total = cp.component.gridSize();
+    for (std::size_t m = 0; m < total; ++m) {
+      int nu[8];
+      if (!cp.component.member(m, d, nu)) continue;
+      double r2 = 0;
+      for (int j = 0; j < d; ++j) r2 += double(nu[j]) * nu[j];
+      const double r = std::sqrt(r2);
+      std::size_t cone = 0;
+      if (d == 2) {
+        const double width = M_PI / cones;
+        double theta = std::fmod(std::atan2(double(nu[1]), double(nu[0])) + 0.5 * width + 2 * M_PI, M_PI);
+        cone = std::size_t(sector(theta, M_PI, cones));
+      } else if (d == 3) {
+        double x = nu[0], y = nu[1], z = nu[2];
+        if (z < 0 || (z == 0 && (y < 0 || (y == 0 && x < 0)))) { x = -x; y = -y; z = -z; }
+        const double az = std::fmod(std::atan2(y, x) + 2 * M_PI, 2 * M_PI);
+        const double polar = std::acos(std::clamp(z / r, -1.0, 1.0));
+        cone = std::size_t(sector(az, 2 * M_PI, cones)) * cones + sector(polar, M_PI / 2 + 1e-12, cones);
+      } else if (d == 4) {
+        // (x, y, u, v) = dims 0..3: pairs (x, u) = (0, 2) and (y, v) = (1, 3).
+        double a0 = nu[0], a1 = nu[2], b0 = nu[1], b1 = nu[3];
+        if (a1 < 0 || (a1 == 0 && (a0 < 0 || (a0 == 0 && (b1 < 0 || (b1 == 0 && b0 < 0)))))) {
+          a0 = -a0; a1 = -a1; b0 = -b0; b1 = -b1;  // fold nu ~ -nu
+        }
+        const double alpha = std::fmod(std::atan2(a1, a0) + 2 * M_PI, 2 * M_PI);  // in [0, pi]
+        const double beta = std::fmod(std::atan2(b1, b0) + 2 * M_PI, 2 * M_PI);
+        const double chi = std::atan2(std::hypot(b0, b1), std::hypot(a0, a1));
+        cone = (std::size_t(sector(alpha, M_PI + 1e-12, cones)) * cones + sector(beta, 2 * M_PI, cones)) * cones +
+               sector(chi, M_PI / 2 + 1e-12, cones);
       }
-      const double alpha = std::fmod(std::atan2(a1, a0) + 2 * M_PI, 2 * M_PI);  // in [0, pi]
-      const double beta = std::fmod(std::atan2(b1, b0) + 2 * M_PI, 2 * M_PI);
-      const double chi = std::atan2(std::hypot(b0, b1), std::hypot(a0, a1));
-      cone = (std::size_t(sector(alpha, M_PI + 1e-12, cones)) * cones + sector(beta, 2 * M_PI, cones)) * cones +
-             sector(chi, M_PI / 2 + 1e-12, cones);
+      const uint64_t shell = uint64_t(std::floor(r / shellWidth + 0.5));
+      Bin& b = bins[shell * coneCount + cone];
+      b.sumS += (*cp.samplingPower)[m];
+      b.sumF += cp.integrandPower.empty() ? 0.0 : cp.integrandPower[m];
+      b.count++;
     }
-    const int shell = std::min(shells - 1, int(std::floor(r / shellWidth + 0.5)));
-    const std::size_t b = cone * shells + shell;
-    sumS[b] += in.samplingPower[m];
-    sumF[b] += in.integrandPower[m];
-    count[b]++;
   }
-  std::vector<double> contrib;
-  contrib.reserve(bins);
-  for (std::size_t b = 0; b < bins; ++b)
-    if (count[b]) contrib.push_back(sumS[b] * sumF[b] / double(count[b]));  // count mS mF
+  CompensatedSum total;
+  for (const auto& kv : bins) total.add(kv.second.sumS * kv.second.sumF / double(kv.second.count));
   SpectralVariance v;
-  v.radius = in.radius;
+  v.radii = in.radii;
+  v.radius = std::max({in.radii.axis, d >= 2 ? in.radii.plane : 0, d >= 3 ? in.radii.generic : 0});
   v.tailEnergy = in.tail;
-  v.frequencies = in.integrandPower.size();
+  v.frequencies = in.frequencies;
   v.cones = int(coneCount);
-  v.variance = (compensatedSum(contrib) + in.tail) / double(in.points);
-  v.truncationBound = in.tail * outerShellDeviation(in) / double(in.points);
+  v.variance = (total.value() + in.tail) / double(in.points);
+  v.truncationBound = in.tail * (std::abs(in.outerDeviation) + 2.0 * in.outerDeviationError) / double(in.points);
   return v;
 }
 

@@ -1,25 +1,32 @@
-// Variance of Monte Carlo integration of an integrand by a sampler, three ways
-// (../shared/notes/theory.md, sections 2-3):
+// Variance of Monte Carlo integration of an integrand by a sampler, four ways
+// (docs/theory.md):
 //
 //   exact      Var = (1/N) sum_{nu != 0} P_f(nu) E[P_S(nu)], an identity for Cranley-Patterson
-//              rotated sets. Evaluated as (1/N) [sigma_f^2 + sum_{0<|nu|<=K} P_f (E[P_S] - 1)]
-//              with sigma_f^2 = int f^2 - (int f)^2 exact (Parseval): the truncation at radius K
-//              then only drops P_f (E[P_S] - 1) beyond K, where every sampler tends to white
-//              noise. Reported: the estimated truncation bound tail_f(K) D(K), with
-//              tail_f(K) = sigma_f^2 - sum_{0<|nu|<=K} P_f exact and D(K) the P_f-weighted mean
-//              of |E[P_S] - 1| on the outermost shell (an estimate: it assumes the deviation
-//              does not grow beyond K), and the standard error from the finite number of
-//              realizations behind E[P_S]. Samplers stratified along an axis (N-rooks, mj) keep
-//              E[P_S] < 1 on that axis up to |nu| ~ N, so there K should reach ~N; the weighted
-//              bound shows when it does not.
-//   cones      the anisotropic form of Singh & Jarosz: frequencies binned by (cone, radial
-//              shell); each bin adds count mean(P_S) mean(P_f) / N; beyond K, P_S = 1 as for
-//              exact. One cone is the isotropic formula of Pilleboue et al.; as cones and shells
-//              shrink it tends to exact. Cones: 2D, K sectors of the half circle centred on
-//              c pi / K; 4D, a product grid in Hopf-like angles: the angle of (nu_x, nu_u) (after
-//              folding nu ~ -nu) in K sectors of [0, pi), the angle of (nu_y, nu_v) in K sectors
-//              of [0, 2 pi), and atan(|(nu_y,nu_v)| / |(nu_x,nu_u)|) in K bands of [0, pi/2]: K^3
-//              cones that resolve the XU and YV shears; 3D: azimuth K x polar K; 1D: one.
+//              rotated sets. Evaluated as (1/N) [sigma_f^2 + sum_{nu in S} P_f (E[P_S] - 1)]
+//              with sigma_f^2 = int f^2 - (int f)^2 exact (Parseval), over the frequency set S
+//              of frequency_set.h: axis lines to 8 N, coordinate planes to 8 sqrt(N), the rest
+//              to 4 N^(1/d), each only where the integrand has energy. What is left out is
+//              sum_{nu not in S} P_f (E[P_S] - 1); its bound is the remainder
+//              tail_f(S) (|D| + 2 se(D)), tail_f(S) = sigma_f^2 - sum_S P_f exact, D the
+//              P_f-weighted mean of E[P_S] - 1 over the outer half of every component of S
+//              (|nu|_inf > R/2) and se(D) its standard error over those frequencies: it holds as
+//              long as the deviation does not grow beyond S, which is true of every sampler here
+//              (their spectra tend to white noise; tested against the pair sum). With automatic
+//              radii the set grows (radii doubled up to their caps) until the bound is below
+//              1 % of the value; when a cap or the time budget stops it first, the result says
+//              so (converged = false, warning). Also reported: the standard error from the
+//              finite number of realizations behind E[P_S].
+//   cones      the anisotropic form of Singh & Jarosz over the same frequency set: frequencies
+//              binned by (cone, radial shell); each bin adds count mean(P_S) mean(P_f) / N;
+//              outside S, P_S = 1 as for exact. One cone is the isotropic formula of Pilleboue
+//              et al.; as cones and shells shrink it tends to exact. Cones: 2D, K sectors of
+//              the half circle centred on c pi / K; 4D, a product grid in Hopf-like angles: the
+//              angle of (nu_x, nu_u) (after folding nu ~ -nu) in K sectors of [0, pi), the angle
+//              of (nu_y, nu_v) in K sectors of [0, 2 pi), and atan(|(nu_y,nu_v)| / |(nu_x,nu_u)|)
+//              in K bands of [0, pi/2]: K^3 cones that resolve the XU and YV shears; 3D:
+//              azimuth K x polar K; 1D: one.
+//   pairs      no frequencies at all: Var = (1/N^2) sum_j sum_k C_f(x_j - x_k) with the
+//              integrand's periodic autocovariance (pair_variance.h). No truncation.
 //   empirical  the sample variance of the estimator (1/N) sum f(x_k) over T independent
 //              randomized trials, with a 95% chi-square confidence interval; two-pass with
 //              compensated sums, so variances down to 1e-16 of (int f)^2 are resolved.
@@ -30,7 +37,9 @@
 // against the base set's spectrum), or `none` (no randomization; exact still states the
 // CP-rotated variance and says it does not match).
 #pragma once
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +47,7 @@
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "spectra/spectrum.h"
+#include "variance/frequency_set.h"
 
 namespace anisamp {
 
@@ -47,42 +57,80 @@ VarianceRandomization parseVarianceRandomization(const std::string& s);
 
 struct SpectralVariance {
   double variance = 0;          // the prediction
-  double truncationBound = 0;   // estimated bound on the part beyond radius
+  double truncationBound = 0;   // bound on the part outside the frequency set (the remainder)
   double standardError = 0;     // from the finite number of realizations
-  int radius = 0;               // K
-  double tailEnergy = 0;        // tail_f(K)
-  std::size_t frequencies = 0;  // in the K-grid
+  int radius = 0;               // the largest radius of the frequency set
+  FrequencyRadii radii;         // the frequency set's radii (frequency_set.h)
+  double tailEnergy = 0;        // tail_f(S)
+  std::size_t frequencies = 0;  // members of S with energy
   int cones = 0;                // cones used (cones method)
+  bool converged = true;        // remainder bound <= the requested fraction of the value
+  std::string warning;          // why not, naming the bound, when !converged
 };
 
 struct SpectralVarianceOptions {
-  int radius = 0;  // K; 0 = automatic: max(32, 8 N^(1/d)) limited by maxRadius
-  int maxRadius2D = 1024, maxRadius4D = 20;
-  SpectrumOptions spectrum;  // how E[P_S] is computed
+  // > 0: every component to this one radius, which is the box -K..K in every axis (no growth);
+  // 0: automatic radii (8 N, 8 sqrt(N), 4 N^(1/d)), grown until the remainder bound is below
+  // `relativeRemainder` of the value, within the caps and the time budget.
+  int radius = 0;
+  FrequencyRadii caps{1 << 21, 0, 0};  // 0: 1024 for planes in 2D, 512 beyond; generic by d
+  double relativeRemainder = 0.01;
+  double timeBudget = 120;            // seconds for the growth loop
+  SpectrumOptions spectrum;           // how E[P_S] is computed
+  // Also the components where the integrand has no energy: cones averages P_S over every
+  // frequency of a bin, so it needs them; exact does not.
+  bool everyComponent = false;
 };
 
-// Resolves the automatic radius for n points in d dimensions.
-int chooseVarianceRadius(std::size_t n, int d, const SpectralVarianceOptions& o);
+// The starting radii (fixed ones when o.radius > 0) and the caps for n points in d dimensions.
+FrequencyRadii initialFrequencyRadii(std::size_t n, int d, const SpectralVarianceOptions& o);
+FrequencyRadii frequencyRadiusCaps(int d, const SpectralVarianceOptions& o);
 
-// P_f on the K-grid and the matching E[P_S] of a set of realizations.
+// P_f and E[P_S] on the frequency set, for one integrand.
+struct ComponentPower {
+  FrequencyComponent component;
+  std::vector<double> integrandPower;                 // on the component's grid, 0 off members
+  std::shared_ptr<const std::vector<double>> samplingPower;  // mean over realizations
+};
 struct SpectralInputs {
-  int dims = 0, radius = 0;
+  int dims = 0;
+  FrequencyRadii radii;
   std::size_t points = 0, sets = 0;
-  std::vector<double> integrandPower;   // P_f on the grid (first axis fastest)
-  std::vector<double> samplingPower;    // mean over realizations of P_S on the grid
-  std::vector<double> perSetCorrection; // per realization: sum_{0<|nu|<=K} P_f (P_S - 1)
-  double sigma2 = 0;                    // sigma_f^2 = int f^2 - (int f)^2
-  double tail = 0;                      // tail_f(K) = sigma_f^2 - sum_{0<|nu|<=K} P_f
-  std::string method;                   // spectrum method used for P_S
+  std::vector<ComponentPower> components;  // where the integrand has energy (integrandPower
+                                           // empty: none, kept for cones' bin means)
+  std::vector<double> perSetCorrection;    // per realization: sum_S P_f (P_S - 1)
+  double sigma2 = 0;                       // sigma_f^2 = int f^2 - (int f)^2
+  double tail = 0;                         // tail_f(S) = sigma_f^2 - sum_S P_f
+  double outerDeviation = 0;               // D: P_f-weighted mean of E[P_S] - 1, outer halves
+  double outerDeviationError = 0;          // se(D)
+  // sum over the outer halves of P_f |E[P_S] - 1| per kind of radius (axis, plane, generic):
+  // where growing the frequency set would help most.
+  std::array<double, 3> outerScore{0, 0, 0};
+  std::size_t frequencies = 0;             // members with energy
+  std::string method;                      // spectrum method used for P_S
 };
-SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
-                                     const SpectrumOptions& spectrum);
-// The same for several integrands, sharing one transform per set.
+// One frequency set for all the integrands, sharing one transform per set and component.
 std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
                                                   const std::vector<const Integrand*>& integrands,
-                                                  int radius, const SpectrumOptions& spectrum);
+                                                  const FrequencyRadii& radii,
+                                                  const SpectrumOptions& spectrum,
+                                                  bool everyComponent = false);
+// The fixed box -K..K (every component, as cones needs).
+SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, int radius,
+                                     const SpectrumOptions& spectrum);
+// Automatic or fixed radii as `o` says, grown until every integrand's exact value converges
+// (or a cap or the budget stops it; then exactVariance() warns).
+std::vector<SpectralInputs> convergedSpectralInputs(const PointSet& sets,
+                                                    const std::vector<const Integrand*>& integrands,
+                                                    const SpectralVarianceOptions& o);
+SpectralInputs convergedSpectralInputs(const PointSet& sets, const Integrand& f,
+                                       const SpectralVarianceOptions& o);
 
-SpectralVariance exactVariance(const SpectralInputs& in);
+// The exact value of each realization alone: (sigma_f^2 + perSetCorrection[s]) / N.
+std::vector<double> exactVariancePerSet(const SpectralInputs& in);
+
+// The requested remainder fraction (exactVariance sets converged and warning from it).
+SpectralVariance exactVariance(const SpectralInputs& in, double relativeRemainder = 0.01);
 SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shellWidth = 1.0);
 
 struct EmpiricalVariance {

@@ -1,0 +1,90 @@
+#include "variance/frequency_set.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace anisamp {
+
+std::string describe(const FrequencyRadii& r, int dims) {
+  std::ostringstream os;
+  os << "axes to " << r.axis;
+  if (dims >= 2) os << ", planes to " << r.plane;
+  if (dims >= 3) os << ", the rest to " << r.generic << " and axis slabs to " << r.plane << " x " << r.slab;
+  return os.str();
+}
+
+std::size_t FrequencyComponent::gridSize() const {
+  std::size_t total = 1;
+  for (int r : radius) total *= std::size_t(2 * r + 1);
+  return total;
+}
+
+std::vector<int> FrequencyComponent::modes() const {
+  std::vector<int> m;
+  for (int r : radius) m.push_back(2 * r + 1);
+  return m;
+}
+
+int FrequencyComponent::member(std::size_t m, int dims, int* nu) const {
+  for (int j = 0; j < dims; ++j) nu[j] = 0;
+  int nonZero = 0, norm = 0;
+  for (std::size_t g = 0; g < axes.size(); ++g) {
+    const std::size_t side = std::size_t(2 * radius[g] + 1);
+    const int v = int(m % side) - radius[g];
+    m /= side;
+    nu[axes[g]] = v;
+    if (v != 0) ++nonZero;
+    norm = std::max(norm, std::abs(v));
+  }
+  bool in = false;
+  switch (kind) {
+    case Kind::Subspace: in = nonZero == int(axes.size()); break;
+    case Kind::Generic: in = nonZero >= 3; break;
+    case Kind::Slab: in = nonZero >= 3 && std::abs(nu[axes[longAxis]]) > innerRadius; break;
+  }
+  return in ? norm : 0;
+}
+
+bool FrequencyComponent::outer(const int* nu) const {
+  if (kind == Kind::Slab) {
+    const int v = std::abs(nu[axes[longAxis]]);
+    return 2 * (v - innerRadius) > radius[longAxis] - innerRadius;
+  }
+  int norm = 0;
+  for (int a : axes) norm = std::max(norm, std::abs(nu[a]));
+  return 2 * norm > radius[0];
+}
+
+std::vector<FrequencyComponent> frequencyComponents(int dims, const FrequencyRadii& radii) {
+  if (dims < 1 || dims > 8) throw InputError("variance: " + std::to_string(dims) + "D points (1 to 8 supported)");
+  using Kind = FrequencyComponent::Kind;
+  std::vector<FrequencyComponent> out;
+  for (int a = 0; a < dims; ++a) out.push_back({Kind::Subspace, 1u << a, {a}, {radii.axis}});
+  for (int a = 0; a < dims; ++a)
+    for (int b = a + 1; b < dims; ++b)
+      out.push_back({Kind::Subspace, (1u << a) | (1u << b), {a, b}, {radii.plane, radii.plane}});
+  if (dims >= 3) {
+    FrequencyComponent g{Kind::Generic, (1u << dims) - 1, {}, {}};
+    for (int a = 0; a < dims; ++a) {
+      g.axes.push_back(a);
+      g.radius.push_back(radii.generic);
+    }
+    out.push_back(g);
+    const int slab = std::min(radii.slab, radii.generic);
+    if (radii.plane > radii.generic && slab >= 1)
+      for (int j = 0; j < dims; ++j) {
+        FrequencyComponent s = g;
+        s.kind = Kind::Slab;
+        s.longAxis = j;
+        s.innerRadius = radii.generic;
+        for (int a = 0; a < dims; ++a) s.radius[a] = a == j ? radii.plane : slab;
+        out.push_back(s);
+      }
+  }
+  return out;
+}
+
+}  // namespace anisamp
