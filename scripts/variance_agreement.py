@@ -24,6 +24,13 @@ INTEGRANDS_4D = ["lightfield:d=4,tex=disk,tex.r=0.3,s=0.625", "lightfield:d=4,te
                  "lightfield:d=4,tex=box,tex.w=0.2,tex.h=0.3,s=-0.4", "cosine:k=1;2;-3;5"]
 
 
+# At the largest N (pairs there takes N^2/2 evaluations per set) the grid is cut to the samplers
+# a renderer would compare and the integrands that stress them most.
+LARGE_2D = (["random", "jitter", "nrooks", "mj", "sobol:randomize=owen", "padded"],
+            ["step:theta=0,c=0.37", "step:theta=30,c=0.6", "disk:r=0.3", "lightfield:d=2,tex=disk,tex.r=0.3,s=0.625"])
+LARGE_4D = (["xuyv:xu=mj,yv=mj", "sobol:randomize=owen"], ["lightfield:d=4,tex=disk,tex.r=0.3,s=0.625"])
+
+
 def valid_n(sampler, n, d):
     name = sampler.split(":")[0]
     if name == "jitter":
@@ -52,8 +59,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="N up to 4096 only")
     ap.add_argument("-o", default=None)
     a = ap.parse_args()
-    n2 = [256, 1024, 4096] if a.quick else [256, 4096, 16384, 65536]
-    n4 = [256, 1024, 4096] if a.quick else [256, 4096, 16384, 49152]
+    n2 = [256, 1024, 4096] if a.quick else [256, 4096, 65536]
+    n4 = [256, 1024, 4096] if a.quick else [256, 4096, 49152]
     lines = ["Machine: %s, %s; %s; `scripts/variance_agreement.py%s`\n" % (
         platform.processor() or platform.machine(), "%d cores" % os.cpu_count(),
         datetime.date.today().isoformat(), " --quick" if a.quick else ""),
@@ -67,7 +74,11 @@ def main():
                     nn = valid_n(s, n, d)
                     if nn is None:
                         continue
-                    sets = 16 if nn <= 4096 else 4
+                    if n == ns[-1] and not a.quick:
+                        large = LARGE_2D if d == 2 else LARGE_4D
+                        if s not in large[0] or f not in large[1]:
+                            continue
+                    sets = 16 if nn <= 4096 else (4 if d == 2 else 2)
                     ex, te = run(s, f, nn, d, sets, "exact")
                     pr, tp = run(s, f, nn, d, sets, "exact,pairs")
                     e, p = ex["exact"], pr["pairs"]["variance"]

@@ -235,6 +235,22 @@ TEST(ExactVariance, WarnsWhenACapStopsTheFrequencySet) {
   EXPECT_LE(std::abs(ex.variance - pairs), ex.truncationBound) << "pairs " << pairs;
 }
 
+TEST(ExactVariance, ConesOnTheConvergedSetTendToExactAtLargeN) {
+  // N-rooks on an axis-aligned step at N = 4096: the axis line runs to 8 N; one cone (the
+  // isotropic formula) is far off, many cones recover exact (the lines beyond the planes' radius
+  // are bins of +-k alone).
+  auto s = makeSampler("nrooks");
+  auto f = makeIntegrand("step:theta=0,c=0.37");
+  PointSet ps = generatePointSet(*s, 4096, 2, 8, 3);
+  SpectralVarianceOptions o = defaults();
+  o.everyComponent = true;
+  SpectralInputs in = convergedSpectralInputs(ps, *f, o);
+  const double exact = exactVariance(in).variance;
+  EXPECT_GT(conesVariance(in, 1).variance / exact, 10.0);
+  const double kConesTolerance = 0.05;
+  EXPECT_NEAR(conesVariance(in, 1024).variance / exact, 1.0, kConesTolerance);
+}
+
 TEST(FrequencySet, ComponentsPartitionTheBox) {
   // With one radius for every kind the components are exactly the box -K..K^d minus 0.
   for (int d : {1, 2, 3, 4}) {

@@ -146,7 +146,8 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   // The report's time budget: planes to at most 1024 (2D) / 384 (4D), the generic 4D part to 10,
   // grown within those caps; cones need every component.
   SpectralVarianceOptions vo;
-  vo.caps.plane = d <= 2 ? 1024 : 384;
+  vo.caps.axis = d <= 2 ? 0 : 16384;
+  vo.caps.plane = d <= 2 ? 1024 : 256;
   vo.caps.generic = 10;
   vo.timeBudget = 20;
   vo.everyComponent = true;

@@ -74,6 +74,24 @@ struct NufftPlan::Impl {
   std::vector<std::size_t> slabStart;               // S + 1 boundaries into `sorted`
   FftBuffer<double> realGrid;
   FftBuffer<Complex> complexGrid, fftOut;
+  // With NufftOptions::reuseFootprints: every sorted point's kernel weights and grid indices,
+  // computed once by setPoints (count x D x W each), for plans that transform the same points
+  // with many weight vectors.
+  std::vector<double> kerCache;
+  std::vector<int> idxCache;
+
+  void cachedFootprint(std::size_t i, int (*idx)[kMaxKernelWidth], double (*ker)[kMaxKernelWidth]) const {
+    if (kerCache.empty()) {
+      footprint(&sorted[i * D], idx, ker);
+      return;
+    }
+    const std::size_t base = i * std::size_t(D) * W;
+    for (int j = 0; j < D; ++j)
+      for (int t = 0; t < W; ++t) {
+        ker[j][t] = kerCache[base + std::size_t(j) * W + t];
+        idx[j][t] = idxCache[base + std::size_t(j) * W + t];
+      }
+  }
 
   // Kernel weights and wrapped grid indices of one point along each axis.
   void footprint(const double* x, int (*idx)[kMaxKernelWidth],
@@ -94,7 +112,7 @@ struct NufftPlan::Impl {
     int idx[4][kMaxKernelWidth];
     double ker[4][kMaxKernelWidth];
     for (std::size_t i = begin; i < end; ++i) {
-      footprint(&sorted[i * D], idx, ker);
+      cachedFootprint(i, idx, ker);
       const V v = weights ? weights[original[i]] : V(1.0);
       if (D == 1) {
         for (int a = 0; a < W; ++a) grid[idx[0][a]] += v * ker[0][a];
@@ -297,6 +315,23 @@ void NufftPlan::setPoints(const double* points, std::size_t n) {
     const std::size_t pos = offsets[key[k]]++;
     im.original[pos] = uint32_t(k);
     for (int j = 0; j < D; ++j) im.sorted[pos * D + j] = wrapped[k * D + j];
+  }
+  im.kerCache.clear();
+  im.idxCache.clear();
+  if (options_.reuseFootprints) {
+    const std::size_t per = std::size_t(D) * im.W;
+    im.kerCache.resize(n * per);
+    im.idxCache.resize(n * per);
+    int idx[4][kMaxKernelWidth];
+    double ker[4][kMaxKernelWidth];
+    for (std::size_t i = 0; i < n; ++i) {
+      im.footprint(&im.sorted[i * D], idx, ker);
+      for (int j = 0; j < D; ++j)
+        for (int t = 0; t < im.W; ++t) {
+          im.kerCache[i * per + std::size_t(j) * im.W + t] = ker[j][t];
+          im.idxCache[i * per + std::size_t(j) * im.W + t] = idx[j][t];
+        }
+    }
   }
 }
 

@@ -40,6 +40,10 @@ struct NufftOptions {
   double eps = 1e-6;         // requested relative tolerance, 1e-12 .. 1e-2
   double upsampling = 2.0;   // sigma: 2 (default) or 1.25 (smaller grid, wider kernel)
   FftPlanning planning = FftPlanning::Measure;
+  // Keep every point's kernel weights from setPoints (n x dims x w doubles and ints) and reuse
+  // them in each type-1 spread: for many transforms of the same points with different weights
+  // (the variance engine's slabs). Results are bit-identical either way.
+  bool reuseFootprints = false;
 };
 
 // Throws InputError naming the option when eps or upsampling is out of range.

@@ -7,7 +7,6 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <exception>
 #include <memory>
@@ -123,7 +122,9 @@ void slabFourierSums(const double* coords, std::size_t n, const FrequencyCompone
 #pragma omp parallel
   {
     try {
-      NufftPlan plan(1, {L}, nufft);
+      NufftOptions reuse = nufft;
+      reuse.reuseFootprints = true;
+      NufftPlan plan(1, {L}, reuse);
       plan.setPoints(longCoords.data(), n);
       std::vector<Complex> weights(n), line(L);
       std::vector<int> idx(shortAxes.size());
@@ -398,20 +399,59 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
     double sumS = 0, sumF = 0;
     std::size_t count = 0;
   };
-  // Sparse bins: axis lines reach radius 8 N, where a dense cone x shell table would be huge.
-  std::map<uint64_t, Bin> bins;
+  // Dense bins out to the largest radius of the non-axis components; beyond it only axis lines
+  // remain, and there a (cone, shell) bin holds exactly nu and -nu of one axis (width-1 shells;
+  // cones fold nu ~ -nu), so those bins are summed as pairs without a table.
+  int inner = 0;
+  for (const ComponentPower& cp : in.components)
+    if (cp.component.axes.size() > 1)
+      for (int r : cp.component.radius) inner = std::max(inner, r);
+  const double innerShellRadius = inner * std::sqrt(double(d)) + 1.0;
+  const std::size_t shells = std::size_t(std::floor(innerShellRadius / shellWidth + 0.5)) + 2;
+  std::vector<Bin> bins(shells * coneCount);
+  CompensatedSum total;
   auto sector = [](double angle, double range, int k) {
     int i = int(std::floor(angle / range * k));
     return std::clamp(i, 0, k - 1);
   };
+  // Beyond the table: per shell k, the +-k of each axis line (of all lines together when one
+  // cone holds every direction).
+  if (shellWidth == 1.0) {
+    int longest = 0;
+    for (const ComponentPower& cp : in.components)
+      if (cp.component.axes.size() == 1) longest = std::max(longest, cp.component.radius[0]);
+    for (int k = 1; k <= longest; ++k) {
+      if (k + 0.5 <= innerShellRadius) continue;  // in the dense table
+      Bin together;
+      for (const ComponentPower& cp : in.components) {
+        if (cp.component.axes.size() != 1 || k > cp.component.radius[0]) continue;
+        const int R = cp.component.radius[0];
+        const std::size_t plus = std::size_t(R + k), minus = std::size_t(R - k);
+        Bin b;
+        b.sumS = (*cp.samplingPower)[plus] + (*cp.samplingPower)[minus];
+        b.sumF = cp.integrandPower.empty() ? 0.0 : cp.integrandPower[plus] + cp.integrandPower[minus];
+        b.count = 2;
+        if (coneCount == 1) {
+          together.sumS += b.sumS;
+          together.sumF += b.sumF;
+          together.count += b.count;
+        } else {
+          total.add(b.sumS * b.sumF / 2.0);
+        }
+      }
+      if (together.count) total.add(together.sumS * together.sumF / double(together.count));
+    }
+  }
   for (const ComponentPower& cp : in.components) {
-    const std::size_t total = cp.component.gridSize();
-    for (std::size_t m = 0; m < total; ++m) {
+    const std::size_t size = cp.component.gridSize();
+    const bool line = cp.component.axes.size() == 1;
+    for (std::size_t m = 0; m < size; ++m) {
       int nu[8];
       if (!cp.component.member(m, d, nu)) continue;
       double r2 = 0;
       for (int j = 0; j < d; ++j) r2 += double(nu[j]) * nu[j];
       const double r = std::sqrt(r2);
+      if (line && shellWidth == 1.0 && std::abs(r) + 0.5 > innerShellRadius) continue;  // summed as pairs
       std::size_t cone = 0;
       if (d == 2) {
         const double width = M_PI / cones;
@@ -435,15 +475,19 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
         cone = (std::size_t(sector(alpha, M_PI + 1e-12, cones)) * cones + sector(beta, 2 * M_PI, cones)) * cones +
                sector(chi, M_PI / 2 + 1e-12, cones);
       }
-      const uint64_t shell = uint64_t(std::floor(r / shellWidth + 0.5));
+      const std::size_t shell = std::size_t(std::floor(r / shellWidth + 0.5));
+      if (shell >= shells) {  // other shell widths: lines beyond the table, each its own bin
+        total.add((*cp.samplingPower)[m] * (cp.integrandPower.empty() ? 0.0 : cp.integrandPower[m]));
+        continue;
+      }
       Bin& b = bins[shell * coneCount + cone];
       b.sumS += (*cp.samplingPower)[m];
       b.sumF += cp.integrandPower.empty() ? 0.0 : cp.integrandPower[m];
       b.count++;
     }
   }
-  CompensatedSum total;
-  for (const auto& kv : bins) total.add(kv.second.sumS * kv.second.sumF / double(kv.second.count));
+  for (const Bin& b : bins)
+    if (b.count) total.add(b.sumS * b.sumF / double(b.count));
   SpectralVariance v;
   v.radii = in.radii;
   v.radius = std::max({in.radii.axis, d >= 2 ? in.radii.plane : 0, d >= 3 ? in.radii.generic : 0});
