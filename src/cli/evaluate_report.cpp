@@ -149,6 +149,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   vo.caps.axis = d <= 2 ? 0 : 16384;
   vo.caps.plane = d <= 2 ? 1024 : 256;
   vo.caps.generic = 10;
+  vo.caps.slab = 0;  // slabs cost most here and move these values by ~0.01 % (xuyv), 0.3 % (Sobol)
   vo.timeBudget = 20;
   vo.everyComponent = true;
   vo.spectrum = so;

@@ -53,12 +53,12 @@ FrequencyRadii frequencyRadiusCaps(int d, const SpectralVarianceOptions& o) {
 }
 
 FrequencyRadii initialFrequencyRadii(std::size_t n, int d, const SpectralVarianceOptions& o) {
-  if (o.radius > 0) return {o.radius, o.radius, o.radius};
+  if (o.radius > 0) return {o.radius, o.radius, o.radius, 0};
   const FrequencyRadii cap = frequencyRadiusCaps(d, o);
   const double N = double(std::max<std::size_t>(n, 1));
   auto pick = [](double r, int lo, int hi) { return std::min(hi, std::max(lo, int(std::ceil(r)))); };
   return {pick(8.0 * N, 64, cap.axis), pick(8.0 * std::sqrt(N), 32, cap.plane),
-          pick(4.0 * std::pow(N, 1.0 / std::max(d, 1)), 8, cap.generic)};
+          pick(4.0 * std::pow(N, 1.0 / std::max(d, 1)), 8, cap.generic), cap.slab};
 }
 
 namespace {

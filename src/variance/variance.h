@@ -73,7 +73,9 @@ struct SpectralVarianceOptions {
   // 0: automatic radii (8 N, 8 sqrt(N), 4 N^(1/d)), grown until the remainder bound is below
   // `relativeRemainder` of the value, within the caps and the time budget.
   int radius = 0;
-  FrequencyRadii caps{1 << 21, 0, 0};  // 0: 1024 for planes in 2D, 512 beyond; generic by d
+  // 0: 2^21 for axes, 1024 for planes in 2D and 512 beyond, generic by d; slab: the slabs'
+  // short radius (0: no slabs).
+  FrequencyRadii caps{1 << 21, 0, 0, 2};
   double relativeRemainder = 0.01;
   double timeBudget = 120;            // seconds for the growth loop
   SpectrumOptions spectrum;           // how E[P_S] is computed
