@@ -26,8 +26,8 @@ INTEGRANDS_4D = ["lightfield:d=4,tex=disk,tex.r=0.3,s=0.625", "lightfield:d=4,te
 
 # At the largest N (pairs there takes N^2/2 evaluations per set) the grid is cut to the samplers
 # a renderer would compare and the integrands that stress them most.
-LARGE_2D = (["random", "jitter", "nrooks", "mj", "sobol:randomize=owen", "padded"],
-            ["step:theta=0,c=0.37", "step:theta=30,c=0.6", "disk:r=0.3", "lightfield:d=2,tex=disk,tex.r=0.3,s=0.625"])
+LARGE_2D = (["jitter", "nrooks", "sobol:randomize=owen"],
+            ["step:theta=0,c=0.37", "disk:r=0.3", "lightfield:d=2,tex=disk,tex.r=0.3,s=0.625"])
 LARGE_4D = (["xuyv:xu=mj,yv=mj", "sobol:randomize=owen"], ["lightfield:d=4,tex=disk,tex.r=0.3,s=0.625"])
 
 
@@ -60,7 +60,7 @@ def main():
     ap.add_argument("-o", default=None)
     a = ap.parse_args()
     n2 = [256, 1024, 4096] if a.quick else [256, 4096, 65536]
-    n4 = [256, 1024, 4096] if a.quick else [256, 4096, 49152]
+    n4 = [256, 1024, 4096] if a.quick else [256, 4096, 16384]
     lines = ["Machine: %s, %s; %s; `scripts/variance_agreement.py%s`\n" % (
         platform.processor() or platform.machine(), "%d cores" % os.cpu_count(),
         datetime.date.today().isoformat(), " --quick" if a.quick else ""),
@@ -78,7 +78,7 @@ def main():
                         large = LARGE_2D if d == 2 else LARGE_4D
                         if s not in large[0] or f not in large[1]:
                             continue
-                    sets = 16 if nn <= 4096 else (4 if d == 2 else 2)
+                    sets = 16 if nn <= 4096 else 2
                     ex, te = run(s, f, nn, d, sets, "exact")
                     pr, tp = run(s, f, nn, d, sets, "exact,pairs")
                     e, p = ex["exact"], pr["pairs"]["variance"]

@@ -251,6 +251,30 @@ TEST(ExactVariance, ConesOnTheConvergedSetTendToExactAtLargeN) {
   EXPECT_NEAR(conesVariance(in, 1024).variance / exact, 1.0, kConesTolerance);
 }
 
+TEST(ExactVariance, LightfieldPulledBackThroughAShearIsALightfieldAgain) {
+  // h(a, b) = f((a - sigma b) mod 1, b) pointwise, and closed form (so base-cp reaches radius N).
+  for (int d : {2, 4}) {
+    auto f = makeIntegrand(d == 2 ? "lightfield:d=2,tex=step,tex.c=0.8,s=0.5"
+                                  : "lightfield:d=4,tex=disk,tex.r=0.3,s=0.625,t=-0.4");
+    auto h = pullBackThroughShear(*f, 0.3, 0.7);
+    EXPECT_TRUE(h->closedForm());
+    EXPECT_TRUE(h->hasAutocovariance());
+    for (int i = 0; i < 200; ++i) {
+      double a[4], x[4];
+      for (int j = 0; j < d; ++j) a[j] = std::fmod(0.1234 + 0.6180339887 * (i * d + j), 1.0);
+      for (int j = 0; j < d; ++j) x[j] = a[j];
+      if (d == 2) {
+        x[0] = a[0] - 0.3 * a[1];
+      } else {
+        x[0] = a[0] - 0.3 * a[2];
+        x[1] = a[1] - 0.7 * a[3];
+      }
+      for (int j = 0; j < d; ++j) x[j] -= std::floor(x[j]);
+      EXPECT_EQ(h->eval(a), f->eval(x)) << d << "D point " << i;
+    }
+  }
+}
+
 TEST(FrequencySet, ComponentsPartitionTheBox) {
   // With one radius for every kind the components are exactly the box -K..K^d minus 0.
   for (int d : {1, 2, 3, 4}) {

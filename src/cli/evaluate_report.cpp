@@ -22,11 +22,15 @@ struct Baseline {
 };
 
 std::vector<Baseline> baselinesFor(int d) {
-  if (d == 2) return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}};
+  // What a renderer would pick instead belongs here: Owen-scrambled Sobol' is what pbrt-v4,
+  // Mitsuba 3 and Cycles ship.
+  if (d == 2)
+    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"sobol (owen)", "sobol", "randomize=owen"}};
   return {{"random", "random", ""},
           {"padded (mj pairs)", "padded", "pairs=mj"},
           {"padded (cmj pairs)", "padded", "pairs=cmj"},
-          {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"}};
+          {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"},
+          {"sobol (owen)", "sobol", "randomize=owen"}};
 }
 
 // Wedge slopes of the target's XU projection, if any.
@@ -160,25 +164,25 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
     std::vector<EmpiricalVariance> empirical;
   };
   std::vector<Row> rows;
-  auto evaluateSets = [&](const std::string& label, const PointSet& sets, const Sampler* sampler) {
+  auto evaluateSets = [&](const std::string& label, const PointSet& sets) {
     Row row{label, {}, {}, {}};
     auto inputs = convergedSpectralInputs(sets, ptrs, vo);
     for (std::size_t i = 0; i < ptrs.size(); ++i) {
       row.exact.push_back(exactVariance(inputs[i]));
       row.cones.push_back(conesVariance(inputs[i], 16));
-      row.empirical.push_back(sampler ? empiricalVariance(*sampler, sets.points(), d, *ptrs[i], o.trials, o.seed,
-                                                          VarianceRandomization::CranleyPatterson)
-                                      : empiricalVarianceOfSets(sets, *ptrs[i], o.trials, o.seed,
-                                                                VarianceRandomization::CranleyPatterson));
+      // Trials over the very sets behind exact: the two columns then estimate the same number and
+      // check each other; exact's std. error says how far other realizations would move it.
+      row.empirical.push_back(empiricalVarianceOfSets(sets, *ptrs[i], o.trials, o.seed,
+                                                      VarianceRandomization::CranleyPatterson));
     }
     rows.push_back(std::move(row));
   };
-  evaluateSets(o.label, points, nullptr);
+  evaluateSets(o.label, points);
   const auto baselines = baselinesFor(d);
   for (std::size_t b = 0; b < baselines.size(); ++b) {
     auto sampler = makeSampler(baselines[b].name, ParamSet::parse(baselines[b].params, baselines[b].name));
     PointSet sets = generatePointSet(*sampler, points.points(), d, o.baselineSets, deriveSeed(o.seed, b));
-    evaluateSets(baselines[b].label, sets, sampler.get());
+    evaluateSets(baselines[b].label, sets);
     bar.update(0.3 + 0.7 * double(b + 1) / double(baselines.size()));
   }
   bar.finish();
@@ -186,7 +190,8 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
      << "Predicted by the exact identity (frequency set from " << describe(radii0, d) << ", grown while the remainder "
      << "bound exceeds 1% of the value; CP-rotated sets; " << o.label << ": its " << points.sets()
      << " sets, baselines: " << o.baselineSets << " realizations each) and by the anisotropic cone formula (16 cones), "
-     << "and measured over " << o.trials << " CP-rotated trials (95% interval). The remainder column bounds what the "
+     << "and measured over " << o.trials << " CP-rotated trials of the same sets (95% interval), so that exact and empirical "
+     << "check each other; exact's standard error, over the realizations, says how far other realizations would move it. The remainder column bounds what the "
      << "frequency set leaves out; where it is above 1% of the value (marked *) the empirical column is the one to trust.\n\n";
   nlohmann::json vj = nlohmann::json::array();
   for (std::size_t i = 0; i < specs.size(); ++i) {

@@ -61,6 +61,11 @@ class Integrand {
   // hasAutocovariance() says whether autocovariance() is a closed form; the batch call fills
   // out[i] = C_f(deltas[i*d .. i*d + d)) and throws InternalError where there is none.
   virtual bool hasAutocovariance() const { return false; }
+  // For randomize-before-warp (variance.h): the integrand h(a, b) = f((a - s b) mod 1, b) (4D:
+  // per (x, u) and (y, v) pair with s, t) in closed form when the family is closed under the
+  // shear (a lightfield of slope s0 becomes one of slope s0 - s, exactly, on the torus), else
+  // null and the caller falls back to a numeric table.
+  virtual std::unique_ptr<Integrand> pulledBackThroughShear(double s, double t) const { return nullptr; }
   virtual void autocovariance(std::size_t count, const double* deltas, double* out) const;
 };
 

@@ -20,7 +20,7 @@ namespace anisamp {
 namespace {
 class Lightfield final : public Integrand {
  public:
-  Lightfield(std::unique_ptr<Integrand> tex, double s, double t)
+  Lightfield(std::shared_ptr<const Integrand> tex, double s, double t)
       : tex_(std::move(tex)), s_(s), t_(t), d_(2 * tex_->dims()) {}
   std::string describe() const override {
     std::ostringstream os;
@@ -68,6 +68,10 @@ class Lightfield final : public Integrand {
     return texMask != 0 && tex_->energyOnSupport(texMask);
   }
   bool hasAutocovariance() const override { return tex_->hasAutocovariance(); }
+  // g(((a - s' b) mod 1) + s b) = g(a + (s - s') b) because g is periodic: a lightfield again.
+  std::unique_ptr<Integrand> pulledBackThroughShear(double s, double t) const override {
+    return std::make_unique<Lightfield>(tex_, s_ - s, t_ - t);
+  }
   // The lens coordinate wraps on the torus, and with it the texture argument jumps by s: for
   // r = delta_u mod 1, a fraction 1 - r of the lens sees x + s u shifted by s r and a fraction r
   // by s (r - 1), so
@@ -108,7 +112,7 @@ class Lightfield final : public Integrand {
   }
 
  private:
-  std::unique_ptr<Integrand> tex_;
+  std::shared_ptr<const Integrand> tex_;  // immutable, shared with pulled-back copies
   double s_, t_;
   int d_;
 };

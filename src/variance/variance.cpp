@@ -630,6 +630,7 @@ class ShearPullBack final : public Integrand {
 std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t) {
   if (f.dims() != 2 && f.dims() != 4)
     throw InputError("base-cp: the shear acts on 2D (x,u) or 4D (x,y,u,v) integrands");
+  if (auto closed = f.pulledBackThroughShear(s, t)) return closed;
   return std::make_unique<ShearPullBack>(f, s, t);
 }
 

@@ -150,8 +150,10 @@ EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand&
                                           std::size_t trials, uint64_t seed,
                                           VarianceRandomization randomization);
 
-// The integrand h = f o shear (x <- x - s u per pair), for randomize-then-warp: coefficients from
-// a numeric table.
+// The integrand h = f o shear (x <- x - s u per pair), for randomize-then-warp: in closed form
+// where the integrand offers one (a lightfield of slope s0 becomes one of slope s0 - s, so the
+// frequency set, the remainder bound and the pair sum all apply), else with coefficients from a
+// numeric table (whose radius then caps the frequency set).
 std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t);
 
 // Least-squares slope of log(variance) against log(N) with its standard error.
