@@ -12,7 +12,7 @@ Usage: scripts/variance_agreement.py [--quick] [-o docs/variance-agreement.md]
 import argparse, datetime, json, os, platform, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-EXE = os.path.join(ROOT, "build", "anisamp")
+EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 
 SAMPLERS_2D = ["random", "jitter", "nrooks", "mj", "cmj", "poisson", "ccvt", "halton:randomize=owen",
                "sobol:randomize=owen", "sobol:randomize=xor", "padded", "sheared:shear=0.5,base=nrooks,randomize=none"]

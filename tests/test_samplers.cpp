@@ -41,6 +41,7 @@ const std::vector<Case> kConformance = {
     {"padded", "", 64, 4, true},         {"padded", "pairs=mj", 60, 6, true},
     {"xuyv", "", 64, 4, true},           {"sheared", "shear=0.5;0.25", 64, 4, true},
     {"sheared", "shear=0.7", 64, 2, true},
+    {"pmj02", "", 100, 2, true},
 };
 
 TEST(SamplerConformance, CountRangeAndDeterminism) {
@@ -174,6 +175,32 @@ TEST(Sobol, FirstTwoDimensionsAreZeroMTwoNetsForEveryMUpTo12) {
       for (std::size_t s = 0; s < 2; ++s)
         EXPECT_TRUE(isZeroMTwoNet(ps, s, m, 0, 1)) << rnd << " m=" << m;
     }
+}
+
+TEST(Pmj02, EveryPowerOfTwoPrefixIsAZeroMTwoNet) {
+  // The defining property (Christensen et al. 2018): each prefix of 2^m points of one sequence
+  // is a (0,m,2)-net, checked exactly for every m up to 12 on one 4096-point sequence.
+  PointSet full = make("pmj02", 4096, 2, 2, 5, "");
+  for (std::size_t s = 0; s < 2; ++s)
+    for (int m = 0; m <= 12; ++m) {
+      PointSet prefix(1, std::size_t(1) << m, 2);
+      for (std::size_t k = 0; k < prefix.points(); ++k)
+        for (int j = 0; j < 2; ++j) prefix.at(0, k, j) = full.at(s, k, j);
+      EXPECT_TRUE(isZeroMTwoNet(prefix, 0, m, 0, 1)) << "set " << s << " prefix 2^" << m;
+    }
+}
+
+TEST(Pmj02, PowersOfFourArePlainJitterAndOtherNAreAPrefix) {
+  PointSet full = make("pmj02", 1024, 2, 1, 9, "");
+  for (long k : {1, 2, 4, 8, 16, 32}) {
+    PointSet prefix(1, std::size_t(k * k), 2);
+    for (std::size_t p = 0; p < prefix.points(); ++p)
+      for (int j = 0; j < 2; ++j) prefix.at(0, p, j) = full.at(0, p, j);
+    EXPECT_TRUE(test::oneInEachCell(prefix, 0, {0, 1}, {k, k})) << k << "x" << k;
+  }
+  PointSet part = make("pmj02", 700, 2, 1, 9, "");
+  for (std::size_t p = 0; p < 700; ++p)
+    for (int j = 0; j < 2; ++j) ASSERT_EQ(part.at(0, p, j), full.at(0, p, j)) << "N = 700 is the prefix";
 }
 
 TEST(Sobol, OwenScrambleIsABijectionPerLevel) {

@@ -22,14 +22,16 @@ struct Baseline {
 };
 
 std::vector<Baseline> baselinesFor(int d) {
-  // What a renderer would pick instead belongs here: Owen-scrambled Sobol' is what pbrt-v4,
-  // Mitsuba 3 and Cycles ship.
+  // What a renderer would pick instead belongs here: Owen-scrambled Sobol' (pbrt-v4, Mitsuba 3,
+  // Cycles) and PMJ02 (RenderMan; pbrt-v4 pads it to 4D with independent pairs).
   if (d == 2)
-    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"sobol (owen)", "sobol", "randomize=owen"}};
+    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"pmj02", "pmj02", ""},
+            {"sobol (owen)", "sobol", "randomize=owen"}};
   return {{"random", "random", ""},
           {"padded (mj pairs)", "padded", "pairs=mj"},
           {"padded (cmj pairs)", "padded", "pairs=cmj"},
           {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"},
+          {"padded (pmj02 pairs)", "padded", "pairs=pmj02"},
           {"sobol (owen)", "sobol", "randomize=owen"}};
 }
 

@@ -16,6 +16,7 @@ std::unique_ptr<Sampler> createJitterSampler(const ParamSet&);
 std::unique_ptr<Sampler> createNRooksSampler(const ParamSet&);
 std::unique_ptr<Sampler> createMultiJitterSampler(const ParamSet&);
 std::unique_ptr<Sampler> createCmjSampler(const ParamSet&);
+std::unique_ptr<Sampler> createPmj02Sampler(const ParamSet&);
 std::unique_ptr<Sampler> createPoissonSampler(const ParamSet&);
 std::unique_ptr<Sampler> createCcvtSampler(const ParamSet&);
 std::unique_ptr<Sampler> createHaltonSampler(const ParamSet&);
