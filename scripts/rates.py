@@ -39,6 +39,14 @@ CASES = [
 ]
 
 
+def cpu_model():
+    """The CPU's model name, for the tables' machine line."""
+    for line in open("/proc/cpuinfo"):
+        if line.startswith("model name"):
+            return line.split(":", 1)[1].strip()
+    return "unknown CPU"
+
+
 def run(case, trials, quick):
     group, sampler, integrand, ns, expected, extra = case
     extra = list(extra)
@@ -85,11 +93,7 @@ def main():
                "--n", c[3], "--trials", str(max(200, args.trials // 4)), "--method", "empirical",
                "--randomize", ",".join(rnds), "--plot", plot, "-q"] + dims
         subprocess.run(cmd, check=True, capture_output=True)
-    cpu = "unknown CPU"
-    for line in open("/proc/cpuinfo"):
-        if line.startswith("model name"):
-            cpu = line.split(":", 1)[1].strip()
-            break
+    cpu = cpu_model()
     with open(args.o + ".tmp", "w") as f:
         f.write("# Convergence rates: expected against measured\n\n")
         f.write("Regenerate with `scripts/rates.py` (after `bash scripts/build.sh`){}. Machine: {}, {} cores, {}.\n\n".format(

@@ -57,11 +57,7 @@ def main():
             "" if e is None else "{:+.3f}".format(e), series["slope"], series["slope_standard_error"],
             ns_done[0], ns_done[-1], within, seconds))
         print(rows[-1], flush=True)
-    cpu = "unknown CPU"
-    for line in open("/proc/cpuinfo"):
-        if line.startswith("model name"):
-            cpu = line.split(":", 1)[1].strip()
-            break
+    cpu = rates.cpu_model()
     with open(a.o + ".tmp", "w") as f:
         f.write("# Convergence rates from the exact identity\n\n")
         f.write("Regenerate with `scripts/rates_exact.py`{} (after `bash scripts/build.sh`). Machine: {}, {} cores, {}.\n\n".format(
