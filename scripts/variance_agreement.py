@@ -7,7 +7,8 @@ For each case it prints exact, pairs, their difference with its standard error o
 exact's remainder bound, whether |exact - pairs| <= bound + 3 se (the bound holds), and the
 wall time of each method (fresh processes, `anisamp variance --json`).
 
-Usage: scripts/variance_agreement.py [--quick] [-o docs/variance-agreement.md]
+Usage: scripts/variance_agreement.py [--quick] [--samplers 'S1;S2'] [-o table.md]
+       (ANISAMP=path/to/anisamp to time another binary; default build/anisamp)
 """
 import argparse, datetime, json, os, platform, subprocess, sys, time
 
@@ -36,8 +37,8 @@ def valid_n(sampler, n, d):
     if name == "jitter":
         m = round(n ** (1.0 / d))
         return m ** d
-    if name == "ccvt" and n > 4096:
-        return None  # point swapping is slow beyond a few thousand points
+    if name == "ccvt" and n > 1024:
+        return None  # point swapping takes about a minute a set at 4096 points
     if name == "poisson" and n > 16384:
         return None
     return n
@@ -58,7 +59,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="N up to 4096 only")
     ap.add_argument("-o", default=None)
+    ap.add_argument("--dims", default=None, help="2, 4 or 2,4 (default)")
+    ap.add_argument("--samplers", default=None,
+                    help="semicolon list: only these samplers (to finish a table in parts)")
     a = ap.parse_args()
+    ap_dims = a.dims.split(",") if a.dims else ["2", "4"]
+    only = set(a.samplers.split(";")) if a.samplers else None
     n2 = [256, 1024, 4096] if a.quick else [256, 4096, 65536]
     n4 = [256, 1024, 4096] if a.quick else [256, 4096, 16384]
     lines = ["Machine: %s, %s; %s; `scripts/variance_agreement.py%s`\n" % (
@@ -68,7 +74,11 @@ def main():
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     fails = 0
     for d, samplers, integrands, ns in ((2, SAMPLERS_2D, INTEGRANDS_2D, n2), (4, SAMPLERS_4D, INTEGRANDS_4D, n4)):
+        if str(d) not in ap_dims:
+            continue
         for s in samplers:
+            if only is not None and s not in only:
+                continue
             for f in integrands:
                 for n in ns:
                     nn = valid_n(s, n, d)

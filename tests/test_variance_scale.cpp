@@ -236,9 +236,10 @@ TEST(ExactVariance, WarnsWhenACapStopsTheFrequencySet) {
 }
 
 TEST(ExactVariance, ConesOnTheConvergedSetTendToExactAtLargeN) {
-  // N-rooks on an axis-aligned step at N = 4096: the axis line runs to 8 N; one cone (the
-  // isotropic formula) is far off, many cones recover exact (the lines beyond the planes' radius
-  // are bins of +-k alone).
+  // N-rooks on an axis-aligned step at N = 4096: the axis line runs to 8 N. One cone (the
+  // isotropic formula) is off by orders of magnitude; the binned form approaches exact as cones
+  // narrow, but a bin at radius r of K cones spans pi r / K frequencies across, mixing the axis
+  // with white neighbours until K ~ N: each fourfold K must cut the error at least twofold.
   auto s = makeSampler("nrooks");
   auto f = makeIntegrand("step:theta=0,c=0.37");
   PointSet ps = generatePointSet(*s, 4096, 2, 8, 3);
@@ -246,9 +247,13 @@ TEST(ExactVariance, ConesOnTheConvergedSetTendToExactAtLargeN) {
   o.everyComponent = true;
   SpectralInputs in = convergedSpectralInputs(ps, *f, o);
   const double exact = exactVariance(in).variance;
-  EXPECT_GT(conesVariance(in, 1).variance / exact, 10.0);
-  const double kConesTolerance = 0.05;
-  EXPECT_NEAR(conesVariance(in, 1024).variance / exact, 1.0, kConesTolerance);
+  EXPECT_GT(conesVariance(in, 1).variance / exact, 100.0);
+  double previous = INFINITY;
+  for (int k : {16, 64, 256, 1024}) {
+    const double err = std::abs(conesVariance(in, k).variance / exact - 1.0);
+    EXPECT_LT(err, previous / 2) << k << " cones";
+    previous = err;
+  }
 }
 
 TEST(ExactVariance, LightfieldPulledBackThroughAShearIsALightfieldAgain) {

@@ -8,10 +8,16 @@
 
 namespace anisamp {
 
+int planeSlabRadius(const FrequencyRadii& r, int dims) {
+  return dims <= 2 ? r.axis : std::min(r.axis, 4 * r.plane);
+}
+
 std::string describe(const FrequencyRadii& r, int dims) {
   std::ostringstream os;
   os << "axes to " << r.axis;
   if (dims >= 2) os << ", planes to " << r.plane;
+  if (dims >= 2 && r.slab >= 1 && planeSlabRadius(r, dims) > r.plane)
+    os << " (plane slabs to " << planeSlabRadius(r, dims) << " x " << r.slab << ")";
   if (dims >= 3) os << ", the rest to " << r.generic << " and axis slabs to " << r.plane << " x " << r.slab;
   return os.str();
 }
@@ -43,7 +49,9 @@ int FrequencyComponent::member(std::size_t m, int dims, int* nu) const {
   switch (kind) {
     case Kind::Subspace: in = nonZero == int(axes.size()); break;
     case Kind::Generic: in = nonZero >= 3; break;
-    case Kind::Slab: in = nonZero >= 3 && std::abs(nu[axes[longAxis]]) > innerRadius; break;
+    case Kind::Slab:
+      in = nonZero >= std::min<int>(3, int(axes.size())) && std::abs(nu[axes[longAxis]]) > innerRadius;
+      break;
   }
   return in ? norm : 0;
 }
@@ -66,6 +74,20 @@ std::vector<FrequencyComponent> frequencyComponents(int dims, const FrequencyRad
   for (int a = 0; a < dims; ++a)
     for (int b = a + 1; b < dims; ++b)
       out.push_back({Kind::Subspace, (1u << a) | (1u << b), {a, b}, {radii.plane, radii.plane}});
+  // Plane slabs: both entries non-zero, one beyond the plane's radius out to the axes' radius,
+  // the other <= slab. A product integrand (an axis-aligned box: P_f ~ 1/(nu_a^2 nu_b^2)) keeps
+  // as much energy there as on its axes, where nets are still far below white noise.
+  const int planeSlabLong = planeSlabRadius(radii, dims);
+  if (dims >= 2 && planeSlabLong > radii.plane && radii.slab >= 1)
+    for (int a = 0; a < dims; ++a)
+      for (int b = a + 1; b < dims; ++b)
+        for (int g = 0; g < 2; ++g) {
+          FrequencyComponent s{Kind::Slab, (1u << a) | (1u << b), {a, b}, {radii.slab, radii.slab}};
+          s.longAxis = g;
+          s.innerRadius = radii.plane;
+          s.radius[g] = planeSlabLong;
+          out.push_back(s);
+        }
   if (dims >= 3) {
     FrequencyComponent g{Kind::Generic, (1u << dims) - 1, {}, {}};
     for (int a = 0; a < dims; ++a) {

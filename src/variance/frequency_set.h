@@ -3,7 +3,10 @@
 //
 // Z^d minus the origin is split into disjoint components:
 //   - for every axis, the axis line (one non-zero entry), to radius `axis`;
-//   - for every pair of axes, the coordinate plane without its axes, to radius `plane`;
+//   - for every pair of axes, the coordinate plane without its axes, to radius `plane`, and its
+//     two plane slabs: both entries non-zero, one beyond `plane` out to `axis` (in 2D; 4 `plane`
+//     beyond, for cost), the other within `slab` (lines next to an axis, where a product
+//     integrand keeps as much energy as on it);
 //   - for d >= 3, the generic box: three or more non-zero entries, |nu|_inf <= `generic`;
 //   - for d >= 3 and every axis j, the slab along j: three or more non-zero entries with
 //     generic < |nu_j| <= `plane` and every other |nu_i| <= `slab` (lines parallel to an axis
@@ -30,6 +33,8 @@ struct FrequencyRadii {
   int slab = 2;                          // the short radius of the slabs (d >= 3)
 };
 std::string describe(const FrequencyRadii& r, int dims);
+// The long radius of the plane slabs.
+int planeSlabRadius(const FrequencyRadii& r, int dims);
 
 struct FrequencyComponent {
   enum class Kind { Subspace, Generic, Slab };
@@ -37,7 +42,8 @@ struct FrequencyComponent {
   unsigned mask = 0;         // Subspace: the non-zero axes (bit j = axis j); else all axes
   std::vector<int> axes;     // grid axes, ascending
   std::vector<int> radius;   // per grid axis
-  int longAxis = -1;         // Slab: the grid axis that is long
+  int longAxis = -1;         // Slab: the grid axis that is long (members: every grid axis
+                             // non-zero for plane slabs, three or more for the d-D ones)
   int innerRadius = 0;       // Slab: members have |nu_long| > innerRadius
   std::size_t gridSize() const;
   std::vector<int> modes() const;  // 2 radius + 1 per grid axis

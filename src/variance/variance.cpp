@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -65,7 +66,7 @@ namespace {
 
 // Whether the integrand may have energy on the component.
 bool active(const Integrand& f, const FrequencyComponent& c, int d) {
-  if (c.kind == FrequencyComponent::Kind::Subspace) return f.energyOnSupport(c.mask);
+  if (c.kind == FrequencyComponent::Kind::Subspace || c.axes.size() == 2) return f.energyOnSupport(c.mask);
   for (unsigned mask = 1; mask < (1u << d); ++mask)
     if (__builtin_popcount(mask) >= 3 && f.energyOnSupport(mask)) return true;
   return false;
@@ -77,6 +78,7 @@ constexpr std::size_t kParallelGrid = std::size_t(1) << 16;
 // Which radius of FrequencyRadii a component uses: 0 axis, 1 plane, 2 generic (slabs grow with
 // the planes' radius but are the generic part's extension: 2).
 int radiusKind(const FrequencyComponent& c) {
+  if (c.kind == FrequencyComponent::Kind::Slab) return c.axes.size() == 2 ? 0 : 2;  // long axis: axis / plane radius
   if (c.kind != FrequencyComponent::Kind::Subspace) return 2;
   return c.axes.size() == 1 ? 0 : 1;
 }
@@ -399,59 +401,33 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
     double sumS = 0, sumF = 0;
     std::size_t count = 0;
   };
-  // Dense bins out to the largest radius of the non-axis components; beyond it only axis lines
-  // remain, and there a (cone, shell) bin holds exactly nu and -nu of one axis (width-1 shells;
-  // cones fold nu ~ -nu), so those bins are summed as pairs without a table.
+  // Dense bins out to the largest radius of the planes and the d-D components; beyond it only
+  // axis lines and plane slabs remain (up to 8 N), few frequencies in a huge (cone, shell) range,
+  // so those bins live in a hash map.
   int inner = 0;
-  for (const ComponentPower& cp : in.components)
-    if (cp.component.axes.size() > 1)
+  for (const ComponentPower& cp : in.components) {
+    const bool lineLike = cp.component.axes.size() == 1 ||
+                          (cp.component.kind == FrequencyComponent::Kind::Slab && cp.component.axes.size() == 2);
+    if (!lineLike)
       for (int r : cp.component.radius) inner = std::max(inner, r);
+  }
   const double innerShellRadius = inner * std::sqrt(double(d)) + 1.0;
   const std::size_t shells = std::size_t(std::floor(innerShellRadius / shellWidth + 0.5)) + 2;
   std::vector<Bin> bins(shells * coneCount);
+  std::unordered_map<uint64_t, Bin> outerBins;
   CompensatedSum total;
   auto sector = [](double angle, double range, int k) {
     int i = int(std::floor(angle / range * k));
     return std::clamp(i, 0, k - 1);
   };
-  // Beyond the table: per shell k, the +-k of each axis line (of all lines together when one
-  // cone holds every direction).
-  if (shellWidth == 1.0) {
-    int longest = 0;
-    for (const ComponentPower& cp : in.components)
-      if (cp.component.axes.size() == 1) longest = std::max(longest, cp.component.radius[0]);
-    for (int k = 1; k <= longest; ++k) {
-      if (k + 0.5 <= innerShellRadius) continue;  // in the dense table
-      Bin together;
-      for (const ComponentPower& cp : in.components) {
-        if (cp.component.axes.size() != 1 || k > cp.component.radius[0]) continue;
-        const int R = cp.component.radius[0];
-        const std::size_t plus = std::size_t(R + k), minus = std::size_t(R - k);
-        Bin b;
-        b.sumS = (*cp.samplingPower)[plus] + (*cp.samplingPower)[minus];
-        b.sumF = cp.integrandPower.empty() ? 0.0 : cp.integrandPower[plus] + cp.integrandPower[minus];
-        b.count = 2;
-        if (coneCount == 1) {
-          together.sumS += b.sumS;
-          together.sumF += b.sumF;
-          together.count += b.count;
-        } else {
-          total.add(b.sumS * b.sumF / 2.0);
-        }
-      }
-      if (together.count) total.add(together.sumS * together.sumF / double(together.count));
-    }
-  }
   for (const ComponentPower& cp : in.components) {
     const std::size_t size = cp.component.gridSize();
-    const bool line = cp.component.axes.size() == 1;
     for (std::size_t m = 0; m < size; ++m) {
       int nu[8];
       if (!cp.component.member(m, d, nu)) continue;
       double r2 = 0;
       for (int j = 0; j < d; ++j) r2 += double(nu[j]) * nu[j];
       const double r = std::sqrt(r2);
-      if (line && shellWidth == 1.0 && std::abs(r) + 0.5 > innerShellRadius) continue;  // summed as pairs
       std::size_t cone = 0;
       if (d == 2) {
         const double width = M_PI / cones;
@@ -476,11 +452,7 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
                sector(chi, M_PI / 2 + 1e-12, cones);
       }
       const std::size_t shell = std::size_t(std::floor(r / shellWidth + 0.5));
-      if (shell >= shells) {  // other shell widths: lines beyond the table, each its own bin
-        total.add((*cp.samplingPower)[m] * (cp.integrandPower.empty() ? 0.0 : cp.integrandPower[m]));
-        continue;
-      }
-      Bin& b = bins[shell * coneCount + cone];
+      Bin& b = shell < shells ? bins[shell * coneCount + cone] : outerBins[uint64_t(shell) * coneCount + cone];
       b.sumS += (*cp.samplingPower)[m];
       b.sumF += cp.integrandPower.empty() ? 0.0 : cp.integrandPower[m];
       b.count++;
@@ -488,6 +460,10 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
   }
   for (const Bin& b : bins)
     if (b.count) total.add(b.sumS * b.sumF / double(b.count));
+  // In key order: the sum must not depend on the hash map's iteration order.
+  std::vector<std::pair<uint64_t, Bin>> outer(outerBins.begin(), outerBins.end());
+  std::sort(outer.begin(), outer.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& kv : outer) total.add(kv.second.sumS * kv.second.sumF / double(kv.second.count));
   SpectralVariance v;
   v.radii = in.radii;
   v.radius = std::max({in.radii.axis, d >= 2 ? in.radii.plane : 0, d >= 3 ? in.radii.generic : 0});
