@@ -60,6 +60,8 @@ def main():
     ap.add_argument("--quick", action="store_true", help="N up to 4096 only")
     ap.add_argument("-o", default=None)
     ap.add_argument("--dims", default=None, help="2, 4 or 2,4 (default)")
+    ap.add_argument("--sets", type=int, default=16, help="realizations per case up to N = 4096 (2 beyond)")
+    ap.add_argument("--no-large", action="store_true", help="skip the largest N")
     ap.add_argument("--samplers", default=None,
                     help="semicolon list: only these samplers (to finish a table in parts)")
     a = ap.parse_args()
@@ -84,11 +86,13 @@ def main():
                     nn = valid_n(s, n, d)
                     if nn is None:
                         continue
+                    if n == ns[-1] and not a.quick and a.no_large:
+                        continue
                     if n == ns[-1] and not a.quick:
                         large = LARGE_2D if d == 2 else LARGE_4D
                         if s not in large[0] or f not in large[1]:
                             continue
-                    sets = 16 if nn <= 4096 else 2
+                    sets = a.sets if nn <= 4096 else 2
                     ex, te = run(s, f, nn, d, sets, "exact")
                     pr, tp = run(s, f, nn, d, sets, "exact,pairs")
                     e, p = ex["exact"], pr["pairs"]["variance"]
