@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Regenerates docs/rates.md: measured convergence rates of the classic samplers against the known
-ones (../shared/notes/theory.md, section 4; Singh & Jarosz 2017). Runs `anisamp converge` for
+ones (docs/rates-notes.md; Singh & Jarosz 2017). Runs `anisamp converge` for
 each case, fits the slope on the asymptotic part (the upper two thirds of the sweep), and writes
 the table with the machine and date, plus one log-log plot per group under docs/img/.
 
@@ -100,8 +100,8 @@ def main():
             " --quick" if args.quick else "", cpu, os.cpu_count(), datetime.date.today().isoformat()))
         f.write("Slope of log(variance) against log(N), least squares on the upper two thirds of the sweep "
                 "(the asymptotic part), variance measured empirically over T independent randomized trials "
-                "(`anisamp converge --method empirical`); +- is the fit's standard error. Expected slopes from "
-                "../shared/notes/theory.md section 4; 'within 0.15' is the issue's acceptance rule.\n\n")
+                "(`anisamp converge --method empirical`); +- is the fit's standard error. Expected slopes: "
+                "derived below (\"Where the expected slopes come from\"); 'within 0.15' is the issue's acceptance rule.\n\n")
         f.write("| sampler | integrand | randomization | expected | measured | N | trials T | within 0.15 |\n")
         f.write("|---|---|---|---|---|---|---|---|\n")
         f.write("\n".join(rows) + "\n\n")
