@@ -81,7 +81,11 @@ class Lightfield final : public Integrand {
   void autocovariance(std::size_t count, const double* deltas, double* out) const override {
     const int half = d_ / 2;
     const int combos = half == 1 ? 2 : 4;
-    std::vector<double> texDeltas(count * combos * half), weights(count * combos), values(count * combos);
+    // Per-thread scratch: the pair sum calls this for every batch of 512 pairs.
+    thread_local std::vector<double> texDeltas, weights, values;
+    texDeltas.resize(count * combos * half);
+    weights.resize(count * combos);
+    values.resize(count * combos);
     for (std::size_t i = 0; i < count; ++i) {
       const double* dl = deltas + i * d_;
       double r[2] = {0, 0}, w[2][2];

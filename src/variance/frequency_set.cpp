@@ -18,7 +18,10 @@ std::string describe(const FrequencyRadii& r, int dims) {
   if (dims >= 2) os << ", planes to " << r.plane;
   if (dims >= 2 && r.slab >= 1 && planeSlabRadius(r, dims) > r.plane)
     os << " (plane slabs to " << planeSlabRadius(r, dims) << " x " << r.slab << ")";
-  if (dims >= 3) os << ", the rest to " << r.generic << " and axis slabs to " << r.plane << " x " << r.slab;
+  if (dims >= 3) {
+    os << ", the rest to " << r.generic;
+    if (r.slab >= 1 && r.plane > r.generic) os << " and axis slabs to " << r.plane << " x " << r.slab;
+  }
   return os.str();
 }
 
