@@ -25,7 +25,15 @@ add_custom_command(OUTPUT ${TABLE_HEADER}
   COMMAND $<TARGET_FILE:anisamp> sample cmj -n 64 -m 3 -s 7 -o ${TABLE_HEADER}
           --header-type float --header-namespace renderer::tables --header-array kCmj64
   DEPENDS anisamp VERBATIM)
-add_executable(header_table_compiles header_table_compiles.cpp ${TABLE_HEADER})
+# ... and a pbrt-style fixed-point table (uint32, x 2^32) of PMJ02, whose decoded points must
+# still form a (0,8,2)-net.
+set(FIXED_TABLE_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/pmj02_fixed_table.h)
+add_custom_command(OUTPUT ${FIXED_TABLE_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND $<TARGET_FILE:anisamp> sample pmj02 -n 256 -m 2 -s 3 -o ${FIXED_TABLE_HEADER}
+          --header-type uint32 --header-namespace renderer::tables --header-array kPmj02
+  DEPENDS anisamp VERBATIM)
+add_executable(header_table_compiles header_table_compiles.cpp ${TABLE_HEADER} ${FIXED_TABLE_HEADER})
 target_include_directories(header_table_compiles PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_test(NAME HeaderTable.CompilesAndHoldsStratifiedPoints COMMAND header_table_compiles)
 

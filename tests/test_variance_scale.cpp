@@ -9,6 +9,7 @@
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "variance/frequency_set.h"
+#include "variance/grid_autocovariance.h"
 #include "variance/pair_variance.h"
 #include "variance/variance.h"
 #include "test_util.h"
@@ -140,11 +141,71 @@ TEST(PairVariance, BitIdenticalOnAnyThreadCount) {
   EXPECT_EQ(one, two);
 }
 
-TEST(PairVariance, IntegrandWithoutAClosedFormIsAnInputError) {
-  auto s = makeSampler("random");
-  PointSet ps = generatePointSet(*s, 16, 2, 1, 1);
+// The grid table (variance/grid_autocovariance.h) against the closed forms it stands in for:
+// the pair sum over the table differs from the closed-form pair sum on the same sets by no more
+// than the table's own resolution estimate, which is itself small.
+void expectGridMatchesClosedForm(const std::string& spec, const std::string& sampler, std::size_t n, int d,
+                                 double estimateAtMost, GridAutocovarianceOptions options = {}) {
+  auto f = makeIntegrand(spec);
+  ASSERT_TRUE(f->hasAutocovariance()) << spec;
+  const GridAutocovariance table(*f, options);
+  auto s = makeSampler(sampler);
+  PointSet ps = generatePointSet(*s, n, d, 2, 5);
+  const double estimate = table.unresolvedEnergy() / double(n);
+  for (std::size_t k = 0; k < ps.sets(); ++k) {
+    const double closed = pairVarianceOfSet(ps.set(k), n, d, *f);
+    const double grid = pairVarianceOfSet(ps.set(k), n, d, table);
+    EXPECT_LE(std::abs(grid - closed), estimate)
+        << spec << " " << sampler << " N=" << n << ": closed form " << closed << ", grid " << grid;
+    EXPECT_LE(estimate, estimateAtMost * closed) << spec << ": estimate " << estimate << " of " << closed;
+  }
+}
+
+TEST(GridAutocovariance, PairSumMatchesTheClosedFormsIn2D) {
+  // Edges parallel to the grid, oblique edges, a curved edge, a lightfield; 25 %: the estimate
+  // is conservative (the actual differences are 10-30x smaller), but must stay well below the value.
+  const double kEstimateAtMost = 0.25;
+  for (const char* spec : {"step:theta=0,c=0.37", "step:theta=30,c=0.6", "disk:r=0.3",
+                           "lightfield:d=2,tex=step,tex.c=0.37,s=0.625"})
+    expectGridMatchesClosedForm(spec, "jitter", 1024, 2, kEstimateAtMost);
+  expectGridMatchesClosedForm("gauss:sigma=0.1", "random", 1024, 2, 1e-3);
+}
+
+TEST(GridAutocovariance, PairSumMatchesTheClosedFormIn4D) {
+  // 32^4 lags (a coarser table than the default 48^4, for the suite's time): a smooth texture
+  // (its lightfield still has the lens's edge at u = 0, 1) and a disk's edge.
+  GridAutocovarianceOptions coarse;
+  coarse.grid = 32;
+  coarse.supersample = 1;
+  expectGridMatchesClosedForm("lightfield:d=4,tex=gauss,tex.sigma=0.15,s=0.625", "random", 256, 4, 0.2, coarse);
+  expectGridMatchesClosedForm("lightfield:d=4,tex=disk,tex.r=0.3,s=0.625", "random", 256, 4, 0.5, coarse);
+}
+
+TEST(GridAutocovariance, AtZeroIsTheEnergyOfASmoothIntegrand) {
+  auto f = makeIntegrand("gauss:sigma=0.1");
+  const GridAutocovariance table(*f, {});
+  const double kRelative = 1e-9;  // the averaging filter divided out exactly; no aliasing to speak of
+  EXPECT_NEAR(table.atZero() / f->spectralEnergy(), 1.0, kRelative);
+}
+
+TEST(PairVariance, IntegrandWithoutAClosedFormGoesThroughTheGridTable) {
+  // The 2D occluder: pairs over the table against exact over its frequency set, same sets.
+  auto s = makeSampler("jitter");
+  PointSet ps = generatePointSet(*s, 1024, 2, 4, 1);
   auto f = makeIntegrand("occluder");
-  EXPECT_THROW(pairVariance(ps, *f), InputError);
+  ASSERT_FALSE(f->hasAutocovariance());
+  const PairVariance pr = pairVariance(ps, *f);
+  EXPECT_NE(pr.autocovariance, "closed form");
+  EXPECT_GT(pr.resolutionError, 0.0);
+  const SpectralInputs in = convergedSpectralInputs(ps, *f, defaults());
+  const SpectralVariance ex = exactVariance(in);
+  const VarianceDifference diff = exactMinusPairs(exactVariancePerSet(in), pr);
+  EXPECT_LE(std::abs(diff.mean), pr.resolutionError + ex.truncationBound + 3 * diff.standardError)
+      << "exact " << ex.variance << ", pairs " << pr.variance;
+  // Beyond 4D there is no table: a clear error.
+  auto r5 = makeSampler("random");
+  PointSet five = generatePointSet(*r5, 8, 5, 1, 1);
+  EXPECT_THROW(pairVariance(five, *makeIntegrand("lightfield:d=2,tex=step,s=0.5")), InputError);
 }
 
 struct Case {

@@ -25,7 +25,9 @@ nlohmann::json toJson(const VarianceReport& r) {
                   {"tail_energy", r.exact.tailEnergy}, {"spectrum_method", r.spectrumMethod}};
   if (r.hasPairs)
     j["pairs"] = {{"variance", r.pairs.variance}, {"standard_error", r.pairs.standardError},
-                  {"pairs_per_set", r.pairs.pairs}};
+                  {"pairs_per_set", r.pairs.pairs}, {"autocovariance", r.pairs.autocovariance},
+                  {"resolution_error", r.pairs.resolutionError},
+                  {"warning", r.pairs.warning}};
   else if (!r.pairsSkipped.empty())
     j["pairs"] = {{"skipped", r.pairsSkipped}};
   if (r.hasDifference)
@@ -51,9 +53,14 @@ void printReport(const VarianceReport& r, std::ostream& os) {
        << r.exact.frequencies << " frequencies, " << r.spectrumMethod << ")\n";
     if (!r.exact.converged) os << "  warning: exact: " << r.exact.warning << "\n";
   }
-  if (r.hasPairs)
+  if (r.hasPairs && r.pairs.autocovariance == "closed form")
     os << "  pairs       " << r.pairs.variance << "  (std. error " << r.pairs.standardError
        << ", pair sum with no truncation, " << r.pairs.pairs << " pairs per set)\n";
+  else if (r.hasPairs)
+    os << "  pairs       " << r.pairs.variance << "  (std. error " << r.pairs.standardError
+       << ", resolution error ~ " << r.pairs.resolutionError << "; pair sum over a " << r.pairs.autocovariance
+       << ", " << r.pairs.pairs << " pairs per set)\n";
+  if (r.hasPairs && !r.pairs.warning.empty()) os << "  warning: pairs: " << r.pairs.warning << "\n";
   else if (!r.pairsSkipped.empty())
     os << "  pairs       n/a (" << r.pairsSkipped << ")\n";
   if (r.hasDifference)

@@ -12,7 +12,8 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--integrand", r.integrand, "integrand spec NAME:KEY=V,... or a .json file");
   cmd.add_option("--method", r.methods,
                  "exact, cones, pairs, empirical or all (comma list allowed; all includes pairs "
-                 "where the integrand has a closed-form autocovariance)")
+                 "where the integrand has a closed-form autocovariance; pairs alone also takes the "
+                 "others, through a grid table of the autocovariance)")
       ->capture_default_str();
   cmd.add_option("--cones", r.cones, "cones K of the anisotropic formula")->capture_default_str();
   cmd.add_option("--shell-width", r.shellWidth, "radial shell width of the cones")->capture_default_str();
@@ -29,6 +30,10 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--remainder", r.remainder, "grow the frequency set until the remainder bound is below this fraction")
       ->capture_default_str();
   cmd.add_option("--time-budget", r.timeBudget, "seconds the frequency set may take to grow")->capture_default_str();
+  cmd.add_option("--pairs-grid", r.pairsGrid,
+                 "lags per axis of the autocovariance table for pairs on integrands without a closed form "
+                 "(0: 2048 in 2D, 48 in 4D)")
+      ->capture_default_str();
   cmd.add_option("--trials", r.trials, "empirical trials T")->capture_default_str();
   cmd.add_option("--randomize", r.randomize,
                  "cp (shift after any warp), base-cp (shift the base before the shear), xor or "
@@ -72,10 +77,13 @@ SpectrumOptions spectrumOptions(const VarianceRequest& r, ProgressBar& bar, doub
 void spectral(VarianceReport& rep, const Methods& m, const PointSet& sets, const Integrand& f,
               const VarianceRequest& r, ProgressBar& bar) {
   if (m.pairs || (m.pairsIfAvailable && f.hasAutocovariance())) {
-    rep.pairs = pairVariance(sets, f);
+    PairVarianceOptions po;
+    po.grid.grid = r.pairsGrid;
+    rep.pairs = pairVariance(sets, f, po);
     rep.hasPairs = true;
   } else if (m.pairsIfAvailable) {
-    rep.pairsSkipped = "no closed-form autocovariance for " + f.describe();
+    rep.pairsSkipped = "no closed-form autocovariance for " + f.describe() +
+                       " (--method pairs uses a grid table of it)";
   }
   if (!m.exact && !m.cones) return;
   SpectralVarianceOptions so;

@@ -25,6 +25,7 @@ struct VarianceRequest {
   std::string randomize = "cp";  // cp, base-cp, xor, owen, none
   std::string spectrumMethod = "auto";
   double eps = 1e-6;
+  int pairsGrid = 0;  // lags per axis of the pair sum's table for integrands without a closed form
 };
 void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r);
 

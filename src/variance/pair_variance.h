@@ -11,13 +11,19 @@
 // fixed order, so the result is bit-identical on any thread count. The diagonal is N C_f(0).
 // With several sets (realizations of a stochastic sampler) the value is their mean and the
 // standard error their spread over sqrt(M).
+//
+// Integrands without a closed-form autocovariance (occluders, scene pixels) go through a grid
+// table of C_f (variance/grid_autocovariance.h): no truncation on the sampling side, the
+// integrand resolved to 1/G, with the resulting error estimate reported (resolutionError).
 #pragma once
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "core/point_set.h"
 #include "integrands/integrand.h"
+#include "variance/grid_autocovariance.h"
 
 namespace anisamp {
 
@@ -26,6 +32,17 @@ struct PairVariance {
   double standardError = 0;  // over the sets (0 for one set)
   std::size_t sets = 0, points = 0, pairs = 0;
   std::vector<double> perSet;  // the value of each set
+  // "closed form" or the grid table's description.
+  std::string autocovariance = "closed form";
+  // For a grid table: unresolvedEnergy / N, the error estimate of every per-set value
+  // (grid_autocovariance.h says when it holds); 0 for a closed form.
+  double resolutionError = 0;
+  // Set when resolutionError is above 1 % of the variance: names the estimate and the remedy.
+  std::string warning;
+};
+
+struct PairVarianceOptions {
+  GridAutocovarianceOptions grid;  // used only when the integrand has no closed form
 };
 
 // exact - pairs over the same sets, with the standard error of the per-set differences: what
@@ -35,11 +52,14 @@ struct VarianceDifference {
 };
 VarianceDifference exactMinusPairs(const std::vector<double>& exactPerSet, const PairVariance& pairs);
 
-// Throws InputError when the integrand has no closed-form autocovariance or its dimension does
-// not match the points.
-PairVariance pairVariance(const PointSet& sets, const Integrand& f,
+// Throws InputError when the dimensions of the points and the integrand differ, or when the
+// integrand has no closed form and is beyond the grid table's 4D.
+PairVariance pairVariance(const PointSet& sets, const Integrand& f, const PairVarianceOptions& options = {},
                           const std::function<void(double)>& progress = {});
-// One set (n x d, row-major): (1/N^2) sum_jk C_f(x_j - x_k).
+// One set (n x d, row-major): (1/N^2) sum_jk C_f(x_j - x_k), closed form only (InputError
+// otherwise).
 double pairVarianceOfSet(const double* points, std::size_t n, int d, const Integrand& f);
+// The same with C_f from a grid table.
+double pairVarianceOfSet(const double* points, std::size_t n, int d, const GridAutocovariance& c);
 
 }  // namespace anisamp

@@ -335,7 +335,7 @@ SpectralVariance exactVariance(const SpectralInputs& in, double relativeRemainde
     std::ostringstream os;
     os.precision(3);
     os << "the remainder bound " << v.truncationBound << " is " << v.truncationBound / std::abs(v.variance)
-       << " of the value (frequency set: " << describe(in.radii, in.dims) << "); use --method pairs for a value without truncation";
+       << " of the value (frequency set: " << describe(in.radii, in.dims) << "); --method pairs gives one without truncation (closed forms exactly, other integrands through a grid table)";
     v.warning = os.str();
   }
   return v;
