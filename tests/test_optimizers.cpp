@@ -311,30 +311,43 @@ TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
 // variance is truncated at K = 12; the comparison adds each side's truncation bound and two
 // standard errors of the baselines' 16-set estimates against the optimized set, so it fails
 // only if the optimized set is worse beyond every stated error.
-TEST(OptimizerAcceptance, DofWedgeBeatsPaddedAndXuyvOnInWedgeLightfields) {
+TEST(OptimizerAcceptance, DofWedgeBeatsOwenSobolAndPmj02OnInWedgeLightfieldsAtSmallN) {
+  // The main job's design at N = 1024: four tables optimized toward dof-wedge from
+  // Owen-scrambled Sobol' (the default 4D start, seeds 1..4) against what renderers ship,
+  // Owen-scrambled Sobol' 4D and PMJ02 padded to 4D (32 realizations each), and xuyv. Variance by
+  // the pair sum (no truncation; the mean over the sets), on defocused disk textures at three
+  // slopes inside the wedge. The tables must be lower than PMJ02 and xuyv by more than two
+  // standard errors of the difference (they are 3-4x lower), and lower than Owen-Sobol' by more
+  // than one: their lead over it here is 7-20 %, and four tables spread by 4-17 % of their mean
+  // (docs/designed-rates.md has the same comparison from N = 256 to 65536).
   const std::string dir = test::tempDir();
   std::string out;
-  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 -q --no-report -o " + dir + "/opt.npy", &out)) << out;
-  ASSERT_EQ(0, test::runAnisamp("sample xuyv --xu mj --yv mj -n 1024 -d 4 -m 16 -s 3 -o " + dir + "/xuyv.npy", &out)) << out;
-  ASSERT_EQ(0, test::runAnisamp("sample padded --pairs mj -n 1024 -d 4 -m 16 -s 3 -o " + dir + "/padded.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 -m 4 -q --no-report -o " + dir + "/opt.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample sobol --randomize owen -n 1024 -d 4 -m 32 -s 3 -o " + dir + "/sobol.npy", &out))
+      << out;
+  ASSERT_EQ(0, test::runAnisamp("sample padded --pairs pmj02 -n 1024 -d 4 -m 32 -s 3 -o " + dir + "/pmj02.npy", &out))
+      << out;
+  ASSERT_EQ(0, test::runAnisamp("sample xuyv --xu mj --yv mj -n 1024 -d 4 -m 32 -s 3 -o " + dir + "/xuyv.npy", &out)) << out;
   struct Estimate {
-    double value, bound, se;
+    double value, se;
   };
-  auto exact = [&](const std::string& file, double slope) {
+  auto pairs = [&](const std::string& file, double slope) {
     std::string json;
     const std::string cmd = "variance " + dir + "/" + file + " --integrand lightfield:d=4,tex=disk,tex.r=0.3,s=" +
-                            std::to_string(slope) + " --method exact --kmax 12 --json -q";
+                            std::to_string(slope) + " --method pairs --json -q";
     EXPECT_EQ(0, test::runAnisamp(cmd, &json)) << json;
-    const auto e = nlohmann::json::parse(json)["exact"];
-    return Estimate{e["variance"].get<double>(), e["truncation_bound"].get<double>(), e["standard_error"].get<double>()};
+    const auto e = nlohmann::json::parse(json)["pairs"];
+    return Estimate{e["variance"].get<double>(), e["standard_error"].get<double>()};
   };
   for (double slope : {0.3, 0.625, 0.95}) {
-    const Estimate opt = exact("opt.npy", slope);
-    for (const std::string baseline : {"xuyv.npy", "padded.npy"}) {
-      const Estimate b = exact(baseline, slope);
-      EXPECT_LT(opt.value + opt.bound, b.value - b.bound - 2 * b.se)
-          << "slope " << slope << ": optimized " << opt.value << " (truncation " << opt.bound << ") against "
-          << baseline << " " << b.value << " (truncation " << b.bound << ", std. error " << b.se << ")";
+    const Estimate opt = pairs("opt.npy", slope);
+    for (const std::string baseline : {"sobol.npy", "pmj02.npy", "xuyv.npy"}) {
+      const Estimate b = pairs(baseline, slope);
+      const double sigmas = baseline == "sobol.npy" ? 1.0 : 2.0;
+      const double margin = sigmas * std::sqrt(opt.se * opt.se + b.se * b.se);
+      EXPECT_LT(opt.value + margin, b.value)
+          << "slope " << slope << ": optimized " << opt.value << " +- " << opt.se << " against " << baseline << " "
+          << b.value << " +- " << b.se;
     }
   }
 }

@@ -3,10 +3,13 @@
 #include <omp.h>
 
 #include <cstring>
+#include <functional>
 #include <numeric>
 
 #include "core/error.h"
 #include "core/torus.h"
+#include "core/rng.h"
+#include "samplers/digital_net.h"
 #include "samplers/samplers.h"
 #include "samplers/strata.h"
 #include "test_util.h"
@@ -175,6 +178,87 @@ TEST(Sobol, FirstTwoDimensionsAreZeroMTwoNetsForEveryMUpTo12) {
       for (std::size_t s = 0; s < 2; ++s)
         EXPECT_TRUE(isZeroMTwoNet(ps, s, m, 0, 1)) << rnd << " m=" << m;
     }
+}
+
+// Brute force, independent of the rank criterion: the projection of set s onto `dims` is a
+// (t,m,|dims|)-net when every elementary interval of volume 2^(t-m) (2^k_j cells along dims[j],
+// sum k_j = m - t) holds exactly 2^t of the 2^m points.
+::testing::AssertionResult isNet(const PointSet& ps, std::size_t s, int m, int t, const std::vector<int>& dims) {
+  const int q = m - t;
+  std::vector<int> k(dims.size(), 0);
+  std::function<::testing::AssertionResult(std::size_t, int)> visit = [&](std::size_t at, int left) {
+    if (at + 1 == dims.size()) {
+      k[at] = left;
+      std::vector<int> counts(std::size_t(1) << q, 0);
+      for (std::size_t p = 0; p < ps.points(); ++p) {
+        std::size_t cell = 0;
+        for (std::size_t j = 0; j < dims.size(); ++j)
+          cell = (cell << k[j]) | std::size_t(ps.at(s, p, dims[j]) * double(1L << k[j]));
+        ++counts[cell];
+      }
+      for (std::size_t c = 0; c < counts.size(); ++c)
+        if (counts[c] != (1 << t)) {
+          auto r = ::testing::AssertionFailure() << "cell " << c << " of splits";
+          for (int v : k) r << " 2^" << v;
+          return r << " holds " << counts[c] << " points, not " << (1 << t);
+        }
+      return ::testing::AssertionSuccess();
+    }
+    for (int v = 0; v <= left; ++v) {
+      k[at] = v;
+      auto r = visit(at + 1, left - v);
+      if (!r) return r;
+    }
+    return ::testing::AssertionSuccess();
+  };
+  return visit(0, q);
+}
+
+TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
+  // The defining properties, counted point by point: the four projections a depth-of-field
+  // pixel needs are (0,m,2)-nets, the other two (1,m,2)-nets, and the 4D set a (2,m,4)-net (so
+  // not the degenerate reuse of two matrices, whose 4D t is m - 1), for every m to 12, unscrambled
+  // and Owen-scrambled.
+  for (const char* rnd : {"none", "owen"})
+    for (int m = 1; m <= 12; ++m) {
+      PointSet ps = make("dofnet", std::size_t(1) << m, 4, 1, 3, std::string("randomize=") + rnd);
+      const std::string what = std::string(rnd) + " m=" + std::to_string(m);
+      for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}})
+        EXPECT_TRUE(isNet(ps, 0, m, 0, {a, b})) << what << " dims " << a << b;
+      for (auto [a, b] : {std::pair{0, 3}, {1, 2}}) EXPECT_TRUE(isNet(ps, 0, m, std::min(m, 1), {a, b})) << what;
+      EXPECT_TRUE(isNet(ps, 0, m, std::min(m, 2), {0, 1, 2, 3})) << what;
+    }
+  // At the sizes renderers use the defocus projections stay nets (2^16 points).
+  PointSet big = make("dofnet", 65536, 4, 1, 3, "randomize=owen");
+  for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(big, 0, 16, 0, {a, b})) << a << b;
+}
+
+TEST(DigitalNet, RankTValueAgreesWithCountingOnRandomMatrices) {
+  // digitalNetTValue (the rank criterion) against isNet (counting) on unsearched matrices.
+  Rng rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int m = 3 + trial % 6;
+    GeneratorMatrices rows(3, std::vector<uint32_t>(m));
+    for (auto& c : rows)
+      for (auto& r : c) r = rng.next32() & ((1u << m) - 1u);
+    PointSet ps(1, std::size_t(1) << m, 3);
+    for (std::size_t i = 0; i < ps.points(); ++i)
+      for (int j = 0; j < 3; ++j) ps.at(0, i, j) = digitalNetCoordinate(rows, j, uint32_t(i)) * 0x1p-32;
+    for (const std::vector<int>& dims : {std::vector<int>{0, 1}, std::vector<int>{0, 1, 2}}) {
+      const int t = digitalNetTValue(rows, dims, m);
+      EXPECT_TRUE(isNet(ps, 0, m, t, dims)) << "trial " << trial << " t " << t;
+      if (t > 0) EXPECT_FALSE(isNet(ps, 0, m, t - 1, dims)) << "trial " << trial << " t " << t << " is not the smallest";
+    }
+  }
+}
+
+TEST(DofNet, MatricesDependOnlyOnTheMatrixSeed) {
+  EXPECT_EQ(dofNetMatrices(10, 1), dofNetMatrices(10, 1));
+  EXPECT_NE(dofNetMatrices(10, 1), dofNetMatrices(10, 2));
+  PointSet a = make("dofnet", 1024, 4, 2, 5, "randomize=none");
+  PointSet b = make("dofnet", 1024, 4, 2, 9, "randomize=none");
+  for (std::size_t k = 0; k < 4096; ++k) ASSERT_EQ(a.set(1)[k], b.set(0)[k]) << "unscrambled: no seed dependence";
+  EXPECT_THROW(make("dofnet", 1024, 2, 1, 1, ""), InputError);
 }
 
 TEST(Pmj02, EveryPowerOfTwoPrefixIsAZeroMTwoNet) {

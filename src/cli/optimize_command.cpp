@@ -38,7 +38,7 @@ struct Args {
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
 constexpr std::size_t kMainJobPoints = 49152;
 
-std::string defaultInit(int d) { return d == 2 ? "cmj" : "padded:pairs=mj"; }
+std::string defaultInit(int d) { return d == 2 ? "cmj" : "sobol:randomize=owen"; }
 
 PointSet initialSets(const Args& a, int d, std::size_t n) {
   const std::string init = a.init.empty() ? defaultInit(d) : a.init;
@@ -160,7 +160,7 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("-d,--dims", a->dims, "dimension (default: the target's)");
   cmd->add_option("-m,--sets", a->sets, "independent sets (different seeds), for sample tables")->capture_default_str();
   cmd->add_option("-s,--seed", a->seed, "seed of the initial sets and the report")->capture_default_str();
-  cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, padded:pairs=mj in 4D)");
+  cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, sobol:randomize=owen in 4D)");
   cmd->add_option("--method", a->method, "lbfgs (Ceres) or gd (gradient descent)")->capture_default_str();
   cmd->add_option("--objective", a->objective, "nufft or direct (exact sums, small problems)")->capture_default_str();
   cmd->add_option("--iters", a->iters, "iterations per set")->capture_default_str();

@@ -18,9 +18,9 @@ struct SampleArgs {
 
 void printList() {
   std::cout << std::left << std::setw(9) << "name" << std::setw(12) << "dims"
-            << std::setw(26) << "valid N" << "description [options]\n";
+            << std::setw(32) << "valid N" << "description [options]\n";
   for (const auto& e : samplerRegistry()) {
-    std::cout << std::setw(9) << e.name << std::setw(12) << e.dims << std::setw(26) << e.validN
+    std::cout << std::setw(9) << e.name << std::setw(12) << e.dims << std::setw(32) << e.validN
               << e.summary;
     if (!e.options.empty()) std::cout << " [" << e.options << "]";
     std::cout << "\n";

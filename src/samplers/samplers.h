@@ -24,6 +24,7 @@ std::unique_ptr<Sampler> createSobolSampler(const ParamSet&);
 std::unique_ptr<Sampler> createPaddedSampler(const ParamSet&);
 std::unique_ptr<Sampler> createXuyvSampler(const ParamSet&);
 std::unique_ptr<Sampler> createShearedSampler(const ParamSet&);
+std::unique_ptr<Sampler> createDofNetSampler(const ParamSet&);
 
 // Kensler's cmj sample s of pattern p on an m x n grid (cmj.cpp).
 std::array<double, 2> cmjSample(uint32_t s, uint32_t m, uint32_t n, uint32_t p);
@@ -38,6 +39,10 @@ uint32_t nthPrime(int d);
 // dimension `dim` (0-based), as a 32-bit binary fraction (sobol.cpp).
 constexpr int kSobolMaxDimensions = 1024;
 uint32_t sobolSample32(uint32_t index, int dim);
+
+// The generator matrices of dofnet's net of 2^m points (dofnet.cpp; digital_net.h): found once
+// per (m, matrix seed) and cached. m <= 20.
+const std::vector<std::vector<uint32_t>>& dofNetMatrices(int m, uint64_t matrixSeed);
 
 // Capacity-constrained Voronoi tessellation (ccvt.cpp), exposed for its property tests.
 struct CcvtOptions {

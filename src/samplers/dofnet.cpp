@@ -1,0 +1,103 @@
+// dofnet: a 4D base-2 digital net for depth of field, from a generator-matrix search
+// (digital_net.h). Its XY (pixel), UV (lens), XU and YV (the defocus projections, where a
+// defocused texture's energy lies) projections are (0,m,2)-nets: every elementary interval of
+// area 1/N in each of them holds exactly one point; the other two projections (XV, YU) have
+// t <= 1 and the whole 4D set t <= 2, which keeps it away from the trivial answer (reusing
+// matrices makes the four projections nets but puts the points on a 2D surface). For
+// comparison, Sobol's first four dimensions are (0,m,2) in XY only and a 4D net of t = 3.
+//
+// The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
+// a fixed seed (`matrices`, default 1), so a table is reproducible from its spec alone; the
+// realization seed only drives the randomization. N = 2^m gives the net; any other N takes the
+// first N points of the net of the next power of two (not a net: use powers of two).
+// randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
+// net is meant to be used), xor, cp or none. m <= 20 (N <= 1048576).
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "samplers/digital_net.h"
+#include "samplers/randomization.h"
+#include "samplers/samplers.h"
+
+namespace anisamp {
+
+namespace {
+
+constexpr int kMaxLog2 = 20;
+
+int ceilLog2(std::size_t n) {
+  int m = 0;
+  while ((std::size_t(1) << m) < n) ++m;
+  return m;
+}
+
+class DofNetSampler final : public Sampler {
+ public:
+  DofNetSampler(Randomization r, uint64_t matrixSeed) : randomization_(r), matrixSeed_(matrixSeed) {}
+  std::string name() const override { return "dofnet"; }
+  DimensionRange dimensions() const override { return {4, 4}; }
+  void validate(std::size_t n, int d) const override {
+    Sampler::validate(n, d);
+    if (n > (std::size_t(1) << kMaxLog2))
+      throw InputError("sampler dofnet: at most 2^" + std::to_string(kMaxLog2) + " points (got " +
+                       std::to_string(n) + ")");
+  }
+  void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
+    const GeneratorMatrices& rows = dofNetMatrices(ceilLog2(n), matrixSeed_);
+    for (int j = 0; j < d; ++j) {
+      const uint64_t dimSeed = deriveSeed(seed, uint64_t(j));
+      const uint32_t shift = uint32_t(mix64(dimSeed));
+      Rng fill(dimSeed, 7);
+      for (std::size_t k = 0; k < n; ++k) {
+        uint32_t v = digitalNetCoordinate(rows, j, uint32_t(k));
+        double low = 0.0;
+        if (randomization_ == Randomization::DigitalShift) {
+          v ^= shift;
+          low = fill.uniform();
+        } else if (randomization_ == Randomization::Owen) {
+          v = owenScramble32(v, dimSeed);
+          low = fill.uniform();
+        }
+        out[k * d + j] = binaryFractionAsDouble(v, low);
+      }
+    }
+    if (randomization_ == Randomization::CranleyPatterson) cranleyPattersonShift(out, n, d, seed);
+  }
+
+ private:
+  Randomization randomization_;
+  uint64_t matrixSeed_;
+};
+
+}  // namespace
+
+const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed) {
+  static std::mutex mutex;
+  static std::map<std::pair<int, uint64_t>, GeneratorMatrices> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find({m, matrixSeed});
+  if (it != cache.end()) return it->second;
+  DigitalNetRequirements req;
+  req.dims = 4;
+  req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
+  req.pairT = 1;
+  req.netT = 2;
+  GeneratorMatrices rows;
+  if (m == 0) {
+    rows.assign(4, {});
+  } else {
+    rows = searchDigitalNet(m, req, deriveSeed(matrixSeed, 0xd0f));
+  }
+  return cache.emplace(std::make_pair(m, matrixSeed), std::move(rows)).first->second;
+}
+
+std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
+  const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen"});
+  const int64_t seed = p.getInt("matrices", 1, 0);
+  return std::make_unique<DofNetSampler>(r, uint64_t(seed));
+}
+
+}  // namespace anisamp
