@@ -37,6 +37,34 @@ add_executable(header_table_compiles header_table_compiles.cpp ${TABLE_HEADER} $
 target_include_directories(header_table_compiles PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_test(NAME HeaderTable.CompilesAndHoldsStratifiedPoints COMMAND header_table_compiles)
 
+# A tiny renderer (tests/renderer_example) reads 4D tables compiled in as pbrt-style uint32
+# headers, 16 sets x 64 samples per pixel, one set per pixel by a hash, and renders the stock
+# scene with each: random, padded PMJ02, Owen-scrambled Sobol' and a dof-wedge table.
+set(RENDERER_TABLES ${CMAKE_CURRENT_BINARY_DIR}/generated/renderer)
+set(RENDERER_TABLE_HEADERS)
+foreach(entry "random|sample random -d 4" "pmj02|sample padded --pairs pmj02 -d 4" "sobol|sample sobol --randomize owen -d 4"
+              "designed|optimize --no-report -q")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 label)
+  list(GET parts 1 command)
+  separate_arguments(command)
+  string(SUBSTRING ${label} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${label} 1 -1 rest)
+  set(header ${RENDERER_TABLES}/table_${label}.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${RENDERER_TABLES}
+    COMMAND $<TARGET_FILE:anisamp> ${command} -n 64 -m 16 -s 11 -o ${header} --header-type uint32
+            --header-namespace anisamp_table --header-array k${first}${rest}
+    DEPENDS anisamp VERBATIM)
+  list(APPEND RENDERER_TABLE_HEADERS ${header})
+endforeach()
+add_executable(tiny_renderer renderer_example/tiny_renderer.cpp ${RENDERER_TABLE_HEADERS})
+target_include_directories(tiny_renderer PRIVATE ${RENDERER_TABLES})
+target_link_libraries(tiny_renderer PRIVATE anisamp_core)
+add_test(NAME RendererExample.TablesRenderTheStockSceneUnbiased
+         COMMAND tiny_renderer ${CMAKE_SOURCE_DIR}/scenes/dof-occluder.json)
+
 # numpy.load reads what we write (Debian's python3-numpy, installed by scripts/setup.sh; the
 # Debian interpreter is asked for by path because another python3 may come first on PATH).
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)

@@ -26,6 +26,8 @@ struct PointOutputOptions {
   WriteOptions write;
 };
 void addPointOutputOptions(CLI::App& cmd, PointOutputOptions& o);
+// --header-type, --header-namespace, --header-array: how a .h output is written.
+void addHeaderOptions(CLI::App& cmd, WriteOptions& write);
 // Writes to o.path atomically, or as text to standard output; reports on standard error.
 void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what);
 

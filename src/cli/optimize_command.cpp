@@ -32,6 +32,7 @@ struct Args {
   double timeLimit = 0, eps = 1e-3, stopZeroMean = 0, checkpointEvery = 5;
   uint64_t seed = 1;
   std::string checkpoint, resume, output = "out/optimize/points.npy", report = "out/optimize", log;
+  WriteOptions write;  // .h outputs: value type, namespace, array name
   bool quiet = false, noReport = false;
 };
 
@@ -129,7 +130,7 @@ void run(Args& a) {
   if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
   const std::size_t slash = a.output.rfind('/');
   if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
-  writePointSet(a.output, state.points);
+  writePointSet(a.output, state.points, a.write);
   for (std::size_t s = 0; s < state.results.size(); ++s) {
     const auto& r = state.results[s];
     std::cerr << "anisamp: set " << s << ": loss " << r.initialLoss << " -> " << r.finalLoss << " after " << r.iterations
@@ -172,6 +173,7 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "seconds between checkpoints")->capture_default_str();
   cmd->add_option("--resume", a->resume, "continue from a checkpoint");
   cmd->add_option("-o,--output", a->output, "optimized points (.npy .txt .bin .h)")->capture_default_str();
+  addHeaderOptions(*cmd, a->write);
   cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");

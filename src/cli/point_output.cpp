@@ -7,12 +7,16 @@ namespace anisamp {
 void addPointOutputOptions(CLI::App& cmd, PointOutputOptions& o) {
   cmd.add_option("-o,--output", o.path,
                  "output file; format by extension: .txt .bin .npy .h (default: .txt to stdout)");
-  cmd.add_option("--header-type", o.write.header.valueType, "value type of a .h table (uint32: fixed point x 2^32, as pbrt-v4 stores its tables)")
+  addHeaderOptions(cmd, o.write);
+}
+
+void addHeaderOptions(CLI::App& cmd, WriteOptions& write) {
+  cmd.add_option("--header-type", write.header.valueType, "value type of a .h table (uint32: fixed point x 2^32, as pbrt-v4 stores its tables)")
       ->check(CLI::IsMember({"float", "double", "uint32"}))
       ->capture_default_str();
-  cmd.add_option("--header-namespace", o.write.header.nameSpace, "C++ namespace of a .h table")
+  cmd.add_option("--header-namespace", write.header.nameSpace, "C++ namespace of a .h table")
       ->capture_default_str();
-  cmd.add_option("--header-array", o.write.header.arrayName, "array name of a .h table")
+  cmd.add_option("--header-array", write.header.arrayName, "array name of a .h table")
       ->capture_default_str();
 }
 
