@@ -58,7 +58,7 @@ def empirical(source, n, integrand, trials):
     return e["variance"], e["ci95"][0], e["ci95"][1]
 
 
-def slope(ns, vs):
+def fit_slope(ns, vs):
     """Least-squares slope of log v on log n and its standard error."""
     x = [math.log(n) for n in ns]
     y = [math.log(v) for v in vs]
@@ -110,12 +110,20 @@ def main():
         else:
             sources.append((label, {n: args for n in ns}))
     results = {}  # (integrand label, source label) -> [(n, v, lo, hi)]
+    cache_path = os.path.join(a.out_dir, "results.json")  # --reuse keeps rows measured before
+    cached = json.load(open(cache_path)) if a.reuse and os.path.exists(cache_path) else {}
     for ilabel, spec, slope in INTEGRANDS:
         rows = list(sources)
         if slope is not None:
             rows.append((SHEARED, {n: sheared_source(slope) for n in ns}))
         for slabel, per_n in rows:
-            results[(ilabel, slabel)] = [(n,) + empirical(per_n[n], n, spec, trials_at(n, a.trials)) for n in ns]
+            key = "{} | {} | {} | {}".format(ilabel, slabel, ",".join(map(str, ns)), a.trials)
+            if key not in cached:
+                cached[key] = [[n] + list(empirical(per_n[n], n, spec, trials_at(n, a.trials))) for n in ns]
+                with open(cache_path + ".tmp", "w") as f:
+                    json.dump(cached, f)
+                os.replace(cache_path + ".tmp", cache_path)
+            results[(ilabel, slabel)] = [tuple(r) for r in cached[key]]
             print(ilabel, slabel, ["{:.3g}".format(r[1]) for r in results[(ilabel, slabel)]], flush=True)
     seconds = time.time() - t0
     lines = ["# Designed 4D tables against the samplers renderers ship: constant and rate", "",
@@ -145,7 +153,7 @@ def main():
             for n, v, lo, hi in rs:
                 c = "{:.3g} [{:.3g}, {:.3g}]".format(n * v, n * lo, n * hi)
                 cells.append("**" + c + "**" if v == best[n] else c)
-            b, se = slope([r[0] for r in rs], [r[1] for r in rs])
+            b, se = fit_slope([r[0] for r in rs], [r[1] for r in rs])
             lines.append("| {} | {} | {:+.2f} +- {:.2f} |".format(slabel, " | ".join(cells), b, se))
         lines.append("")
     with open(a.o + ".tmp", "w") as f:

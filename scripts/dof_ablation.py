@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""What each part of the dof-wedge target buys: optimizes the main job's 49152 4D points (padded
-multi-jitter start, 200 L-BFGS iterations, the defaults of `anisamp optimize`) toward three
+"""What each part of the dof-wedge target buys: optimizes 49152 4D points (padded
+multi-jitter start, the default before 2026-12-14, and 200 L-BFGS iterations) toward three
 targets that add the parts of the preset one at a time, and prints the variance of each result
 from its evaluation report (exact identity at the report's K, and empirical over 400 CP trials)
 beside the baselines, as the Markdown table of docs/optimizer.md.
@@ -48,7 +48,7 @@ def main():
         with open(tfile, "w") as f:
             json.dump(target, f, indent=1)
         rdir = os.path.join(OUT, "report-%d" % i)
-        cmd = [EXE, "optimize", "--target", tfile, "-n", str(args.n), "--iters", str(args.iters), "-q",
+        cmd = [EXE, "optimize", "--target", tfile, "--init", "padded:pairs=mj", "-n", str(args.n), "--iters", str(args.iters), "-q",
                "-o", os.path.join(OUT, "points-%d.npy" % i), "--report", rdir]
         print("+", " ".join(cmd), file=sys.stderr, flush=True)
         subprocess.run(cmd, check=True)
