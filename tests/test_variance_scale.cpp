@@ -361,8 +361,12 @@ TEST(VarianceCli, PairsMethodAndTheDifferenceAreReported) {
   EXPECT_NE(out.find("\"pairs\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"exact_minus_pairs\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"converged\": true"), std::string::npos) << out;
-  EXPECT_EQ(2, test::runAnisamp("variance --sampler random -n 64 --integrand occluder --method pairs -q", &out));
-  EXPECT_NE(out.find("autocovariance"), std::string::npos) << out;
+  // No closed form: the grid table, named with its resolution error; a bad grid is an input error.
+  EXPECT_EQ(0, test::runAnisamp("variance --sampler random -n 64 --integrand occluder --method pairs -q", &out)) << out;
+  EXPECT_NE(out.find("grid table"), std::string::npos) << out;
+  EXPECT_NE(out.find("resolution error"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler random -n 64 --integrand occluder --method pairs --pairs-grid 7 -q", &out));
+  EXPECT_NE(out.find("--pairs-grid"), std::string::npos) << out;
 }
 
 }  // namespace
