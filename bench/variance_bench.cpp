@@ -2,7 +2,9 @@
 //  1. exact (the support-shaped frequency set, docs/variance.md): remainder target against the
 //     radii reached, the value, its error against the pair sum on the same sets, the remainder
 //     bound and the time, over N, in 2D and 4D;
-//  2. pairs: time against N (it has no accuracy knob: it is exact);
+//  2. pairs: time against N (it has no accuracy knob: it is exact), and for integrands without
+//     a closed form the grid table (variance/grid_autocovariance.h): its size against its
+//     resolution estimate, |pairs - exact| and the time to build it and to sum;
 //  3. the anisotropic cone formula on the converged frequency set: cones K and shell width
 //     against the relative error versus exact and the time of the binning;
 //  4. empirical trials T against the relative width of the 95% confidence interval and time.
@@ -11,11 +13,13 @@
 #include <omp.h>
 
 #include <cstring>
+#include <memory>
 #include <iostream>
 #include <sstream>
 
 #include "bench_util.h"
 #include "io/atomic_file.h"
+#include "variance/grid_autocovariance.h"
 #include "variance/pair_variance.h"
 #include "variance/variance.h"
 
@@ -85,6 +89,47 @@ int main(int argc, char** argv) {
                          {"xuyv", "xu=mj,yv=mj", 4, "lightfield:d=4,tex=disk,tex.r=0.3,s=0.625", n4},
                          {"sobol", "randomize=owen", 4, "lightfield:d=4,tex=disk,tex.r=0.3,s=0.625", n4}};
   for (const Case& c : tables) exactAndPairsTable(c, 4, md);
+
+  md << "#### Pairs through a grid table (integrands without a closed form)\n\n"
+     << "| integrand | N | grid | build s | pairs s (4 sets) | pairs | resolution estimate | |exact - pairs| |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
+  struct GridCase {
+    const char* integrand;
+    int d;
+    std::vector<int> grids;
+    std::vector<std::size_t> ns;
+  };
+  const GridCase gridCases[] = {
+      {"occluder", 2, quick ? std::vector<int>{1024} : std::vector<int>{512, 1024, 2048, 4096},
+       quick ? std::vector<std::size_t>{1024} : std::vector<std::size_t>{1024, 4096, 16384}},
+      {"occluder:d=4", 4, quick ? std::vector<int>{24} : std::vector<int>{32, 48},
+       quick ? std::vector<std::size_t>{1024} : std::vector<std::size_t>{1024, 4096}}};
+  for (const GridCase& g : gridCases) {
+    auto f = makeIntegrand(g.integrand);
+    auto jitterLike = makeSampler(g.d == 2 ? "jitter" : "xuyv", ParamSet::parse(g.d == 2 ? "" : "xu=mj,yv=mj", "bench"));
+    for (std::size_t n : g.ns) {
+      PointSet ps = generatePointSet(*jitterLike, n, g.d, 4, 1);
+      const SpectralVariance ex = exactVariance(convergedSpectralInputs(ps, *f, exactOptions(0.01)));
+      for (int G : g.grids) {
+        GridAutocovarianceOptions go;
+        go.grid = G;
+        std::unique_ptr<GridAutocovariance> table;
+        const double tBuild = bench::seconds([&] { table = std::make_unique<GridAutocovariance>(*f, go); });
+        double sum = 0;
+        const double tPairs = bench::seconds([&] {
+          for (std::size_t s = 0; s < ps.sets(); ++s) sum += pairVarianceOfSet(ps.set(s), n, g.d, *table);
+        });
+        const double pairs = sum / double(ps.sets());
+        std::ostringstream row;
+        row << "| " << g.integrand << " (" << (g.d == 2 ? "jitter" : "xuyv") << ") | " << n << " | " << G << "^" << g.d
+            << " | " << tBuild << " | " << tPairs << " | " << pairs << " | " << table->unresolvedEnergy() / double(n)
+            << " | " << std::abs(ex.variance - pairs) << " |\n";
+        md << row.str();
+        std::cout << row.str() << std::flush;
+      }
+    }
+  }
+  md << "\n";
 
   md << "#### The cone formula on the converged frequency set\n\n";
   struct ConeCase {

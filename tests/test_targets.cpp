@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <iterator>
 #include <sstream>
 
@@ -375,6 +376,33 @@ TEST(EvaluateCommand, WritesTheReportWithMetricsAndBaselines) {
   EXPECT_NE(md.find("spectrum-xu.png"), std::string::npos);
   EXPECT_TRUE(test::fileExists(dir + "/ev/spectrum-yv.exr"));
   EXPECT_TRUE(test::fileExists(dir + "/ev/report.json"));
+}
+
+TEST(EvaluateCommand, StatesAVerdictPerIntegrandAgainstTheBestBaseline) {
+  // White noise against baselines that include Owen-scrambled Sobol': on the in-wedge lightfield
+  // (about 10x lower for Sobol' at N = 256) random must lose, and every integrand has a verdict
+  // and N x Var.
+  const std::string dir = test::tempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample random -n 256 -d 4 -m 4 -o " + dir + "/r.npy"));
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/r.npy --target dof-wedge --trials 200 --baseline-sets 4 -q -o " + dir +
+                                "/ev", &out)) << out;
+  std::ifstream in(dir + "/ev/report.json");
+  const auto report = nlohmann::json::parse(in);
+  ASSERT_TRUE(report.contains("verdicts"));
+  ASSERT_GE(report["verdicts"].size(), 3u);
+  bool sawInWedge = false;
+  for (const auto& v : report["verdicts"]) {
+    const std::string integrand = v["integrand"], verdict = v["verdict"];
+    EXPECT_TRUE(verdict == "win" || verdict == "tie" || verdict == "loss") << verdict;
+    if (integrand.find("lightfield") != std::string::npos && integrand.find("s=0.625") != std::string::npos) {
+      sawInWedge = true;
+      EXPECT_EQ(verdict, "loss") << integrand << " against " << v["best_baseline"];
+    }
+  }
+  EXPECT_TRUE(sawInWedge) << report["verdicts"].dump();
+  for (const auto& row : report["variance"])
+    EXPECT_NEAR(row["n_times_empirical"].get<double>(), 256 * row["empirical"].get<double>(), 1e-12);
 }
 
 }  // namespace

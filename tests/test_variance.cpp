@@ -242,5 +242,17 @@ TEST(VarianceCli, ReportsEveryMethodAndRejectsBadInput) {
   EXPECT_TRUE(test::fileExists(dir + "/c.csv"));
 }
 
+TEST(Verdict, DisjointIntervalsDecideOverlappingOnesTie) {
+  EmpiricalVariance low, high, overlap;
+  low.ciLow = 1.0, low.ciHigh = 2.0;
+  high.ciLow = 2.5, high.ciHigh = 3.0;
+  overlap.ciLow = 1.9, overlap.ciHigh = 2.6;
+  EXPECT_EQ(compareByIntervals(low, high), Verdict::Win);
+  EXPECT_EQ(compareByIntervals(high, low), Verdict::Loss);
+  EXPECT_EQ(compareByIntervals(low, overlap), Verdict::Tie);
+  EXPECT_EQ(compareByIntervals(overlap, high), Verdict::Tie);
+  EXPECT_STREQ(toString(Verdict::Win), "win");
+}
+
 }  // namespace
 }  // namespace anisamp

@@ -196,24 +196,47 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
      << "check each other; exact's standard error, over the realizations, says how far other realizations would move it. The remainder column bounds what the "
      << "frequency set leaves out; where it is above 1% of the value (marked *) the empirical column is the one to trust.\n\n";
   nlohmann::json vj = nlohmann::json::array();
+  struct VerdictRow {
+    std::string integrand, baseline;
+    Verdict verdict;
+  };
+  std::vector<VerdictRow> verdicts;
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | remainder bound | cones (16) | empirical [95% CI] | exact / best baseline |\n|---|---|---|---|---|---|\n";
+    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | remainder bound | cones (16) | empirical [95% CI] | N x empirical | exact / best baseline |\n|---|---|---|---|---|---|---|\n";
     double best = INFINITY;
-    for (std::size_t r = 1; r < rows.size(); ++r) best = std::min(best, rows[r].exact[i].variance);
+    std::size_t bestEmpirical = 1;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      best = std::min(best, rows[r].exact[i].variance);
+      if (rows[r].empirical[i].variance < rows[bestEmpirical].empirical[i].variance) bestEmpirical = r;
+    }
+    const double N = double(points.points());
     for (const auto& row : rows) {
       const auto& e = row.empirical[i];
       md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " +- " << fmt(row.exact[i].standardError) << " | "
          << fmt(row.exact[i].truncationBound) << (row.exact[i].converged ? "" : " *") << " | "
          << fmt(row.cones[i].variance) << " | "
-         << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(row.exact[i].variance / best) << " |\n";
+         << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(N * e.variance) << " | "
+         << fmt(row.exact[i].variance / best) << " |\n";
       vj.push_back({{"sampler", row.label}, {"integrand", ptrs[i]->describe()}, {"exact", row.exact[i].variance},
                     {"exact_standard_error", row.exact[i].standardError},
                     {"exact_remainder_bound", row.exact[i].truncationBound}, {"exact_converged", row.exact[i].converged},
                     {"cones16", row.cones[i].variance},
-                    {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}});
+                    {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}, {"n_times_empirical", N * e.variance}});
     }
-    md << "\n";
+    const Verdict verdict = compareByIntervals(rows[0].empirical[i], rows[bestEmpirical].empirical[i]);
+    verdicts.push_back({ptrs[i]->describe(), rows[bestEmpirical].label, verdict});
+    md << "\nVerdict against the best baseline by empirical variance (" << rows[bestEmpirical].label << "): **"
+       << toString(verdict) << "** (" << toString(Verdict::Win) << " / " << toString(Verdict::Loss)
+       << ": the 95 % intervals are disjoint, below / above; otherwise a tie).\n\n";
   }
+  md << "### Verdicts\n\n| integrand | best baseline | " << o.label << " |\n|---|---|---|\n";
+  nlohmann::json verdictJson = nlohmann::json::array();
+  for (const auto& v : verdicts) {
+    md << "| " << v.integrand << " | " << v.baseline << " | " << toString(v.verdict) << " |\n";
+    verdictJson.push_back({{"integrand", v.integrand}, {"best_baseline", v.baseline}, {"verdict", toString(v.verdict)}});
+  }
+  md << "\n";
+  report["verdicts"] = verdictJson;
   report["variance"] = vj;
   report["variance_frequency_set"] = describe(radii0, d);
   writeFileAtomically(o.dir + "/report.json", report.dump(1) + "\n");

@@ -7,6 +7,42 @@
 
 namespace anisamp {
 
+std::vector<double> cellAverages(const Integrand& f, int grid, int supersample, std::vector<double>* squares) {
+  const int d = f.dims();
+  if (d < 1 || d > 5) throw InputError("cell averages: 1 to 5 dimensions");
+  std::size_t cells = 1, subs = 1;
+  for (int j = 0; j < d; ++j) {
+    cells *= std::size_t(grid);
+    subs *= std::size_t(supersample);
+  }
+  std::vector<double> averages(cells);
+  if (squares) squares->assign(cells, 0.0);
+  const double h = 1.0 / grid, hs = h / supersample;
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < cells; ++c) {
+    int cell[5];
+    std::size_t rest = c;
+    for (int j = d - 1; j >= 0; --j) {
+      cell[j] = int(rest % std::size_t(grid));
+      rest /= std::size_t(grid);
+    }
+    double sum = 0, sum2 = 0, x[5];
+    for (std::size_t s = 0; s < subs; ++s) {
+      std::size_t r = s;
+      for (int j = 0; j < d; ++j) {
+        x[j] = cell[j] * h + (double(r % std::size_t(supersample)) + 0.5) * hs;
+        r /= std::size_t(supersample);
+      }
+      const double v = f.eval(x);
+      sum += v;
+      sum2 += v * v;
+    }
+    averages[c] = sum / double(subs);
+    if (squares) (*squares)[c] = sum2 / double(subs);
+  }
+  return averages;
+}
+
 NumericCoefficients::NumericCoefficients(const Integrand& f, const NumericCoefficientOptions& o)
     : dims_(f.dims()) {
   grid_ = o.grid ? o.grid : (dims_ <= 2 ? 1024 : (dims_ <= 4 ? 32 : 12));
@@ -19,34 +55,10 @@ NumericCoefficients::NumericCoefficients(const Integrand& f, const NumericCoeffi
   std::vector<int> shape(d, grid_);
   std::size_t cells = 1;
   for (int j = 0; j < d; ++j) cells *= std::size_t(grid_);
+  std::vector<double> squares;
+  const std::vector<double> averages = cellAverages(f, grid_, super_, &squares);
   FftBuffer<Complex> in(cells), out(cells);
-  std::vector<double> squares(cells);
-  std::size_t subs = 1;
-  for (int j = 0; j < d; ++j) subs *= std::size_t(super_);
-  const double h = 1.0 / grid_, hs = h / super_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t c = 0; c < cells; ++c) {
-    // C order: the last axis fastest.
-    int cell[5];
-    std::size_t rest = c;
-    for (int j = d - 1; j >= 0; --j) {
-      cell[j] = int(rest % grid_);
-      rest /= grid_;
-    }
-    double sum = 0, sum2 = 0, x[5];
-    for (std::size_t s = 0; s < subs; ++s) {
-      std::size_t r = s;
-      for (int j = 0; j < d; ++j) {
-        x[j] = cell[j] * h + (double(r % super_) + 0.5) * hs;
-        r /= super_;
-      }
-      const double v = f.eval(x);
-      sum += v;
-      sum2 += v * v;
-    }
-    in[c] = sum / double(subs);
-    squares[c] = sum2 / double(subs);
-  }
+  for (std::size_t c = 0; c < cells; ++c) in[c] = averages[c];
   double total = 0, total2 = 0;
   for (std::size_t c = 0; c < cells; ++c) {
     total += in[c].real();

@@ -21,6 +21,11 @@ struct NumericCoefficientOptions {
   int supersample = 0;  // S midpoint samples per cell and axis; 0 = 4 in 1D/2D, 2 in 3D/4D
 };
 
+// The averages of f over the G^d cells of the torus (C order, last axis fastest), each from S^d
+// midpoint samples; `squares`, if not null, receives the averages of f^2. OpenMP over cells.
+// Shared by the coefficient tables and the pair sum's autocovariance table.
+std::vector<double> cellAverages(const Integrand& f, int grid, int supersample, std::vector<double>* squares = nullptr);
+
 class NumericCoefficients {
  public:
   // Evaluates f (G S)^d times (OpenMP).

@@ -47,24 +47,8 @@ class DofNetSampler final : public Sampler {
   }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
     const GeneratorMatrices& rows = dofNetMatrices(ceilLog2(n), matrixSeed_);
-    for (int j = 0; j < d; ++j) {
-      const uint64_t dimSeed = deriveSeed(seed, uint64_t(j));
-      const uint32_t shift = uint32_t(mix64(dimSeed));
-      Rng fill(dimSeed, 7);
-      for (std::size_t k = 0; k < n; ++k) {
-        uint32_t v = digitalNetCoordinate(rows, j, uint32_t(k));
-        double low = 0.0;
-        if (randomization_ == Randomization::DigitalShift) {
-          v ^= shift;
-          low = fill.uniform();
-        } else if (randomization_ == Randomization::Owen) {
-          v = owenScramble32(v, dimSeed);
-          low = fill.uniform();
-        }
-        out[k * d + j] = binaryFractionAsDouble(v, low);
-      }
-    }
-    if (randomization_ == Randomization::CranleyPatterson) cranleyPattersonShift(out, n, d, seed);
+    writeDigitalPoints(n, d, seed, randomization_,
+                       [&](std::size_t k, int j) { return digitalNetCoordinate(rows, j, uint32_t(k)); }, out);
   }
 
  private:

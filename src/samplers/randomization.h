@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/params.h"
+#include "core/rng.h"
 
 namespace anisamp {
 
@@ -34,5 +35,34 @@ double binaryFractionAsDouble(uint32_t v, double fill);
 
 // Applies one Cranley-Patterson shift, drawn from `seed`, to n points of dimension d in place.
 void cranleyPattersonShift(double* points, std::size_t n, int d, uint64_t seed);
+
+// Writes n points of dimension d (row-major) of a base-2 digital construction whose coordinate j
+// of point k is the 32-bit binary fraction digits(k, j), randomized by r: xor and owen per
+// dimension (seeds derived from `seed` and j; random digits below 2^-32), cp one shift of the
+// whole set, none as is. Shared by the digital samplers (sobol, dofnet), so each randomizes alike.
+template <typename Digits>
+void writeDigitalPoints(std::size_t n, int d, uint64_t seed, Randomization r, Digits&& digits, double* out);
+
+template <typename Digits>
+void writeDigitalPoints(std::size_t n, int d, uint64_t seed, Randomization r, Digits&& digits, double* out) {
+  for (int j = 0; j < d; ++j) {
+    const uint64_t dimSeed = deriveSeed(seed, uint64_t(j));
+    const uint32_t shift = uint32_t(mix64(dimSeed));
+    Rng fill(dimSeed, 7);
+    for (std::size_t k = 0; k < n; ++k) {
+      uint32_t v = digits(k, j);
+      double low = 0.0;
+      if (r == Randomization::DigitalShift) {
+        v ^= shift;
+        low = fill.uniform();
+      } else if (r == Randomization::Owen) {
+        v = owenScramble32(v, dimSeed);
+        low = fill.uniform();
+      }
+      out[k * d + j] = binaryFractionAsDouble(v, low);
+    }
+  }
+  if (r == Randomization::CranleyPatterson) cranleyPattersonShift(out, n, d, seed);
+}
 
 }  // namespace anisamp

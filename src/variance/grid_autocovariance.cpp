@@ -5,6 +5,7 @@
 
 #include "core/compensated_sum.h"
 #include "core/error.h"
+#include "integrands/numeric_coefficients.h"
 #include "spectra/fft.h"
 
 namespace anisamp {
@@ -33,27 +34,9 @@ GridAutocovariance::GridAutocovariance(const Integrand& f, const GridAutocovaria
     throw InputError("pairs: a grid of " + std::to_string(grid_) + "^" + std::to_string(d) +
                      " cells with " + std::to_string(super_) + "^" + std::to_string(d) +
                      " samples each is too large");
+  const std::vector<double> averages = cellAverages(f, grid_, super_);
   FftBuffer<Complex> a(cells), spectrum(cells);
-  const double h = 1.0 / grid_, hs = h / super_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t c = 0; c < cells; ++c) {
-    int cell[4];
-    std::size_t rest = c;
-    for (int j = d - 1; j >= 0; --j) {
-      cell[j] = int(rest % std::size_t(grid_));
-      rest /= std::size_t(grid_);
-    }
-    double sum = 0, x[4];
-    for (std::size_t s = 0; s < subs; ++s) {
-      std::size_t r = s;
-      for (int j = 0; j < d; ++j) {
-        x[j] = cell[j] * h + (double(r % std::size_t(super_)) + 0.5) * hs;
-        r /= std::size_t(super_);
-      }
-      sum += f.eval(x);
-    }
-    a[c] = sum / double(subs);
-  }
+  for (std::size_t c = 0; c < cells; ++c) a[c] = averages[c];
   std::vector<int> shape(d, grid_);
   fftForwardComplex(shape, a.data(), spectrum.data(), FftPlanning::Estimate);
   // |a^|^2 without the mean (k = 0): the autocovariance, not the autocorrelation.

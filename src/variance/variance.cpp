@@ -542,6 +542,14 @@ EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d
   return summarize(estimates);
 }
 
+Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVariance& other) {
+  if (pattern.ciHigh < other.ciLow) return Verdict::Win;
+  if (pattern.ciLow > other.ciHigh) return Verdict::Loss;
+  return Verdict::Tie;
+}
+
+const char* toString(Verdict v) { return v == Verdict::Win ? "win" : v == Verdict::Loss ? "loss" : "tie"; }
+
 EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand& f,
                                           std::size_t trials, uint64_t seed,
                                           VarianceRandomization randomization) {

@@ -140,6 +140,13 @@ struct EmpiricalVariance {
   double mean = 0;      // mean estimate (unbiased: close to the integral)
   std::size_t trials = 0;
 };
+// How a pattern's empirical variance compares with another's: Win when its 95 % interval lies
+// wholly below the other's, Loss when wholly above, Tie when they overlap. (Disjoint 95 %
+// intervals: a difference at about the 99.7 % level, conservative on purpose.)
+enum class Verdict { Win, Tie, Loss };
+Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVariance& other);
+const char* toString(Verdict v);
+
 // T trials; trial t uses deriveSeed(seed, t) and, for `cp`, a fresh shift. Threads over trials;
 // deterministic on any thread count.
 EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d,
