@@ -18,49 +18,45 @@ foreach(src ${ANISAMP_TEST_SOURCES})
   anisamp_test(${name})
 endforeach()
 
-# A renderer embeds a sample table: generate a .h with the CLI and compile a program against it.
-set(TABLE_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/cmj_table.h)
-add_custom_command(OUTPUT ${TABLE_HEADER}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
-  COMMAND $<TARGET_FILE:anisamp> sample cmj -n 64 -m 3 -s 7 -o ${TABLE_HEADER}
-          --header-type float --header-namespace renderer::tables --header-array kCmj64
-  DEPENDS anisamp VERBATIM)
-# ... and a pbrt-style fixed-point table (uint32, x 2^32) of PMJ02, whose decoded points must
-# still form a (0,8,2)-net.
-set(FIXED_TABLE_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/pmj02_fixed_table.h)
-add_custom_command(OUTPUT ${FIXED_TABLE_HEADER}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
-  COMMAND $<TARGET_FILE:anisamp> sample pmj02 -n 256 -m 2 -s 3 -o ${FIXED_TABLE_HEADER}
-          --header-type uint32 --header-namespace renderer::tables --header-array kPmj02
-  DEPENDS anisamp VERBATIM)
-add_executable(header_table_compiles header_table_compiles.cpp ${TABLE_HEADER} ${FIXED_TABLE_HEADER})
-target_include_directories(header_table_compiles PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# Writes the C++ header OUTPUT with `anisamp ARGS... -o OUTPUT` at build time.
+function(anisamp_table_header output)
+  get_filename_component(dir ${output} DIRECTORY)
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}
+    COMMAND $<TARGET_FILE:anisamp> ${ARGN} -o ${output}
+    DEPENDS anisamp VERBATIM)
+endfunction()
+
+# A renderer embeds a sample table: generate a .h with the CLI and compile a program against it,
+# in float, and as a pbrt-style fixed-point table (uint32, x 2^32) of PMJ02 whose decoded points
+# must still form a (0,8,2)-net.
+set(GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+anisamp_table_header(${GENERATED}/cmj_table.h sample cmj -n 64 -m 3 -s 7
+                     --header-type float --header-namespace renderer::tables --header-array kCmj64)
+anisamp_table_header(${GENERATED}/pmj02_fixed_table.h sample pmj02 -n 256 -m 2 -s 3
+                     --header-type uint32 --header-namespace renderer::tables --header-array kPmj02)
+add_executable(header_table_compiles header_table_compiles.cpp ${GENERATED}/cmj_table.h ${GENERATED}/pmj02_fixed_table.h)
+target_include_directories(header_table_compiles PRIVATE ${GENERATED})
 add_test(NAME HeaderTable.CompilesAndHoldsStratifiedPoints COMMAND header_table_compiles)
 
 # A tiny renderer (tests/renderer_example) reads 4D tables compiled in as pbrt-style uint32
 # headers, 16 sets x 64 samples per pixel, one set per pixel by a hash, and renders the stock
 # scene with each: random, padded PMJ02, Owen-scrambled Sobol' and a dof-wedge table.
-set(RENDERER_TABLES ${CMAKE_CURRENT_BINARY_DIR}/generated/renderer)
 set(RENDERER_TABLE_HEADERS)
-foreach(entry "random|sample random -d 4" "pmj02|sample padded --pairs pmj02 -d 4" "sobol|sample sobol --randomize owen -d 4"
-              "designed|optimize --no-report -q")
+foreach(entry "Random|sample random -d 4" "Pmj02|sample padded --pairs pmj02 -d 4"
+              "Sobol|sample sobol --randomize owen -d 4" "Designed|optimize --no-report -q")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 label)
   list(GET parts 1 command)
   separate_arguments(command)
-  string(SUBSTRING ${label} 0 1 first)
-  string(TOUPPER ${first} first)
-  string(SUBSTRING ${label} 1 -1 rest)
-  set(header ${RENDERER_TABLES}/table_${label}.h)
-  add_custom_command(OUTPUT ${header}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${RENDERER_TABLES}
-    COMMAND $<TARGET_FILE:anisamp> ${command} -n 64 -m 16 -s 11 -o ${header} --header-type uint32
-            --header-namespace anisamp_table --header-array k${first}${rest}
-    DEPENDS anisamp VERBATIM)
+  string(TOLOWER ${label} file)
+  set(header ${GENERATED}/renderer/table_${file}.h)
+  anisamp_table_header(${header} ${command} -n 64 -m 16 -s 11 --header-type uint32
+                       --header-namespace anisamp_table --header-array k${label})
   list(APPEND RENDERER_TABLE_HEADERS ${header})
 endforeach()
 add_executable(tiny_renderer renderer_example/tiny_renderer.cpp ${RENDERER_TABLE_HEADERS})
-target_include_directories(tiny_renderer PRIVATE ${RENDERER_TABLES})
+target_include_directories(tiny_renderer PRIVATE ${GENERATED}/renderer)
 target_link_libraries(tiny_renderer PRIVATE anisamp_core)
 add_test(NAME RendererExample.TablesRenderTheStockSceneUnbiased
          COMMAND tiny_renderer ${CMAKE_SOURCE_DIR}/scenes/dof-occluder.json)
