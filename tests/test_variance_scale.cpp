@@ -296,6 +296,36 @@ TEST(ExactVariance, WarnsWhenACapStopsTheFrequencySet) {
   EXPECT_LE(std::abs(ex.variance - pairs), ex.truncationBound) << "pairs " << pairs;
 }
 
+TEST(ExactVariance, BoundCoversAStratifiedSetBeyondACoefficientTable) {
+  // The 4D occluder has a numeric coefficient table of radius 8, so its frequency set stops
+  // there; Owen-scrambled Sobol' stays far below white noise beyond it, where the outer halves'
+  // deviation cannot see. The bound must still cover exact - empirical on the same sets. (It
+  // did not before |D| >= 1 beyond a table: 4.9e-8 against a difference of 1.4e-7 here.)
+  auto s = makeSampler("sobol", ParamSet::parse("randomize=owen", "sobol"));
+  PointSet ps = generatePointSet(*s, 49152, 4, 2, 5);  // the main job's N
+  // The evaluation report's occluder (a disk card at slope 1 over a step at 0.25).
+  auto f = makeIntegrand("occluder:d=4,s1=1,s2=0.25,mask=disk,mask.r=0.25,bg=step,bg.c=0.45");
+  // The evaluation report's frequency set (evaluate_report.cpp): no slabs, every component, one
+  // set for all its integrands, so a closed-form lightfield takes the set past the table.
+  auto lightfield = makeIntegrand("lightfield:d=4,tex=disk,tex.r=0.3,s=0.625");
+  SpectralVarianceOptions o = defaults();
+  o.caps.axis = 16384;
+  o.caps.plane = 256;
+  o.caps.generic = 10;
+  o.caps.slab = 0;
+  o.everyComponent = true;
+  const SpectralInputs in = convergedSpectralInputs(ps, {lightfield.get(), f.get()}, o)[1];
+  EXPECT_TRUE(in.tableLimited);
+  const SpectralVariance ex = exactVariance(in);
+  const EmpiricalVariance em = empiricalVarianceOfSets(ps, *f, 4000, 3, VarianceRandomization::CranleyPatterson);
+  const double halfWidth = 0.5 * (em.ciHigh - em.ciLow);
+  EXPECT_LE(std::abs(ex.variance - em.variance), ex.truncationBound + halfWidth)
+      << "exact " << ex.variance << " (bound " << ex.truncationBound << ") against empirical " << em.variance << " ["
+      << em.ciLow << ", " << em.ciHigh << "]";
+  EXPECT_FALSE(ex.converged);
+  EXPECT_NE(ex.warning.find("coefficient table"), std::string::npos) << ex.warning;
+}
+
 TEST(ExactVariance, ConesOnTheConvergedSetTendToExactAtLargeN) {
   // N-rooks on an axis-aligned step at N = 4096: the axis line runs to 8 N. One cone (the
   // isotropic formula) is off by orders of magnitude; the binned form approaches exact as cones

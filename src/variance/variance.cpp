@@ -185,6 +185,13 @@ std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
     in.points = n;
     in.sets = sets.sets();
     in.sigma2 = f.spectralEnergy();
+    {
+      // A numeric coefficient table that the frequency set reaches ends it: growth cannot go on.
+      const int reach = f.coefficientRadius();
+      in.tableLimited = !f.closedForm() && (radii.axis >= reach || (d >= 2 && radii.plane >= reach) ||
+                                            (d >= 3 && radii.generic >= reach));
+      in.tableRadius = in.tableLimited ? reach : 0;
+    }
     CompensatedSum energy;
     for (std::size_t c = 0; c < components.size(); ++c) {
       if (!active(f, components[c], d)) {
@@ -310,6 +317,17 @@ SpectralInputs prepareSpectralInputs(const PointSet& sets, const Integrand& f, i
                                          FrequencyRadii{radius, radius, radius}, spectrum, true)[0]);
 }
 
+double remainderBound(const SpectralInputs& in) {
+  // tail (|D| + 2 se(D)) / N. Where a numeric coefficient table ends the frequency set, the set's
+  // spectrum beyond it is never seen, so the outer halves' D cannot stand for it: |D| is taken as
+  // at least 1, which covers any set at or below white noise there (E[P_S] >= 0 bounds the
+  // deviation below by -1; measured: Owen-Sobol' on the 4D occluder, whose spectrum stays near 0
+  // far beyond the table's radius 8, where D from the outer halves was -0.5).
+  double deviation = std::abs(in.outerDeviation) + 2.0 * in.outerDeviationError;
+  if (in.tableLimited) deviation = std::max(deviation, 1.0);
+  return in.tail * deviation / double(in.points);
+}
+
 std::vector<double> exactVariancePerSet(const SpectralInputs& in) {
   std::vector<double> v;
   for (double c : in.perSetCorrection) v.push_back((in.sigma2 + c) / double(in.points));
@@ -329,13 +347,17 @@ SpectralVariance exactVariance(const SpectralInputs& in, double relativeRemainde
   const double N = double(in.points);
   v.variance = (in.sigma2 + mean) / N;
   v.standardError = M > 1 ? std::sqrt(ss / (M - 1) / M) / N : 0.0;
-  v.truncationBound = in.tail * (std::abs(in.outerDeviation) + 2.0 * in.outerDeviationError) / N;
+  v.truncationBound = remainderBound(in);
   v.converged = v.truncationBound <= relativeRemainder * std::abs(v.variance);
   if (!v.converged) {
     std::ostringstream os;
     os.precision(3);
     os << "the remainder bound " << v.truncationBound << " is " << v.truncationBound / std::abs(v.variance)
-       << " of the value (frequency set: " << describe(in.radii, in.dims) << "); --method pairs gives one without truncation (closed forms exactly, other integrands through a grid table)";
+       << " of the value (frequency set: " << describe(in.radii, in.dims) << ")";
+    if (in.tableLimited)
+      os << "; the integrand's coefficient table ends at radius " << in.tableRadius
+         << ", and nothing of the set's spectrum beyond it is measured";
+    os << "; --method pairs gives one without truncation (closed forms exactly, other integrands through a grid table)";
     v.warning = os.str();
   }
   return v;
@@ -471,7 +493,7 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
   v.frequencies = in.frequencies;
   v.cones = int(coneCount);
   v.variance = (total.value() + in.tail) / double(in.points);
-  v.truncationBound = in.tail * (std::abs(in.outerDeviation) + 2.0 * in.outerDeviationError) / double(in.points);
+  v.truncationBound = remainderBound(in);
   return v;
 }
 

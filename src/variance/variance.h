@@ -110,7 +110,14 @@ struct SpectralInputs {
   std::array<double, 3> outerScore{0, 0, 0};
   std::size_t frequencies = 0;             // members with energy
   std::string method;                      // spectrum method used for P_S
+  // The integrand's numeric coefficient table (radius tableRadius) ends the frequency set: the
+  // remainder bound then takes |D| >= 1 (remainderBound).
+  bool tableLimited = false;
+  int tableRadius = 0;
 };
+// The remainder bound tail_f (|D| + 2 se(D)) / N of docs/variance.md, with |D| >= 1 where a
+// coefficient table ends the frequency set.
+double remainderBound(const SpectralInputs& in);
 // One frequency set for all the integrands, sharing one transform per set and component.
 std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
                                                   const std::vector<const Integrand*>& integrands,
