@@ -59,7 +59,8 @@ class Integrand {
   //   Var = (1/N^2) sum_j sum_k C_f(x_j - x_k)  for a Cranley-Patterson-rotated set.
   // C_f(0) = spectralEnergy() and C_f(delta) = sum_{nu != 0} P_f(nu) cos(2 pi nu . delta).
   // hasAutocovariance() says whether autocovariance() is a closed form; the batch call fills
-  // out[i] = C_f(deltas[i*d .. i*d + d)) and throws InternalError where there is none.
+  // out[i] = C_f(deltas[i*d .. i*d + d)) and throws std::logic_error where there is none
+  // (pair_variance.h then uses a grid table instead).
   virtual bool hasAutocovariance() const { return false; }
   // For randomize-before-warp (variance.h): the integrand h(a, b) = f((a - s b) mod 1, b) (4D:
   // per (x, u) and (y, v) pair with s, t) in closed form when the family is closed under the

@@ -128,7 +128,7 @@ class Pmj02Builder {
   }
   bool validCell(std::size_t c, std::size_t r) const {
     // Row-like shapes first: the finest rows are the most often taken, so most candidates fail
-    // at the first test (3x faster at 65536 points than testing column-like shapes first).
+    // at the first test (about 2x faster at 65536 points than testing column-like shapes first).
     for (int a = log2Level_; a >= 0; --a)
       if (occupied_[a][(r >> (log2Level_ - a)) * (level_ >> a) + (c >> a)]) return false;
     return true;

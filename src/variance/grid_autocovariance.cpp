@@ -44,7 +44,7 @@ GridAutocovariance::GridAutocovariance(const Integrand& f, const GridAutocovaria
   //   D(k) = sin(pi k / G) / (S sin(pi k / (G S)))  per axis (sinc(pi k / G) as S grows):
   // divide it out of the power so that the lags hold the autocovariance of f band-limited to
   // G/2, not of f blurred by a cell; without it the pair sum comes out low by the blurred-away
-  // energy over N (2.2 % measured on the 2D occluder at N = 4096, 0.1 % with it).
+  // energy over N (2.2 % measured on the 2D occluder at N = 4096, 0.6 % with it).
   // Accuracy estimate (header): the power in the outer band (some |k_j| > G/4: aliasing), plus
   // the power the multilinear interpolation moves from each k to its images k + l G (its
   // filter prod sinc^2(pi k_j / G) keeps the rest; the images together get exactly what it

@@ -19,8 +19,8 @@
 // (E[P_S] ~ 1) where that power goes, which holds for every stratified sampler of the toolkit at
 // N < (G/4)^d except along the axes of Latin-hypercube sets. It is an estimate, not a bound
 // (a lattice with a peak beyond G/4 can move the value more), and on the cases measured a
-// conservative one: on the 2D occluder at N = 4096, jittered, an estimate of 4.5e-8 against an
-// actual |pairs - exact| of 1.7e-9 (0.1 %). Measured against the closed forms in
+// conservative one: on the 2D occluder at N = 4096, jittered, an estimate of 5.2e-8 against an
+// actual |pairs - exact| of 8.7e-9 (0.6 %; docs/variance.md, section 2). Measured against the closed forms in
 // tests/test_variance_scale.cpp (GridAutocovariance.*).
 //
 // Defaults (grid 0): 2D G = 2048, S = 2 (1/G = 4.9e-4 of the pixel; 16.8M evaluations of f,
