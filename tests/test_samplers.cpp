@@ -10,6 +10,7 @@
 #include "core/torus.h"
 #include "core/rng.h"
 #include "samplers/digital_net.h"
+#include "samplers/footprint_warp.h"
 #include "samplers/samplers.h"
 #include "samplers/strata.h"
 #include "test_util.h"
@@ -44,6 +45,8 @@ const std::vector<Case> kConformance = {
     {"padded", "", 64, 4, true},         {"padded", "pairs=mj", 60, 6, true},
     {"xuyv", "", 64, 4, true},           {"sheared", "shear=0.5;0.25", 64, 4, true},
     {"sheared", "shear=0.7", 64, 2, true},
+    {"sheared", "shear=-1.2;0.4,wrap=footprint,base=padded", 64, 4, true},
+    {"sheared", "shear=2.5,wrap=footprint", 64, 2, true},
     {"pmj02", "", 100, 2, true},
 };
 
@@ -382,6 +385,123 @@ TEST(Sheared, IsABijectionOfTheTorusBackToAStratifiedBase) {
   // Randomization acts on the base: base.randomize reaches the base sampler.
   PointSet owen = make("sheared", 64, 4, 1, 6, "shear=0.5,base=sobol,base.randomize=owen");
   for (double v : owen.data()) EXPECT_TRUE(v >= 0 && v < 1);
+}
+
+// The footprint warp (footprint_warp.h) at its hard cases: slopes at and around the identity
+// threshold, exactly 1 (ramps meet, no plateau), very steep, and base points on the square's
+// edges and corners. Every output is finite and inside [0,1)^2.
+TEST(FootprintWarp, StaysInTheUnitSquareAtHardSlopesAndEdges) {
+  const double below1 = std::nextafter(1.0, 0.0);
+  const std::vector<double> coords = {0.0, 1e-300, 1e-17, 0.25, 0.5, 0.75, 1 - 1e-16, below1};
+  for (double s : {0.0, 1e-300, 1e-13, 0.999e-12, 1.001e-12, 1e-8, 0.5, 1.0, std::nextafter(1.0, 0.0),
+                   std::nextafter(1.0, 2.0), 3.0, 1e6}) {
+    for (double sign : {1.0, -1.0})
+      for (double a : coords)
+        for (double b : coords) {
+          double x = -1, u = -1;
+          footprintWarp(a, b, sign * s, x, u);
+          ASSERT_TRUE(std::isfinite(x) && std::isfinite(u)) << "s " << sign * s << " a " << a << " b " << b;
+          ASSERT_TRUE(x >= 0 && x < 1 && u >= 0 && u < 1)
+              << "s " << sign * s << " a " << a << " b " << b << " -> (" << x << ", " << u << ")";
+        }
+  }
+  // Below the threshold the warp is the identity; just above it, within the ramp's width.
+  double x, u;
+  footprintWarp(0.3, 0.7, 0.5e-12, x, u);
+  EXPECT_EQ(x, 0.3);
+  EXPECT_EQ(u, 0.7);
+  footprintWarp(0.3, 0.7, 2e-12, x, u);
+  EXPECT_NEAR(x, 0.3, 1e-11);
+}
+
+// Measure preservation: uniform base points map to uniform points of the unit square. A
+// chi-square test over 16 x 16 cells with 10^6 points: 255 degrees of freedom, mean 255, sd 22.6;
+// the threshold kChiSquareMax = 400 is exceeded with probability below 1e-9 by a correct warp,
+// and a wrong density (say u uniform over the whole lens, or z uniform) gives values in the
+// thousands.
+TEST(FootprintWarp, UniformBasePointsStayUniform) {
+  constexpr double kChiSquareMax = 400;
+  constexpr int kCells = 16;
+  constexpr std::size_t kPoints = 1000000;
+  for (double s : {0.3, 1.0, 2.5, -1.7, 40.0}) {
+    Rng rng(deriveSeed(77, uint64_t(s * 1000 + 1e5)));
+    std::vector<double> count(kCells * kCells, 0.0);
+    for (std::size_t k = 0; k < kPoints; ++k) {
+      double x, u;
+      footprintWarp(rng.uniform(), rng.uniform(), s, x, u);
+      count[std::size_t(x * kCells) * kCells + std::size_t(u * kCells)] += 1;
+    }
+    const double expected = double(kPoints) / (kCells * kCells);
+    double chi2 = 0;
+    for (double c : count) chi2 += (c - expected) * (c - expected) / expected;
+    EXPECT_LT(chi2, kChiSquareMax) << "slope " << s;
+  }
+}
+
+// Alignment: for fixed a, every b lands on the same card coordinate x + s (u - 1/2) (so a
+// one-depth pixel depends on a alone), and that coordinate increases with a; b = 0 and b = 1 are
+// the footprint's box edges (x or u on the boundary of the square).
+TEST(FootprintWarp, LinesOfConstantAAreLinesOfConstantCardCoordinate) {
+  constexpr double kTolerance = 1e-12;
+  for (double s : {0.4, 1.0, 2.7, -0.9, -3.3}) {
+    double previous = -1e9;
+    for (int i = 0; i < 200; ++i) {
+      const double a = (i + 0.5) / 200;
+      double x0, u0;
+      footprintWarp(a, 0.0, s, x0, u0);
+      const double card = x0 + s * (u0 - 0.5);
+      EXPECT_GT(card, previous) << "slope " << s << " a " << a;
+      previous = card;
+      const bool onBox = x0 < kTolerance || x0 > 1 - kTolerance || u0 < kTolerance || u0 > 1 - kTolerance;
+      EXPECT_TRUE(onBox) << "slope " << s << " a " << a << ": b = 0 gives (" << x0 << ", " << u0 << ")";
+      for (double b : {0.1, 0.5, 0.9, std::nextafter(1.0, 0.0)}) {
+        double x, u;
+        footprintWarp(a, b, s, x, u);
+        EXPECT_NEAR(x + s * (u - 0.5), card, kTolerance) << "slope " << s << " a " << a << " b " << b;
+      }
+    }
+  }
+}
+
+// Unbiased: the footprint-sheared estimator of a box-filtered one-depth pixel (a step in the
+// card coordinate, f = [x + s (u - 1/2) > c]) has mean equal to the closed-form area, within
+// 4 standard errors of T trials; with a base set stratified along a its variance is far below
+// random's (the step is along a: of the 64 strata of the CP-shifted N-rooks base, one holds the
+// step and one straddles a = 0 = 1, where the card coordinate jumps from its minimum to its
+// maximum; each adds at most 1/4 per point: Var <= 2 / (4 N^2)).
+TEST(FootprintWarp, FootprintShearedEstimatorIsUnbiasedAndAligned) {
+  const double s = -1.3, c = 0.35;
+  // Area of {x + s (u - 1/2) > c} in the unit square: integral over u of clamp(1 - c + s (u - 1/2), 0, 1).
+  double area = 0;
+  const int kQuad = 200000;  // the integrand is piecewise linear in u: midpoint error ~ 1e-11
+  for (int i = 0; i < kQuad; ++i) {
+    const double u = (i + 0.5) / kQuad;
+    area += std::min(1.0, std::max(0.0, 1 - c + s * (u - 0.5))) / kQuad;
+  }
+  auto sampler = makeSamplerFromSpec("sheared:shear=" + std::to_string(s) + ",wrap=footprint,base=nrooks");
+  auto random = makeSamplerFromSpec("sheared:shear=" + std::to_string(s) + ",wrap=footprint,base=random");
+  const std::size_t n = 64, trials = 4000;
+  auto stats = [&](const Sampler& smp) {
+    std::vector<double> pts(n * 2);
+    double sum = 0, sumSq = 0;
+    for (std::size_t t = 0; t < trials; ++t) {
+      smp.generate(n, 2, deriveSeed(5, t), pts.data());
+      double e = 0;
+      for (std::size_t k = 0; k < n; ++k) e += (pts[2 * k] + s * (pts[2 * k + 1] - 0.5) > c) ? 1.0 : 0.0;
+      e /= double(n);
+      sum += e;
+      sumSq += e * e;
+    }
+    const double mean = sum / trials, var = (sumSq - trials * mean * mean) / (trials - 1);
+    return std::make_pair(mean, var);
+  };
+  const auto [mean, var] = stats(*sampler);
+  const auto [meanRandom, varRandom] = stats(*random);
+  EXPECT_NEAR(mean, area, 4 * std::sqrt(var / trials) + 1e-9) << "variance " << var;
+  EXPECT_NEAR(meanRandom, area, 4 * std::sqrt(varRandom / trials)) << "variance " << varRandom;
+  // Random's variance is ~ A (1 - A) / N; the bound holds up to the sampling error of T trials.
+  EXPECT_LT(var, 2.0 / (4.0 * n * n) * 1.1) << "random " << varRandom;
+  EXPECT_GT(varRandom, 10 * var);
 }
 
 TEST(Poisson, MinimumToroidalDistanceHolds) {

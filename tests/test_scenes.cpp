@@ -1,7 +1,9 @@
 // Scenes: effects fix the dimension and nothing else, the light field of a card is its texture
 // at x + s u, the oracle's slopes for known depths, an in-focus scene renders to the
 // box-filtered texture, the pixel integrand works with the variance engine, and bad scene files
-// name the JSON path and leave no output.
+// name the JSON path and leave no output; the oracle shear onto the pixel footprint stays
+// unbiased, turns the one-depth pixel's rate from -1 to -1.5, shears by the dominant depth, and
+// simulates only the declared effects.
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,6 +13,7 @@
 #include "scenes/oracle.h"
 #include "scenes/pixel_integrand.h"
 #include "scenes/render.h"
+#include "variance/variance.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -122,6 +125,123 @@ TEST(Scenes, PixelIntegrandFeedsTheVarianceEngine) {
   EXPECT_NE(out.find("outside"), std::string::npos) << out;
 }
 
+// The stock scene's pixel A sees one depth (the defocused wall, slope -1.2). With uncorrelated
+// multi-jitter (padded mj: XY and UV multi-jittered, XU a random pairing) the rate is -1; the
+// same sets warped onto the footprint sheared by the oracle's slope reach the 2D rate -1.5
+// (footprint_warp.h: the 4D pixel integral becomes one over the base's XY projection); the
+// torus shear stays at -1. Empirical variance over kTrials trials at N = 64 .. 4096: each
+// log-variance has a standard deviation of about sqrt(2 / kTrials) = 0.08, so a fitted slope's is
+// about 0.03, and the thresholds sit 5 of them or more from the measured -1.50 and -1.00.
+TEST(Scenes, OracleFootprintShearTurnsTheOneDepthRateFromMinusOneToMinusOneAndAHalf) {
+  constexpr std::size_t kTrials = 300;
+  constexpr double kShearedSlopeMax = -1.35, kPlainSlopeMin = -1.15;
+  auto scene = std::make_shared<const Scene>(Scene::load(std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json"));
+  const PixelOracle oracle = oracleAt(*scene, 40, 10);
+  ASSERT_EQ(oracle.kind, PixelClass::Line);
+  ASSERT_NEAR(oracle.shearSlope, -1.2, 1e-12);
+  auto f = makePixelIntegrand(scene, 40, 10);
+  std::ostringstream slope;
+  slope.precision(17);
+  slope << oracle.shearSlope;
+  auto slopeOf = [&](const std::string& spec, VarianceRandomization r) {
+    auto sampler = makeSamplerFromSpec(spec);
+    std::vector<double> ns, vs;
+    for (std::size_t n : {64, 256, 1024, 4096}) {
+      ns.push_back(double(n));
+      vs.push_back(empiricalVariance(*sampler, n, 4, *f, kTrials, 11, r).variance);
+    }
+    return fitLogLogSlope(ns, vs);
+  };
+  const SlopeFit plain = slopeOf("padded:pairs=mj", VarianceRandomization::CranleyPatterson);
+  const SlopeFit footprint =
+      slopeOf("sheared:wrap=footprint,base=padded,base.pairs=mj,shear=" + slope.str(), VarianceRandomization::None);
+  const SlopeFit torus =
+      slopeOf("sheared:wrap=torus,base=padded,base.pairs=mj,shear=" + slope.str(), VarianceRandomization::None);
+  EXPECT_LT(footprint.slope, kShearedSlopeMax) << "footprint-sheared slope " << footprint.slope << " +- " << footprint.standardError;
+  EXPECT_GT(plain.slope, kPlainSlopeMin) << "unsheared slope " << plain.slope << " +- " << plain.standardError;
+  EXPECT_GT(torus.slope, kPlainSlopeMin) << "torus-sheared slope " << torus.slope << " +- " << torus.standardError;
+}
+
+// Unbiased at a pixel: the renderer's footprint-sheared estimates of a defocused pixel (a
+// stripes wall behind a textured occluder edge) have the same mean as the unsheared ones and as
+// a 2048^2 x 8^2 midpoint reference of the pixel integral, within 4 standard errors of the
+// trials plus the reference's edge error (kReferenceError: edges crossing 1/64-wide lens cells).
+TEST(Scenes, FootprintShearedRenderIsUnbiased) {
+  constexpr double kReferenceError = 2e-3;
+  const std::string occ = R"({"name": "occ", "depth": 1.3, "texture": {"type": "checker", "scale": 40}, "mask": {"type": "box", "x0": 0.5, "y0": 0, "x1": 2, "y1": 2}},)";
+  Scene s = Scene::parse(sceneJson(R"(["pixel", "defocus"])", 0.08, occ), "unbiased");
+  RenderOptions o;
+  o.sampler = "padded:pairs=mj";
+  o.spp = 64;
+  o.trials = 3000;
+  RenderResult plain = renderScene(s, o);
+  o.oracleShear = true;
+  RenderResult sheared = renderScene(s, o);
+  for (int p : {3 * 16 + 8, 3 * 16 + 2}) {  // the occluder's edge (a wedge) and the wall alone (a line)
+    const int px = p % 16, py = p / 16;
+    // Reference: midpoint rule over (x, y) 64 x 32 and (u, v) 64 x 64 (y, v matter less: the
+    // edge is vertical), radiance is piecewise constant.
+    double sum = 0;
+    const int gx = 64, gy = 16, gu = 64, gv = 16;
+    for (int i = 0; i < gx; ++i)
+      for (int j = 0; j < gy; ++j)
+        for (int k = 0; k < gu; ++k)
+          for (int l = 0; l < gv; ++l) {
+            const double smp[4] = {(i + 0.5) / gx, (j + 0.5) / gy, (k + 0.5) / gu, (l + 0.5) / gv};
+            sum += s.radiance(px, py, smp);
+          }
+    const double reference = sum / (double(gx) * gy * gu * gv);
+    const double sePlain = std::sqrt(plain.variance[p] / o.trials), seSheared = std::sqrt(sheared.variance[p] / o.trials);
+    EXPECT_NEAR(sheared.mean[p], plain.mean[p], 4 * std::hypot(sePlain, seSheared)) << "pixel " << px << "," << py;
+    EXPECT_NEAR(sheared.mean[p], reference, 4 * seSheared + kReferenceError) << "pixel " << px << "," << py;
+  }
+}
+
+// The shear of a wedge pixel is the slope of the depth that carries the radiance's variation:
+// on the stock scene's occluder pixel B the textured wall behind a constant occluder; with the
+// textures swapped (a checkered occluder before a constant wall) the occluder.
+TEST(Scenes, OracleShearsByTheDepthThatCarriesTheVariation) {
+  Scene stock = Scene::load(std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json");
+  const PixelOracle b = oracleAt(stock, 25, 10);
+  EXPECT_EQ(b.kind, PixelClass::Wedge);
+  EXPECT_DOUBLE_EQ(b.shearDepth, 4.0);
+  EXPECT_DOUBLE_EQ(b.shearSlope, stock.pixelSlope(4.0));
+  const std::string swapped = R"({"camera": {"width": 16, "height": 8, "focus": 2, "aperture": 0.05},
+    "effects": ["pixel", "defocus"], "cards": [
+    {"name": "occ", "depth": 1, "texture": {"type": "checker", "scale": 90}, "mask": {"type": "box", "x0": 0.5, "y0": 0, "x1": 2, "y1": 2}},
+    {"name": "wall", "depth": 4, "texture": {"type": "constant", "value": 0.3}}]})";
+  Scene s = Scene::parse(swapped, "swapped");
+  const PixelOracle edge = oracleAt(s, 8, 3);
+  EXPECT_EQ(edge.kind, PixelClass::Wedge);
+  EXPECT_DOUBLE_EQ(edge.shearDepth, 1.0);
+  // One depth: the line's own slope.
+  const PixelOracle line = oracleAt(s, 1, 3);
+  EXPECT_EQ(line.kind, PixelClass::Line);
+  EXPECT_DOUBLE_EQ(line.shearSlope, s.pixelSlope(4.0));
+}
+
+// Only declared effects are simulated on the shear path too: a 4D scene rendered with the
+// footprint shear never evaluates motion; a 5D scene (pixel, defocus, motion) evaluates it once
+// per sample, the shear acting on (x, y, u, v) and leaving t alone.
+TEST(Scenes, OracleShearSimulatesOnlyTheDeclaredEffects) {
+  Scene still = Scene::parse(sceneJson(R"(["pixel", "defocus"])"), "still");
+  Scene moving = Scene::parse(sceneJson(R"(["pixel", "defocus", "motion"])"), "moving");
+  RenderOptions o;
+  o.sampler = "random";
+  o.spp = 8;
+  o.trials = 2;
+  o.oracleShear = true;
+  std::size_t before = Scene::motionEvaluations();
+  renderScene(still, o);
+  EXPECT_EQ(Scene::motionEvaluations(), before);
+  before = Scene::motionEvaluations();
+  renderScene(moving, o);
+  // Every pixel sees the wall (a line): each sample evaluates motion once, the oracle's 4^5 grid
+  // once per grid point.
+  const std::size_t pixels = 16 * 8;
+  EXPECT_EQ(Scene::motionEvaluations() - before, pixels * (o.spp * o.trials + 1024));
+}
+
 TEST(Scenes, BadSceneFilesNameTheJsonPathAndWriteNothing) {
   const std::string dir = test::tempDir();
   struct Bad {
@@ -158,6 +278,25 @@ TEST(Scenes, StockSceneRendersOracleAndTarget) {
   ASSERT_EQ(0, test::runAnisamp("scene " + scene + " render --sampler padded:pairs=mj --spp 16 --shear oracle -o " + dir +
                                 "/r.exr --png " + dir + "/r.png --variance-map " + dir + "/var --trials 4 -q", &out)) << out;
   EXPECT_TRUE(test::fileExists(dir + "/var/variance.exr"));
+  EXPECT_TRUE(test::fileExists(dir + "/var/variance.png"));
+  // The oracle of one pixel, the torus shear for comparison, a reference and the RMSE against it.
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " oracle --at 25,10", &out)) << out;
+  const auto at = nlohmann::json::parse(out.substr(out.find('{')));
+  EXPECT_EQ(at["class"], "wedge");
+  EXPECT_DOUBLE_EQ(double(at["shear_depth"]), 4.0);
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " render --reference --spp 256 -o " + dir + "/ref.exr -q", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("scene " + scene + " render --sampler sobol:randomize=owen --randomize sampler --spp 16 "
+                                "--shear oracle-torus --slope-error 0.05 --compare " + dir + "/ref.exr --plot " + dir +
+                                "/map.png --json -q", &out)) << out;
+  const auto r = nlohmann::json::parse(out.substr(out.find('{')));
+  EXPECT_GT(double(r["rmse"]), 0.0);
+  EXPECT_LT(double(r["rmse"]), 0.2);
+  EXPECT_TRUE(test::fileExists(dir + "/map.png"));
+  EXPECT_EQ(2, test::runAnisamp("scene " + scene + " render --shear sideways -q", &out));
+  EXPECT_NE(out.find("--shear"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("scene " + scene + " render --slope-error 0.1 -q", &out));
+  EXPECT_EQ(2, test::runAnisamp("scene " + scene + " oracle --at 99,0", &out));
+  EXPECT_NE(out.find("--at"), std::string::npos) << out;
   ASSERT_EQ(0, test::runAnisamp("scene " + scene + " target -o " + dir + "/t.json", &out)) << out;
   ASSERT_EQ(0, test::runAnisamp("target " + dir + "/t.json -n 1024 -o " + dir + "/tt", &out)) << out;
 }

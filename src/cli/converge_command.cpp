@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "io/gnuplot.h"
 #include "cli/variance_run.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -41,22 +42,9 @@ std::vector<std::size_t> parseCounts(const std::string& text) {
   return out;
 }
 
-std::string gnuplotQuote(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '_') out += "\\\\";  // keep underscores literal in enhanced text
-    out += c;
-  }
-  return out;
-}
-
 void plot(const std::string& path, const std::vector<Series>& series) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".png";
   std::ostringstream script;
-  script << "set terminal pngcairo size 900,650 enhanced font ',10'\n"
-         << "set output \"" << tmp << "\"\n"
-         << "set logscale xy\nset format y '10^{%L}'\nset grid\n"
+  script << "set logscale xy\nset format y '10^{%L}'\nset grid\n"
          << "set xlabel 'N (samples)'\nset ylabel 'variance'\nset key outside bottom center vertical maxrows 6\n"
          << "set title 'Convergence of Monte Carlo variance'\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -73,16 +61,7 @@ void plot(const std::string& path, const std::vector<Series>& series) {
     for (std::size_t k = 0; k < s.n.size(); ++k) script << s.n[k] << " " << s.variance[k] << "\n";
     script << "e\n";
   }
-  FILE* gp = popen("gnuplot 2>&1", "w");
-  if (!gp) throw InputError("--plot: cannot run gnuplot (install gnuplot-nox; scripts/setup.sh does)");
-  const std::string text = script.str();
-  std::fwrite(text.data(), 1, text.size(), gp);
-  const int rc = pclose(gp);
-  if (rc != 0) {
-    std::remove(tmp.c_str());
-    throw InputError("--plot: gnuplot failed (status " + std::to_string(rc) + ")");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot write the plot");
+  plotWithGnuplot(path, script.str(), 900, 650);
 }
 
 }  // namespace

@@ -1,13 +1,17 @@
-// anisamp scene FILE info | oracle [-o DIR] | target [-n N] [-o FILE] |
-//   render --sampler S --spp N [--shear oracle] [-o image.exr] [--png image.png] [--reference]
-//   [--variance-map DIR --trials T]
+// anisamp scene FILE info | oracle [-o DIR] [--at X,Y] | target [-n N] [-o FILE] |
+//   render --sampler S --spp N [--shear none|oracle|oracle-torus] [--slope-error E]
+//   [--randomize cp|sampler] [-o image.exr] [--png image.png] [--plot image-map.png]
+//   [--reference] [--compare reference.exr] [--variance-map DIR --trials T] [--json]
 #include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/gnuplot.h"
 #include "io/image_io.h"
 #include "scenes/oracle.h"
 #include "scenes/render.h"
@@ -47,9 +51,11 @@ double maxOf(const std::vector<double>& v) {
 
 void addSceneCommand(CLI::App& app) {
   struct Args {
-    std::string file, dir = "oracle", output, png, varianceDir, sampler = "random", shear, targetOut = "scene-target.json";
+    std::string file, dir = "oracle", output, png, plot, varianceDir, sampler = "random", shear = "none",
+                      targetOut = "scene-target.json", compare, randomize = "cp", at;
     std::size_t spp = 16, trials = 16, n = 4096;
-    bool reference = false, quiet = false;
+    double slopeError = 0;
+    bool reference = false, quiet = false, json = false;
     uint64_t seed = 1;
   };
   auto a = std::make_shared<Args>();
@@ -59,12 +65,25 @@ void addSceneCommand(CLI::App& app) {
   CLI::App* info = cmd->add_subcommand("info", "the scene's effects, dimensions and cards");
   CLI::App* oracle = cmd->add_subcommand("oracle", "per-pixel depth range, slopes and class maps (EXR, PNG)");
   oracle->add_option("-o,--output", a->dir, "output directory")->capture_default_str();
+  oracle->add_option("--at", a->at, "print one pixel's oracle X,Y (depths, slopes, class, shear) instead of maps");
   CLI::App* target = cmd->add_subcommand("target", "a target whose XU/YV wedges span the scene's depth range");
   target->add_option("-o,--output", a->targetOut, "target JSON")->capture_default_str();
   CLI::App* render = cmd->add_subcommand("render", "Monte Carlo render (and per-pixel variance map)");
   render->add_option("--sampler", a->sampler, "sampler spec over the scene's dimensions")->capture_default_str();
   render->add_option("--spp", a->spp, "samples per pixel")->capture_default_str();
-  render->add_option("--shear", a->shear, "'oracle': shear each pixel's samples by the oracle's slope");
+  render->add_option("--shear", a->shear,
+                     "none; oracle: warp each pixel's samples onto its footprint sheared by the oracle's slope (no "
+                     "wrap); oracle-torus: the torus shear by the same slope (wraps across the pixel box)")
+      ->capture_default_str();
+  render->add_option("--slope-error", a->slopeError, "relative error put on the oracle's slopes (0.05: 5 % too steep)")
+      ->capture_default_str();
+  render->add_option("--randomize", a->randomize,
+                     "cp: a Cranley-Patterson shift per pixel and trial (before any shear); sampler: the sampler's own "
+                     "randomization only (e.g. sobol:randomize=owen)")
+      ->capture_default_str();
+  render->add_option("--plot", a->plot, "the image as a heat map with axes and a colour bar (PNG, gnuplot)");
+  render->add_option("--compare", a->compare, "reference image (EXR of the same size): report the RMSE against it");
+  render->add_flag("--json", a->json, "print the render's figures as JSON on stdout");
   render->add_option("-o,--output", a->output, "image EXR");
   render->add_option("--png", a->png, "image PNG (gamma 2.2, white = the brightest pixel)");
   render->add_flag("--reference", a->reference, "a reference: 4096 samples per pixel unless --spp is given");
@@ -84,10 +103,28 @@ void addSceneCommand(CLI::App& app) {
   });
   oracle->callback([a] {
     Scene s = Scene::load(a->file);
+    if (!a->at.empty()) {
+      int px = -1, py = -1;
+      char tail = 0;
+      if (std::sscanf(a->at.c_str(), "%d,%d%c", &px, &py, &tail) != 2 || px < 0 || py < 0 ||
+          px >= s.camera().width || py >= s.camera().height)
+        throw InputError("--at: give a pixel X,Y inside the " + std::to_string(s.camera().width) + " x " +
+                         std::to_string(s.camera().height) + " image, got '" + a->at + "'");
+      const PixelOracle p = oracleAt(s, px, py);
+      const char* kinds[] = {"none", "line", "wedge"};
+      nlohmann::json j = {{"pixel", {px, py}},          {"class", kinds[int(p.kind)]},
+                          {"depth_min", p.depthMin},    {"depth_max", p.depthMax},
+                          {"slope_min", p.slopeMin},    {"slope_max", p.slopeMax},
+                          {"shear_depth", p.shearDepth}, {"shear_slope", p.shearSlope}};
+      std::cout << j.dump() << "\n";
+      return;
+    }
     auto o = runOracle(s);
     const int W = s.camera().width, H = s.camera().height;
-    std::vector<double> smin(o.size()), smax(o.size()), kind(o.size()), dmin(o.size()), dmax(o.size());
+    std::vector<double> smin(o.size()), smax(o.size()), kind(o.size()), dmin(o.size()), dmax(o.size()),
+        shear(o.size());
     for (std::size_t i = 0; i < o.size(); ++i) {
+      shear[i] = o[i].shearSlope;
       smin[i] = o[i].slopeMin;
       smax[i] = o[i].slopeMax;
       kind[i] = double(int(o[i].kind));
@@ -96,7 +133,7 @@ void addSceneCommand(CLI::App& app) {
     }
     ensureDirectory(a->dir);
     const std::pair<const char*, std::vector<double>*> maps[] = {
-        {"slope-min", &smin}, {"slope-max", &smax}, {"class", &kind}, {"depth-min", &dmin}, {"depth-max", &dmax}};
+        {"slope-min", &smin}, {"slope-max", &smax}, {"class", &kind}, {"depth-min", &dmin}, {"depth-max", &dmax}, {"shear-slope", &shear}};
     for (const auto& [name, v] : maps) {
       GrayImage img = imageOf(*v, W, H);
       writeExr(a->dir + "/" + name + ".exr", img);
@@ -114,7 +151,7 @@ void addSceneCommand(CLI::App& app) {
     for (const auto& p : o) counts[int(p.kind)]++;
     std::cerr << "anisamp: oracle of " << a->file << ": " << counts[1] << " line pixels, " << counts[2]
               << " wedge pixels, " << counts[0] << " background; maps in " << a->dir
-              << "/{slope-min,slope-max,class,depth-min,depth-max}.{exr,png} (class: 0 none, 1 line, 2 wedge; PNG "
+              << "/{slope-min,slope-max,class,depth-min,depth-max,shear-slope}.{exr,png} (class: 0 none, 1 line, 2 wedge; PNG "
                  "scaled min..max)\n";
   });
   target->callback([a] {
@@ -139,30 +176,74 @@ void addSceneCommand(CLI::App& app) {
     RenderOptions o;
     o.sampler = a->sampler;
     o.spp = a->reference && render->count("--spp") == 0 ? 4096 : a->spp;
-    if (!a->shear.empty() && a->shear != "oracle") throw InputError("--shear: only 'oracle' is supported");
-    o.oracleShear = a->shear == "oracle";
+    if (a->shear != "none" && a->shear != "oracle" && a->shear != "oracle-torus")
+      throw InputError("--shear: none, oracle or oracle-torus, got '" + a->shear + "'");
+    o.oracleShear = a->shear != "none";
+    o.wrap = a->shear == "oracle-torus" ? ShearWrap::Torus : ShearWrap::Footprint;
+    if (a->slopeError != 0 && !o.oracleShear) throw InputError("--slope-error needs --shear oracle or oracle-torus");
+    o.slopeError = a->slopeError;
+    if (a->randomize != "cp" && a->randomize != "sampler")
+      throw InputError("--randomize: cp or sampler, got '" + a->randomize + "'");
+    o.cranleyPatterson = a->randomize == "cp";
     o.trials = a->varianceDir.empty() ? 1 : a->trials;
     if (!a->varianceDir.empty() && o.trials < 2) throw InputError("--trials must be at least 2 for a variance map");
     o.seed = a->seed;
+    GrayImage reference;
+    if (!a->compare.empty()) {
+      reference = readExr(a->compare);
+      if (reference.width != s.camera().width || reference.height != s.camera().height)
+        throw InputError(a->compare + ": the reference is " + std::to_string(reference.width) + " x " +
+                         std::to_string(reference.height) + ", the scene renders " +
+                         std::to_string(s.camera().width) + " x " + std::to_string(s.camera().height));
+    }
     ProgressBar bar("render", a->quiet);
     o.progress = [&](double f) { bar.update(f); };
     RenderResult r = renderScene(s, o);
     bar.finish();
     GrayImage img = imageOf(r.mean, r.width, r.height);
+    const std::string what = a->sampler + ", " + std::to_string(o.spp) + " spp" +
+                             (o.oracleShear ? ", " + a->shear + " shear" : "");
     if (!a->output.empty()) writeExr(a->output, img);
     if (!a->png.empty()) writeTonePng(a->png, img, maxOf(r.mean));
+    if (!a->plot.empty()) {
+      HeatmapStyle style;
+      style.title = a->file + ": " + what;
+      style.colourLabel = "pixel value";
+      plotHeatmap(a->plot, img, style);
+    }
+    double meanVariance = 0, rmse = 0;
+    for (double v : r.variance) meanVariance += v;
+    meanVariance /= double(r.variance.size());
     if (!a->varianceDir.empty()) {
       ensureDirectory(a->varianceDir);
       GrayImage v = imageOf(r.variance, r.width, r.height);
       writeExr(a->varianceDir + "/variance.exr", v);
-      writeTonePng(a->varianceDir + "/variance.png", v, maxOf(r.variance));
+      HeatmapStyle style;
+      style.title = "per-pixel variance over " + std::to_string(o.trials) + " trials: " + what;
+      style.colourLabel = "variance of the pixel estimate";
+      style.logScale = true;
+      plotHeatmap(a->varianceDir + "/variance.png", v, style);
     }
-    double total = 0;
-    for (double v : r.variance) total += v;
-    std::cerr << "anisamp: rendered " << a->file << " (" << r.width << " x " << r.height << ", " << o.spp << " spp, "
-              << a->sampler << (o.oracleShear ? ", oracle shear" : "") << ")";
-    if (o.trials > 1) std::cerr << "; mean per-pixel variance " << total / double(r.variance.size());
+    if (!a->compare.empty()) {
+      double ss = 0;
+      for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+        const double e = double(img.pixels[i]) - double(reference.pixels[i]);
+        ss += e * e;
+      }
+      rmse = std::sqrt(ss / double(img.pixels.size()));
+    }
+    std::cerr << "anisamp: rendered " << a->file << " (" << r.width << " x " << r.height << ", " << what << ")";
+    if (o.trials > 1) std::cerr << "; mean per-pixel variance " << meanVariance;
+    if (!a->compare.empty()) std::cerr << "; RMSE against " << a->compare << " " << rmse;
     std::cerr << "\n";
+    if (a->json) {
+      nlohmann::json j = {{"scene", a->file},  {"width", r.width},        {"height", r.height},
+                          {"sampler", a->sampler}, {"spp", o.spp},         {"shear", a->shear},
+                          {"slope_error", o.slopeError}, {"randomize", a->randomize}, {"trials", o.trials}};
+      if (o.trials > 1) j["mean_pixel_variance"] = meanVariance;
+      if (!a->compare.empty()) j["rmse"] = rmse;
+      std::cout << j.dump() << "\n";
+    }
   });
 }
 

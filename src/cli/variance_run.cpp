@@ -158,7 +158,7 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
       const std::string baseName = params.getString("base", "nrooks");
       auto base = makeSampler(baseName, params.extractPrefixed("base", "sampler " + baseName));
       PointSet baseSets = generatePointSet(*base, n, d, sets, flagsIn.seed);
-      auto h = pullBackThroughShear(*f, s, t);
+      auto h = pullBackThroughShear(*f, s, t, parseShearWrap(params.getString("wrap", "torus"), "sampler sheared"));
       spectral(rep, m, baseSets, *h, r, bar);
       rep.identity = "exact: base-set spectrum against the pulled-back integrand f o shear";
     } else {

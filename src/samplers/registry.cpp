@@ -34,8 +34,8 @@ const std::vector<SamplerEntry>& samplerRegistry() {
       {"xuyv", "4", "as the xu/yv samplers", "stratified XU and YV projections, permuted",
        "xu=SAMPLER (jitter), yv=SAMPLER (jitter)", createXuyvSampler},
       {"sheared", "2 (x,u), 4", "as the base sampler",
-       "x -= s u, y -= t v (mod 1) of a base set randomized before the shear",
-       "shear=s[,t] (required), base=SAMPLER (nrooks), randomize=cp|none (cp), base.KEY=V",
+       "a base set randomized, then sheared by slopes s (x,u) and t (y,v): on the torus, or onto the pixel footprint",
+       "shear=s[,t] (required), wrap=torus|footprint (torus), base=SAMPLER (nrooks), randomize=cp|none (cp), base.KEY=V",
        createShearedSampler},
   };
   return entries;

@@ -1,20 +1,41 @@
-// sheared: a linear shear of a base set, per projection: x <- (x - s u) mod 1 and
-// y <- (y - t v) mod 1, with (x, y, u, v) the axes of a 4D set, or x <- (x - s u) mod 1 for a
-// 2D (x, u) set. A bijection of the torus that preserves measure, so estimators stay unbiased;
-// a lightfield integrand g(x + s u) then varies only along the base set's first axis.
-// Keys: shear (slopes "s" or "s,t"; required), base (4D or 2D base sampler, default nrooks),
+// sheared: a shear of a base set, per projection, with slope s on the (x, u) pair and t on the
+// (y, v) pair of a 4D (x, y, u, v) set, or s on a 2D (x, u) set. Two maps (key wrap):
+//   torus      x <- (x - s u) mod 1, y <- (y - t v) mod 1: a linear bijection of the torus; a
+//              periodic lightfield integrand g(x + s u) then varies only along the base set's
+//              first axis. A box-filtered pixel is not periodic in x + s u: the wrap puts the
+//              pixel's box edge on a sheared line of the base set.
+//   footprint  the footprint warp (footprint_warp.h): the base square onto the pixel's sheared
+//              footprint without wrapping; the pixel and lens box edges stay on the base
+//              square's boundary, and a one-depth pixel depends on the base's x (and y) alone.
+// Both preserve measure, so estimators stay unbiased.
+// Keys: shear (slopes "s" or "s,t"; required), wrap (torus or footprint, default torus),
+// base (4D or 2D base sampler, default nrooks),
 // randomize (cp (default) or none: a Cranley-Patterson shift of the base set BEFORE the shear,
 // as ../shared/notes/theory.md section 5 requires), and base.KEY=VALUE forwarded to the base
 // sampler (e.g. base.randomize=owen with base=sobol).
 #include "core/error.h"
 #include "core/rng.h"
 #include "core/torus.h"
+#include "samplers/footprint_warp.h"
 #include "samplers/randomization.h"
 #include "samplers/samplers.h"
+#include "samplers/shear.h"
 
 namespace anisamp {
 
-void applyShear(double* pts, std::size_t n, int d, double s, double t) {
+ShearWrap parseShearWrap(const std::string& name, const std::string& context) {
+  if (name == "torus") return ShearWrap::Torus;
+  if (name == "footprint") return ShearWrap::Footprint;
+  throw InputError(context + ": key 'wrap' is torus or footprint, got '" + name + "'");
+}
+
+const char* toString(ShearWrap wrap) { return wrap == ShearWrap::Footprint ? "footprint" : "torus"; }
+
+void applyShear(double* pts, std::size_t n, int d, double s, double t, ShearWrap wrap) {
+  if (wrap == ShearWrap::Footprint) {
+    applyFootprintWarp(pts, n, d, s, t);
+    return;
+  }
   for (std::size_t k = 0; k < n; ++k) {
     double* p = pts + k * d;
     if (d == 2) {
@@ -29,8 +50,8 @@ void applyShear(double* pts, std::size_t n, int d, double s, double t) {
 namespace {
 class ShearedSampler final : public Sampler {
  public:
-  ShearedSampler(std::unique_ptr<Sampler> base, double s, double t, Randomization r)
-      : base_(std::move(base)), s_(s), t_(t), randomization_(r) {}
+  ShearedSampler(std::unique_ptr<Sampler> base, double s, double t, ShearWrap wrap, Randomization r)
+      : base_(std::move(base)), s_(s), t_(t), wrap_(wrap), randomization_(r) {}
   std::string name() const override { return "sheared"; }
   DimensionRange dimensions() const override { return {2, 4}; }
   int defaultDimension() const override { return 4; }
@@ -42,12 +63,13 @@ class ShearedSampler final : public Sampler {
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
     base_->generate(n, d, deriveSeed(seed, 1), out);
     if (randomization_ == Randomization::CranleyPatterson) cranleyPattersonShift(out, n, d, seed);
-    applyShear(out, n, d, s_, t_);
+    applyShear(out, n, d, s_, t_, wrap_);
   }
 
  private:
   std::unique_ptr<Sampler> base_;
   double s_, t_;
+  ShearWrap wrap_;
   Randomization randomization_;
 };
 }  // namespace
@@ -63,8 +85,9 @@ std::unique_ptr<Sampler> createShearedSampler(const ParamSet& p) {
   const std::string baseName = p.getString("base", "nrooks");
   if (baseName == "sheared") throw InputError(p.context() + ": key 'base' cannot be sheared");
   auto base = makeSampler(baseName, p.extractPrefixed("base", "sampler " + baseName));
+  const ShearWrap wrap = parseShearWrap(p.getString("wrap", "torus"), p.context());
   Randomization r = readRandomization(p, "cp", {"cp", "none"});
-  return std::make_unique<ShearedSampler>(std::move(base), s, t, r);
+  return std::make_unique<ShearedSampler>(std::move(base), s, t, wrap, r);
 }
 
 }  // namespace anisamp

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <memory>
-#include <sstream>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -18,10 +17,12 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
   if (o.spp < 1) throw InputError("--spp must be at least 1");
   if (o.oracleShear && !scene.has(Effect::Defocus))
     throw InputError("--shear oracle: the scene declares no defocus, there is nothing to shear");
-  if (o.oracleShear && (d != 4 && d != 2))
-    throw InputError("--shear oracle: shearing needs the (x,y,u,v) or (u,v)-free 4D/2D pixel integrand");
-  auto plain = makeSamplerFromSpec(o.sampler);
-  plain->validate(o.spp, d);
+  if (o.oracleShear && !scene.has(Effect::Pixel))
+    throw InputError("--shear oracle: the scene declares no pixel effect, there is no footprint to shear onto");
+  if (!(o.slopeError > -1 && o.slopeError < 1e6))
+    throw InputError("--slope-error must be a finite relative error above -1, got " + std::to_string(o.slopeError));
+  auto sampler = makeSamplerFromSpec(o.sampler);
+  sampler->validate(o.spp, d);
   std::vector<PixelOracle> oracle;
   if (o.oracleShear) oracle = runOracle(scene);
   RenderResult r;
@@ -37,29 +38,13 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
 #pragma omp for schedule(dynamic, 8)
     for (int p = 0; p < W * H; ++p) {
       const int px = p % W, py = p / W;
-      std::unique_ptr<Sampler> own;
-      const Sampler* sampler = plain.get();
-      if (o.oracleShear && oracle[p].kind != PixelClass::None) {
-        std::ostringstream spec;
-        spec.precision(17);
-        spec << "shear=" << oracle[p].shear() << ",randomize=cp,base=" << o.sampler.substr(0, o.sampler.find(':'));
-        ParamSet ps = ParamSet::parse(spec.str(), "sampler sheared");
-        if (o.sampler.find(':') != std::string::npos) {
-          // Forward the base sampler's keys (base.KEY).
-          std::stringstream ks(o.sampler.substr(o.sampler.find(':') + 1));
-          std::string item;
-          while (std::getline(ks, item, ',')) {
-            const std::size_t eq = item.find('=');
-            if (eq != std::string::npos) ps.set("base." + item.substr(0, eq), item.substr(eq + 1));
-          }
-        }
-        own = makeSampler("sheared", ps);
-        sampler = own.get();
-      }
+      const bool shear = o.oracleShear && oracle[p].kind != PixelClass::None;
+      const double slope = shear ? oracle[p].shearSlope * (1 + o.slopeError) : 0.0;
       for (std::size_t t = 0; t < o.trials; ++t) {
         const uint64_t seed = deriveSeed(deriveSeed(o.seed, uint64_t(p)), t);
         sampler->generate(o.spp, d, seed, pts.data());
-        if (sampler == plain.get()) cranleyPattersonShift(pts.data(), o.spp, d, deriveSeed(seed, 0xc9));
+        if (o.cranleyPatterson) cranleyPattersonShift(pts.data(), o.spp, d, deriveSeed(seed, 0xc9));
+        if (shear) applyShear(pts.data(), o.spp, d, slope, slope, o.wrap);
         double sum = 0;
         for (std::size_t k = 0; k < o.spp; ++k) sum += scene.radiance(px, py, &pts[k * d]);
         est[t] = sum / double(o.spp);

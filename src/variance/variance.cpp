@@ -1,5 +1,7 @@
 #include "variance/variance.h"
 
+#include "samplers/shear.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -597,21 +599,19 @@ EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand&
 namespace {
 class ShearPullBack final : public Integrand {
  public:
-  ShearPullBack(const Integrand& f, double s, double t) : f_(f), s_(s), t_(t) {}
+  ShearPullBack(const Integrand& f, double s, double t, ShearWrap wrap) : f_(f), s_(s), t_(t), wrap_(wrap) {}
   std::string describe() const override {
-    return "pullback(" + f_.describe() + ", shear=" + std::to_string(s_) + "," + std::to_string(t_) + ")";
+    return "pullback(" + f_.describe() + ", shear=" + std::to_string(s_) + "," + std::to_string(t_) +
+           ", wrap=" + toString(wrap_) + ")";
   }
   int dims() const override { return f_.dims(); }
   double eval(const double* a) const override {
     double x[4] = {a[0], a[1], 0, 0};
-    if (dims() == 2) {
-      x[0] = wrap01(a[0] - s_ * a[1]);
-    } else {
-      x[0] = wrap01(a[0] - s_ * a[2]);
-      x[1] = wrap01(a[1] - t_ * a[3]);
+    if (dims() == 4) {
       x[2] = a[2];
       x[3] = a[3];
     }
+    applyShear(x, 1, dims(), s_, t_, wrap_);
     return f_.eval(x);
   }
   double integral() const override { return f_.integral(); }
@@ -628,16 +628,18 @@ class ShearPullBack final : public Integrand {
   }
   const Integrand& f_;
   double s_, t_;
+  ShearWrap wrap_;
   mutable std::once_flag once_;
   mutable std::unique_ptr<NumericCoefficients> table_;
 };
 }  // namespace
 
-std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t) {
+std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t, ShearWrap wrap) {
   if (f.dims() != 2 && f.dims() != 4)
     throw InputError("base-cp: the shear acts on 2D (x,u) or 4D (x,y,u,v) integrands");
-  if (auto closed = f.pulledBackThroughShear(s, t)) return closed;
-  return std::make_unique<ShearPullBack>(f, s, t);
+  if (wrap == ShearWrap::Torus)
+    if (auto closed = f.pulledBackThroughShear(s, t)) return closed;
+  return std::make_unique<ShearPullBack>(f, s, t, wrap);
 }
 
 SlopeFit fitLogLogSlope(const std::vector<double>& n, const std::vector<double>& variance) {

@@ -46,6 +46,7 @@
 #include "core/point_set.h"
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
+#include "samplers/shear.h"
 #include "spectra/spectrum.h"
 #include "variance/frequency_set.h"
 
@@ -164,11 +165,12 @@ EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand&
                                           std::size_t trials, uint64_t seed,
                                           VarianceRandomization randomization);
 
-// The integrand h = f o shear (x <- x - s u per pair), for randomize-then-warp: in closed form
-// where the integrand offers one (a lightfield of slope s0 becomes one of slope s0 - s, so the
+// The integrand h = f o shear (the torus shear x <- x - s u per pair, or the footprint warp),
+// for randomize-then-warp: for the torus shear in closed form where the integrand offers one (a lightfield of slope s0 becomes one of slope s0 - s, so the
 // frequency set, the remainder bound and the pair sum all apply), else with coefficients from a
 // numeric table (whose radius then caps the frequency set).
-std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t);
+std::unique_ptr<Integrand> pullBackThroughShear(const Integrand& f, double s, double t,
+                                                ShearWrap wrap = ShearWrap::Torus);
 
 // Least-squares slope of log(variance) against log(N) with its standard error.
 struct SlopeFit {
