@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 #include <sstream>
 
 #include "core/error.h"
@@ -48,15 +49,18 @@ void plotHeatmap(const std::string& pngPath, const GrayImage& image, const Heatm
   if (image.width < 1 || image.height < 1) throw InputError(pngPath + ": an empty image has no heat map");
   double lo = style.low, hi = style.high;
   if (!(lo < hi)) {
-    lo = 1e300;
-    hi = -1e300;
+    std::vector<double> values;
     for (float v : image.pixels)
-      if (std::isfinite(v) && (!style.logScale || v > 0)) {
-        lo = std::min(lo, double(v));
-        hi = std::max(hi, double(v));
-      }
-    if (!(lo <= hi)) lo = hi = style.logScale ? 1.0 : 0.0;
-    if (lo == hi) hi = style.logScale ? lo * 10 : lo + 1;
+      if (std::isfinite(v) && (!style.logScale || v > 0)) values.push_back(v);
+    std::sort(values.begin(), values.end());
+    lo = values.empty() ? (style.logScale ? 1.0 : 0.0) : values.front();
+    hi = values.empty() ? lo : values.back();
+    // A log scale starts at the 1 % quantile of the positive values (and at most 8 decades below
+    // the top): rounding-level values (1e-30 where a pixel is constant) would otherwise stretch
+    // the scale over dozens of decades. Smaller values are drawn at the floor.
+    if (style.logScale && !values.empty())
+      lo = std::max(values[values.size() / 100], hi * 1e-8);
+    if (!(lo < hi)) hi = style.logScale ? lo * 10 : lo + 1;
   }
   std::ostringstream s;
   s.precision(9);

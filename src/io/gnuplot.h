@@ -19,8 +19,9 @@ void plotWithGnuplot(const std::string& pngPath, const std::string& script, int 
 
 struct HeatmapStyle {
   std::string title, colourLabel = "value", xLabel = "pixel x", yLabel = "pixel y";
-  bool logScale = false;      // a logarithmic colour axis (non-positive values drawn as the floor)
-  double low = 0, high = 0;   // colour range; low == high: the data's range
+  bool logScale = false;      // a logarithmic colour axis (values below its floor drawn at the floor)
+  double low = 0, high = 0;   // colour range; low == high: the data's range (log: from the 1 %
+                              // quantile of the positive values, at most 8 decades below the top)
 };
 
 // The image as a heat map with axes, ticks, a colour bar and its label (row 0 of `image` at

@@ -8,10 +8,16 @@
 // renderer's shading. The reference image uses 8192 Owen-scrambled Sobol' samples per pixel
 // (its own RMSE, about 0.001, is a twentieth of the tables').
 //
-// Prints the RMSE and mean error of each table's image against the reference, and exits 1 when
-// an image is biased (mean error beyond 4 standard errors of the per-pixel errors) or the
-// designed table's RMSE is above padded PMJ02's (measured: 16 % below it; an RMSE over 1536
-// pixels moves by about 3 % between seeds) or random's; 2 on a bad argument.
+// Each table is also rendered with the depth oracle's footprint shear, as a renderer with a
+// depth pass would use it: per pixel, the oracle's slope (anisamp::oracleAt) and, after the
+// pixel's shift, anisamp::applyFootprintWarp on the table's (x, u) and (y, v) pairs
+// (src/samplers/footprint_warp.h): the same table, no rejection, no weights.
+//
+// Prints the RMSE and mean error of each image against the reference, and exits 1 when an image
+// is biased (mean error beyond 4 standard errors of the per-pixel errors), the designed table's
+// RMSE is above padded PMJ02's (measured: 16 % below it; an RMSE over 1536 pixels moves by about
+// 3 % between seeds) or random's, or the footprint shear does not lower the RMSE of the
+// Owen-scrambled Sobol' and PMJ02 tables (measured in the output); 2 on a bad argument.
 // Usage: tiny_renderer SCENE.json
 #include <cmath>
 #include <cstdint>
@@ -21,6 +27,8 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "samplers/footprint_warp.h"
+#include "scenes/oracle.h"
 #include "scenes/render.h"
 #include "scenes/scene.h"
 #include "table_designed.h"
@@ -30,8 +38,10 @@
 
 namespace {
 
+// `slopes`: per pixel, the oracle's shear slope (empty: no shear).
 template <typename Table>
-std::vector<double> render(const anisamp::Scene& scene, const Table& table, int sets, int points) {
+std::vector<double> render(const anisamp::Scene& scene, const Table& table, int sets, int points,
+                           const std::vector<double>& slopes = {}) {
   const int w = scene.camera().width, h = scene.camera().height;
   std::vector<double> image(std::size_t(w) * h);
   for (int py = 0; py < h; ++py)
@@ -47,6 +57,10 @@ std::vector<double> render(const anisamp::Scene& scene, const Table& table, int 
         for (int j = 0; j < 4; ++j) {
           const double v = table[set][k][j] * 0x1p-32 + shift[j];  // exact decoding, then the shift
           s[j] = v >= 1.0 ? v - 1.0 : v;
+        }
+        if (!slopes.empty()) {
+          const double slope = slopes[std::size_t(py) * w + px];
+          anisamp::applyFootprintWarp(s, 1, 4, slope, slope);
         }
         sum += scene.radiance(px, py, s);
       }
@@ -87,6 +101,8 @@ int main(int argc, char** argv) {
     ro.sampler = "sobol:randomize=owen";
     ro.spp = 8192;
     const std::vector<double> reference = anisamp::renderScene(scene, ro).mean;
+    std::vector<double> slopes;
+    for (const anisamp::PixelOracle& o : anisamp::runOracle(scene)) slopes.push_back(o.shearSlope);
     using namespace anisamp_table;
     struct Row {
       const char* name;
@@ -97,6 +113,10 @@ int main(int argc, char** argv) {
         {"padded PMJ02 (pbrt-v4)", render(scene, kPmj02, kPmj02Sets, kPmj02Points)},
         {"Owen-scrambled Sobol' (pbrt-v4, Mitsuba 3, Cycles)", render(scene, kSobol, kSobolSets, kSobolPoints)},
         {"designed (anisamp optimize, dof-wedge)", render(scene, kDesigned, kDesignedSets, kDesignedPoints)},
+        {"random, footprint oracle shear", render(scene, kRandom, kRandomSets, kRandomPoints, slopes)},
+        {"padded PMJ02, footprint oracle shear", render(scene, kPmj02, kPmj02Sets, kPmj02Points, slopes)},
+        {"Owen-scrambled Sobol', footprint oracle shear", render(scene, kSobol, kSobolSets, kSobolPoints, slopes)},
+        {"designed, footprint oracle shear", render(scene, kDesigned, kDesignedSets, kDesignedPoints, slopes)},
     };
     std::printf("%s: %d x %d pixels, %d samples per pixel from %d-set tables\n", argv[1], scene.camera().width,
                 scene.camera().height, kDesignedPoints, kDesignedSets);
@@ -116,6 +136,11 @@ int main(int argc, char** argv) {
     for (int baseline : {0, 1})
       if (errors[3].rmse > errors[baseline].rmse) {
         std::printf("FAIL: the designed table's RMSE is above %s's\n", rows[baseline].name);
+        status = 1;
+      }
+    for (int table : {1, 2})
+      if (errors[table + 4].rmse >= errors[table].rmse) {
+        std::printf("FAIL: the footprint oracle shear does not lower %s's RMSE\n", rows[table].name);
         status = 1;
       }
     return status;
