@@ -13,6 +13,18 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Hardening builds (scripts/sanitize.sh, scripts/fuzz.sh): AddressSanitizer + UndefinedBehavior-
+# Sanitizer over everything; ANISAMP_FUZZ (clang only) adds libFuzzer's coverage instrumentation.
+option(ANISAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ANISAMP_FUZZ "Build the libFuzzer harnesses (clang; implies ANISAMP_SANITIZE)" OFF)
+if(ANISAMP_SANITIZE OR ANISAMP_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ANISAMP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian ships no CMake config for FFTW: pkg-config for the headers and the serial libraries,
@@ -28,6 +40,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED)   # header-only: the Joe-Kuo Sobol' direction-number table
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 checksums of farm shards
 
 file(GLOB ANISAMP_CORE_SOURCES CONFIGURE_DEPENDS
   src/core/*.cpp src/io/*.cpp src/samplers/*.cpp src/spectra/*.cpp src/integrands/*.cpp
@@ -36,7 +49,8 @@ add_library(anisamp_core STATIC ${ANISAMP_CORE_SOURCES})
 target_include_directories(anisamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(anisamp_core PUBLIC
   OpenMP::OpenMP_CXX PkgConfig::FFTW3 ${FFTW3_OMP_LIB} ${FFTW3F_OMP_LIB}
-  Eigen3::Eigen OpenEXR::OpenEXR Imath::Imath PNG::PNG nlohmann_json::nlohmann_json Boost::headers)
+  Eigen3::Eigen OpenEXR::OpenEXR Imath::Imath PNG::PNG nlohmann_json::nlohmann_json Boost::headers
+  OpenSSL::Crypto)
 target_compile_definitions(anisamp_core PUBLIC ANISAMP_VERSION="${PROJECT_VERSION}")
 
 # Libraries on top of the core, each in its own directory.

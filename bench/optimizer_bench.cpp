@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
     oo.functionTolerance = 0;
     oo.nufft = o;
     Optimizer opt(wedges, n, oo);
-    OptimizeState st{p, {}, {}, 0};
+    OptimizeState st;
+    st.points = p;
     const double tIter = bench::seconds([&] { opt.run(st, {}, {}, {}); }) / 10.0;
     std::string direct = "-", ratio = "-";
     if (n <= 10000) {
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
     o.nufft.planning = FftPlanning::Estimate;
     o.functionTolerance = 0;
     auto s = makeSampler("cmj");
-    OptimizeState st{generatePointSet(*s, 4096, 2, 1, 3), {}, {}, 0};
+    OptimizeState st;
+    st.points = generatePointSet(*s, 4096, 2, 1, 3);
     Optimizer opt(blue, 4096, o);
     const double t = bench::seconds([&] { opt.run(st, {}, {}, {}); });
     SpectrumOptions so;
@@ -147,7 +149,8 @@ int main(int argc, char** argv) {
     o.nufft.eps = 1e-3;  // anisamp optimize's default
     o.nufft.planning = FftPlanning::Estimate;
     auto s = makeSampler("cmj");
-    OptimizeState st{generatePointSet(*s, large, 2, 1, 5), {}, {}, 0};
+    OptimizeState st;
+    st.points = generatePointSet(*s, large, 2, 1, 5);
     Optimizer opt(blue, large, o);
     const double t = bench::seconds([&] { opt.run(st, {}, {}, {}); });
     SpectrumOptions so;

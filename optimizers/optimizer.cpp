@@ -98,8 +98,13 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
   const double spacing = std::pow(double(n), -1.0 / double(d));
   state.iterationsDone.resize(sets, 0);
   state.results.resize(sets);
+  state.tolerance.resize(sets, 0.0);
   for (std::size_t s = state.currentSet; s < sets; ++s) {
     state.currentSet = s;
+    if (options_.objective == ObjectiveMethod::Nufft) {
+      if (!(state.tolerance[s] > 0)) state.tolerance[s] = options_.nufft.eps;
+      if (objective_.tolerance() != state.tolerance[s]) objective_.setTolerance(state.tolerance[s]);
+    }
     double* x = state.points.set(s);
     std::vector<double> grad(n * d);
     double cost = 0;
@@ -109,7 +114,7 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
     if (state.iterationsDone[s] == 0) {
       // Coincident points get identical gradients and would move as one forever: separate
       // exact duplicates by a deterministic jitter of 1e-6 of the point spacing.
-      const std::size_t moved = separateDuplicates(x, n, d, spacing * 1e-6, deriveSeed(0xd0b1e, s));
+      const std::size_t moved = separateDuplicates(x, n, d, spacing * 1e-6, deriveSeed(0xd0b1e, state.firstSet + s));
       if (moved) {
         result.events.push_back(std::to_string(moved) + " duplicate points separated by a 1e-6-spacing jitter");
         objective_.evaluate(x, &cost, grad.data());
@@ -194,6 +199,7 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
                                 std::to_string(objective_.tolerance()) + " (iteration " + std::to_string(done) +
                                 ", loss " + std::to_string(after) + "): NUFFT tolerance tightened to " + std::to_string(eps));
         objective_.setTolerance(eps);
+        state.tolerance[s] = eps;
         std::copy(saved.begin(), saved.end(), x);  // repeat the round at the tighter tolerance
         continue;
       }
@@ -240,7 +246,9 @@ void saveCheckpoint(const std::string& path, const OptimizeState& state, const s
   j["points"] = state.points.points();
   j["dims"] = state.points.dims();
   j["current_set"] = state.currentSet;
+  j["first_set"] = state.firstSet;
   j["iterations_done"] = state.iterationsDone;
+  j["tolerance"] = state.tolerance;
   nlohmann::json results = nlohmann::json::array();
   for (const auto& r : state.results)
     results.push_back({{"iterations", r.iterations}, {"initial_loss", r.initialLoss}, {"final_loss", r.finalLoss},
@@ -276,7 +284,22 @@ OptimizeState loadCheckpoint(const std::string& path, std::string* settingsJson)
     s.points = PointSet(m, n, d);
     std::memcpy(s.points.data().data(), text.data() + eol + 1, m * n * d * sizeof(double));
     s.currentSet = j.at("current_set");
-    s.iterationsDone = j.at("iterations_done").get<std::vector<int>>();
+    for (const auto& v : j.at("iterations_done")) {
+      if (!v.is_number_integer() || v.get<int64_t>() < 0 || v.get<int64_t>() > (int64_t(1) << 30))
+        throw InputError(path + ": checkpoint key 'iterations_done' holds " + v.dump() + ", not a count in 0..2^30");
+      s.iterationsDone.push_back(int(v.get<int64_t>()));
+    }
+    if (j.contains("first_set")) s.firstSet = j.at("first_set");
+    if (j.contains("tolerance")) s.tolerance = j.at("tolerance").get<std::vector<double>>();
+    for (double eps : s.tolerance)
+      if (!(eps == 0 || (eps >= 1e-15 && eps <= 0.1)))
+        throw InputError(path + ": checkpoint key 'tolerance' holds " + std::to_string(eps) + ", not a NUFFT tolerance");
+    if (s.results.size() > m)
+      throw InputError(path + ": checkpoint key 'results' lists more sets than its " + std::to_string(m));
+    for (double v : s.points.data())
+      if (!(v >= 0 && v < 1)) throw InputError(path + ": checkpoint holds a coordinate outside [0,1): " + std::to_string(v));
+    if (s.iterationsDone.size() > m || s.tolerance.size() > m || s.currentSet > m)
+      throw InputError(path + ": checkpoint state lists more sets than its " + std::to_string(m));
     for (const auto& r : j.at("results")) {
       SetResult sr;
       sr.iterations = r.at("iterations");
@@ -288,9 +311,19 @@ OptimizeState loadCheckpoint(const std::string& path, std::string* settingsJson)
     }
     if (settingsJson) *settingsJson = j.at("settings");
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": checkpoint header is missing a key (" + e.what() + ")");
+    throw InputError(path + ": checkpoint header has a missing or mistyped key (" + e.what() + ")");
   }
   return s;
+}
+
+void checkResumable(const OptimizeState& state, int dims, int iterations, const std::string& path) {
+  if (int(state.points.dims()) != dims)
+    throw InputError(path + ": the checkpoint holds " + std::to_string(state.points.dims()) + "D points, its target is " +
+                     std::to_string(dims) + "D");
+  for (std::size_t s = 0; s < state.iterationsDone.size(); ++s)
+    if (state.iterationsDone[s] > iterations)
+      throw InputError(path + ": set " + std::to_string(s) + " has done " + std::to_string(state.iterationsDone[s]) +
+                       " iterations, more than the run's " + std::to_string(iterations));
 }
 
 }  // namespace anisamp

@@ -62,12 +62,18 @@ struct SetResult {
   std::vector<std::string> events;  // tolerance tightenings, warnings
 };
 
-// State that a checkpoint holds: all sets, how far each got.
+// State that a checkpoint holds: all sets, how far each got, and each set's current NUFFT
+// tolerance. Every set is optimized on its own: its tolerance starts at the options' eps (a
+// tightening in one set never carries into the next), and the seeded jitter that separates
+// duplicates uses its global index firstSet + s. So set i comes out bit for bit the same
+// whichever run, shard, process or thread count optimizes it (farms: --shard, anisamp merge).
 struct OptimizeState {
   PointSet points;                 // current points of every set
   std::vector<int> iterationsDone; // per set
   std::vector<SetResult> results;
   std::size_t currentSet = 0;
+  std::size_t firstSet = 0;        // global index of set 0 (a shard's first set)
+  std::vector<double> tolerance;   // per set: its current NUFFT eps (0: not started)
 };
 
 class Optimizer {
@@ -91,6 +97,11 @@ class Optimizer {
 // Checkpoint file: a text header line "anisamp-checkpoint 1", a JSON line (state and options),
 // then the points as little-endian doubles. Written atomically.
 void saveCheckpoint(const std::string& path, const OptimizeState& state, const std::string& settingsJson);
+// Checks what can be checked alone (sizes, counts, coordinates in [0,1)); InputError naming the
+// file and the key otherwise.
 OptimizeState loadCheckpoint(const std::string& path, std::string* settingsJson);
+// Checks a loaded state against the run that resumes it: the target's dimension and the
+// iteration count. InputError naming `path` when they disagree.
+void checkResumable(const OptimizeState& state, int dims, int iterations, const std::string& path);
 
 }  // namespace anisamp

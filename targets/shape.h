@@ -42,7 +42,10 @@ class Shape {
 
 // Builds a shape from its JSON object; `where` ("targets/presets/dof-wedge.json:
 // projections[1].shape") prefixes errors, which name the key; `baseDir` resolves image paths.
+// Compositions nest at most kMaxShapeNesting deep (a deeper file is an InputError, never a stack
+// overflow).
+constexpr int kMaxShapeNesting = 32;
 std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& where,
-                                  const std::string& baseDir);
+                                  const std::string& baseDir, int depth = 0);
 
 }  // namespace anisamp

@@ -65,13 +65,13 @@ class Composed final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir) {
+std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir, int depth) {
   const nlohmann::json& list = k.raw("shapes");
   if (!list.is_array() || list.empty())
     throw InputError(k.where() + ".\"shapes\": must be a non-empty array of shapes");
   std::vector<std::unique_ptr<Shape>> children;
   for (std::size_t i = 0; i < list.size(); ++i)
-    children.push_back(parseShape(list[i], k.where() + ".shapes[" + std::to_string(i) + "]", baseDir));
+    children.push_back(parseShape(list[i], k.where() + ".shapes[" + std::to_string(i) + "]", baseDir, depth + 1));
   std::vector<double> weights(children.size(), 1.0);
   if (op == "sum" && k.has("weights")) {
     const nlohmann::json& w = k.raw("weights");
@@ -87,7 +87,11 @@ std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, co
   return std::make_unique<Composed>(op, std::move(children), weights);
 }
 
-std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& where, const std::string& baseDir) {
+std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& where, const std::string& baseDir,
+                                  int depth) {
+  if (depth > kMaxShapeNesting)
+    throw InputError(where + ": shapes nest more than " +
+                     std::to_string(kMaxShapeNesting) + " deep");
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw InputError(where + ": a shape needs a string key \"type\"");
   const std::string type = j["type"].get<std::string>();
@@ -99,7 +103,7 @@ std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& wh
   if (type == "wedge") return makeWedgeShape(k);
   if (type == "image") return makeImageShape(k, baseDir);
   if (type == "min" || type == "union" || type == "max" || type == "sum")
-    return makeComposedShape(k, type == "union" ? "min" : type, baseDir);
+    return makeComposedShape(k, type == "union" ? "min" : type, baseDir, depth);
   throw InputError(where + ".\"type\": unknown shape '" + type +
                    "' (blue, jitter, hairline, band, wedge, image, min, union, max, sum)");
 }

@@ -14,7 +14,7 @@ std::unique_ptr<Shape> makeHairlineShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeBandShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeImageShape(ShapeKeys& k, const std::string& baseDir);
-std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir);
+std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir, int depth);
 
 class JointShape;
 std::unique_ptr<JointShape> makeShearedPlanesShape(ShapeKeys& k, int axes);

@@ -56,7 +56,17 @@ Target parseTarget(const std::string& text, const std::string& source, const std
       throw InputError(source + ": unknown key \"" + it.key() + "\"");
   Target t;
   t.source = source;
+  if (j.contains("name") && !j["name"].is_string()) throw InputError(source + ": key \"name\" must be a string");
   t.name = j.value("name", std::string("unnamed"));
+  // The name becomes part of output file names (anisamp target -o DIR): no path in it.
+  const bool safeName = !t.name.empty() && t.name.size() <= 100 && t.name[0] != '.' &&
+                        t.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") ==
+                            std::string::npos;
+  if (!safeName)
+    throw InputError(source + ": key \"name\" must be 1-100 letters, digits, '.', '_' or '-' (not starting with '.'): it "
+                     "names output files; got \"" + t.name.substr(0, 100) + "\"");
+  if (j.contains("description") && !j["description"].is_string())
+    throw InputError(source + ": key \"description\" must be a string");
   t.description = j.value("description", std::string());
   if (!j.contains("dims") || !j["dims"].is_number_integer() || j["dims"].get<int>() < 2 || j["dims"].get<int>() > 8)
     throw InputError(source + ": key \"dims\" must be an integer 2..8");

@@ -75,3 +75,18 @@ add_test(NAME CheckExample.UserProjectRunsAnisampCheckInCTest
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/check_example
           ${CMAKE_CURRENT_BINARY_DIR}/check_example --build-generator ${CMAKE_GENERATOR}
           --build-options -DANISAMP=$<TARGET_FILE:anisamp> --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+
+# Fuzzing harnesses (tests/fuzz): every build replays each over its committed corpus (seeds and
+# every input that ever failed) as a normal test; scripts/fuzz.sh fuzzes them with clang's
+# libFuzzer (configure with -DANISAMP_FUZZ=ON and clang++ to build the fuzz_NAME binaries).
+set(ANISAMP_FUZZ_HARNESSES point_files target_json scene_json checkpoint specs)
+foreach(h ${ANISAMP_FUZZ_HARNESSES})
+  add_executable(fuzz_replay_${h} fuzz/fuzz_${h}.cpp fuzz/fuzz_replay.cpp)
+  target_link_libraries(fuzz_replay_${h} PRIVATE anisamp_core anisamp_targets anisamp_optimizers)
+  add_test(NAME Fuzz.Replay_${h} COMMAND fuzz_replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${h})
+  if(ANISAMP_FUZZ)
+    add_executable(fuzz_${h} fuzz/fuzz_${h}.cpp)
+    target_link_libraries(fuzz_${h} PRIVATE anisamp_core anisamp_targets anisamp_optimizers)
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -139,7 +139,8 @@ TEST(Optimizer, ReachesTheKnownOptimumOfASmallProblem) {
     o.method = m;
     o.functionTolerance = 1e-14;
     Optimizer opt(blue, 16, o);
-    OptimizeState st{start("jitter", 16, 2, 3), {}, {}, 0};
+    OptimizeState st;
+    st.points = start("jitter", 16, 2, 3);
     ASSERT_TRUE(opt.run(st, {}, {}, {}));
     EXPECT_LT(st.results[0].finalLoss, 1e-10 * st.results[0].initialLoss) << toString(m) << " " << st.results[0].stopReason;
   }
@@ -150,7 +151,8 @@ TEST(Optimizer, GradientDescentDriverAlsoDecreasesTheLoss) {
   OptimizeOptions o = options(60, 20);
   o.method = OptimizeMethod::GradientDescent;
   Optimizer opt(blue, 256, o);
-  OptimizeState st{start("random", 256, 2, 5), {}, {}, 0};
+  OptimizeState st;
+  st.points = start("random", 256, 2, 5);
   ASSERT_TRUE(opt.run(st, {}, {}, {}));
   EXPECT_LT(st.results[0].finalLoss, 0.5 * st.results[0].initialLoss);
 }
@@ -160,13 +162,15 @@ TEST(Optimizer, CheckpointAndResumeGiveBitIdenticalPoints) {
   const std::size_t n = 128;
   PointSet init = start("padded", n, 4, 7, "pairs=mj");
   Optimizer whole(t, n, options(40, 10));
-  OptimizeState full{init, {}, {}, 0};
+  OptimizeState full;
+  full.points = init;
   ASSERT_TRUE(whole.run(full, {}, {}, {}));
   // Interrupt after the second round boundary, save, load, continue in a fresh optimizer.
   const std::string path = test::tempDir() + "/run.ckpt";
   int boundaries = 0;
   Optimizer first(t, n, options(40, 10));
-  OptimizeState part{init, {}, {}, 0};
+  OptimizeState part;
+  part.points = init;
   bool stop = false;
   EXPECT_FALSE(first.run(part, {}, [&](const OptimizeState&) { stop = ++boundaries == 2; }, [&] { return stop; }));
   saveCheckpoint(path, part, "{}");
@@ -187,7 +191,8 @@ TEST(Optimizer, BitIdenticalOnAnyThreadCount) {
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     Optimizer opt(t, n, options(30, 10));
-    OptimizeState st{init, {}, {}, 0};
+    OptimizeState st;
+    st.points = init;
     EXPECT_TRUE(opt.run(st, {}, {}, {}));
     return st.points;
   };
@@ -228,7 +233,8 @@ TEST(OptimizerHardCases, DuplicatePointsInTheInitialSet) {
     p.at(0, k, 1) = p.at(0, k - 32, 1);
   }
   Optimizer opt(blue, 64, options(50, 10));
-  OptimizeState st{p, {}, {}, 0};
+  OptimizeState st;
+  st.points = p;
   ASSERT_TRUE(opt.run(st, {}, {}, {}));
   for (double v : st.points.data()) ASSERT_TRUE(std::isfinite(v) && v >= 0 && v < 1);
   EXPECT_LT(st.results[0].finalLoss, 0.1 * st.results[0].initialLoss);
@@ -250,7 +256,8 @@ TEST(OptimizerHardCases, UnrealizableAllZeroTargetWarnsAndStaysFinite) {
   ASSERT_FALSE(warnings.empty());
   EXPECT_NE(warnings[0].find("more than the points can satisfy"), std::string::npos) << warnings[0];
   Optimizer opt(zero, 64, options(40, 10));
-  OptimizeState st{start("random", 64, 2, 2), {}, {}, 0};
+  OptimizeState st;
+  st.points = start("random", 64, 2, 2);
   ASSERT_TRUE(opt.run(st, {}, {}, {}));
   EXPECT_TRUE(std::isfinite(st.results[0].finalLoss));
   EXPECT_GT(st.results[0].finalLoss, 0.0);
@@ -264,7 +271,8 @@ TEST(OptimizerHardCases, WeightsSpanningTwelveDecades) {
   PointSet p = start("random", 128, 2, 3);
   EXPECT_LT(gradientError(f, p.data(), 1e-6), kGradientTolerance);
   Optimizer opt(t, 128, options(40, 10));
-  OptimizeState st{p, {}, {}, 0};
+  OptimizeState st;
+  st.points = p;
   ASSERT_TRUE(opt.run(st, {}, {}, {}));
   EXPECT_LT(st.results[0].finalLoss, 0.01 * st.results[0].initialLoss);
 }
@@ -296,7 +304,8 @@ TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
   o.nufft.eps = 1e-2;
   o.functionTolerance = 1e-12;
   Optimizer opt(blue, 256, o);
-  OptimizeState st{start("cmj", 256, 2, 4), {}, {}, 0};
+  OptimizeState st;
+  st.points = start("cmj", 256, 2, 4);
   ASSERT_TRUE(opt.run(st, {}, {}, {}));
   const auto& r = st.results[0];
   ASSERT_FALSE(r.events.empty()) << "never detected; stop: " << r.stopReason;

@@ -250,7 +250,9 @@ TEST(DigitalNet, RankTValueAgreesWithCountingOnRandomMatrices) {
     for (const std::vector<int>& dims : {std::vector<int>{0, 1}, std::vector<int>{0, 1, 2}}) {
       const int t = digitalNetTValue(rows, dims, m);
       EXPECT_TRUE(isNet(ps, 0, m, t, dims)) << "trial " << trial << " t " << t;
-      if (t > 0) EXPECT_FALSE(isNet(ps, 0, m, t - 1, dims)) << "trial " << trial << " t " << t << " is not the smallest";
+      if (t > 0) {
+        EXPECT_FALSE(isNet(ps, 0, m, t - 1, dims)) << "trial " << trial << " t " << t << " is not the smallest";
+      }
     }
   }
 }

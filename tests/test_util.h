@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -63,9 +64,22 @@ inline std::string tempDir() {
   return dir;
 }
 
+// tempDir(), emptied first: for tests whose outputs would change the next run's behaviour
+// (a farm shard that finds its previous output does nothing).
+inline std::string freshTempDir() {
+  const std::string dir = tempDir();
+  std::filesystem::remove_all(dir);
+  return tempDir();
+}
+
 inline bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
+}
+
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 inline void writeRaw(const std::string& path, const std::string& bytes) {

@@ -121,7 +121,19 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("--tol-l2", a->tolL2, "tolerance of the weighted RMS error");
   cmd->add_option("--golden", a->golden, "golden spectrum EXR to compare with, ring by ring");
   cmd->add_option("--proj", a->proj, "projection for --golden (default xy)");
-  cmd->add_option("--z", a->z, "standard errors allowed per ring for --golden")->capture_default_str();
+  cmd->add_option("--z", a->z, "standard errors allowed per ring for --golden")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            double z = 0;
+            try {
+              z = std::stod(v);
+            } catch (...) {
+              return std::string("not a number");
+            }
+            return std::isfinite(z) && z > 0 && z <= 1e6 ? std::string() : std::string("must be finite, in (0, 1e6]");
+          },
+          "Z > 0"))
+      ->capture_default_str();
   cmd->add_option("--eps", a->eps, "nufft tolerance of the spectra")->capture_default_str();
   cmd->add_flag("--json", a->json, "print the metrics as JSON");
   cmd->callback([a] {

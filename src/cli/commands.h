@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/point_io.h"
+#include "io/shard_manifest.h"
 
 namespace anisamp {
 
@@ -17,6 +18,8 @@ void addCheckCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addOptimizeCommand(CLI::App& app);
 void addSceneCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
+void addFarmCommand(CLI::App& app);
 // Exit status decided by `check` (0 pass, 1 fail); 0 for the other commands.
 int checkExitStatus();
 
@@ -30,5 +33,16 @@ void addPointOutputOptions(CLI::App& cmd, PointOutputOptions& o);
 void addHeaderOptions(CLI::App& cmd, WriteOptions& write);
 // Writes to o.path atomically, or as text to standard output; reports on standard error.
 void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what);
+
+// Farm shards (io/shard_manifest.h): --shard K/S or --set-range A:B of the -m sets.
+struct ShardFlags {
+  std::string shard, setRange;
+  bool active() const { return !shard.empty() || !setRange.empty(); }
+};
+void addShardFlags(CLI::App& cmd, ShardFlags& f);
+// The sets this run makes: the flags' range, or all `total`.
+SetRange resolveShard(const ShardFlags& f, std::size_t total);
+// A shard's points go to .npy (lossless doubles, so the set checksums verify after reading).
+void checkShardOutput(const ShardFlags& f, const std::string& path);
 
 }  // namespace anisamp

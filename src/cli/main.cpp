@@ -1,5 +1,6 @@
 // anisamp: one executable, one subcommand per job. Exit status: 0 success, 1 a check that ran
-// and failed (`check`), 2 bad input (any InputError or command-line error), 3 internal error.
+// and failed (`check`), 2 bad input (any InputError or command-line error), 3 internal error,
+// 130 interrupted by SIGINT/SIGTERM after saving a checkpoint (`optimize`).
 #include <exception>
 #include <iostream>
 
@@ -21,11 +22,16 @@ int main(int argc, char** argv) {
   anisamp::addEvaluateCommand(app);
   anisamp::addOptimizeCommand(app);
   anisamp::addSceneCommand(app);
+  anisamp::addMergeCommand(app);
+  anisamp::addFarmCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : anisamp::kInputErrorExitStatus;
+  } catch (const anisamp::Interrupted& e) {
+    std::cerr << "anisamp: interrupted: " << e.what() << "\n";
+    return anisamp::kInterruptedExitStatus;
   } catch (const anisamp::InputError& e) {
     std::cerr << "anisamp: error: " << e.what() << "\n";
     return anisamp::kInputErrorExitStatus;

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -15,6 +16,7 @@
 #include "cli/progress.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/checksum.h"
 #include "optimizers/optimizer.h"
 #include "samplers/sampler.h"
 
@@ -33,6 +35,7 @@ struct Args {
   uint64_t seed = 1;
   std::string checkpoint, resume, output = "out/optimize/points.npy", report = "out/optimize", log;
   WriteOptions write;  // .h outputs: value type, namespace, array name
+  ShardFlags shard;
   bool quiet = false, noReport = false;
 };
 
@@ -41,14 +44,32 @@ constexpr std::size_t kMainJobPoints = 49152;
 
 std::string defaultInit(int d) { return d == 2 ? "cmj" : "sobol:randomize=owen"; }
 
-PointSet initialSets(const Args& a, int d, std::size_t n) {
+// The initial sets at global indices range.first ..: realizations of the init sampler, or those
+// sets of an init file (which then holds every set of the table, or just these when not sharded).
+PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
   const std::string init = a.init.empty() ? defaultInit(d) : a.init;
   if (init.find('.') != std::string::npos && init.find(':') == std::string::npos) {
     PointSet ps = readPointSet(init, ReadOptions{true});
     if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
-    return ps;
+    if (!a.shard.active()) return ps;
+    if (ps.sets() != a.sets)
+      throw InputError("--init " + init + ": a shard takes its sets from a file of all -m " + std::to_string(a.sets) +
+                       " sets; the file holds " + std::to_string(ps.sets()));
+    PointSet part(range.count, ps.points(), ps.dims());
+    for (std::size_t k = 0; k < range.count; ++k)
+      std::copy(ps.set(range.first + k), ps.set(range.first + k) + ps.points() * ps.dims(), part.set(k));
+    return part;
   }
-  return generatePointSet(*makeSamplerFromSpec(init), n, d, a.sets, a.seed);
+  return generatePointSetRange(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed);
+}
+
+// The first key whose value differs between two settings objects ("" if none).
+std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const auto& [k, v] : a.items())
+    if (!b.contains(k) || b.at(k) != v) return k;
+  for (const auto& [k, v] : b.items())
+    if (!a.contains(k)) return k;
+  return "";
 }
 
 void run(Args& a) {
@@ -59,28 +80,81 @@ void run(Args& a) {
   if (!a.resume.empty()) {
     std::string text;
     state = loadCheckpoint(a.resume, &text);
-    settings = nlohmann::json::parse(text);
-    a.target = settings.at("target");
-    a.method = settings.at("method");
-    a.objective = settings.at("objective");
-    a.round = settings.at("round");
-    a.eps = settings.at("eps");
-    a.stopZeroMean = settings.at("stop_zero_mean");
-    if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
+    try {
+      settings = nlohmann::json::parse(text);
+      a.target = settings.at("target");
+      a.method = settings.at("method");
+      a.objective = settings.at("objective");
+      a.round = settings.at("round");
+      a.eps = settings.at("eps");
+      a.stopZeroMean = settings.at("stop_zero_mean");
+      if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
+    }
+    if (!(a.round >= 1 && a.round <= 100000 && a.iters >= 1 && a.iters <= (1 << 30) && a.eps > 0 && a.eps <= 0.1))
+      throw InputError(a.resume + ": the checkpoint's settings 'round', 'iters' or 'eps' are out of range");
     std::cerr << "anisamp: resuming " << state.points.describe() << " from " << a.resume << "\n";
   }
   Target target = loadTarget(a.target);
   const int d = a.dims ? a.dims : target.dims;
   if (d != target.dims) throw InputError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
-  if (a.resume.empty()) {
+  if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
+  const SetRange range = resolveShard(a.shard, a.sets);
+  const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
+  nlohmann::json shardSettings;
+  if (a.shard.active()) {
+    // A farm shard: everything that decides set i's content, compared by merge.
+    std::ifstream targetFile(a.target);
+    shardSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective}, {"round", a.round},
+                     {"eps", a.eps}, {"iters", a.iters}, {"stop_zero_mean", a.stopZeroMean},
+                     {"time_limit", a.timeLimit}, {"init", a.init.empty() ? defaultInit(d) : a.init},
+                     {"seed", a.seed}, {"points", a.n ? a.n : kMainJobPoints}, {"dims", d}, {"sets_total", a.sets},
+                     {"target_sha256", targetFile ? sha256OfFile(a.target) : std::string("preset")}};
+    if (shardIsComplete(manifestPathFor(a.output), "optimize", shardSettings)) {
+      std::cerr << "anisamp: " << a.output << " already holds this shard (sets " << range.first << ".."
+                << range.first + range.count - 1 << ", checksum verified); nothing to do\n";
+      return;
+    }
+    bool alive = false;
+    const std::string running = shardRunState(a.output, &alive);
+    if (alive)
+      throw InputError(a.output + ": this shard is " + running + "; two runs of one shard would race (remove " +
+                       a.output + ".running if that process is gone)");
+    std::ifstream previous(checkpointPath);
+    if (previous && a.resume.empty()) {
+      std::string text;
+      state = loadCheckpoint(checkpointPath, &text);
+      checkResumable(state, d, a.iters, checkpointPath);
+      nlohmann::json saved;
+      try {
+        saved = nlohmann::json::parse(text);
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(checkpointPath + ": the checkpoint's settings are not JSON (" + e.what() + ")");
+      }
+      const nlohmann::json savedShard = saved.value("shard", nlohmann::json());
+      if (savedShard != shardSettings || state.firstSet != range.first || state.points.sets() != range.count)
+        throw InputError(checkpointPath + ": a checkpoint of another run (its setting '" +
+                         firstDifference(savedShard, shardSettings) + "' or its sets differ); remove it or give "
+                         "this shard another -o");
+      std::cerr << "anisamp: resuming shard sets " << range.first << ".." << range.first + range.count - 1
+                << " from " << checkpointPath << "\n";
+    } else {
+      state.points = initialSets(a, d, a.n ? a.n : kMainJobPoints, range);
+      state.firstSet = range.first;
+    }
+  } else if (a.resume.empty()) {
     const std::size_t n = a.n ? a.n : kMainJobPoints;
-    state.points = initialSets(a, d, n);
+    state.points = initialSets(a, d, n, range);
   }
+  std::unique_ptr<ShardRunMark> runMark;
+  if (a.shard.active()) runMark = std::make_unique<ShardRunMark>(a.output);
   const std::size_t n = state.points.points();
   PointSet initial = state.points;
   settings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective}, {"round", a.round},
               {"eps", a.eps}, {"iters", a.iters}, {"stop_zero_mean", a.stopZeroMean},
               {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
+  if (a.shard.active()) settings["shard"] = shardSettings;
   RenderedTarget rendered = renderTarget(target, n, 0);
   for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
   OptimizeOptions o;
@@ -100,7 +174,7 @@ void run(Args& a) {
     log.open(a.log, std::ios::app);
     if (!log) throw InputError(a.log + ": cannot open the log");
   }
-  const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
+  if (a.shard.active() && a.checkpoint.empty()) a.checkpoint = checkpointPath;  // shards always checkpoint
   auto lastCheckpoint = std::chrono::steady_clock::now();
   int totalIterations = 0;
   auto progress = [&](const ProgressInfo& p) {
@@ -123,14 +197,22 @@ void run(Args& a) {
   bar.finish();
   if (!finished) {
     saveCheckpoint(checkpointPath, state, settings.dump());
-    std::cerr << "anisamp: interrupted; state at the last round boundary saved to " << checkpointPath
-              << " (continue with --resume " << checkpointPath << "); " << a.output << " was not written\n";
-    std::exit(130);
+    throw Interrupted("state at the last round boundary saved to " + checkpointPath + " (continue with " +
+                      (a.shard.active() ? "the same command" : "--resume " + checkpointPath) + "); " + a.output +
+                      " was not written");
   }
   if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
   const std::size_t slash = a.output.rfind('/');
   if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
   writePointSet(a.output, state.points, a.write);
+  if (a.shard.active()) {
+    writeShardManifest(manifestPathFor(a.output),
+                       describeShard("optimize", shardSettings, a.sets, range, state.points, a.seed, a.output));
+    std::remove(checkpointPath.c_str());  // the manifest now says the shard is done
+    std::cerr << "anisamp: wrote shard sets " << range.first << ".." << range.first + range.count - 1 << " of " << a.sets
+              << " to " << a.output << " and " << manifestPathFor(a.output) << "\n";
+    return;
+  }
   for (std::size_t s = 0; s < state.results.size(); ++s) {
     const auto& r = state.results[s];
     std::cerr << "anisamp: set " << s << ": loss " << r.initialLoss << " -> " << r.finalLoss << " after " << r.iterations
@@ -179,7 +261,16 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
   cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
-  cmd->callback([a] { run(*a); });
+  addShardFlags(*cmd, a->shard);
+  cmd->callback([a, cmd] {
+    if (cmd->count("-n") && a->n == 0) throw InputError("-n 0: a set needs at least one point");
+    if (a->shard.active()) {
+      if (cmd->count("-o") == 0) throw InputError("--shard/--set-range: give each shard its own -o FILE.npy");
+      if (!a->resume.empty()) throw InputError("--resume: a shard resumes from its own checkpoint (-o FILE.ckpt) by itself");
+      checkShardOutput(a->shard, a->output);
+    }
+    run(*a);
+  });
 }
 
 }  // namespace anisamp

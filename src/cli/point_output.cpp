@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "core/error.h"
 
 namespace anisamp {
 
@@ -18,6 +19,28 @@ void addHeaderOptions(CLI::App& cmd, WriteOptions& write) {
       ->capture_default_str();
   cmd.add_option("--header-array", write.header.arrayName, "array name of a .h table")
       ->capture_default_str();
+}
+
+void addShardFlags(CLI::App& cmd, ShardFlags& f) {
+  auto* shard = cmd.add_option("--shard", f.shard,
+                               "make only shard K of S (K/S, 0-based) of the -m sets, with a manifest beside -o "
+                               "(farms: docs/farms.md)");
+  auto* range = cmd.add_option("--set-range", f.setRange, "make only sets A..B-1 (A:B) of the -m sets, with a manifest");
+  shard->excludes(range);
+}
+
+SetRange resolveShard(const ShardFlags& f, std::size_t total) {
+  if (!f.shard.empty()) return parseShard(f.shard, total);
+  if (!f.setRange.empty()) return parseSetRange(f.setRange, total);
+  return {0, total};
+}
+
+void checkShardOutput(const ShardFlags& f, const std::string& path) {
+  if (!f.active()) return;
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".npy") != 0)
+    throw InputError("-o " + (path.empty() ? std::string("(none)") : path) +
+                     ": a shard is written as .npy (lossless doubles, checked against its manifest when merged); "
+                     "merge writes any format");
 }
 
 void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what) {

@@ -2,6 +2,7 @@
 //   render --sampler S --spp N [--shear none|oracle|oracle-torus] [--slope-error E]
 //   [--randomize cp|sampler] [-o image.exr] [--png image.png] [--plot image-map.png]
 //   [--reference] [--compare reference.exr] [--variance-map DIR --trials T] [--json]
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -165,6 +166,8 @@ void addSceneCommand(CLI::App& app) {
     }
     std::string stem = a->file.substr(a->file.rfind('/') == std::string::npos ? 0 : a->file.rfind('/') + 1);
     stem = stem.substr(0, stem.rfind('.'));
+    for (char& c : stem)  // the target's name goes into file names: letters, digits, '.', '_', '-'
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '-';
     writeFileAtomically(a->targetOut,
                         defocusTargetJson(lo, hi, "scene-" + stem,
                                           "The dof-wedge design with XU/YV wedges spanning the pixel slopes of the scene's depths"));

@@ -35,8 +35,11 @@ void addTargetCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("target", "render a target spectrum (T and W per projection)");
   cmd->add_option("target", a->target, "preset name or target JSON file");
-  cmd->add_option("-n,--points", a->n, "number of points the target is rendered for")->capture_default_str();
-  cmd->add_option("--res", a->radius, "grid radius R (default: what the target needs)");
+  cmd->add_option("-n,--points", a->n, "number of points the target is rendered for")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 24))
+      ->capture_default_str();
+  cmd->add_option("--res", a->radius, "grid radius R (default: what the target needs; at most 4096)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("-o,--output", a->dir, "output directory")->capture_default_str();
   cmd->add_flag("--list", a->list, "list the preset targets");
   cmd->callback([a] {

@@ -16,4 +16,13 @@ class InputError : public std::runtime_error {
 // Exit status for InputError, fixed by the project brief.
 constexpr int kInputErrorExitStatus = 2;
 
+// Thrown when a run stops at SIGINT or SIGTERM after saving its state (a checkpoint): it unwinds
+// the stack like any error, so every stream and file is flushed and closed, and the CLI exits
+// with kInterruptedExitStatus (128 + SIGINT, the shell's convention).
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(const std::string& message) : std::runtime_error(message) {}
+};
+constexpr int kInterruptedExitStatus = 130;
+
 }  // namespace anisamp

@@ -45,6 +45,8 @@ class ParamSet {
 
   // Throws InputError naming every key that no getter read.
   void checkAllUsed() const;
+  // Every key and value, sorted by key (a canonical form, e.g. for a farm manifest's settings).
+  const std::map<std::string, std::string>& entries() const { return values_; }
 
  private:
   std::string context_;

@@ -1,11 +1,11 @@
 #include "io/gnuplot.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <vector>
 #include <sstream>
 
@@ -24,8 +24,12 @@ std::string gnuplotQuote(const std::string& text) {
 }
 
 void plotWithGnuplot(const std::string& pngPath, const std::string& script, int width, int height) {
-  std::random_device entropy;
-  const std::string tmp = pngPath + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(entropy()) + ".png";
+  // The temporary is created exclusively (mkstemp: never an existing file or symlink) with an
+  // unpredictable name; gnuplot writes into it; it is fsynced and renamed into place.
+  std::string tmp = pngPath + ".tmp.XXXXXX";
+  const int fd = ::mkstemp(tmp.data());
+  if (fd < 0) throw InputError(pngPath + ": cannot create a temporary file beside it");
+  ::close(fd);
   std::ostringstream full;
   full << "set terminal pngcairo size " << width << "," << height << " enhanced font ',10'\n"
        << "set output \"" << gnuplotQuote(tmp) << "\"\n"
@@ -38,6 +42,11 @@ void plotWithGnuplot(const std::string& pngPath, const std::string& script, int 
   if (rc != 0) {
     std::remove(tmp.c_str());
     throw InputError(pngPath + ": gnuplot failed (status " + std::to_string(rc) + ")");
+  }
+  const int sync = ::open(tmp.c_str(), O_RDONLY);
+  if (sync >= 0) {
+    ::fsync(sync);
+    ::close(sync);
   }
   if (std::rename(tmp.c_str(), pngPath.c_str()) != 0) {
     std::remove(tmp.c_str());

@@ -6,6 +6,7 @@
 #include <ImfInputFile.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
+#include <ImfStdIO.h>
 #include <png.h>
 #include <unistd.h>
 
@@ -17,33 +18,25 @@
 
 namespace anisamp {
 
-namespace {
-// A temporary name beside `path`; the caller renames it into place when complete.
-std::string temporaryBeside(const std::string& path) {
-  return path + ".tmp." + std::to_string(::getpid());
-}
-}  // namespace
-
 void writeExr(const std::string& path, const GrayImage& image) {
-  const std::string tmp = temporaryBeside(path);
+  // Encoded in memory, then written like every other output (AtomicFile: an exclusively created
+  // temporary with an unpredictable name, fsynced, renamed into place), so a planted symlink or
+  // a failed write never touches another file or leaves a partial image.
+  Imf::StdOSStream stream;
   try {
     Imf::Header header(image.width, image.height);
     header.channels().insert("Y", Imf::Channel(Imf::FLOAT));
     if (image.sets > 0) header.insert("anisampSets", Imf::IntAttribute(image.sets));
-    Imf::OutputFile file(tmp.c_str(), header);
+    Imf::OutputFile file(stream, header);  // completes the file (its offset table) when it closes
     Imf::FrameBuffer fb;
     fb.insert("Y", Imf::Slice(Imf::FLOAT, (char*)image.pixels.data(), sizeof(float),
                               sizeof(float) * image.width));
     file.setFrameBuffer(fb);
     file.writePixels(image.height);
   } catch (const std::exception& e) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write EXR (" + e.what() + ")");
+    throw InputError(path + ": cannot encode EXR (" + e.what() + ")");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot replace the file");
-  }
+  writeFileAtomically(path, stream.str());
 }
 
 GrayImage readExr(const std::string& path) {

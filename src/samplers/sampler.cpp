@@ -51,13 +51,18 @@ std::unique_ptr<Sampler> makeSamplerFromSpec(const std::string& spec) {
 
 PointSet generatePointSet(const Sampler& sampler, std::size_t n, int d, std::size_t sets,
                           uint64_t seed) {
+  return generatePointSetRange(sampler, n, d, 0, sets, seed);
+}
+
+PointSet generatePointSetRange(const Sampler& sampler, std::size_t n, int d, std::size_t first,
+                               std::size_t count, uint64_t seed) {
   sampler.validate(n, d);
-  PointSet ps(sets, n, d);
+  PointSet ps(count, n, d);
   std::exception_ptr failure;
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t m = 0; m < sets; ++m) {
+  for (std::size_t m = 0; m < count; ++m) {
     try {
-      sampler.generate(n, d, deriveSeed(seed, m), ps.set(m));
+      sampler.generate(n, d, deriveSeed(seed, first + m), ps.set(m));
     } catch (...) {
 #pragma omp critical
       if (!failure) failure = std::current_exception();

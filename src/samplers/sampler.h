@@ -64,5 +64,10 @@ std::unique_ptr<Sampler> makeSamplerFromSpec(const std::string& spec);
 // (OpenMP); the result is bit-identical for any thread count.
 PointSet generatePointSet(const Sampler& sampler, std::size_t n, int d, std::size_t sets,
                           uint64_t seed);
+// Realizations first .. first + count - 1 of the same sequence (set k of the result is
+// realization first + k, seed deriveSeed(seed, first + k)): what one shard of a farm makes, bit
+// for bit the sets a single run of first + count realizations makes at those indices.
+PointSet generatePointSetRange(const Sampler& sampler, std::size_t n, int d, std::size_t first,
+                               std::size_t count, uint64_t seed);
 
 }  // namespace anisamp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "core/error.h"
@@ -218,12 +219,14 @@ struct NufftPlan::Impl {
 };
 
 NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& options)
-    : dims_(dims), modes_(std::move(modes)), options_(options), impl_(new Impl) {
+    : dims_(dims), modes_(std::move(modes)), options_(options), impl_(nullptr) {
   validateNufftOptions(options_);
   if (dims_ < 1 || dims_ > 4 || int(modes_.size()) != dims_)
     throw InputError("nufft: dimension " + std::to_string(dims_) + " is not supported (1..4)");
   kernel_ = esKernelFor(options_.eps, options_.upsampling);
-  Impl& im = *impl_;
+  // Owned here until the plan is complete: a rejected option never leaks it.
+  std::unique_ptr<Impl> owned(new Impl);
+  Impl& im = *owned;
   im.D = dims_;
   im.W = kernel_.width;
   im.halfWidth = kernel_.width / 2.0;
@@ -267,6 +270,7 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
   half.back() = fine_.back() / 2 + 1;
   halfCount_ = 1;
   for (int h : half) halfCount_ *= std::size_t(h);
+  impl_ = owned.release();
 }
 
 NufftPlan::~NufftPlan() { delete impl_; }

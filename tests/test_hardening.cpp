@@ -1,0 +1,127 @@
+// Hostile inputs, each found by a fuzzing and abuse round (issue: hardened inputs and runs), now
+// a clear error with exit status 2 naming the file and key, never a crash, a hang or a write
+// outside the requested path; and an interrupted run that unwinds, flushes its log and exits 130.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/point_set.h"
+#include "optimizers/optimizer.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+// A checkpoint of 2D points whose settings name the 4D dof-wedge target once overflowed the heap
+// on --resume (its points were trusted against the target's dimension).
+TEST(Hardening, CheckpointThatDisagreesWithItsTargetIsRefused) {
+  const std::string dir = test::freshTempDir();
+  OptimizeState st;
+  st.points = PointSet(1, 64, 2);
+  for (std::size_t i = 0; i < st.points.data().size(); ++i) st.points.data()[i] = double(i % 64) / 64;
+  st.iterationsDone = {0};
+  st.results.resize(1);
+  const nlohmann::json settings = {{"target", "dof-wedge"}, {"method", "lbfgs"}, {"objective", "nufft"}, {"round", 25},
+                                   {"eps", 1e-3}, {"iters", 50}, {"stop_zero_mean", 0}};
+  saveCheckpoint(dir + "/ck", st, settings.dump());
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("optimize --resume " + dir + "/ck -o " + dir + "/o.npy -q --no-report", &out)) << out;
+  EXPECT_NE(out.find("2D points, its target is 4D"), std::string::npos) << out;
+  // Mistyped and out-of-range settings and counts: exit 2 naming the checkpoint, not exit 3.
+  nlohmann::json bad = settings;
+  bad["round"] = "often";
+  saveCheckpoint(dir + "/ck2", st, bad.dump());
+  EXPECT_EQ(2, test::runAnisamp("optimize --resume " + dir + "/ck2 -o " + dir + "/o.npy -q --no-report", &out)) << out;
+  EXPECT_NE(out.find(dir + "/ck2"), std::string::npos) << out;
+  saveCheckpoint(dir + "/ck3", st, "{not json");
+  EXPECT_EQ(2, test::runAnisamp("optimize --resume " + dir + "/ck3 -o " + dir + "/o.npy -q --no-report", &out)) << out;
+  std::string text = test::readFile(dir + "/ck");
+  const std::size_t at = text.find("\"iterations_done\":[0]");
+  ASSERT_NE(at, std::string::npos) << text.substr(0, 300);
+  text.replace(at, 21, "\"iterations_done\":[1000000000000]");
+  test::writeRaw(dir + "/ck4", text);
+  EXPECT_EQ(2, test::runAnisamp("optimize --resume " + dir + "/ck4 -o " + dir + "/o.npy -q --no-report", &out)) << out;
+  EXPECT_NE(out.find("iterations_done"), std::string::npos) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/o.npy"));
+}
+
+// 20000 nested unions once overflowed the stack in the shape parser.
+TEST(Hardening, DeeplyNestedTargetShapesAreRefused) {
+  const std::string dir = test::freshTempDir();
+  std::string shape = R"({"type": "blue"})";
+  for (int i = 0; i < 20000; ++i) shape = R"({"type": "union", "shapes": [)" + shape + "]}";
+  test::writeRaw(dir + "/deep.json", R"({"name": "deep", "dims": 2, "projections": [{"axes": "xy", "shape": )" + shape + "}]}");
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("target " + dir + "/deep.json -n 256 -o " + dir + "/t", &out)) << out.substr(0, 400);
+  EXPECT_NE(out.find("nest more than"), std::string::npos) << out.substr(0, 400);
+}
+
+// A target's name becomes part of output file names: "../../escaped" once wrote outside -o.
+TEST(Hardening, TargetNamesCannotLeaveTheOutputDirectory) {
+  const std::string dir = test::freshTempDir();
+  ::mkdir((dir + "/out").c_str(), 0755);
+  for (const char* name : {"../../escaped", "a/b", ".hidden", ""}) {
+    test::writeRaw(dir + "/t.json", std::string(R"({"name": ")") + name +
+                                        R"(", "dims": 2, "projections": [{"axes": "xy", "shape": {"type": "blue"}}]})");
+    std::string out;
+    EXPECT_EQ(2, test::runAnisamp("target " + dir + "/t.json -n 256 -o " + dir + "/out", &out)) << name << ": " << out;
+    EXPECT_NE(out.find("key \"name\""), std::string::npos) << out;
+  }
+  EXPECT_FALSE(test::fileExists(dir + "/../escaped-xy-T.exr"));
+  EXPECT_FALSE(test::fileExists(dir + "/out/../../escaped-xy-T.exr"));
+}
+
+// Output paths that are symlinks are replaced, never followed: the file a symlink points to stays
+// as it was, for EXR (once written through OUT.tmp.PID with O_TRUNC), PNG and point files.
+TEST(Hardening, OutputsReplaceSymlinksInsteadOfWritingThroughThem) {
+  const std::string dir = test::freshTempDir();
+  test::writeRaw(dir + "/victim", "precious");
+  std::string out;
+  for (const std::string& file : {"s.exr", "s.png", "p.npy"}) {
+    ASSERT_EQ(0, ::symlink((dir + "/victim").c_str(), (dir + "/" + file).c_str()));
+  }
+  ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/p.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 16 -o " + dir + "/s.exr --png " + dir + "/s.png", &out)) << out;
+  EXPECT_EQ(test::readFile(dir + "/victim"), "precious");
+  for (const std::string& file : {"s.exr", "s.png", "p.npy"}) {
+    struct stat st;
+    ASSERT_EQ(0, ::lstat((dir + "/" + file).c_str(), &st));
+    EXPECT_TRUE(S_ISREG(st.st_mode)) << file << " is still a symlink";
+  }
+}
+
+// Numeric options that were silently accepted.
+TEST(Hardening, NumericOptionsOutOfRangeAreRefused) {
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("optimize -n 0 --target blue -d 2 -q --no-report -o /dev/null", &out)) << out;
+  EXPECT_NE(out.find("-n 0"), std::string::npos) << out;
+  for (const char* args : {"target blue -n -5", "target blue -n 1e12", "target blue --res 100000", "target blue --res 0"})
+    EXPECT_EQ(2, test::runAnisamp(std::string(args) + " -o " + test::tempDir(), &out)) << args << ": " << out;
+  const std::string dir = test::tempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/p.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 8 -o " + dir + "/g.exr", &out)) << out;
+  for (const char* z : {"nan", "inf", "-1", "0"})
+    EXPECT_EQ(2, test::runAnisamp("check " + dir + "/p.npy --golden " + dir + "/g.exr --z " + z, &out)) << z << ": " << out;
+}
+
+// SIGINT during optimize: the checkpoint is written, the stack unwinds (the --log stream is
+// flushed: one line per iteration done), and the exit status is the documented 130.
+TEST(Hardening, InterruptedOptimizeFlushesItsLogAndExits130) {
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  EXPECT_EQ(130, test::runAnisamp("optimize --target blue -d 2 -n 256 --init jitter --iters 50 --round 5 -o " + dir +
+                                      "/o.npy --checkpoint " + dir + "/ck --log " + dir + "/log.jsonl -q --no-report "
+                                      "--interrupt-after-iters 7",
+                                  &out))
+      << out;
+  EXPECT_NE(out.find("interrupted"), std::string::npos) << out;
+  const std::string log = test::readFile(dir + "/log.jsonl");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 7) << log;
+  EXPECT_TRUE(test::fileExists(dir + "/ck"));
+  EXPECT_FALSE(test::fileExists(dir + "/o.npy"));
+}
+
+}  // namespace
+}  // namespace anisamp
