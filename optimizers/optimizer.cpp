@@ -84,7 +84,7 @@ double maxAbs(const std::vector<double>& v) {
 }  // namespace
 
 Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options)
-    : target_(target), options_(options), objective_(target, n, options.nufft, options.objective) {
+    : options_(options), objective_(target, n, options.nufft, options.objective) {
   if (options_.iterations < 0) throw InputError("--iters must be >= 0");
   if (options_.roundIterations < 1) throw InputError("round iterations must be >= 1");
 }

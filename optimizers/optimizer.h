@@ -89,7 +89,6 @@ class Optimizer {
   SpectralObjective& objective() { return objective_; }
 
  private:
-  const Target& target_;
   OptimizeOptions options_;
   SpectralObjective objective_;
 };

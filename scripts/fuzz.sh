@@ -24,8 +24,7 @@ for h in "${harnesses[@]}"; do
     -max_len=65536 -artifact_prefix="out/fuzz/$h-crashes/" "out/fuzz/$h" "tests/fuzz/corpus/$h" >"$log" 2>&1
   rc=$?
   set -e
-  runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  [ -z "$runs" ] && runs=$(grep -oE '^#[0-9]+' "$log" | tail -1 | tr -d '#')
+  runs=$(grep -oE '^Done [0-9]+ runs' "$log" | awk '{print $2}' | tail -1 || true)
   if [ $rc -eq 0 ]; then
     echo "fuzz: $h: ${runs:-?} runs in ${seconds} s, no finding"
   else

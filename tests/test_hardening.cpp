@@ -79,13 +79,13 @@ TEST(Hardening, OutputsReplaceSymlinksInsteadOfWritingThroughThem) {
   const std::string dir = test::freshTempDir();
   test::writeRaw(dir + "/victim", "precious");
   std::string out;
-  for (const std::string& file : {"s.exr", "s.png", "p.npy"}) {
+  for (const char* file : {"s.exr", "s.png", "p.npy"}) {
     ASSERT_EQ(0, ::symlink((dir + "/victim").c_str(), (dir + "/" + file).c_str()));
   }
   ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/p.npy", &out)) << out;
   ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 16 -o " + dir + "/s.exr --png " + dir + "/s.png", &out)) << out;
   EXPECT_EQ(test::readFile(dir + "/victim"), "precious");
-  for (const std::string& file : {"s.exr", "s.png", "p.npy"}) {
+  for (const char* file : {"s.exr", "s.png", "p.npy"}) {
     struct stat st;
     ASSERT_EQ(0, ::lstat((dir + "/" + file).c_str(), &st));
     EXPECT_TRUE(S_ISREG(st.st_mode)) << file << " is still a symlink";
@@ -104,6 +104,27 @@ TEST(Hardening, NumericOptionsOutOfRangeAreRefused) {
   ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 8 -o " + dir + "/g.exr", &out)) << out;
   for (const char* z : {"nan", "inf", "-1", "0"})
     EXPECT_EQ(2, test::runAnisamp("check " + dir + "/p.npy --golden " + dir + "/g.exr --z " + z, &out)) << z << ": " << out;
+}
+
+// Sizes that cannot fit are refused before allocating, naming the need and the limit (once
+// std::bad_alloc, exit 3), and sizes that would overflow integer frequencies are refused.
+TEST(Hardening, HugeSizesAreRefusedBeforeAllocating) {
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("sample random -n 2147483648 -d 2 -o " + dir + "/p.npy", &out)) << out;
+  EXPECT_NE(out.find("needs"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("sample random -n 200000 -d 4 -m 8 -o " + dir + "/p.npy", &out, "ANISAMP_MEMORY_LIMIT_MB=16")) << out;
+  EXPECT_NE(out.find("ANISAMP_MEMORY_LIMIT_MB"), std::string::npos) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/j.npy", &out)) << out;
+  EXPECT_EQ(2, test::runAnisamp("spectrum " + dir + "/j.npy --res 8 --cones 2000000000 -o " + dir + "/s.exr", &out)) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance " + dir + "/j.npy --integrand gauss --method exact --kmax 2000000000", &out)) << out;
+  EXPECT_EQ(2, test::runAnisamp("spectrum " + dir + "/j.npy --res 8 --slice 99999,100000 --slice-len 30000 --slice-out " +
+                                    dir + "/slice.csv",
+                                &out))
+      << out;
+  EXPECT_NE(out.find("2^30"), std::string::npos) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/p.npy"));
+  EXPECT_FALSE(test::fileExists(dir + "/slice.csv"));
 }
 
 // SIGINT during optimize: the checkpoint is written, the stack unwinds (the --log stream is

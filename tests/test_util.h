@@ -87,10 +87,11 @@ inline void writeRaw(const std::string& path, const std::string& bytes) {
 }
 
 // Runs the anisamp executable with `args`; returns its exit status; output in `out` (stdout and
-// stderr together).
-inline int runAnisamp(const std::string& args, std::string* out = nullptr) {
+// stderr together); `environment` ("VAR=value ...") is set for that run only.
+inline int runAnisamp(const std::string& args, std::string* out = nullptr, const std::string& environment = "") {
   std::string log = tempDir() + "/cli_output.log";
-  std::string cmd = std::string(ANISAMP_EXE) + " " + args + " > " + log + " 2>&1";
+  std::string cmd = (environment.empty() ? "" : "env " + environment + " ") + std::string(ANISAMP_EXE) + " " + args +
+                    " > " + log + " 2>&1";
   int rc = std::system(cmd.c_str());
   if (out) {
     std::ifstream in(log);

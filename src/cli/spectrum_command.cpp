@@ -162,7 +162,13 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
                                  "--slice");
     const int p = int(parts.getInt("p", 0, -100000, 100000));
     const int q = int(parts.getInt("q", 0, -100000, 100000));
-    auto slice = exactSlice(points, axes, p, q, a.sliceLength >= 0 ? a.sliceLength : a.radius);
+    const int steps = a.sliceLength >= 0 ? a.sliceLength : a.radius;
+    // The slice's frequencies t (p, q) must stay exact integers: |p| t and |q| t below 2^30.
+    if (double(std::max(std::abs(p), std::abs(q))) * double(steps) > double(1 << 30))
+      throw InputError("--slice " + a.sliceSpec + " --slice-len " + std::to_string(steps) +
+                       ": frequencies up to " + std::to_string(double(std::max(std::abs(p), std::abs(q))) * steps) +
+                       " exceed 2^30; shorten the slice or the direction");
+    auto slice = exactSlice(points, axes, p, q, steps);
     if (a.sliceOut.empty()) throw InputError("--slice needs --slice-out FILE");
     writeFileAtomically(a.sliceOut, sliceCsv(slice));
     written.push_back(a.sliceOut);
@@ -221,10 +227,12 @@ void addSpectrumCommand(CLI::App& app) {
   cmd->add_option("--png-max", a->pngMax, "power shown as white in the PNG")->capture_default_str();
   cmd->add_option("--radial", a->radial, "radial mean power and anisotropy (.csv or .json)");
   cmd->add_option("--shell-width", a->shellWidth, "radial shell width")->capture_default_str();
-  cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle");
+  cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle")
+      ->check(CLI::Range(1, 65536));
   cmd->add_option("--profiles", a->profiles, "directional profiles file (.csv or .json)");
   cmd->add_option("--slice", a->sliceSpec, "exact 1D slice along integer direction p,q");
-  cmd->add_option("--slice-len", a->sliceLength, "slice length in steps (default R)");
+  cmd->add_option("--slice-len", a->sliceLength, "slice length in steps (default R)")
+      ->check(CLI::Range(0, 1 << 24));
   cmd->add_option("--slice-out", a->sliceOut, "slice CSV");
   cmd->add_option("--freqs", a->freqs, "list of integer frequency vectors (one per line)");
   cmd->add_option("--freqs-out", a->freqsOut, "exact power at the listed frequencies (CSV)");

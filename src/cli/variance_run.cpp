@@ -15,11 +15,14 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
                  "where the integrand has a closed-form autocovariance; pairs alone also takes the "
                  "others, through a grid table of the autocovariance)")
       ->capture_default_str();
-  cmd.add_option("--cones", r.cones, "cones K of the anisotropic formula")->capture_default_str();
+  cmd.add_option("--cones", r.cones, "cones K of the anisotropic formula (4D: K^3 cones)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
   cmd.add_option("--shell-width", r.shellWidth, "radial shell width of the cones")->capture_default_str();
   cmd.add_option("--kmax", r.radius,
                  "one frequency radius K (the box -K..K) for exact/cones; 0: automatic frequency "
                  "set grown until the remainder bound is below 1% of the value")
+      ->check(CLI::Range(0, 1 << 21))
       ->capture_default_str();
   cmd.add_option("--kmax-axis", r.caps.axis, "cap on the axis lines' radius (0: 2^21)")->capture_default_str();
   cmd.add_option("--kmax-plane", r.caps.plane, "cap on the coordinate planes' radius (0: 1024 in 2D, 512 beyond)")

@@ -3,11 +3,22 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace anisamp {
 
+namespace {
+std::size_t checkedCoordinates(std::size_t sets, std::size_t points, std::size_t dims) {
+  const std::string what = std::to_string(sets) + " sets x " + std::to_string(points) + " points x " +
+                           std::to_string(dims) + " dims";
+  if (points != 0 && sets > std::size_t(-1) / points) throw InputError(what + " is too large to address");
+  requireMemory(sets * points, dims * sizeof(double), what);
+  return sets * points * dims;
+}
+}  // namespace
+
 PointSet::PointSet(std::size_t sets, std::size_t points, std::size_t dims)
-    : sets_(sets), points_(points), dims_(dims), data_(sets * points * dims, 0.0) {}
+    : sets_(sets), points_(points), dims_(dims), data_(checkedCoordinates(sets, points, dims), 0.0) {}
 
 PointSet PointSet::realization(std::size_t s) const {
   PointSet one(1, points_, dims_);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace anisamp {
 
@@ -26,8 +27,17 @@ std::string describe(const FrequencyRadii& r, int dims) {
 }
 
 std::size_t FrequencyComponent::gridSize() const {
+  // Every component is enumerated and transformed as a grid of this many frequencies: checked
+  // for overflow and against the memory a grid of complex coefficients of that size needs.
   std::size_t total = 1;
-  for (int r : radius) total *= std::size_t(2 * r + 1);
+  std::string sides;
+  for (int r : radius) {
+    const std::size_t side = std::size_t(2 * std::int64_t(r) + 1);
+    sides += (sides.empty() ? "" : " x ") + std::to_string(side);
+    if (total > std::size_t(-1) / side) throw InputError("a frequency grid of " + sides + "... is too large to address");
+    total *= side;
+  }
+  requireMemory(total, 16, "a frequency grid of " + sides);
   return total;
 }
 
