@@ -127,6 +127,42 @@ TEST(Hardening, HugeSizesAreRefusedBeforeAllocating) {
   EXPECT_FALSE(test::fileExists(dir + "/slice.csv"));
 }
 
+// Every numeric flag of the commands below, given 0, -1, nan, inf, 1e308 and 2^64 - 1: the run
+// ends in success (0), a check's failure (1) or a command-line error (2), within kSecondsMax;
+// never an internal error (3: once `variance --trials -1`), an abort (once `scene render --trials
+// -1`, a length_error thrown inside an OpenMP region) or a hang (once `variance --remainder -1`).
+TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
+  constexpr int kSecondsMax = 60;
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/p.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 8 -o " + dir + "/g.exr", &out)) << out;
+  const std::string p = dir + "/p.npy", o = " -o " + dir + "/o.npy", scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
+  const std::vector<std::string> commands = {
+      "sample random -d 2 -n VAL" + o, "sample random -n 16 -d VAL" + o, "sample random -n 16 -m VAL" + o,
+      "sample poisson -n 64 --radius VAL" + o, "sample ccvt -n 64 --capacity VAL" + o, "sample sheared -n 64 --shear VAL" + o,
+      "spectrum " + p + " --res VAL -o " + dir + "/s.exr", "spectrum " + p + " --res 8 --eps VAL --method nufft -o " + dir + "/s.exr",
+      "spectrum " + p + " --res 8 --shell-width VAL --radial " + dir + "/r.csv", "spectrum " + p + " --res 8 --cones VAL --profiles " + dir + "/c.csv",
+      "variance " + p + " --integrand gauss --trials VAL --method empirical", "variance " + p + " --integrand gauss --shell-width VAL --method cones",
+      "variance " + p + " --integrand gauss --remainder VAL", "variance " + p + " --integrand gauss --time-budget VAL",
+      "variance " + p + " --integrand gauss --kmax VAL --method exact", "variance " + p + " --integrand gauss --pairs-grid VAL --method pairs",
+      "variance " + p + " --integrand disk:r=VAL", "converge --sampler random --integrand gauss --n 16,VAL --trials 10",
+      "target blue --res 8 -n VAL -o " + dir + "/t", "target blue --res VAL -o " + dir + "/t", "check " + p + " --target blue --tol VAL",
+      "check " + p + " --target blue --eps VAL", "check " + p + " --golden " + dir + "/g.exr --z VAL",
+      "optimize --target blue -d 2 -n 64 --iters VAL -q --no-report" + o, "optimize --target blue -d 2 -n 64 --iters 2 --eps VAL -q --no-report" + o,
+      "optimize --target blue -d 2 -n 64 --iters 2 --round VAL -q --no-report" + o,
+      "optimize --target blue -d 2 -n 64 --iters 2 --time-limit VAL -q --no-report" + o,
+      "scene " + scene + " render --spp VAL -q", "scene " + scene + " render --spp 4 --trials VAL --variance-map " + dir + "/vm -q",
+      "scene " + scene + " render --spp 4 --shear oracle --slope-error VAL -q"};
+  for (const std::string& c : commands)
+    for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
+      std::string cmd = c;
+      cmd.replace(cmd.find("VAL"), 3, v);
+      const int rc = test::runAnisamp(cmd, &out, "", kSecondsMax);
+      EXPECT_TRUE(rc == 0 || rc == 1 || rc == 2) << "exit " << rc << ": anisamp " << cmd << "\n" << out.substr(0, 300);
+    }
+}
+
 // SIGINT during optimize: the checkpoint is written, the stack unwinds (the --log stream is
 // flushed: one line per iteration done), and the exit status is the documented 130.
 TEST(Hardening, InterruptedOptimizeFlushesItsLogAndExits130) {

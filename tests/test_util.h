@@ -87,10 +87,13 @@ inline void writeRaw(const std::string& path, const std::string& bytes) {
 }
 
 // Runs the anisamp executable with `args`; returns its exit status; output in `out` (stdout and
-// stderr together); `environment` ("VAR=value ...") is set for that run only.
-inline int runAnisamp(const std::string& args, std::string* out = nullptr, const std::string& environment = "") {
+// stderr together); `environment` ("VAR=value ...") is set for that run only; with
+// `timeoutSeconds`, a run still going then is killed and reported as 124 (timeout(1)).
+inline int runAnisamp(const std::string& args, std::string* out = nullptr, const std::string& environment = "",
+                      int timeoutSeconds = 0) {
   std::string log = tempDir() + "/cli_output.log";
-  std::string cmd = (environment.empty() ? "" : "env " + environment + " ") + std::string(ANISAMP_EXE) + " " + args +
+  std::string cmd = (timeoutSeconds > 0 ? "timeout " + std::to_string(timeoutSeconds) + " " : std::string()) +
+                    (environment.empty() ? "" : "env " + environment + " ") + std::string(ANISAMP_EXE) + " " + args +
                     " > " + log + " 2>&1";
   int rc = std::system(cmd.c_str());
   if (out) {

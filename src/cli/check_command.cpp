@@ -117,24 +117,15 @@ void addCheckCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check", "spectrum-matching regression check (exit 0 pass, 1 fail, 2 bad input)");
   cmd->add_option("inputs", a->inputs, "point-set files; all sets are averaged")->required();
   cmd->add_option("--target", a->target, "preset or target JSON");
-  cmd->add_option("--tol", a->tol, "tolerance of zero-region and zone mean power (white noise = 1)");
-  cmd->add_option("--tol-l2", a->tolL2, "tolerance of the weighted RMS error");
+  cmd->add_option("--tol", a->tol, "tolerance of zero-region and zone mean power (white noise = 1)")
+      ->check(finiteIn(0, 1e6));
+  cmd->add_option("--tol-l2", a->tolL2, "tolerance of the weighted RMS error")->check(finiteIn(0, 1e6));
   cmd->add_option("--golden", a->golden, "golden spectrum EXR to compare with, ring by ring");
   cmd->add_option("--proj", a->proj, "projection for --golden (default xy)");
   cmd->add_option("--z", a->z, "standard errors allowed per ring for --golden")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            double z = 0;
-            try {
-              z = std::stod(v);
-            } catch (...) {
-              return std::string("not a number");
-            }
-            return std::isfinite(z) && z > 0 && z <= 1e6 ? std::string() : std::string("must be finite, in (0, 1e6]");
-          },
-          "Z > 0"))
+      ->check(finiteIn(1e-6, 1e6))
       ->capture_default_str();
-  cmd->add_option("--eps", a->eps, "nufft tolerance of the spectra")->capture_default_str();
+  cmd->add_option("--eps", a->eps, "nufft tolerance of the spectra")->check(finiteIn(1e-15, 1e-2))->capture_default_str();
   cmd->add_flag("--json", a->json, "print the metrics as JSON");
   cmd->callback([a] {
     if (a->target.empty() == a->golden.empty()) throw InputError("check: give --target or --golden (one of them)");

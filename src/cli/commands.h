@@ -34,6 +34,10 @@ void addHeaderOptions(CLI::App& cmd, WriteOptions& write);
 // Writes to o.path atomically, or as text to standard output; reports on standard error.
 void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::string& what);
 
+// A CLI11 check that a number is finite and in [lo, hi] (nan, inf and out-of-range values are
+// a command-line error, exit 2, naming the flag).
+CLI::Validator finiteIn(double lo, double hi);
+
 // Farm shards (io/shard_manifest.h): --shard K/S or --set-range A:B of the -m sets.
 struct ShardFlags {
   std::string shard, setRange;

@@ -1,4 +1,6 @@
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "core/error.h"
@@ -19,6 +21,26 @@ void addHeaderOptions(CLI::App& cmd, WriteOptions& write) {
       ->capture_default_str();
   cmd.add_option("--header-array", write.header.arrayName, "array name of a .h table")
       ->capture_default_str();
+}
+
+CLI::Validator finiteIn(double lo, double hi) {
+  std::ostringstream name;
+  name << "in [" << lo << ", " << hi << "]";
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        double v = 0;
+        try {
+          std::size_t used = 0;
+          v = std::stod(text, &used);
+          if (used != text.size()) return std::string("not a number: '" + text + "'");
+        } catch (...) {
+          return std::string("not a number: '" + text + "'");
+        }
+        if (!std::isfinite(v) || v < lo || v > hi)
+          return "must be finite and in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + text;
+        return std::string();
+      },
+      name.str());
 }
 
 void addShardFlags(CLI::App& cmd, ShardFlags& f) {

@@ -71,12 +71,15 @@ void addSceneCommand(CLI::App& app) {
   target->add_option("-o,--output", a->targetOut, "target JSON")->capture_default_str();
   CLI::App* render = cmd->add_subcommand("render", "Monte Carlo render (and per-pixel variance map)");
   render->add_option("--sampler", a->sampler, "sampler spec over the scene's dimensions")->capture_default_str();
-  render->add_option("--spp", a->spp, "samples per pixel")->capture_default_str();
+  render->add_option("--spp", a->spp, "samples per pixel")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 24))
+      ->capture_default_str();
   render->add_option("--shear", a->shear,
                      "none; oracle: warp each pixel's samples onto its footprint sheared by the oracle's slope (no "
                      "wrap); oracle-torus: the torus shear by the same slope (wraps across the pixel box)")
       ->capture_default_str();
   render->add_option("--slope-error", a->slopeError, "relative error put on the oracle's slopes (0.05: 5 % too steep)")
+      ->check(finiteIn(-0.99, 100))
       ->capture_default_str();
   render->add_option("--randomize", a->randomize,
                      "cp: a Cranley-Patterson shift per pixel and trial (before any shear); sampler: the sampler's own "
@@ -89,7 +92,9 @@ void addSceneCommand(CLI::App& app) {
   render->add_option("--png", a->png, "image PNG (gamma 2.2, white = the brightest pixel)");
   render->add_flag("--reference", a->reference, "a reference: 4096 samples per pixel unless --spp is given");
   render->add_option("--variance-map", a->varianceDir, "directory for the per-pixel variance over --trials (EXR, PNG)");
-  render->add_option("--trials", a->trials, "trials per pixel for --variance-map")->capture_default_str();
+  render->add_option("--trials", a->trials, "trials per pixel for --variance-map")
+      ->check(CLI::Range(std::size_t(2), std::size_t(1) << 20))
+      ->capture_default_str();
   render->add_option("-s,--seed", a->seed, "seed")->capture_default_str();
   render->add_flag("-q,--quiet", a->quiet, "no progress bar");
   info->callback([a] {

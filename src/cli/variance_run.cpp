@@ -1,4 +1,6 @@
 #include "cli/variance_run.h"
+
+#include "cli/commands.h"
 #include "core/rng.h"
 
 #include <sstream>
@@ -31,13 +33,18 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
                  "cap on the radius of frequencies with 3+ non-zero entries (0: 64 in 3D, 20 in 4D, 8 in 5D)")
       ->capture_default_str();
   cmd.add_option("--remainder", r.remainder, "grow the frequency set until the remainder bound is below this fraction")
+      ->check(finiteIn(1e-12, 1e6))
       ->capture_default_str();
-  cmd.add_option("--time-budget", r.timeBudget, "seconds the frequency set may take to grow")->capture_default_str();
+  cmd.add_option("--time-budget", r.timeBudget, "seconds the frequency set may take to grow")
+      ->check(finiteIn(0, 1e7))
+      ->capture_default_str();
   cmd.add_option("--pairs-grid", r.pairsGrid,
                  "lags per axis of the autocovariance table for pairs on integrands without a closed form "
                  "(0: 2048 in 2D, 48 in 4D)")
       ->capture_default_str();
-  cmd.add_option("--trials", r.trials, "empirical trials T")->capture_default_str();
+  cmd.add_option("--trials", r.trials, "empirical trials T")
+      ->check(CLI::Range(std::size_t(2), std::size_t(1) << 26))
+      ->capture_default_str();
   cmd.add_option("--randomize", r.randomize,
                  "cp (shift after any warp), base-cp (shift the base before the shear), xor or "
                  "owen (digital, given to the sampler: before any warp), none")
