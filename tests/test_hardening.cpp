@@ -4,10 +4,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/point_set.h"
+#include "io/atomic_file.h"
 #include "optimizers/optimizer.h"
 #include "test_util.h"
 
@@ -90,6 +94,48 @@ TEST(Hardening, OutputsReplaceSymlinksInsteadOfWritingThroughThem) {
     ASSERT_EQ(0, ::lstat((dir + "/" + file).c_str(), &st));
     EXPECT_TRUE(S_ISREG(st.st_mode)) << file << " is still a symlink";
   }
+}
+
+// Multi-file outputs are staged: an error before commit() leaves the directory as it was (absent,
+// or with its old files) and no temporary behind; commit() makes a new directory in one rename,
+// or moves each file into an existing one, replacing same-named files and keeping the others.
+TEST(Hardening, MultiFileOutputsAppearTogetherOrNotAtAll) {
+  const std::string dir = test::freshTempDir();
+  auto entries = [&](const std::string& d) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(d)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  try {
+    StagedDirectory out(dir + "/report");
+    writeFileAtomically(out.path("a.txt"), "one");
+    throw InputError("a failure half-way through the report");
+  } catch (const InputError&) {
+  }
+  EXPECT_FALSE(test::fileExists(dir + "/report"));
+  EXPECT_EQ(entries(dir), std::vector<std::string>{}) << "a temporary directory was left behind";
+  {
+    StagedDirectory out(dir + "/report");
+    writeFileAtomically(out.path("a.txt"), "one");
+    writeFileAtomically(out.path("b.txt"), "two");
+    EXPECT_FALSE(test::fileExists(dir + "/report/a.txt"));  // nothing visible before commit
+    out.commit();
+  }
+  EXPECT_EQ(entries(dir + "/report"), (std::vector<std::string>{"a.txt", "b.txt"}));
+  test::writeRaw(dir + "/report/keep.txt", "old");
+  {
+    StagedDirectory out(dir + "/report");
+    writeFileAtomically(out.path("a.txt"), "new");
+    out.commit();
+  }
+  EXPECT_EQ(test::readFile(dir + "/report/a.txt"), "new");
+  EXPECT_EQ(test::readFile(dir + "/report/keep.txt"), "old");
+  EXPECT_EQ(entries(dir), std::vector<std::string>{"report"});
+  // The CLI's multi-file writers use it: a target's images land together.
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("target blue -n 256 -o " + dir + "/t", &out)) << out;
+  EXPECT_EQ(entries(dir + "/t").size(), 4u) << out;
 }
 
 // Numeric options that were silently accepted.

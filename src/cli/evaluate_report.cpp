@@ -71,7 +71,7 @@ std::string fmt(double v) {
 std::string writeEvaluationReport(const PointSet& points, const EvaluationOptions& o) {
   const int d = int(points.dims());
   if (d != 2 && d != 4) throw InputError("evaluate: reports cover 2D and 4D point sets (these are " + std::to_string(d) + "D)");
-  ensureDirectory(o.dir);
+  StagedDirectory out(o.dir);  // the report's files appear together, or none
   ProgressBar bar("evaluate", o.quiet);
   nlohmann::json report = {{"label", o.label}, {"sets", points.sets()}, {"points", points.points()}, {"dims", d}};
   std::ostringstream md;
@@ -108,9 +108,9 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
       DenseSpectrum spec = computeDenseSpectrum(*sources[si].second, axes, radius, so);
       const std::string stem = (si == 0 ? std::string("spectrum") : "spectrum-" + std::to_string(si)) + "-" + label;
       GrayImage img = spectrumImage(spec);
-      writeExr(o.dir + "/" + stem + ".exr", img);
-      writePng(o.dir + "/" + stem + ".png", img.width, img.height, toneMapSpectrum(img));
-      writeFileAtomically(o.dir + "/" + stem + "-radial.csv", radialCsv(radialProfile(spec)));
+      writeExr(out.path(stem + ".exr"), img);
+      writePng(out.path(stem + ".png"), img.width, img.height, toneMapSpectrum(img));
+      writeFileAtomically(out.path(stem + "-radial.csv"), radialCsv(radialProfile(spec)));
       md << " ![" << sources[si].first << " " << label << "](" << stem << ".png) |";
       spectraJson.push_back({{"source", sources[si].first}, {"projection", label}, {"exr", stem + ".exr"},
                              {"png", stem + ".png"}, {"radial", stem + "-radial.csv"}});
@@ -239,9 +239,10 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   report["verdicts"] = verdictJson;
   report["variance"] = vj;
   report["variance_frequency_set"] = describe(radii0, d);
-  writeFileAtomically(o.dir + "/report.json", report.dump(1) + "\n");
-  writeFileAtomically(o.dir + "/report.md", md.str());
-  return o.dir + "/report.md";
+  writeFileAtomically(out.path("report.json"), report.dump(1) + "\n");
+  writeFileAtomically(out.path("report.md"), md.str());
+  out.commit();
+  return out.finalPath("report.md");
 }
 
 }  // namespace anisamp

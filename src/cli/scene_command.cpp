@@ -137,12 +137,12 @@ void addSceneCommand(CLI::App& app) {
       dmin[i] = o[i].depthMin;
       dmax[i] = o[i].depthMax;
     }
-    ensureDirectory(a->dir);
+    StagedDirectory out(a->dir);  // every map appears together, or none
     const std::pair<const char*, std::vector<double>*> maps[] = {
         {"slope-min", &smin}, {"slope-max", &smax}, {"class", &kind}, {"depth-min", &dmin}, {"depth-max", &dmax}, {"shear-slope", &shear}};
     for (const auto& [name, v] : maps) {
       GrayImage img = imageOf(*v, W, H);
-      writeExr(a->dir + "/" + name + ".exr", img);
+      writeExr(out.path(std::string(name) + ".exr"), img);
       double lo = 0, hi = 0;
       for (double x : *v) {
         lo = std::min(lo, x);
@@ -151,8 +151,9 @@ void addSceneCommand(CLI::App& app) {
       std::vector<uint8_t> g(img.pixels.size());
       for (std::size_t i = 0; i < g.size(); ++i)
         g[i] = uint8_t(hi > lo ? std::lround(255.0 * (img.pixels[i] - lo) / (hi - lo)) : 0);
-      writePng(a->dir + "/" + name + ".png", W, H, g);
+      writePng(out.path(std::string(name) + ".png"), W, H, g);
     }
+    out.commit();
     std::size_t counts[3] = {0, 0, 0};
     for (const auto& p : o) counts[int(p.kind)]++;
     std::cerr << "anisamp: oracle of " << a->file << ": " << counts[1] << " line pixels, " << counts[2]
@@ -223,14 +224,15 @@ void addSceneCommand(CLI::App& app) {
     for (double v : r.variance) meanVariance += v;
     meanVariance /= double(r.variance.size());
     if (!a->varianceDir.empty()) {
-      ensureDirectory(a->varianceDir);
+      StagedDirectory out(a->varianceDir);
       GrayImage v = imageOf(r.variance, r.width, r.height);
-      writeExr(a->varianceDir + "/variance.exr", v);
+      writeExr(out.path("variance.exr"), v);
       HeatmapStyle style;
       style.title = "per-pixel variance over " + std::to_string(o.trials) + " trials: " + what;
       style.colourLabel = "variance of the pixel estimate";
       style.logScale = true;
-      plotHeatmap(a->varianceDir + "/variance.png", v, style);
+      plotHeatmap(out.path("variance.png"), v, style);
+      out.commit();
     }
     if (!a->compare.empty()) {
       double ss = 0;

@@ -54,14 +54,14 @@ void addTargetCommand(CLI::App& app) {
     Target t = loadTarget(a->target);
     RenderedTarget r = renderTarget(t, a->n, a->radius);
     for (const auto& w : realizabilityWarnings(t, r, a->n)) std::cerr << "anisamp: warning: " << w << "\n";
-    ensureDirectory(a->dir);
+    StagedDirectory out(a->dir);  // all of the target's files appear together, or none
     for (const auto& p : r.projections) {
-      const std::string base = a->dir + "/" + t.name + "-" + p.spec.label;
+      const std::string stem = t.name + "-" + p.spec.label, base = out.path(stem), shown = out.finalPath(stem);
       if (p.axes() > 2) {  // a joint term: its k-D grid as data (numpy indexes it by frequency)
         const std::vector<std::size_t> shape(p.axes(), std::size_t(p.side()));
         writeFileAtomically(base + "-T.npy", formatNpyArray(shape, gridInNumpyOrder(p.power, p.axes(), p.radius).data()));
         writeFileAtomically(base + "-W.npy", formatNpyArray(shape, gridInNumpyOrder(p.weight, p.axes(), p.radius).data()));
-        std::cerr << "anisamp: wrote " << base << "-{T,W}.npy (" << p.axes() << "D grid, R = " << p.radius << ")\n";
+        std::cerr << "anisamp: wrote " << shown << "-{T,W}.npy (" << p.axes() << "D grid, R = " << p.radius << ")\n";
         continue;
       }
       GrayImage T = gridImage(p.power, p.radius), W = gridImage(p.weight, p.radius);
@@ -71,8 +71,9 @@ void addTargetCommand(CLI::App& app) {
       float wmax = 0;
       for (float v : W.pixels) wmax = std::max(wmax, v);
       writePng(base + "-W.png", W.width, W.height, toneMapSpectrum(W, wmax > 0 ? wmax : 1.0));
-      std::cerr << "anisamp: wrote " << base << "-{T,W}.{exr,png} (R = " << p.radius << ")\n";
+      std::cerr << "anisamp: wrote " << shown << "-{T,W}.{exr,png} (R = " << p.radius << ")\n";
     }
+    out.commit();
   });
 }
 

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -64,6 +65,38 @@ void ensureDirectory(const std::string& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw InputError(dir + ": cannot create the directory" + (ec ? " (" + ec.message() + ")" : ""));
+}
+
+StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir.empty() ? "." : dir) {
+  while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
+  const std::size_t slash = dir_.rfind('/');
+  if (slash != std::string::npos && slash > 0) ensureDirectory(dir_.substr(0, slash));
+  std::string templ = dir_ + ".tmp.XXXXXX";
+  if (!::mkdtemp(templ.data())) throw InputError(dir_ + ": cannot create a temporary directory beside it");
+  staging_ = templ;
+}
+
+StagedDirectory::~StagedDirectory() {
+  std::error_code ec;
+  if (!committed_) std::filesystem::remove_all(staging_, ec);
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir_, ec)) {
+    if (std::rename(staging_.c_str(), dir_.c_str()) == 0) {
+      committed_ = true;
+      return;
+    }
+  }
+  ensureDirectory(dir_);
+  for (const auto& entry : std::filesystem::directory_iterator(staging_)) {
+    const std::string target = dir_ + "/" + entry.path().filename().string();
+    if (std::rename(entry.path().c_str(), target.c_str()) != 0)
+      throw InputError(target + ": cannot move the new file into place");
+  }
+  std::filesystem::remove_all(staging_, ec);
+  committed_ = true;
 }
 
 std::string readWholeFile(const std::string& path) {

@@ -32,6 +32,28 @@ class AtomicFile {
 // Convenience: the whole content at once.
 void writeFileAtomically(const std::string& path, const std::string& content);
 
+// Multi-file outputs (a report, a target's images, maps): every file is written into a fresh
+// temporary directory beside `dir` (mkdtemp: exclusive, unpredictable) and moved into `dir` by
+// commit() only, so an error part-way leaves `dir` as it was. When `dir` does not exist yet, the
+// temporary directory is renamed to it in one step; otherwise each file is renamed into it (each
+// file atomically). Without commit() the destructor removes the temporary directory.
+class StagedDirectory {
+ public:
+  explicit StagedDirectory(const std::string& dir);
+  ~StagedDirectory();
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+  // Where to write the output named `name` until commit().
+  std::string path(const std::string& name) const { return staging_ + "/" + name; }
+  // Where `name` will be after commit() (for messages).
+  std::string finalPath(const std::string& name) const { return dir_ + "/" + name; }
+  void commit();
+
+ private:
+  std::string dir_, staging_;
+  bool committed_ = false;
+};
+
 // Creates `dir` and its parents (mkdir -p); InputError naming it when that fails.
 void ensureDirectory(const std::string& dir);
 
