@@ -1,4 +1,4 @@
-// The spectrum-matching objective and its analytic gradient (../shared/notes/theory.md,
+// The spectrum-matching objective and its analytic gradient (docs/theory.md,
 // section 6):
 //   L(X) = sum_p lambda_p sum_nu W_p(nu) (P_p(nu) - T_p(nu))^2,   P = |F|^2 / N,
 //   F(nu) = sum_k exp(-2 pi i nu . x_k) over the projection's coordinates (two, or three or

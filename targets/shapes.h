@@ -21,7 +21,7 @@ std::unique_ptr<JointShape> makeShearedPlanesShape(ShapeKeys& k, int axes);
 std::unique_ptr<JointShape> makeJointBlueShape(ShapeKeys& k, int axes);
 
 // A range of defocus slopes, given directly (`smin`, `smax`) or from a depth range with the
-// thin-lens shear s = scale (F / d - 1) (../shared/notes/theory.md, section 5): `dmin`, `dmax`,
+// thin-lens shear s = scale (F / d - 1) (docs/theory.md, sections 5 and 6): `dmin`, `dmax`,
 // `focus` F and `scale` = aperture size over pixel footprint. Shared by the shapes of defocus.
 struct SlopeRange {
   double min = 0, max = 0;

@@ -61,6 +61,11 @@ target_link_libraries(tiny_renderer PRIVATE anisamp_core)
 add_test(NAME RendererExample.TablesRenderTheStockSceneUnbiased
          COMMAND tiny_renderer ${CMAKE_SOURCE_DIR}/scenes/dof-occluder.json)
 
+# The docs stand alone in a clone: every link of README.md and docs/ resolves inside the
+# repository, and every docs page a source comment cites exists (scripts/check_links.py).
+find_program(DEBIAN_PYTHON3_FOR_LINKS python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME Docs.LinksResolve COMMAND ${DEBIAN_PYTHON3_FOR_LINKS} ${CMAKE_SOURCE_DIR}/scripts/check_links.py ${CMAKE_SOURCE_DIR})
+
 # numpy.load reads what we write (Debian's python3-numpy, installed by scripts/setup.sh; the
 # Debian interpreter is asked for by path because another python3 may come first on PATH).
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)

@@ -1,4 +1,4 @@
-// lightfield: the defocus integrand of a textured plane (../shared/notes/theory.md, section 5).
+// lightfield: the defocus integrand of a textured plane (docs/theory.md, sections 5 and 6).
 // 2D (XU): f(x, u) = g((x + s u) mod 1) with a 1D texture g; 4D (XYUV):
 // f(x, y, u, v) = g((x + s u) mod 1, (y + t v) mod 1) with a 2D texture g. On the torus
 //   f^(nu_x, nu_u) = g^(nu_x) E(nu_u - s nu_x),          E(w) = exp(-pi i w) sinc(pi w)

@@ -1,6 +1,6 @@
 // Randomization policies for deterministic constructions (Halton, Sobol, stratified bases of
 // warps). Each is a named choice reported with every result, applied to the base digits or the
-// base set, never after a warp (../shared/notes/theory.md, section 5).
+// base set, never after a warp (docs/theory.md, sections 5 and 6).
 //   none  the construction as published;
 //   cp    Cranley-Patterson rotation: one uniform toroidal shift of the whole set;
 //   xor   random digital shift (base 2): every coordinate XORed with one random 32-bit word;

@@ -11,7 +11,7 @@
 // Keys: shear (slopes "s" or "s,t"; required), wrap (torus or footprint, default torus),
 // base (4D or 2D base sampler, default nrooks),
 // randomize (cp (default) or none: a Cranley-Patterson shift of the base set BEFORE the shear,
-// as ../shared/notes/theory.md section 5 requires), and base.KEY=VALUE forwarded to the base
+// as docs/theory.md sections 5 and 6 requires), and base.KEY=VALUE forwarded to the base
 // sampler (e.g. base.randomize=owen with base=sobol).
 #include "core/error.h"
 #include "core/rng.h"

@@ -8,7 +8,7 @@
 // hit at card coordinates
 //     c = X + s U - V t,   s = F / d - 1
 // (the ray through the lens point U and the focal-plane point X, in coordinates where a card in
-// focus maps X to itself; ../shared/notes/theory.md section 5). In the pixel's sample
+// focus maps X to itself; docs/theory.md sections 5 and 6). In the pixel's sample
 // coordinates the slope of c against u is s A W: the defocus shear, scaled by aperture over
 // pixel footprint. The radiance is that of the nearest card whose mask covers c (cards without
 // a mask are opaque walls), or the background value. Everything is closed form per sample.

@@ -1,4 +1,4 @@
-// Power spectra of point sets, on integer frequencies of the torus (../shared/notes/theory.md):
+// Power spectra of point sets, on integer frequencies of the torus (docs/theory.md):
 //   P(nu) = |sum_k exp(-2 pi i nu . x_k)|^2 / N,
 // white noise averages 1, P(0) = N, and several realizations give the expected spectrum as the
 // mean of their periodograms.
