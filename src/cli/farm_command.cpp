@@ -13,6 +13,7 @@
 #include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <filesystem>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -39,10 +40,7 @@ struct Farm {
   }
 };
 
-bool fileExists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+bool fileExists(const std::string& path) { return std::filesystem::exists(path); }
 
 std::string absolutePath(const std::string& path) {
   char buffer[PATH_MAX];
@@ -127,10 +125,11 @@ ShardState stateOf(const Farm& f, std::size_t k, std::string* detail) {
 void writeMerged(const MergedTable& merged, const PointOutputOptions& out) {
   const std::size_t slash = out.path.rfind('/');
   if (slash != std::string::npos) ensureDirectory(out.path.substr(0, slash));
-  writePointSet(out.path, merged.points, out.write);
+  const std::string bytes = formatPointSet(out.path, merged.points, out.write);
+  writeFileAtomically(out.path, bytes);
   ShardManifest m = merged.manifest;
   m.pointsFile = out.path.substr(slash == std::string::npos ? 0 : slash + 1);
-  m.fileSha256 = sha256OfFile(out.path);
+  m.fileSha256 = sha256Hex(bytes.data(), bytes.size());
   writeShardManifest(manifestPathFor(out.path), m);
   std::cerr << "anisamp: merged " << merged.points.describe() << " (every set checked against its checksum) into "
             << out.path << " and " << manifestPathFor(out.path) << "\n";
@@ -299,10 +298,10 @@ void addFarmCommand(CLI::App& app) {
   merge->callback([a] {
     const Farm f = loadFarm(a->dir);
     if (a->out.path.empty()) throw InputError("farm merge: give the table's -o FILE");
+    // A shard without a manifest is not done; mergeShards verifies the others (one read each).
     std::vector<std::string> shards, missing;
     for (std::size_t k = 0; k < f.shards; ++k) {
-      std::string detail;
-      if (stateOf(f, k, &detail) != ShardState::Done) missing.push_back(std::to_string(k));
+      if (!fileExists(manifestPathFor(f.shardPoints(k)))) missing.push_back(std::to_string(k));
       shards.push_back(f.shardPoints(k));
     }
     if (!missing.empty()) {

@@ -63,15 +63,6 @@ PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range)
   return generatePointSetRange(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed);
 }
 
-// The first key whose value differs between two settings objects ("" if none).
-std::string firstDifference(const nlohmann::json& a, const nlohmann::json& b) {
-  for (const auto& [k, v] : a.items())
-    if (!b.contains(k) || b.at(k) != v) return k;
-  for (const auto& [k, v] : b.items())
-    if (!a.contains(k)) return k;
-  return "";
-}
-
 void run(Args& a) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -102,15 +93,19 @@ void run(Args& a) {
   if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
   const SetRange range = resolveShard(a.shard, a.sets);
   const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
+  // The run's settings, stored in its checkpoint; a farm shard adds what else decides set i's
+  // content, which merge compares.
+  const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
+                                      {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
+                                      {"stop_zero_mean", a.stopZeroMean},
+                                      {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
-    // A farm shard: everything that decides set i's content, compared by merge.
     std::ifstream targetFile(a.target);
-    shardSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective}, {"round", a.round},
-                     {"eps", a.eps}, {"iters", a.iters}, {"stop_zero_mean", a.stopZeroMean},
-                     {"time_limit", a.timeLimit}, {"init", a.init.empty() ? defaultInit(d) : a.init},
-                     {"seed", a.seed}, {"points", a.n ? a.n : kMainJobPoints}, {"dims", d}, {"sets_total", a.sets},
-                     {"target_sha256", targetFile ? sha256OfFile(a.target) : std::string("preset")}};
+    shardSettings = runSettings;
+    shardSettings.update({{"time_limit", a.timeLimit}, {"points", a.n ? a.n : kMainJobPoints}, {"dims", d},
+                          {"sets_total", a.sets},
+                          {"target_sha256", targetFile ? sha256OfFile(a.target) : std::string("preset")}});
     if (shardIsComplete(manifestPathFor(a.output), "optimize", shardSettings)) {
       std::cerr << "anisamp: " << a.output << " already holds this shard (sets " << range.first << ".."
                 << range.first + range.count - 1 << ", checksum verified); nothing to do\n";
@@ -135,7 +130,7 @@ void run(Args& a) {
       const nlohmann::json savedShard = saved.value("shard", nlohmann::json());
       if (savedShard != shardSettings || state.firstSet != range.first || state.points.sets() != range.count)
         throw InputError(checkpointPath + ": a checkpoint of another run (its setting '" +
-                         firstDifference(savedShard, shardSettings) + "' or its sets differ); remove it or give "
+                         firstDifferentKey(savedShard, shardSettings) + "' or its sets differ); remove it or give "
                          "this shard another -o");
       std::cerr << "anisamp: resuming shard sets " << range.first << ".." << range.first + range.count - 1
                 << " from " << checkpointPath << "\n";
@@ -151,9 +146,7 @@ void run(Args& a) {
   if (a.shard.active()) runMark = std::make_unique<ShardRunMark>(a.output);
   const std::size_t n = state.points.points();
   PointSet initial = state.points;
-  settings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective}, {"round", a.round},
-              {"eps", a.eps}, {"iters", a.iters}, {"stop_zero_mean", a.stopZeroMean},
-              {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
+  settings = runSettings;
   if (a.shard.active()) settings["shard"] = shardSettings;
   RenderedTarget rendered = renderTarget(target, n, 0);
   for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
@@ -204,15 +197,14 @@ void run(Args& a) {
   if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
   const std::size_t slash = a.output.rfind('/');
   if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
-  writePointSet(a.output, state.points, a.write);
   if (a.shard.active()) {
-    writeShardManifest(manifestPathFor(a.output),
-                       describeShard("optimize", shardSettings, a.sets, range, state.points, a.seed, a.output));
+    writeShard("optimize", shardSettings, a.sets, range, state.points, a.seed, a.output);
     std::remove(checkpointPath.c_str());  // the manifest now says the shard is done
     std::cerr << "anisamp: wrote shard sets " << range.first << ".." << range.first + range.count - 1 << " of " << a.sets
               << " to " << a.output << " and " << manifestPathFor(a.output) << "\n";
     return;
   }
+  writePointSet(a.output, state.points, a.write);
   for (std::size_t s = 0; s < state.results.size(); ++s) {
     const auto& r = state.results[s];
     std::cerr << "anisamp: set " << s << ": loss " << r.initialLoss << " -> " << r.finalLoss << " after " << r.iterations

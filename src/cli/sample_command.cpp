@@ -52,9 +52,7 @@ void run(CLI::App& cmd, SampleArgs& a) {
   const nlohmann::json settings = {{"sampler", samplerName(a.sampler)}, {"keys", keys}, {"points", a.sampler.n},
                                    {"dims", d}, {"seed", a.sampler.seed}, {"sets_total", a.sampler.sets}};
   const PointSet ps = generatePointSetRange(*sampler, a.sampler.n, d, range.first, range.count, a.sampler.seed);
-  writePointSet(a.out.path, ps, a.out.write);
-  writeShardManifest(manifestPathFor(a.out.path),
-                     describeShard("sample", settings, a.sampler.sets, range, ps, a.sampler.seed, a.out.path));
+  writeShard("sample", settings, a.sampler.sets, range, ps, a.sampler.seed, a.out.path);
   std::cerr << "anisamp: wrote sets " << range.first << ".." << range.first + range.count - 1 << " of "
             << a.sampler.sets << " (" << ps.describe() << ") to " << a.out.path << " and its manifest\n";
 }

@@ -10,14 +10,22 @@
 namespace anisamp {
 
 std::size_t memoryLimitBytes() {
-  if (const char* env = std::getenv("ANISAMP_MEMORY_LIMIT_MB")) {
-    char* end = nullptr;
-    const unsigned long long mb = std::strtoull(env, &end, 10);
-    if (end != env && *end == 0 && mb > 0 && mb < (1ull << 40)) return std::size_t(mb) << 20;
-  }
-  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  if (pages <= 0 || page <= 0) return std::numeric_limits<std::size_t>::max();
-  return std::size_t(pages) * std::size_t(page);
+  static const std::size_t limit = [] {  // read once per process
+    if (const char* env = std::getenv("ANISAMP_MEMORY_LIMIT_MB")) {
+      char* end = nullptr;
+      const unsigned long long mb = std::strtoull(env, &end, 10);
+      if (end != env && *end == 0 && mb > 0 && mb < (1ull << 40)) return std::size_t(mb) << 20;
+    }
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    if (pages <= 0 || page <= 0) return std::numeric_limits<std::size_t>::max();
+    return std::size_t(pages) * std::size_t(page);
+  }();
+  return limit;
+}
+
+bool fitsInMemory(std::size_t count, std::size_t bytesEach) {
+  return bytesEach == 0 || (count <= std::numeric_limits<std::size_t>::max() / bytesEach &&
+                            count * bytesEach <= memoryLimitBytes());
 }
 
 std::size_t requireMemory(std::size_t count, std::size_t bytesEach, const std::string& what) {

@@ -8,8 +8,10 @@
 
 namespace anisamp {
 
-// Bytes the toolkit may allocate for one object.
+// Bytes the toolkit may allocate for one object (read once per process).
 std::size_t memoryLimitBytes();
+// The check of requireMemory without building its message (for hot constructors).
+bool fitsInMemory(std::size_t count, std::size_t bytesEach);
 // count x bytesEach, checked for overflow and against memoryLimitBytes(); `what` names it
 // ("7 sets x 2147483648 points x 2 dims") in the error.
 std::size_t requireMemory(std::size_t count, std::size_t bytesEach, const std::string& what);

@@ -9,6 +9,8 @@ namespace anisamp {
 
 namespace {
 std::size_t checkedCoordinates(std::size_t sets, std::size_t points, std::size_t dims) {
+  if ((points == 0 || sets <= std::size_t(-1) / points) && fitsInMemory(sets * points, dims * sizeof(double)))
+    return sets * points * dims;  // the common case: no message to build
   const std::string what = std::to_string(sets) + " sets x " + std::to_string(points) + " points x " +
                            std::to_string(dims) + " dims";
   if (points != 0 && sets > std::size_t(-1) / points) throw InputError(what + " is too large to address");

@@ -56,9 +56,13 @@ void decodeCoordinates(const std::string& content, std::size_t offset, std::size
 }
 
 PointSet readPointSet(const std::string& path, const ReadOptions& options) {
+  if (formatFromPath(path) == PointFormat::CppHeader) throw InputError(path + ": .h tables can be written, not read");
+  return parsePointSet(readWholeFile(path), path, options);
+}
+
+PointSet parsePointSet(const std::string& content, const std::string& path, const ReadOptions& options) {
   PointFormat f = formatFromPath(path);
   if (f == PointFormat::CppHeader) throw InputError(path + ": .h tables can be written, not read");
-  std::string content = readWholeFile(path);
   if (content.empty()) throw InputError(path + ": file is empty");
   switch (f) {
     case PointFormat::Text: return parseText(content, path, options);
@@ -68,6 +72,10 @@ PointSet readPointSet(const std::string& path, const ReadOptions& options) {
 }
 
 void writePointSet(const std::string& path, const PointSet& points, const WriteOptions& options) {
+  writeFileAtomically(path, formatPointSet(path, points, options));
+}
+
+std::string formatPointSet(const std::string& path, const PointSet& points, const WriteOptions& options) {
   if (points.empty()) throw InputError(path + ": refusing to write an empty point set");
   std::string content;
   switch (formatFromPath(path)) {
@@ -76,7 +84,7 @@ void writePointSet(const std::string& path, const PointSet& points, const WriteO
     case PointFormat::Npy: content = formatNpy(points); break;
     case PointFormat::CppHeader: content = formatCppHeader(points, options.header); break;
   }
-  writeFileAtomically(path, content);
+  return content;
 }
 
 }  // namespace anisamp

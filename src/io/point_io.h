@@ -41,8 +41,12 @@ enum class PointFormat { Text, UtkBinary, Npy, CppHeader };
 PointFormat formatFromPath(const std::string& path);
 
 PointSet readPointSet(const std::string& path, const ReadOptions& options = {});
+// A file's content already in memory, in the format `path`'s extension names.
+PointSet parsePointSet(const std::string& content, const std::string& path, const ReadOptions& options = {});
 void writePointSet(const std::string& path, const PointSet& points,
                    const WriteOptions& options = {});
+// The bytes writePointSet writes (for writers that also checksum them).
+std::string formatPointSet(const std::string& path, const PointSet& points, const WriteOptions& options = {});
 // The .txt rendering (for standard output).
 std::string formatText(const PointSet& points);
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <signal.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,10 +32,7 @@ std::string fileNameOf(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+bool exists(const std::string& path) { return std::filesystem::exists(path); }
 
 // Parses a non-negative integer that fills `text` entirely.
 bool parseCount(const std::string& text, std::size_t& out) {
@@ -74,8 +71,18 @@ SetRange parseSetRange(const std::string& text, std::size_t total, const std::st
 
 std::string manifestPathFor(const std::string& pointsPath) { return pointsPath + ".manifest.json"; }
 
-ShardManifest describeShard(const std::string& producer, const nlohmann::json& settings, std::size_t setsTotal,
-                            const SetRange& range, const PointSet& sets, uint64_t seed, const std::string& pointsPath) {
+std::string firstDifferentKey(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const auto& [k, v] : a.items())
+    if (!b.contains(k) || b.at(k) != v) return k;
+  for (const auto& [k, v] : b.items())
+    if (!a.contains(k)) return k;
+  return "";
+}
+
+void writeShard(const std::string& producer, const nlohmann::json& settings, std::size_t setsTotal,
+                const SetRange& range, const PointSet& sets, uint64_t seed, const std::string& pointsPath) {
+  const std::string bytes = formatPointSet(pointsPath, sets);
+  writeFileAtomically(pointsPath, bytes);
   ShardManifest m;
   m.producer = producer;
   m.settings = settings;
@@ -85,13 +92,13 @@ ShardManifest describeShard(const std::string& producer, const nlohmann::json& s
   m.points = sets.points();
   m.dims = int(sets.dims());
   m.pointsFile = fileNameOf(pointsPath);
-  m.fileSha256 = sha256OfFile(pointsPath);
+  m.fileSha256 = sha256Hex(bytes.data(), bytes.size());
   for (std::size_t s = 0; s < sets.sets(); ++s) {
     m.setSha256.push_back(sha256OfSet(sets, s));
     m.seeds.push_back(deriveSeed(seed, range.first + s));
   }
   m.anisampVersion = ANISAMP_VERSION;
-  return m;
+  writeShardManifest(manifestPathFor(pointsPath), m);
 }
 
 void writeShardManifest(const std::string& path, const ShardManifest& m) {
@@ -233,15 +240,7 @@ MergedTable mergeShards(const std::vector<std::string>& paths) {
     if (s.m.points != ref.points) differs("points", std::to_string(s.m.points), std::to_string(ref.points));
     if (s.m.dims != ref.dims) differs("dims", std::to_string(s.m.dims), std::to_string(ref.dims));
     if (s.m.settings != ref.settings) {
-      std::string key = "?";
-      for (const auto& [k, v] : ref.settings.items())
-        if (!s.m.settings.contains(k) || s.m.settings.at(k) != v) {
-          key = k;
-          break;
-        }
-      if (key == "?")
-        for (const auto& [k, v] : s.m.settings.items())
-          if (!ref.settings.contains(k)) key = k;
+      const std::string key = firstDifferentKey(ref.settings, s.m.settings);
       differs("setting '" + key + "'", s.m.settings.contains(key) ? s.m.settings.at(key).dump() : "(absent)",
               ref.settings.contains(key) ? ref.settings.at(key).dump() : "(absent)");
     }
@@ -270,9 +269,10 @@ MergedTable mergeShards(const std::vector<std::string>& paths) {
   for (const auto& s : shards) {
     const std::string pointsPath = directoryOf(s.manifestPath) + s.m.pointsFile;
     if (!exists(pointsPath)) throw InputError(s.manifestPath + ": its points file " + pointsPath + " is missing");
-    if (sha256OfFile(pointsPath) != s.m.fileSha256)
+    const std::string bytes = readWholeFile(pointsPath);  // read once: checksummed, then parsed
+    if (sha256Hex(bytes.data(), bytes.size()) != s.m.fileSha256)
       throw InputError(pointsPath + ": its SHA-256 differs from the one in " + s.manifestPath + " (the file changed or is damaged)");
-    const PointSet ps = readPointSet(pointsPath);
+    const PointSet ps = parsePointSet(bytes, pointsPath);
     if (ps.sets() != s.m.count || ps.points() != s.m.points || int(ps.dims()) != s.m.dims)
       throw InputError(pointsPath + ": holds " + ps.describe() + ", its manifest says " + std::to_string(s.m.count) +
                        " sets of " + std::to_string(s.m.points) + " " + std::to_string(s.m.dims) + "D points");

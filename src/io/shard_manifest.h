@@ -47,12 +47,13 @@ struct ShardManifest {
 
 std::string manifestPathFor(const std::string& pointsPath);  // pointsPath + ".manifest.json"
 
-// Describes `sets` (realizations range.first ..) just written to `pointsPath`: checksums of the
-// file and of every set, seeds deriveSeed(seed, i).
-ShardManifest describeShard(const std::string& producer, const nlohmann::json& settings, std::size_t setsTotal,
-                            const SetRange& range, const PointSet& sets, uint64_t seed,
-                            const std::string& pointsPath);
+// Writes `sets` (realizations range.first ..) to `pointsPath` and their manifest beside it:
+// checksums of the file's bytes and of every set, seeds deriveSeed(seed, i).
+void writeShard(const std::string& producer, const nlohmann::json& settings, std::size_t setsTotal,
+                const SetRange& range, const PointSet& sets, uint64_t seed, const std::string& pointsPath);
 void writeShardManifest(const std::string& path, const ShardManifest& manifest);
+// The first key whose value differs between two settings objects ("" when they are equal).
+std::string firstDifferentKey(const nlohmann::json& a, const nlohmann::json& b);
 // Validates every key (type, range, sizes that agree); InputError naming the file and the key.
 ShardManifest readShardManifest(const std::string& path);
 // True when `path` holds a valid manifest whose points file exists and matches its checksum and

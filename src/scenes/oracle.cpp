@@ -56,8 +56,8 @@ PixelOracle oracleAt(const Scene& scene, int px, int py) {
       rest /= per;
     }
     double depth = 0;
-    seen[k] = {0.0, scene.radiance(px, py, s.data(), &depth)};
-    seen[k].first = depth;
+    const double value = scene.radiance(px, py, s.data(), &depth);
+    seen[k] = {depth, value};
     if (depth > 0) {
       any = true;
       lo = std::min(lo, depth);

@@ -30,14 +30,17 @@ std::size_t FrequencyComponent::gridSize() const {
   // Every component is enumerated and transformed as a grid of this many frequencies: checked
   // for overflow and against the memory a grid of complex coefficients of that size needs.
   std::size_t total = 1;
-  std::string sides;
+  bool overflow = false;
   for (int r : radius) {
     const std::size_t side = std::size_t(2 * std::int64_t(r) + 1);
-    sides += (sides.empty() ? "" : " x ") + std::to_string(side);
-    if (total > std::size_t(-1) / side) throw InputError("a frequency grid of " + sides + "... is too large to address");
+    overflow = overflow || total > std::size_t(-1) / side;
     total *= side;
   }
-  requireMemory(total, 16, "a frequency grid of " + sides);
+  if (!overflow && fitsInMemory(total, 16)) return total;  // the common case: no message to build
+  std::string sides;
+  for (int r : radius) sides += (sides.empty() ? "" : " x ") + std::to_string(2 * std::int64_t(r) + 1);
+  if (overflow) throw InputError("a frequency grid of " + sides + " is too large to address");
+  requireMemory(total, 16, "a frequency grid of " + sides);  // throws, naming the need and the limit
   return total;
 }
 
