@@ -39,6 +39,21 @@ CASES = [
 ]
 
 
+def write_generated_doc(path, lines, notes_name=None):
+    """Writes a generated docs page atomically: `lines`, then docs/NOTES_NAME (the hand-written
+    reading of the numbers) if it exists."""
+    text = "\n".join(lines) + "\n"
+    notes = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", notes_name or "")
+    if notes_name and os.path.exists(notes):
+        with open(notes) as f:
+            text += "\n" + f.read()
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+    print("wrote " + path, file=sys.stderr)
+
+
 def cpu_model():
     """The CPU's model name, for the tables' machine line."""
     for line in open("/proc/cpuinfo"):

@@ -60,10 +60,11 @@ TEST(Scenes, DeclaringOrRemovingAnEffectChangesTheDimensionAndNothingElse) {
 TEST(Scenes, LightFieldOfOneCardIsItsTextureAtXPlusSU) {
   Scene s = Scene::parse(sceneJson(R"(["pixel", "defocus"])"), "one");
   Texture tex;
-  tex.type = "stripes";
+  tex.kind = TextureKind::Stripes;
   tex.a = 30 * M_PI / 180;
   tex.b = 0.05;
   tex.c = 0.5;
+  tex.prepare();
   const double F = 2, d = 4, A = 0.05, W = 16, sl = F / d - 1;
   EXPECT_DOUBLE_EQ(s.pixelSlope(4), sl * A * W);
   for (double x : {0.1, 0.6})

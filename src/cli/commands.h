@@ -38,6 +38,9 @@ void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::
 // a command-line error, exit 2, naming the flag).
 CLI::Validator finiteIn(double lo, double hi);
 
+// --battery-trials (evaluate, optimize): trials of the evaluation battery, 0 for none.
+void addBatteryTrialsOption(CLI::App& cmd, std::size_t& trials);
+
 // Farm shards (io/shard_manifest.h): --shard K/S or --set-range A:B of the -m sets.
 struct ShardFlags {
   std::string shard, setRange;

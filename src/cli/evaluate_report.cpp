@@ -1,6 +1,7 @@
 #include "cli/evaluate_report.h"
 
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "spectra/profiles.h"
 #include "targets/metrics.h"
+#include "variance/battery.h"
 #include "variance/variance.h"
 #include "core/rng.h"
 
@@ -19,19 +21,20 @@ namespace {
 
 struct Baseline {
   std::string label, name, params;
+  bool pmj02 = false;  // the PMJ02 tables, reused by the battery (they cost ~1 s per 2D set)
 };
 
 std::vector<Baseline> baselinesFor(int d) {
   // What a renderer would pick instead belongs here: Owen-scrambled Sobol' (pbrt-v4, Mitsuba 3,
   // Cycles) and PMJ02 (RenderMan; pbrt-v4 pads it to 4D with independent pairs).
   if (d == 2)
-    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"pmj02", "pmj02", ""},
+    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"pmj02", "pmj02", "", true},
             {"sobol (owen)", "sobol", "randomize=owen"}};
   return {{"random", "random", ""},
           {"padded (mj pairs)", "padded", "pairs=mj"},
           {"padded (cmj pairs)", "padded", "pairs=cmj"},
           {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"},
-          {"padded (pmj02 pairs)", "padded", "pairs=pmj02"},
+          {"padded (pmj02 pairs)", "padded", "pairs=pmj02", true},
           {"sobol (owen)", "sobol", "randomize=owen"}};
 }
 
@@ -64,6 +67,121 @@ std::string fmt(double v) {
   os.precision(4);
   os << v;
   return os.str();
+}
+
+std::string ciText(const EmpiricalVariance& e, double N) {
+  return fmt(N * e.variance) + " [" + fmt(N * e.ciLow) + ", " + fmt(N * e.ciHigh) + "]";
+}
+
+// The battery's section of report.md, and its JSON.
+nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const EvaluationOptions& o, double smin,
+                            double smax, std::ostringstream& md, const std::function<void(double)>& progress) {
+  const int d = int(points.dims());
+  const std::size_t n = points.points();
+  std::vector<BatteryEntrant> entrants;
+  BatteryEntrant pattern;
+  pattern.label = o.label;
+  pattern.stream = "pattern";
+  pattern.baseline = false;
+  if (o.patternSampler.empty()) {
+    pattern.sets = &points;
+  } else {
+    pattern.sampler = makeSamplerFromSpec(o.patternSampler);
+    pattern.rotate = !pattern.sampler->randomizedDigitally();
+  }
+  entrants.push_back(pattern);
+  for (auto& b : rendererBaselines(n, d, pmj02)) entrants.push_back(b);
+  if (d == 4) {
+    // What a renderer with a per-pixel depth oracle does (scenes/oracle.h): warp onto the
+    // pixel's footprint. The pattern warped, against the two shipped samplers warped.
+    for (const auto& e : std::vector<BatteryEntrant>(entrants)) {
+      if (e.baseline && e.label != "sobol (owen)" && e.sets == nullptr) continue;  // warp the shipped ones
+      BatteryEntrant w = e;
+      w.label = e.label + " + warp";
+      w.stream = (e.stream.empty() ? e.label : e.stream) + " + warp";
+      w.footprintWarp = true;
+      entrants.push_back(w);
+    }
+  }
+  BatteryOptions bo;
+  bo.trials = o.batteryTrials;
+  bo.seed = o.seed;
+  bo.progress = progress;
+  const BatteryResult r = runBattery(defocusBattery(d, smin, smax), entrants, n, d, bo);
+  const double N = double(n);
+  md << "## Evaluation battery at N = " << n << "\n\n"
+     << "Is " << o.label << " better than what a renderer already uses? N x empirical variance [95% interval] over "
+     << o.batteryTrials << " trials on each integrand a defocus pixel holds" << (d == 4 ? " (wedge slopes " + fmt(smin) + ".." + fmt(smax) + ")" : "")
+     << ". Randomization as renderers do it: a fixed table (" << (o.patternSampler.empty() ? o.label + ", and " : std::string())
+     << "the padded PMJ02 tables, "
+     << o.baselineSets << " of them) is Cranley-Patterson rotated per trial; random, multi-jitter and xuyv are fresh "
+     << "realizations, rotated; Owen-scrambled Sobol' is a fresh scramble per trial, not rotated"
+     << (o.patternSampler.empty() ? std::string()
+                                  : "; " + o.label + " is a fresh realization per trial" +
+                                        (makeSamplerFromSpec(o.patternSampler)->randomizedDigitally() ? ", not rotated" : ", rotated"))
+     << ". "
+     << (d == 4 ? "Rows marked + warp map each trial onto the pixel's sheared footprint at the integrand's depth "
+                  "(what a renderer with a depth oracle does; pixel integrands only) and are judged against the "
+                  "warped baselines. " : "")
+     << "Verdicts by disjoint 95 % intervals against the best baseline of the same kind; ratio = variance of the "
+        "judged row / the best baseline's.\n\n";
+  nlohmann::json rowsJson = nlohmann::json::array();
+  for (const auto& g : batteryGroups(d)) {
+    md << "### " << g.name << "\n\n" << g.description << ".\n\n| integrand |";
+    for (const auto& row : r.rows) md << " " << row.label << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < r.rows.size(); ++k) md << "---|";
+    md << "\n";
+    for (std::size_t i = 0; i < r.integrands.size(); ++i) {
+      if (r.integrands[i].group != g.name) continue;
+      md << "| `" << r.integrands[i].spec << "` |";
+      for (const auto& row : r.rows) md << " " << (row.empirical[i].trials ? ciText(row.empirical[i], N) : "-") << " |";
+      md << "\n";
+    }
+    md << "\n";
+  }
+  for (const auto& row : r.rows) {
+    nlohmann::json results = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.integrands.size(); ++i) {
+      const auto& e = row.empirical[i];
+      if (!e.trials) continue;
+      results.push_back({{"integrand", r.descriptions[i]}, {"spec", r.integrands[i].spec}, {"group", r.integrands[i].group},
+                         {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}, {"n_times_empirical", N * e.variance},
+                         {"mean", e.mean}});
+    }
+    rowsJson.push_back({{"label", row.label}, {"baseline", row.baseline}, {"footprint_warp", row.footprintWarp},
+                        {"results", results}});
+  }
+  md << "### Battery verdicts\n\n| group |";
+  for (const auto& j : r.judgements) md << " " << j.label << ": wins / ties / losses | ratio (geometric mean) |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < r.judgements.size(); ++k) md << "---|---|";
+  md << "\n";
+  nlohmann::json judgementsJson = nlohmann::json::array();
+  for (const auto& g : batteryGroups(d)) {
+    md << "| " << g.name << " |";
+    for (const auto& j : r.judgements) {
+      const BatteryGroupSummary* s = nullptr;
+      for (const auto& x : j.groups)
+        if (x.group == g.name) s = &x;
+      if (s) md << " " << s->wins << " / " << s->ties << " / " << s->losses << " | " << fmt(s->geometricMeanRatio) << " |";
+      else md << " - | - |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+  for (const auto& j : r.judgements) {
+    nlohmann::json verdicts = nlohmann::json::array(), groups = nlohmann::json::array();
+    for (const auto& v : j.verdicts)
+      verdicts.push_back({{"integrand", v.integrand}, {"group", v.group}, {"best_baseline", v.bestBaseline},
+                          {"verdict", toString(v.verdict)}, {"ratio", v.ratio}});
+    for (const auto& s : j.groups)
+      groups.push_back({{"group", s.group}, {"wins", s.wins}, {"ties", s.ties}, {"losses", s.losses},
+                        {"geometric_mean_ratio", s.geometricMeanRatio}});
+    judgementsJson.push_back({{"label", j.label}, {"verdicts", verdicts}, {"groups", groups}});
+  }
+  return {{"points", n}, {"trials", o.batteryTrials}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
+          {"judgements", judgementsJson}};
 }
 
 }  // namespace
@@ -181,13 +299,14 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   };
   evaluateSets(o.label, points);
   const auto baselines = baselinesFor(d);
+  PointSet pmj02Sets;  // kept for the battery's PMJ02 tables
   for (std::size_t b = 0; b < baselines.size(); ++b) {
     auto sampler = makeSampler(baselines[b].name, ParamSet::parse(baselines[b].params, baselines[b].name));
     PointSet sets = generatePointSet(*sampler, points.points(), d, o.baselineSets, deriveSeed(o.seed, b));
     evaluateSets(baselines[b].label, sets);
-    bar.update(0.3 + 0.7 * double(b + 1) / double(baselines.size()));
+    if (baselines[b].pmj02) pmj02Sets = std::move(sets);
+    bar.update(0.3 + (o.batteryTrials ? 0.4 : 0.7) * double(b + 1) / double(baselines.size()));
   }
-  bar.finish();
   md << "\n## Variance at N = " << points.points() << "\n\n"
      << "Predicted by the exact identity (frequency set from " << describe(radii0, d) << ", grown while the remainder "
      << "bound exceeds 1% of the value; CP-rotated sets; " << o.label << ": its " << points.sets()
@@ -237,6 +356,12 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   }
   md << "\n";
   report["verdicts"] = verdictJson;
+  if (o.batteryTrials) {
+    double smin = 0.25, smax = 1.0;
+    if (target && !wedgeSlopes(rendered, smin, smax)) smin = smax = 0.5;
+    report["battery"] = writeBattery(points, pmj02Sets, o, smin, smax, md, [&](double f) { bar.update(0.7 + 0.3 * f); });
+  }
+  bar.finish();
   report["variance"] = vj;
   report["variance_frequency_set"] = describe(radii0, d);
   writeFileAtomically(out.path("report.json"), report.dump(1) + "\n");

@@ -2,8 +2,9 @@
 // `anisamp optimize`): spectra and profiles of every projection, the matching metrics against
 // a target, and the predicted variance (exact and cones) of the pattern beside the baseline
 // samplers at the same N on integrands chosen from the target (defocused lightfields with slopes
-// inside and outside its wedges, an occluder spanning them), written as report.md (with the
-// images) and report.json in one directory.
+// inside and outside its wedges, an occluder spanning them), the evaluation battery with its
+// verdicts per integrand group (variance/battery.h), written as report.md (with the images) and
+// report.json in one directory.
 #pragma once
 #include <string>
 #include <vector>
@@ -21,6 +22,13 @@ struct EvaluationOptions {
   std::size_t trials = 400;             // empirical trials (CP-rotated) per sampler and integrand
   uint64_t seed = 1;
   bool quiet = false;
+  // The evaluation battery (variance/battery.h): the pattern, rotated, and with the footprint
+  // warp, against renderers' samplers on the integrands a defocus pixel holds; 0 trials: none.
+  std::size_t batteryTrials = 400;
+  // When the pattern is a sampler rather than a table (`evaluate --sampler SPEC`): its spec. The
+  // battery then draws a fresh realization per trial (rotated unless its own randomization is
+  // digital, owen or xor), the other sections use the realizations given as points.
+  std::string patternSampler;
   // Extra point sets shown as spectra only (e.g. the optimizer's initial sets), with labels.
   std::vector<std::pair<std::string, PointSet>> extraSpectra;
 };

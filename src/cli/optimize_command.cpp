@@ -37,6 +37,9 @@ struct Args {
   WriteOptions write;  // .h outputs: value type, namespace, array name
   ShardFlags shard;
   bool quiet = false, noReport = false;
+  // The report's battery: 100 trials keep the main job near two minutes on 2 cores (the battery
+  // costs ~0.4 s per trial at N = 49152); `evaluate` defaults to 400 for tighter intervals.
+  std::size_t batteryTrials = 100;
 };
 
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
@@ -219,6 +222,7 @@ void run(Args& a) {
     eo.label = "optimized";
     eo.quiet = a.quiet;
     eo.seed = a.seed;
+    eo.batteryTrials = a.batteryTrials;
     eo.extraSpectra.push_back({"initial (" + settings.at("init").get<std::string>() + ")", initial});
     std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
               << writeEvaluationReport(state.points, eo) << "\n";
@@ -250,6 +254,7 @@ void addOptimizeCommand(CLI::App& app) {
   addHeaderOptions(*cmd, a->write);
   cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
+  addBatteryTrialsOption(*cmd, a->batteryTrials);
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
   cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");

@@ -105,7 +105,8 @@ void addSceneCommand(CLI::App& app) {
     std::cout << " (" << s.dims() << "D)\n";
     for (const auto& c : s.cards())
       std::cout << "  " << c.name << ": depth " << c.depth << ", pixel slope " << s.pixelSlope(c.depth)
-                << (c.mask.type.empty() ? ", opaque" : ", mask " + c.mask.type) << ", texture " << c.texture.type << "\n";
+                << (c.mask.kind == MaskKind::None ? std::string(", opaque") : std::string(", mask ") + c.mask.name())
+                << ", texture " << c.texture.name() << "\n";
   });
   oracle->callback([a] {
     Scene s = Scene::load(a->file);

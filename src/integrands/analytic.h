@@ -14,6 +14,7 @@ std::unique_ptr<Integrand> createGauss(const ParamSet&);
 std::unique_ptr<Integrand> createLightfield(const ParamSet&);
 std::unique_ptr<Integrand> createOccluder(const ParamSet&);
 std::unique_ptr<Integrand> createCosine(const ParamSet&);
+std::unique_ptr<Integrand> createEmbed(const ParamSet&);
 
 // Parseval sum of |f^|^2 over a box of frequencies, for smooth closed forms whose coefficients
 // decay fast (stops when a shell adds less than 1e-18 of the total).

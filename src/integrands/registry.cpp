@@ -13,9 +13,14 @@ const std::vector<IntegrandEntry>& integrandRegistry() {
       {"lightfield", "2, 4", "defocused textured plane g(x + s u)", "tex=step tex.KEY s=0.5 t=s d=2", createLightfield},
       {"occluder", "2, 4", "masked front card at s1 over a background at s2 (double wedge)",
        "mask=box mask.KEY front=0 s1=0.8 s2=0.2 bg=step bg.KEY d=2 grid super", createOccluder},
+      {"embed", "2-5", "a lower-dimensional integrand g read on some axes (XY-only, UV-only)",
+       "axes=xy d=4 g=disk g.KEY", createEmbed},
       {"cosine", "any", "c + a cos(2 pi k.x): one frequency pair", "k=1;0 a=1 c=0", createCosine},
       {"scene", "2, 4, 5", "pixel (px, py) of a scene file, over its declared effects", "FILE px py grid super",
        createSceneIntegrand},
+      {"pixel", "2, 4", "a defocus pixel without a scene file: pixel box x lens (square or disk), no wrapping",
+       "s=0.5 lens=square tex=checker tex.KEY | mask=step mask.KEY s1=1 front=constant front.KEY | d=4 grid super",
+       createPixelSpecIntegrand},
   };
   return entries;
 }

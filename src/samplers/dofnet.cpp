@@ -37,6 +37,10 @@ int ceilLog2(std::size_t n) {
 class DofNetSampler final : public Sampler {
  public:
   DofNetSampler(Randomization r, uint64_t matrixSeed) : randomization_(r), matrixSeed_(matrixSeed) {}
+  bool randomizedDigitally() const override {
+    return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
+           randomization_ == Randomization::DigitalShift;
+  }
   std::string name() const override { return "dofnet"; }
   DimensionRange dimensions() const override { return {4, 4}; }
   void validate(std::size_t n, int d) const override {

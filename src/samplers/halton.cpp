@@ -60,6 +60,10 @@ double scrambledRadicalInverse(uint64_t index, uint32_t base, uint64_t dimSeed, 
 class HaltonSampler final : public Sampler {
  public:
   explicit HaltonSampler(Randomization r) : randomization_(r) {}
+  bool randomizedDigitally() const override {
+    return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
+           randomization_ == Randomization::DigitalShift;
+  }
   std::string name() const override { return "halton"; }
   DimensionRange dimensions() const override { return {1, kHaltonMaxDimensions}; }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {

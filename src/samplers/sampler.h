@@ -38,6 +38,10 @@ class Sampler {
   virtual void generate(std::size_t n, int d, uint64_t seed, double* out) const = 0;
   // Dimension used when the user gives none (the smallest supported, at least 2 if possible).
   virtual int defaultDimension() const;
+  // True for digital constructions randomized digitally (Owen scrambling, digit permutations, a
+  // digital shift): their realizations keep their nets, and a Cranley-Patterson rotation on top
+  // would lose them on non-periodic integrands (the evaluation battery asks).
+  virtual bool randomizedDigitally() const { return false; }
 };
 
 using SamplerFactory = std::function<std::unique_ptr<Sampler>(const ParamSet&)>;

@@ -48,6 +48,10 @@ const std::vector<std::array<uint32_t, kBits>>& directionNumbers() {
 class SobolSampler final : public Sampler {
  public:
   explicit SobolSampler(Randomization r) : randomization_(r) { directionNumbers(); }
+  bool randomizedDigitally() const override {
+    return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
+           randomization_ == Randomization::DigitalShift;
+  }
   std::string name() const override { return "sobol"; }
   DimensionRange dimensions() const override { return {1, kSobolMaxDimensions}; }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {

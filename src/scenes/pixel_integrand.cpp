@@ -12,13 +12,14 @@ namespace {
 
 class PixelIntegrand final : public Integrand {
  public:
-  PixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid, int super)
-      : scene_(std::move(scene)), px_(px), py_(py) {
+  PixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid, int super, std::string label)
+      : scene_(std::move(scene)), px_(px), py_(py), label_(std::move(label)) {
     const int d = scene_->dims();
     options_.grid = grid ? grid : (d <= 2 ? 256 : (d <= 4 ? 32 : 12));
     options_.supersample = super ? super : (d <= 2 ? 4 : 2);
   }
   std::string describe() const override {
+    if (!label_.empty()) return label_;
     std::ostringstream os;
     os << "scene:" << scene_->source() << ",px=" << px_ << ",py=" << py_ << " (axes";
     for (const auto& a : scene_->axes()) os << " " << a;
@@ -40,6 +41,7 @@ class PixelIntegrand final : public Integrand {
   }
   std::shared_ptr<const Scene> scene_;
   int px_, py_;
+  std::string label_;
   NumericCoefficientOptions options_;
   mutable std::once_flag once_;
   mutable std::unique_ptr<NumericCoefficients> table_;
@@ -48,12 +50,12 @@ class PixelIntegrand final : public Integrand {
 }  // namespace
 
 std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid,
-                                              int supersample) {
+                                              int supersample, std::string label) {
   if (px < 0 || py < 0 || px >= scene->camera().width || py >= scene->camera().height)
     throw InputError(scene->source() + ": pixel (" + std::to_string(px) + ", " + std::to_string(py) +
                      ") is outside the " + std::to_string(scene->camera().width) + " x " +
                      std::to_string(scene->camera().height) + " image");
-  return std::make_unique<PixelIntegrand>(std::move(scene), px, py, grid, supersample);
+  return std::make_unique<PixelIntegrand>(std::move(scene), px, py, grid, supersample, std::move(label));
 }
 
 std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p) {

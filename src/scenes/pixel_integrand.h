@@ -16,7 +16,10 @@
 namespace anisamp {
 
 std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p);
+// `pixel:s=...,lens=...,tex=...`: a one-pixel scene given by its spec (pixel_spec_integrand.cpp).
+std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p);
+// `label`, if not empty, is what describe() returns (default: the scene source and the pixel).
 std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid = 0,
-                                              int supersample = 0);
+                                              int supersample = 0, std::string label = "");
 
 }  // namespace anisamp

@@ -39,36 +39,49 @@ Texture parseTexture(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw InputError(where + ": a texture needs a string \"type\"");
   Texture t;
-  t.type = j["type"].get<std::string>();
+  const std::string type = j["type"].get<std::string>();
   t.low = number(j, "low", 0.0, where);
   t.high = number(j, "high", 1.0, where);
-  if (t.type == "step") {
+  if (type == "step") {
+    t.kind = TextureKind::Step;
     onlyKeys(j, {"type", "angle", "offset", "low", "high"}, where);
     t.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
     t.b = number(j, "offset", 0.5, where);
-  } else if (t.type == "checker") {
+  } else if (type == "checker") {
+    t.kind = TextureKind::Checker;
     onlyKeys(j, {"type", "scale", "low", "high"}, where);
     t.a = number(j, "scale", 8.0, where, 1e-9, 1e9);
-  } else if (t.type == "stripes") {
+  } else if (type == "stripes") {
+    t.kind = TextureKind::Stripes;
     onlyKeys(j, {"type", "angle", "period", "duty", "low", "high"}, where);
     t.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
     t.b = number(j, "period", 0.1, where, 1e-9, 1e9);
     t.c = number(j, "duty", 0.5, where, 0.0, 1.0);
-  } else if (t.type == "disk") {
+  } else if (type == "disk") {
+    t.kind = TextureKind::Disk;
     onlyKeys(j, {"type", "cx", "cy", "r", "low", "high"}, where);
     t.a = number(j, "cx", 0.5, where);
     t.b = number(j, "cy", 0.5, where);
     t.c = number(j, "r", 0.2, where, 0.0, 1e9);
-  } else if (t.type == "noise") {
+  } else if (type == "gauss") {
+    t.kind = TextureKind::Gauss;
+    onlyKeys(j, {"type", "cx", "cy", "sigma", "low", "high"}, where);
+    t.a = number(j, "cx", 0.5, where);
+    t.b = number(j, "cy", 0.5, where);
+    t.c = number(j, "sigma", 0.15, where, 1e-9, 1e9);
+  } else if (type == "noise") {
+    t.kind = TextureKind::Noise;
     onlyKeys(j, {"type", "scale", "seed", "low", "high"}, where);
     t.a = number(j, "scale", 16.0, where, 1e-9, 1e9);
     t.seed = uint64_t(number(j, "seed", 1.0, where, 0, 1e15));
-  } else if (t.type == "constant") {
+  } else if (type == "constant") {
+    t.kind = TextureKind::Constant;
     onlyKeys(j, {"type", "value"}, where);
     t.low = t.high = number(j, "value", 1.0, where);
   } else {
-    throw InputError(where + ".type: unknown texture '" + t.type + "' (step, checker, stripes, disk, noise, constant)");
+    throw InputError(where + ".type: unknown texture '" + type + "' (step, checker, stripes, disk, gauss, noise, constant)");
   }
+  t.prepare();
   return t;
 }
 
@@ -76,25 +89,29 @@ Mask parseMask(const json& j, const std::string& where) {
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw InputError(where + ": a mask needs a string \"type\"");
   Mask m;
-  m.type = j["type"].get<std::string>();
-  if (m.type == "disk") {
+  const std::string type = j["type"].get<std::string>();
+  if (type == "disk") {
+    m.kind = MaskKind::Disk;
     onlyKeys(j, {"type", "cx", "cy", "r"}, where);
     m.a = number(j, "cx", 0.5, where);
     m.b = number(j, "cy", 0.5, where);
     m.c = number(j, "r", 0.2, where, 0.0, 1e9);
-  } else if (m.type == "box") {
+  } else if (type == "box") {
+    m.kind = MaskKind::Box;
     onlyKeys(j, {"type", "x0", "y0", "x1", "y1"}, where);
     m.a = number(j, "x0", 0.25, where);
     m.b = number(j, "y0", 0.25, where);
     m.c = number(j, "x1", 0.75, where);
     m.d = number(j, "y1", 0.75, where);
-  } else if (m.type == "step") {
+  } else if (type == "step") {
+    m.kind = MaskKind::Step;
     onlyKeys(j, {"type", "angle", "offset"}, where);
     m.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
     m.b = number(j, "offset", 0.5, where);
   } else {
-    throw InputError(where + ".type: unknown mask '" + m.type + "' (disk, box, step)");
+    throw InputError(where + ".type: unknown mask '" + type + "' (disk, box, step)");
   }
+  m.prepare();
   return m;
 }
 
@@ -111,23 +128,81 @@ double valueNoise(double x, double y, uint64_t seed) {
 
 }  // namespace
 
+void Texture::prepare() {
+  cosA_ = std::cos(a);
+  sinA_ = std::sin(a);
+  scale_ = kind == TextureKind::Gauss ? 0.5 / (c * c) : 0.0;
+}
+
 double Texture::eval(double x, double y) const {
-  if (type == "constant") return low;
-  if (type == "step") return x * std::cos(a) + y * std::sin(a) < b ? low : high;
-  if (type == "checker") return (int64_t(std::floor(x * a)) + int64_t(std::floor(y * a))) % 2 == 0 ? low : high;
-  if (type == "stripes") {
-    const double p = (x * std::cos(a) + y * std::sin(a)) / b;
-    return p - std::floor(p) < c ? high : low;
+  switch (kind) {
+    case TextureKind::Constant:
+      return low;
+    case TextureKind::Step:
+      return x * cosA_ + y * sinA_ < b ? low : high;
+    case TextureKind::Checker:
+      return (int64_t(std::floor(x * a)) + int64_t(std::floor(y * a))) % 2 == 0 ? low : high;
+    case TextureKind::Stripes: {
+      const double p = (x * cosA_ + y * sinA_) / b;
+      return p - std::floor(p) < c ? high : low;
+    }
+    case TextureKind::Disk:
+      return (x - a) * (x - a) + (y - b) * (y - b) < c * c ? high : low;
+    case TextureKind::Gauss:
+      return low + (high - low) * std::exp(-((x - a) * (x - a) + (y - b) * (y - b)) * scale_);
+    case TextureKind::Noise:
+      return low + (high - low) * valueNoise(x * a, y * a, seed);
   }
-  if (type == "disk") return std::hypot(x - a, y - b) < c ? high : low;
-  return low + (high - low) * valueNoise(x * a, y * a, seed);  // noise
+  return low;
+}
+
+const char* Texture::name() const {
+  static const char* names[] = {"constant", "step", "checker", "stripes", "disk", "gauss", "noise"};
+  return names[int(kind)];
+}
+
+void Mask::prepare() {
+  cosA_ = std::cos(a);
+  sinA_ = std::sin(a);
 }
 
 bool Mask::covers(double x, double y) const {
-  if (type.empty()) return true;
-  if (type == "disk") return std::hypot(x - a, y - b) < c;
-  if (type == "box") return x >= a && x < c && y >= b && y < d;
-  return x * std::cos(a) + y * std::sin(a) < b;  // step
+  switch (kind) {
+    case MaskKind::None:
+      return true;
+    case MaskKind::Disk:
+      return (x - a) * (x - a) + (y - b) * (y - b) < c * c;
+    case MaskKind::Box:
+      return x >= a && x < c && y >= b && y < d;
+    case MaskKind::Step:
+      return x * cosA_ + y * sinA_ < b;
+  }
+  return true;
+}
+
+const char* Mask::name() const {
+  static const char* names[] = {"opaque", "disk", "box", "step"};
+  return names[int(kind)];
+}
+
+void concentricDisk(double u, double v, double& x, double& y) {
+  // Shirley & Chiu's map: concentric squares to concentric circles, each square ring's
+  // perimeter spread evenly over its circle; the area of [0,1)^2 scales by pi / 4 everywhere.
+  const double a = 2 * u - 1, b = 2 * v - 1;
+  if (a == 0 && b == 0) {
+    x = y = 0;
+    return;
+  }
+  double r, phi;
+  if (std::abs(a) > std::abs(b)) {
+    r = a;
+    phi = M_PI / 4 * (b / a);
+  } else {
+    r = b;
+    phi = M_PI / 2 - M_PI / 4 * (a / b);
+  }
+  x = r * std::cos(phi);
+  y = r * std::sin(phi);
 }
 
 Scene Scene::load(const std::string& path) { return parse(readWholeFile(path), path); }
@@ -145,7 +220,7 @@ Scene Scene::parse(const std::string& text, const std::string& source) {
   if (!j.contains("camera")) throw InputError(source + ": key \"camera\" is required");
   const json& cam = j["camera"];
   const std::string cw = source + ": camera";
-  onlyKeys(cam, {"width", "height", "focus", "aperture", "shutter"}, cw);
+  onlyKeys(cam, {"width", "height", "focus", "aperture", "lens", "shutter"}, cw);
   s.camera_.width = int(number(cam, "width", 64, cw, 1, 16384));
   s.camera_.height = int(number(cam, "height", 48, cw, 1, 16384));
   if (cam.contains("width") && !cam["width"].is_number_integer()) throw InputError(cw + ".width: must be an integer");
@@ -155,6 +230,12 @@ Scene Scene::parse(const std::string& text, const std::string& source) {
   if (cam["focus"].get<double>() <= 0) throw InputError(cw + ".focus: must be > 0");
   s.camera_.aperture = number(cam, "aperture", 0, cw);
   if (s.camera_.aperture < 0) throw InputError(cw + ".aperture: must be >= 0 (0 is a pinhole)");
+  if (cam.contains("lens")) {
+    const json& lens = cam["lens"];
+    if (!lens.is_string() || (lens != "square" && lens != "disk"))
+      throw InputError(cw + ".lens: must be \"square\" or \"disk\"");
+    s.camera_.lens = lens == "disk" ? LensShape::Disk : LensShape::Square;
+  }
   if (cam.contains("shutter")) {
     const json& sh = cam["shutter"];
     if (!sh.is_array() || sh.size() != 2 || !sh[0].is_number() || !sh[1].is_number() || sh[1].get<double>() < sh[0].get<double>())
@@ -237,8 +318,14 @@ double Scene::radiance(int px, int py, const double* s, double* depth) const {
   const double X = (px + sx) / W, Y = (py + sy) / W;
   double Ux = 0, Uy = 0, t = camera_.shutterOpen;
   if (axisU_ >= 0) {
-    Ux = camera_.aperture * (s[axisU_] - 0.5);
-    Uy = camera_.aperture * (s[axisU_ + 1] - 0.5);
+    if (camera_.lens == LensShape::Disk) {
+      concentricDisk(s[axisU_], s[axisU_ + 1], Ux, Uy);
+      Ux *= 0.5 * camera_.aperture;
+      Uy *= 0.5 * camera_.aperture;
+    } else {
+      Ux = camera_.aperture * (s[axisU_] - 0.5);
+      Uy = camera_.aperture * (s[axisU_ + 1] - 0.5);
+    }
   }
   const bool moving = axisT_ >= 0;
   if (moving) {

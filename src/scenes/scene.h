@@ -3,7 +3,9 @@
 //
 // Model. The camera focuses at distance F. A sample of pixel (px, py) has screen position
 // X = ((px + x) / W, (py + y) / W) (x, y in [0,1) inside the pixel; one pixel = 1/W), a lens
-// position U = A (u - 1/2, v - 1/2) for aperture size A (A = 0: a pinhole), and a time t in the
+// position U = A (u - 1/2, v - 1/2) for aperture size A (A = 0: a pinhole) with the square lens,
+// or U = (A / 2) concentric(u, v) with the disk lens (a disk of diameter A; concentricDisk
+// below: area-preserving, so uniform (u, v) give uniform lens positions), and a time t in the
 // shutter interval. A card at depth d, moving with velocity V (screen units per unit time), is
 // hit at card coordinates
 //     c = X + s U - V t,   s = F / d - 1
@@ -20,13 +22,15 @@
 // shutter's start stand in for it, with no sampling and no work.
 //
 // JSON:
-//   {"camera": {"width": 64, "height": 48, "focus": 2, "aperture": 0.02, "shutter": [0, 1]},
+//   {"camera": {"width": 64, "height": 48, "focus": 2, "aperture": 0.02, "lens": "square",
+//               "shutter": [0, 1]},
 //    "effects": ["pixel", "defocus"], "background": 0,
 //    "cards": [{"name": "wall", "depth": 4, "texture": {"type": "checker", "scale": 16},
 //               "mask": {"type": "disk", "cx": 0.5, "cy": 0.4, "r": 0.2}, "velocity": [0.01, 0]}]}
 // Textures (card coordinates): step (angle, offset, low, high), checker (scale, low, high),
-// stripes (angle, period, duty, low, high), disk (cx, cy, r, low, high), noise (scale, seed:
-// bilinear value noise), constant (value). Masks: disk (cx, cy, r), box (x0, y0, x1, y1), step
+// stripes (angle, period, duty, low, high), disk (cx, cy, r, low, high), gauss (cx, cy, sigma,
+// low, high: a smooth blob low + (high - low) exp(-r^2 / 2 sigma^2)), noise (scale, seed:
+// bilinear value noise), constant (value). Lens: "square" (default) or "disk". Masks: disk (cx, cy, r), box (x0, y0, x1, y1), step
 // (angle, offset). Errors name the file and the JSON path of the bad key.
 #pragma once
 #include <memory>
@@ -37,18 +41,33 @@ namespace anisamp {
 
 enum class Effect { Pixel, Defocus, Motion };
 
+enum class TextureKind { Constant, Step, Checker, Stripes, Disk, Gauss, Noise };
+enum class MaskKind { None, Disk, Box, Step };
+
+// A card's texture: `kind` with shape parameters a..d (meaning per kind, see scene.cpp), set by
+// the parser; prepare() derives what eval() reads (call it after setting the fields by hand).
 struct Texture {
-  std::string type = "constant";
-  double a = 0, b = 0, c = 0, d = 0;  // shape parameters (meaning per type, see scene.cpp)
+  TextureKind kind = TextureKind::Constant;
+  double a = 0, b = 0, c = 0, d = 0;
   double low = 0, high = 1;
   uint64_t seed = 0;
+  void prepare();
   double eval(double cx, double cy) const;
+  const char* name() const;
+
+ private:
+  double cosA_ = 1, sinA_ = 0, scale_ = 0;  // the step and stripes direction, 1 / (2 sigma^2)
 };
 
 struct Mask {
-  std::string type;  // "" = no mask (opaque)
+  MaskKind kind = MaskKind::None;  // None: opaque
   double a = 0, b = 0, c = 0, d = 0;
+  void prepare();
   bool covers(double cx, double cy) const;
+  const char* name() const;
+
+ private:
+  double cosA_ = 1, sinA_ = 0;
 };
 
 struct Card {
@@ -59,10 +78,18 @@ struct Card {
   double vx = 0, vy = 0;
 };
 
+enum class LensShape { Square, Disk };
+
 struct Camera {
   int width = 64, height = 48;
   double focus = 1, aperture = 0, shutterOpen = 0, shutterClose = 1;
+  LensShape lens = LensShape::Square;
 };
+
+// Shirley & Chiu's concentric map of [0,1)^2 onto the unit disk (radius 1, centre 0):
+// area-preserving up to the constant pi / 4, continuous, and it keeps strata compact (a square
+// ring maps to a circular ring), which is why renderers use it for lens samples.
+void concentricDisk(double u, double v, double& x, double& y);
 
 class Scene {
  public:

@@ -499,9 +499,7 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
   return v;
 }
 
-namespace {
-
-EmpiricalVariance summarize(const std::vector<double>& estimates) {
+EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates) {
   EmpiricalVariance e;
   e.trials = estimates.size();
   const double T = double(e.trials);
@@ -521,8 +519,7 @@ EmpiricalVariance summarize(const std::vector<double>& estimates) {
   return e;
 }
 
-// (1/N) sum f(x_k), compensated.
-double estimate(const Integrand& f, const double* pts, std::size_t n, int d) {
+double monteCarloEstimate(const Integrand& f, const double* pts, std::size_t n, int d) {
   double sum = 0, c = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double x = f.eval(pts + k * d);
@@ -533,7 +530,6 @@ double estimate(const Integrand& f, const double* pts, std::size_t n, int d) {
   return (sum + c) / double(n);
 }
 
-}  // namespace
 
 EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d,
                                     const Integrand& f, std::size_t trials, uint64_t seed,
@@ -555,7 +551,7 @@ EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d
         sampler.generate(n, d, s, pts.data());
         if (randomization == VarianceRandomization::CranleyPatterson)
           cranleyPattersonShift(pts.data(), n, d, deriveSeed(s, 0x5eed));
-        estimates[t] = estimate(f, pts.data(), n, d);
+        estimates[t] = monteCarloEstimate(f, pts.data(), n, d);
       } catch (...) {
 #pragma omp critical
         if (!failure) failure = std::current_exception();
@@ -563,7 +559,7 @@ EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d
     }
   }
   if (failure) std::rethrow_exception(failure);
-  return summarize(estimates);
+  return summarizeEstimates(estimates);
 }
 
 Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVariance& other) {
@@ -590,10 +586,10 @@ EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand&
       std::copy(src, src + n * d, pts.begin());
       if (randomization != VarianceRandomization::None)
         cranleyPattersonShift(pts.data(), n, d, deriveSeed(seed, t));
-      estimates[t] = estimate(f, pts.data(), n, d);
+      estimates[t] = monteCarloEstimate(f, pts.data(), n, d);
     }
   }
-  return summarize(estimates);
+  return summarizeEstimates(estimates);
 }
 
 namespace {

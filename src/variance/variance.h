@@ -148,6 +148,12 @@ struct EmpiricalVariance {
   double mean = 0;      // mean estimate (unbiased: close to the integral)
   std::size_t trials = 0;
 };
+// Mean, sample variance and its chi-square 95 % interval of T independent estimates
+// (compensated sums, a second pass on the deviations).
+EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates);
+// (1/N) sum f(x_k) over an n x d block, compensated.
+double monteCarloEstimate(const Integrand& f, const double* pts, std::size_t n, int d);
+
 // How a pattern's empirical variance compares with another's: Win when its 95 % interval lies
 // wholly below the other's, Loss when wholly above, Tie when they overlap. (Disjoint 95 %
 // intervals: a difference at about the 99.7 % level, conservative on purpose.)

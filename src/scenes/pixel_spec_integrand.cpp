@@ -1,0 +1,80 @@
+// pixel: a defocus pixel integrand given by a spec alone, no scene file: the non-periodic
+// integrands of the evaluation battery (a pixel box times a lens aperture, nothing wraps).
+//   pixel:s=0.5,lens=square,tex=checker,tex.scale=4            one card at slope s
+//   pixel:s=0.25,tex=checker,mask=step,mask.offset=0.5,s1=1   a masked front card at slope s1
+//                                                              (texture front, constant 0) over it
+//   pixel:d=2,tex=gauss                                       the pixel alone (in focus, 2D: x, y)
+// The pixel is the whole card window: card coordinates c = (x, y) + s U with U the lens position
+// (square: u - 1/2, v - 1/2; disk: the concentric map onto a disk of diameter 1), so the texture
+// is read on [0,1)^2 widened by |s| / 2 each side, and s is the slope in sample coordinates, as
+// in scene.h (a camera of one pixel, focus 1, aperture 1: a card at depth 1 / (1 + s)).
+// Texture and mask keys are the scene file's (scene.h); the scene parser checks them.
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "scenes/pixel_integrand.h"
+
+namespace anisamp {
+
+namespace {
+
+nlohmann::json componentJson(const ParamSet& p, const std::string& key, const std::string& fallback) {
+  nlohmann::json j = {{"type", p.getString(key, fallback)}};
+  const ParamSet nested = p.extractPrefixed(key, p.context() + " " + key);
+  for (const auto& [k, v] : nested.entries()) {
+    double value;
+    if (!parseDouble(v, value)) throw InputError(p.context() + ": key '" + key + "." + k + "' must be a number");
+    j[k] = value;
+  }
+  return j;
+}
+
+void appendComponent(std::ostringstream& os, const std::string& key, const nlohmann::json& j) {
+  os << "," << key << "=" << j["type"].get<std::string>();
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "type") os << "," << key << "." << it.key() << "=" << it->get<double>();
+}
+
+double depthOfSlope(double s) { return 1.0 / (1.0 + s); }  // (F/d - 1) A W = s for F = A = W = 1
+
+}  // namespace
+
+std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p) {
+  const int d = int(p.getInt("d", 4, 2, 4));
+  if (d == 3) throw InputError(p.context() + ": key 'd' must be 2 (pixel) or 4 (pixel and lens)");
+  const double s = p.getDouble("s", d == 4 ? 0.5 : 0.0, -0.999, 1e6);
+  if (d == 2 && s != 0) throw InputError(p.context() + ": key 's' needs d=4 (a 2D pixel has no lens)");
+  const std::string lens = p.getChoice("lens", "square", {"square", "disk"});
+  if (d == 2 && p.has("lens")) throw InputError(p.context() + ": key 'lens' needs d=4");
+  const nlohmann::json texture = componentJson(p, "tex", "checker");
+  std::ostringstream label;
+  label << "pixel:d=" << d;
+  if (d == 4) label << ",s=" << s << ",lens=" << lens;
+  appendComponent(label, "tex", texture);
+  nlohmann::json cards = nlohmann::json::array();
+  cards.push_back({{"name", "back"}, {"depth", depthOfSlope(s)}, {"texture", texture}});
+  if (p.has("mask")) {
+    if (d == 2) throw InputError(p.context() + ": key 'mask' needs d=4 (an occluder is a second depth)");
+    const double s1 = p.getDouble("s1", 1.0, -0.999, 1e6);
+    if (!(s1 > s)) throw InputError(p.context() + ": key 's1' must exceed 's': the masked card is in front");
+    const nlohmann::json mask = componentJson(p, "mask", "step");
+    nlohmann::json front = componentJson(p, "front", "constant");
+    if (front["type"] == "constant" && !front.contains("value")) front["value"] = 0.0;
+    label << ",s1=" << s1;
+    appendComponent(label, "mask", mask);
+    appendComponent(label, "front", front);
+    cards.push_back({{"name", "front"}, {"depth", depthOfSlope(s1)}, {"texture", front}, {"mask", mask}});
+  } else {
+    for (const char* key : {"s1", "front"})
+      if (p.has(key)) throw InputError(p.context() + ": key '" + key + "' needs 'mask' (the front card's mask)");
+  }
+  nlohmann::json camera = {{"width", 1}, {"height", 1}, {"focus", 1.0}, {"aperture", 1.0}, {"lens", lens}};
+  nlohmann::json effects = d == 4 ? nlohmann::json::array({"pixel", "defocus"}) : nlohmann::json::array({"pixel"});
+  const nlohmann::json scene = {{"camera", camera}, {"effects", effects}, {"cards", cards}};
+  auto parsed = std::make_shared<const Scene>(Scene::parse(scene.dump(), p.context()));
+  return makePixelIntegrand(parsed, 0, 0, int(p.getInt("grid", 0, 0, 4096)), int(p.getInt("super", 0, 0, 64)),
+                            label.str());
+}
+
+}  // namespace anisamp

@@ -1,0 +1,123 @@
+// The evaluation battery: the question a renderer developer asks of a designed sample table --
+// is it better than what my renderer already uses? -- asked on the integrands a defocus pixel
+// holds, against the samplers renderers ship, by empirical variance with 95 % intervals.
+//
+// Integrands (defocusBattery), in groups that each get a verdict:
+//   wedge-periodic    lightfields at slopes inside the wedge [smin, smax] (edges, smooth)
+//   wedge-pixel       non-periodic pixels (pixel box x square lens, no wrapping) in the wedge:
+//                     checkerboard, disk edge, smooth blob, oblique step
+//   wedge-pixel-disk  the same through a disk aperture (concentric map)
+//   occluder          a front edge over a textured back plane: periodic and pixel, both lenses
+//   outside-wedge     slopes below smin and far above smax
+//   in-focus          pixels at s = 0: the texture depends on x, y alone
+//   xy-only, uv-only  periodic integrands of x, y alone and of u, v alone (embed)
+// In 2D: periodic edges, smooth, and non-periodic in-focus pixels.
+//
+// Randomization, as renderers do it: a fixed table (the pattern; PMJ02, of which renderers ship
+// a few precomputed tables) is Cranley-Patterson rotated per trial, set t mod M; a sampler whose
+// realizations are cheap gets a fresh one per trial with its own randomization (Owen-scrambled
+// Sobol': a new scramble, no rotation; a rotation would cost it up to 2.4x on smooth pixels).
+// An entrant with `footprintWarp` maps each trial's points onto the pixel's sheared footprint
+// (samplers/footprint_warp.h) at the integrand's warp slope: what a renderer with a per-pixel
+// depth oracle does; it applies to the pixel integrands only.
+//
+// Trials are independent and seeded per (entrant, trial): results are bit-identical on any
+// thread count.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/point_set.h"
+#include "integrands/integrand.h"
+#include "samplers/sampler.h"
+#include "variance/variance.h"
+
+namespace anisamp {
+
+struct BatteryIntegrand {
+  std::string group;
+  std::string spec;
+  // The footprint warp's slope (x, u) and (y, v) for pixel integrands: the single card's slope,
+  // or an occluder's back card (the depth that carries the texture's variation, which the depth
+  // oracle picks for such pixels: scenes/oracle.h); NaN where no warp applies.
+  double warpSlope;
+};
+
+struct BatteryGroup {
+  std::string name, description;
+};
+
+// The groups in report order, and the integrands for d = 2 or 4 with the wedge's slopes.
+const std::vector<BatteryGroup>& batteryGroups(int d);
+std::vector<BatteryIntegrand> defocusBattery(int d, double slopeMin = 0.25, double slopeMax = 1.0);
+
+// One row of the battery: a fixed table (sets) or a sampler.
+struct BatteryEntrant {
+  std::string label;
+  // Names the entrant's random stream (trial t's shift or realization comes from the seed, this
+  // name and t); empty: the label. A report names its pattern "pattern" so that the same table
+  // gives the same numbers under any file name.
+  std::string stream;
+  const PointSet* sets = nullptr;        // fixed table: CP rotation per trial, set t mod M
+  std::shared_ptr<const Sampler> sampler;  // else: a fresh realization per trial
+  bool rotate = true;                    // CP-rotate the sampler's realization (false for the
+                                         // digitally randomized: Sampler::randomizedDigitally())
+  bool footprintWarp = false;            // warp onto the pixel footprint at the integrand's slope
+  bool baseline = true;                  // false: the pattern being judged (not a competitor)
+};
+
+// What renderers ship and what this project builds from the classics, at N (d = 2 or 4):
+// random, padded multi-jitter, xuyv (multi-jitter), PMJ02 (padded in 4D; the tables `pmj02`,
+// rotated, which must outlive the result) and Owen-scrambled Sobol' (a fresh scramble per trial).
+std::vector<BatteryEntrant> rendererBaselines(std::size_t n, int d, const PointSet& pmj02);
+// The PMJ02 tables: `sets` realizations of pmj02 (2D) or padded:pairs=pmj02 (4D).
+PointSet pmj02Tables(std::size_t n, int d, std::size_t sets, uint64_t seed);
+
+struct BatteryOptions {
+  std::size_t trials = 400;
+  uint64_t seed = 1;
+  std::function<void(double)> progress;  // fraction done, from the calling thread
+};
+
+struct BatteryRow {
+  std::string label;
+  bool baseline = true, footprintWarp = false;
+  std::vector<EmpiricalVariance> empirical;  // per integrand; trials == 0: not applicable
+};
+
+struct BatteryVerdict {
+  std::string integrand, group, bestBaseline;
+  Verdict verdict;
+  double ratio;  // pattern / best baseline (empirical variance)
+};
+
+struct BatteryGroupSummary {
+  std::string group;
+  int wins = 0, ties = 0, losses = 0;
+  double geometricMeanRatio = 0;  // of pattern / best baseline over the group
+};
+
+struct BatteryResult {
+  std::size_t points = 0;
+  std::vector<BatteryIntegrand> integrands;
+  std::vector<std::string> descriptions;  // each integrand's canonical spec
+  std::vector<BatteryRow> rows;
+  // For each judged row (baseline == false): its verdicts against the best baseline of the same
+  // kind (warped rows against warped baselines), per integrand and per group.
+  struct Judgement {
+    std::string label;
+    std::vector<BatteryVerdict> verdicts;
+    std::vector<BatteryGroupSummary> groups;
+  };
+  std::vector<Judgement> judgements;
+};
+
+// Runs every entrant on every integrand with n points per trial (every fixed table must hold n
+// points of the integrands' dimension). The same trial's points serve every integrand.
+BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const std::vector<BatteryEntrant>& entrants,
+                         std::size_t n, int d, const BatteryOptions& options);
+
+}  // namespace anisamp

@@ -1,0 +1,362 @@
+// The evaluation battery and its integrands: the concentric disk lens is area-preserving and
+// stays inside the aperture, `pixel` specs build the one-pixel scenes they name (and refuse the
+// combinations that mean nothing), `embed` reads a lower-dimensional integrand on its axes with
+// exact coefficients, the battery covers every group with integrands of the right dimension, its
+// trials are unbiased and bit-identical on any thread count, its verdicts rank a white-noise
+// pattern below the baselines, the footprint warp applies to pixel integrands only (and turns a
+// one-depth smooth pixel into a 2D integral), and `evaluate` writes the battery's group verdicts.
+#include <omp.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "integrands/integrand.h"
+#include "scenes/scene.h"
+#include "variance/battery.h"
+#include "test_util.h"
+
+namespace anisamp {
+namespace {
+
+// A jittered grid of G^2 cells (one uniform point per cell) through the concentric map, counted
+// in R rings of equal area times S sectors: an area-preserving map gives every bin G^2 / (R S)
+// points, up to the cells that bin boundaries cut, each in or out at random: a standard deviation
+// of about sqrt(P G / 8) points for a bin of perimeter P <= 1.2 (unit disk), 0.03 % of the count
+// at G = 1500; the tolerance is 10 of those. (Midpoints would round whole columns of cells the
+// same way at each ring boundary: a 1/G bias, 1 % here.) A map that is not area-preserving (a
+// polar map without the square root) is off by 10 % and more in the inner rings.
+TEST(ConcentricDisk, AreaPreservingIntoTheUnitDisk) {
+  constexpr int G = 1500, R = 6, S = 8;
+  constexpr double kBinTolerance = 0.003;
+  Rng rng(11);
+  std::vector<int> bins(R * S, 0);
+  double worstRadius = 0;
+  for (int i = 0; i < G; ++i)
+    for (int j = 0; j < G; ++j) {
+      double x, y;
+      concentricDisk((i + rng.uniform()) / G, (j + rng.uniform()) / G, x, y);
+      const double r2 = x * x + y * y;
+      worstRadius = std::max(worstRadius, r2);
+      const int ring = std::min(R - 1, int(r2 * R));  // equal-area rings: r^2 in [k/R, (k+1)/R)
+      double phi = std::atan2(y, x);
+      if (phi < 0) phi += 2 * M_PI;
+      const int sector = std::min(S - 1, int(phi / (2 * M_PI) * S));
+      ++bins[ring * S + sector];
+    }
+  EXPECT_LE(worstRadius, 1.0 + 1e-12);
+  const double expected = double(G) * G / (R * S);
+  for (int b = 0; b < R * S; ++b)
+    EXPECT_NEAR(bins[b] / expected, 1.0, kBinTolerance) << "ring " << b / S << " sector " << b % S;
+  // The centre and the corners map where the construction says: centre to 0, corners to the
+  // diagonals of the unit circle.
+  double x, y;
+  concentricDisk(0.5, 0.5, x, y);
+  EXPECT_EQ(x, 0.0);
+  EXPECT_EQ(y, 0.0);
+  concentricDisk(1.0, 1.0, x, y);
+  EXPECT_NEAR(x, std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(y, std::sqrt(0.5), 1e-15);
+}
+
+// A disk texture of radius just above s/2 centred on the pixel point sees every lens position of
+// a disk lens (diameter 1, so card offsets up to s/2) and misses the square lens's corners.
+TEST(PixelSpec, DiskLensSamplesOnlyInsideTheAperture) {
+  const double s = 0.8;
+  const std::string tex = ",tex=disk,tex.cx=0.5,tex.cy=0.5,tex.r=" + std::to_string(s / 2 + 1e-9);
+  auto disk = makeIntegrand("pixel:s=0.8,lens=disk" + tex);
+  auto square = makeIntegrand("pixel:s=0.8,lens=square" + tex);
+  int squareMisses = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double p[4] = {0.5, 0.5, (i + 0.5) / 20, (j + 0.5) / 20};
+      EXPECT_EQ(disk->eval(p), 1.0) << "lens sample " << p[2] << ", " << p[3];
+      squareMisses += square->eval(p) == 0.0;
+    }
+  EXPECT_GT(squareMisses, 0);
+  // The one-card pixel reads its texture at (x, y) + s (u - 1/2, v - 1/2) with the square lens.
+  auto checker = makeIntegrand("pixel:s=0.3,tex=checker,tex.scale=5");
+  Rng rng(4);
+  for (int k = 0; k < 200; ++k) {
+    double p[4];
+    for (double& c : p) c = rng.uniform();
+    const double cx = p[0] + 0.3 * (p[2] - 0.5), cy = p[1] + 0.3 * (p[3] - 0.5);
+    const double expected = (int64_t(std::floor(cx * 5)) + int64_t(std::floor(cy * 5))) % 2 == 0 ? 0.0 : 1.0;
+    EXPECT_EQ(checker->eval(p), expected);
+  }
+}
+
+TEST(PixelSpec, GaussTextureIsTheStatedBlob) {
+  auto f = makeIntegrand("pixel:d=2,tex=gauss,tex.sigma=0.1,tex.low=0.2,tex.high=0.7");
+  const double centre[2] = {0.5, 0.5}, oneSigma[2] = {0.6, 0.5};
+  EXPECT_NEAR(f->eval(centre), 0.7, 1e-15);
+  EXPECT_NEAR(f->eval(oneSigma), 0.2 + 0.5 * std::exp(-0.5), 1e-12);
+}
+
+TEST(PixelSpec, OccluderPixelShowsTheFrontCardWhereItsMaskCovers) {
+  // Front card (slope 1, constant 0) masked by x < 0.5 over a white back card (slope 0.25).
+  auto f = makeIntegrand("pixel:s=0.25,tex=constant,tex.value=1,mask=step,mask.offset=0.5,s1=1");
+  const double covered[4] = {0.2, 0.5, 0.5, 0.5}, open[4] = {0.8, 0.5, 0.5, 0.5};
+  EXPECT_EQ(f->eval(covered), 0.0);
+  EXPECT_EQ(f->eval(open), 1.0);
+  // The lens moves the front edge by s1 (u - 1/2): at x = 0.6 the lens edge u = 0 puts it at 0.1.
+  const double shifted[4] = {0.6, 0.5, 0.0, 0.5};
+  EXPECT_EQ(f->eval(shifted), 0.0);
+}
+
+TEST(PixelSpec, MeaninglessCombinationsNameTheKey) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"pixel:d=2,s=0.5", "'s'"},
+      {"pixel:d=3", "'d'"},
+      {"pixel:d=2,lens=disk", "'lens'"},
+      {"pixel:s=0.5,s1=1", "'s1'"},
+      {"pixel:s=0.5,mask=step,s1=0.2", "'s1'"},
+      {"pixel:s=0.5,tex=checker,tex.scale=abc", "tex.scale"},
+      {"pixel:s=0.5,tex=marble", "marble"},
+      {"pixel:s=0.5,tex=checker,tex.radius=3", "radius"},
+      {"pixel:s=-2", "'s'"},
+      {"pixel:lens=round", "round"},
+  };
+  for (const auto& [spec, needle] : cases) {
+    try {
+      makeIntegrand(spec);
+      ADD_FAILURE() << spec << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << spec << ": " << e.what();
+    }
+  }
+}
+
+TEST(Embed, CoefficientsAreTheEmbeddedIntegrandsOnItsAxesAndZeroOffThem) {
+  auto g = makeIntegrand("gauss:sx=0.08,sy=0.12,angle=25");
+  auto f = makeIntegrand("embed:axes=vx,d=4,g=gauss,g.sx=0.08,g.sy=0.12,g.angle=25");
+  EXPECT_EQ(f->dims(), 4);
+  EXPECT_TRUE(f->closedForm());
+  EXPECT_DOUBLE_EQ(f->integral(), g->integral());
+  EXPECT_DOUBLE_EQ(f->spectralEnergy(), g->spectralEnergy());
+  for (int a = -6; a <= 6; ++a)
+    for (int b = -6; b <= 6; ++b) {
+      const int nuG[2] = {a, b};          // g reads (v, x): its first axis is v
+      const int nuF[4] = {b, 0, 0, a};    // so f^(x = b, v = a) = g^(a, b)
+      EXPECT_EQ(f->coefficient(nuF), g->coefficient(nuG)) << a << ", " << b;
+      const int off[4] = {b, 1, 0, a};    // any energy on y is zero
+      EXPECT_EQ(f->coefficient(off), Complex(0.0));
+    }
+  const double x[4] = {0.3, 0.9, 0.1, 0.7}, y[2] = {0.7, 0.3};
+  EXPECT_EQ(f->eval(x), g->eval(y));
+  // Energy only on subsets of {x, v}: masks are bits over (x, y, u, v).
+  EXPECT_TRUE(f->energyOnSupport(0b1001));
+  EXPECT_TRUE(f->energyOnSupport(0b0001));
+  EXPECT_FALSE(f->energyOnSupport(0b0011));
+  EXPECT_FALSE(f->energyOnSupport(0b0100));
+  // Its autocovariance is g's on the embedded lags.
+  ASSERT_TRUE(f->hasAutocovariance());
+  const double lagF[4] = {0.05, 0.4, 0.3, -0.1}, lagG[2] = {-0.1, 0.05};
+  double cf, cg;
+  f->autocovariance(1, lagF, &cf);
+  g->autocovariance(1, lagG, &cg);
+  EXPECT_EQ(cf, cg);
+  for (const char* bad : {"embed:axes=xyuv", "embed:axes=xx", "embed:axes=t,d=4", "embed:axes=uv,g=gauss,g.d=1"})
+    EXPECT_THROW(makeIntegrand(bad), InputError) << bad;
+}
+
+TEST(Battery, CoversEveryGroupWithIntegrandsOfItsDimension) {
+  for (int d : {2, 4}) {
+    const auto battery = defocusBattery(d, 0.25, 1.0);
+    for (const auto& g : batteryGroups(d)) {
+      int count = 0;
+      for (const auto& b : battery) count += b.group == g.name;
+      EXPECT_GE(count, 2) << "group " << g.name << " in " << d << "D";
+    }
+    for (const auto& b : battery) {
+      auto f = makeIntegrand(b.spec);
+      EXPECT_EQ(f->dims(), d) << b.spec;
+      // The warp applies to the non-periodic pixels of a defocused card, at that card's slope.
+      EXPECT_EQ(!std::isnan(b.warpSlope), d == 4 && b.spec.rfind("pixel:", 0) == 0 && b.group != "in-focus") << b.spec;
+    }
+  }
+  EXPECT_THROW(defocusBattery(3), InputError);
+}
+
+TEST(Battery, DigitallyRandomizedSamplersAreNotRotated) {
+  // A rotation on top of an Owen scramble would lose the net on non-periodic pixels (2.4x on a
+  // smooth pixel at N = 4096): the battery asks the sampler.
+  EXPECT_TRUE(makeSamplerFromSpec("sobol:randomize=owen")->randomizedDigitally());
+  EXPECT_TRUE(makeSamplerFromSpec("sobol:randomize=xor")->randomizedDigitally());
+  EXPECT_TRUE(makeSamplerFromSpec("dofnet")->randomizedDigitally());  // Owen by default
+  EXPECT_TRUE(makeSamplerFromSpec("halton:randomize=perm")->randomizedDigitally());
+  EXPECT_FALSE(makeSamplerFromSpec("sobol:randomize=cp")->randomizedDigitally());
+  EXPECT_FALSE(makeSamplerFromSpec("sobol")->randomizedDigitally());
+  EXPECT_FALSE(makeSamplerFromSpec("random")->randomizedDigitally());
+  const PointSet pmj = pmj02Tables(64, 4, 1, 1);
+  for (const auto& e : rendererBaselines(64, 4, pmj)) {
+    EXPECT_EQ(e.rotate, e.label != "sobol (owen)") << e.label;
+    EXPECT_EQ(e.sets != nullptr, e.label == "padded (pmj02 tables)") << e.label;
+  }
+}
+
+std::vector<BatteryIntegrand> periodicPart(int d) {
+  std::vector<BatteryIntegrand> out;
+  for (const auto& b : defocusBattery(d))
+    if (b.spec.rfind("pixel:", 0) != 0) out.push_back(b);
+  return out;
+}
+
+TEST(Battery, TrialsAreUnbiasedAndBitIdenticalOnAnyThreadCount) {
+  const std::size_t n = 256;
+  const PointSet pmj = pmj02Tables(n, 4, 2, 5);
+  const auto entrants = rendererBaselines(n, 4, pmj);
+  const auto integrands = periodicPart(4);
+  BatteryOptions o;
+  o.trials = 64;
+  o.seed = 9;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const BatteryResult one = runBattery(integrands, entrants, n, 4, o);
+  omp_set_num_threads(std::max(2, threads));
+  const BatteryResult many = runBattery(integrands, entrants, n, 4, o);
+  omp_set_num_threads(threads);
+  ASSERT_EQ(one.rows.size(), entrants.size());
+  for (std::size_t r = 0; r < one.rows.size(); ++r)
+    for (std::size_t i = 0; i < integrands.size(); ++i) {
+      EXPECT_EQ(one.rows[r].empirical[i].variance, many.rows[r].empirical[i].variance) << one.rows[r].label;
+      EXPECT_EQ(one.rows[r].empirical[i].mean, many.rows[r].empirical[i].mean);
+      // Unbiased: the mean of the trials is the closed-form integral within 5 standard errors.
+      auto f = makeIntegrand(integrands[i].spec);
+      const double se = std::sqrt(one.rows[r].empirical[i].variance / double(o.trials));
+      constexpr double kStandardErrors = 5.0, kFloor = 1e-12;
+      EXPECT_NEAR(one.rows[r].empirical[i].mean, f->integral(), kStandardErrors * se + kFloor)
+          << one.rows[r].label << " on " << integrands[i].spec;
+    }
+}
+
+TEST(Battery, WhiteNoiseLosesToTheBestBaselineInEveryGroupAndNeverWins) {
+  const std::size_t n = 1024;
+  const PointSet random = generatePointSet(*makeSampler("random"), n, 4, 4, 3);
+  const PointSet pmj = pmj02Tables(n, 4, 4, 5);
+  std::vector<BatteryEntrant> entrants;
+  BatteryEntrant pattern;
+  pattern.label = "white noise";
+  pattern.sets = &random;
+  pattern.baseline = false;
+  entrants.push_back(pattern);
+  for (const auto& b : rendererBaselines(n, 4, pmj))
+    if (b.label != "random") entrants.push_back(b);
+  BatteryOptions o;
+  o.trials = 100;
+  const BatteryResult r = runBattery(defocusBattery(4), entrants, n, 4, o);
+  ASSERT_EQ(r.judgements.size(), 1u);
+  ASSERT_EQ(r.judgements[0].groups.size(), batteryGroups(4).size());
+  for (const auto& g : r.judgements[0].groups) {
+    EXPECT_EQ(g.wins, 0) << g.group;
+    EXPECT_GT(g.losses, 0) << g.group;
+    EXPECT_GT(g.geometricMeanRatio, 2.0) << g.group;  // white noise is N^-1; every baseline beats it
+  }
+  // (Single integrands may tie below 1: at N = 1024 a checkerboard seen through a disk lens at
+  // s = 1 is as hard for every sampler as for white noise.)
+}
+
+TEST(Battery, FootprintWarpAppliesToPixelsOnlyAndMakesAOneDepthSmoothPixelTwoDimensional) {
+  // A smooth one-depth pixel warped at its own slope depends on the base set's XY alone (the 4D
+  // integral becomes 2D): Owen-scrambled Sobol''s XY projection then integrates the blob far
+  // better than the unwarped 4D set does.
+  const std::size_t n = 1024;
+  const std::vector<BatteryIntegrand> integrands = {
+      {"wedge-pixel", "pixel:s=0.625,tex=gauss,tex.sigma=0.15", 0.625},
+      {"wedge-periodic", "lightfield:d=4,tex=gauss,tex.sigma=0.1,s=0.625", std::nan("")}};
+  BatteryEntrant owen;
+  owen.label = "owen";
+  owen.sampler = makeSamplerFromSpec("sobol:randomize=owen");
+  owen.rotate = false;
+  BatteryEntrant warped = owen;
+  warped.label = "owen + warp";
+  warped.footprintWarp = true;
+  BatteryOptions o;
+  o.trials = 100;
+  const BatteryResult r = runBattery(integrands, {owen, warped}, n, 4, o);
+  EXPECT_EQ(r.rows[1].empirical[1].trials, 0u);  // no warp for the periodic lightfield
+  constexpr double kWarpGain = 10.0;
+  EXPECT_LT(r.rows[1].empirical[0].variance * kWarpGain, r.rows[0].empirical[0].variance)
+      << "warped " << r.rows[1].empirical[0].variance << " unwarped " << r.rows[0].empirical[0].variance;
+  // Unbiased after the warp: the pixel's integral (numeric table) within 5 standard errors and the
+  // table's own accuracy.
+  auto f = makeIntegrand(integrands[0].spec);
+  const double se = std::sqrt(r.rows[1].empirical[0].variance / 100.0);
+  constexpr double kTableAccuracy = 1e-4;
+  EXPECT_NEAR(r.rows[1].empirical[0].mean, f->integral(), 5 * se + kTableAccuracy);
+}
+
+TEST(Battery, ExactZeroVariancesGiveTiesAndInfiniteRatios) {
+  // A 4x4 checkerboard in focus is integrated exactly by every (0,m,2)-net in XY at N = 256 (each
+  // checker cell is a union of elementary intervals); white noise then loses with ratio infinity.
+  const std::size_t n = 256;
+  const std::vector<BatteryIntegrand> integrands = {{"in-focus", "pixel:s=0,tex=checker,tex.scale=4", std::nan("")}};
+  BatteryEntrant owen;
+  owen.label = "owen";
+  owen.sampler = makeSamplerFromSpec("sobol:randomize=owen");
+  owen.rotate = false;
+  BatteryEntrant judgedOwen = owen, judgedRandom;
+  judgedOwen.label = "judged owen";
+  judgedOwen.baseline = false;
+  judgedRandom.label = "judged random";
+  judgedRandom.sampler = makeSamplerFromSpec("random");
+  judgedRandom.baseline = false;
+  BatteryOptions o;
+  o.trials = 20;
+  const BatteryResult r = runBattery(integrands, {owen, judgedOwen, judgedRandom}, n, 4, o);
+  EXPECT_EQ(r.rows[0].empirical[0].variance, 0.0);
+  ASSERT_EQ(r.judgements.size(), 2u);
+  EXPECT_EQ(r.judgements[0].verdicts[0].verdict, Verdict::Tie);
+  EXPECT_EQ(r.judgements[0].verdicts[0].ratio, 1.0);
+  EXPECT_EQ(r.judgements[1].verdicts[0].verdict, Verdict::Loss);
+  EXPECT_TRUE(std::isinf(r.judgements[1].groups[0].geometricMeanRatio));
+}
+
+TEST(EvaluateCommand, WritesTheBatteryWithAVerdictPerGroup) {
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample sobol --randomize owen -n 256 -d 4 -m 2 -o " + dir + "/s.npy"));
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/s.npy --trials 20 --battery-trials 40 --baseline-sets 2 -q -o " +
+                                dir + "/ev", &out)) << out;
+  const auto report = nlohmann::json::parse(test::readFile(dir + "/ev/report.json"));
+  ASSERT_TRUE(report.contains("battery")) << report.dump().substr(0, 400);
+  const auto& battery = report["battery"];
+  EXPECT_EQ(battery["trials"], 40);
+  // Judged: the pattern, and the pattern with the footprint warp.
+  ASSERT_EQ(battery["judgements"].size(), 2u);
+  for (const auto& j : battery["judgements"]) {
+    std::set<std::string> groups;
+    for (const auto& g : j["groups"]) {
+      groups.insert(g["group"].get<std::string>());
+      EXPECT_EQ(g["wins"].get<int>() + g["ties"].get<int>() + g["losses"].get<int>() > 0, true);
+    }
+    if (j["label"].get<std::string>().find("+ warp") == std::string::npos)
+      EXPECT_EQ(groups.size(), batteryGroups(4).size());
+  }
+  for (const auto& row : battery["rows"])
+    for (const auto& x : row["results"])
+      EXPECT_NEAR(x["n_times_empirical"].get<double>(), 256 * x["empirical"].get<double>(), 1e-12);
+  const std::string md = test::readFile(dir + "/ev/report.md");
+  EXPECT_NE(md.find("### Battery verdicts"), std::string::npos);
+  EXPECT_NE(md.find("sobol (owen) + warp"), std::string::npos);
+  // The same table under another file name gives the same numbers (the pattern's stream is named
+  // by its role, not its label).
+  ASSERT_EQ(0, test::runAnisamp("convert " + dir + "/s.npy -o " + dir + "/renamed.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/renamed.npy --trials 20 --battery-trials 40 --baseline-sets 2 -q -o " +
+                                dir + "/ev-renamed", &out)) << out;
+  const auto renamed = nlohmann::json::parse(test::readFile(dir + "/ev-renamed/report.json"))["battery"];
+  ASSERT_EQ(renamed["rows"].size(), battery["rows"].size());
+  for (std::size_t r = 0; r < battery["rows"].size(); ++r)
+    EXPECT_EQ(renamed["rows"][r]["results"], battery["rows"][r]["results"]) << battery["rows"][r]["label"];
+  // No battery with 0 trials; a single trial is refused.
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/s.npy --trials 20 --battery-trials 0 --baseline-sets 2 -q -o " +
+                                dir + "/ev0", &out)) << out;
+  EXPECT_FALSE(nlohmann::json::parse(test::readFile(dir + "/ev0/report.json")).contains("battery"));
+  EXPECT_EQ(2, test::runAnisamp("evaluate " + dir + "/s.npy --battery-trials 1 -q -o " + dir + "/ev1", &out)) << out;
+}
+
+}  // namespace
+}  // namespace anisamp
