@@ -41,6 +41,33 @@ TEST(SpectrumCli, ImageHasDcAtCentreFirstAxisHorizontalSecondAxisUp) {
   EXPECT_TRUE(test::fileExists(dir + "/diag.png"));
 }
 
+// The wisdom file escape hatch: a first run writes it, a second run imports it (FFTW's threads
+// are initialized before the import; they were not, and the second run refused its own file),
+// gives the same spectrum, and a file that is not FFTW wisdom is an input error naming it.
+TEST(SpectrumCli, WisdomFileIsReusedByASecondRunAndAForeignFileIsRefused) {
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(0, runAnisamp("sample random -n 2000 -o " + dir + "/r.npy"));
+  const std::string base = "spectrum " + dir + "/r.npy --res 40 --method nufft --eps 1e-6 -q --wisdom " + dir + "/w.txt";
+  std::string out;
+  ASSERT_EQ(0, runAnisamp(base + " -o " + dir + "/a.exr", &out)) << out;
+  ASSERT_TRUE(test::fileExists(dir + "/w.txt"));
+  const std::string wisdom = test::readFile(dir + "/w.txt");
+  EXPECT_NE(wisdom.find("fftw_wisdom"), std::string::npos) << wisdom.substr(0, 200);
+  ASSERT_EQ(0, runAnisamp(base + " -o " + dir + "/b.exr", &out)) << out;
+  const GrayImage a = readExr(dir + "/a.exr"), b = readExr(dir + "/b.exr");
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  // FFTW_MEASURE may pick another algorithm than the first run's: the same values up to double
+  // rounding, which the EXR's float storage can turn into one float ulp (6e-8 relative).
+  constexpr double kPlanRounding = 1e-6;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) EXPECT_NEAR(a.pixels[i], b.pixels[i], kPlanRounding * (1 + a.pixels[i]));
+  writeRaw(dir + "/foreign.txt", "this is not wisdom\n");
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/r.npy --res 40 --method nufft -q --wisdom " + dir + "/foreign.txt -o " +
+                          dir + "/c.exr", &out));
+  EXPECT_NE(out.find("foreign.txt"), std::string::npos) << out;
+  EXPECT_NE(out.find("not an FFTW wisdom file"), std::string::npos) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/c.exr"));
+}
+
 TEST(SpectrumCli, ProfilesListAndSliceAgreeWithTheGrid) {
   const std::string dir = tempDir();
   ASSERT_EQ(0, runAnisamp("sample nrooks -n 256 -m 4 -s 3 -o " + dir + "/nr.npy"));

@@ -25,7 +25,7 @@ struct SpectrumArgs {
   std::vector<std::string> inputs;
   bool wrap = false;
   SamplerFlags sampler;
-  std::string proj, axes, method = "auto", fftw = "measure", wisdom;
+  std::string proj, axes, method = "auto", fftw = "auto", wisdom;
   int radius = 64;
   double eps = 1e-6, upsampling = 2.0, shellWidth = 1.0, pngMax = 2.0;
   std::string output, png, radial, profiles, sliceSpec, sliceOut, freqs, freqsOut;
@@ -104,7 +104,10 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
   options.method = parseSpectrumMethod(a.method);
   options.nufft.eps = a.eps;
   options.nufft.upsampling = a.upsampling;
-  options.nufft.planning = a.fftw == "estimate" ? FftPlanning::Estimate : FftPlanning::Measure;
+  // One command makes one transform per set and grid size: FFTW_MEASURE's planning (0.3-2.5 s
+  // per size) costs more than it saves unless a wisdom file carries it to the next run.
+  const bool measure = a.fftw == "measure" || (a.fftw == "auto" && !a.wisdom.empty());
+  options.nufft.planning = measure ? FftPlanning::Measure : FftPlanning::Estimate;
   if (options.method != SpectrumMethod::Direct) validateNufftOptions(options.nufft);
   if (a.radius < 0 || a.radius > 16384) throw InputError("--res: radius must be in 0..16384");
   if (!a.wisdom.empty()) importFftWisdom(a.wisdom);
@@ -219,8 +222,8 @@ void addSpectrumCommand(CLI::App& app) {
   cmd->add_option("--method", a->method, "auto, direct (exact) or nufft")->capture_default_str();
   cmd->add_option("--eps", a->eps, "nufft relative tolerance, 1e-12..1e-2")->capture_default_str();
   cmd->add_option("--upsampling", a->upsampling, "nufft grid upsampling: 2 or 1.25")->capture_default_str();
-  cmd->add_option("--fftw", a->fftw, "FFTW planning: measure or estimate")
-      ->check(CLI::IsMember({"measure", "estimate"}))->capture_default_str();
+  cmd->add_option("--fftw", a->fftw, "FFTW planning: auto (estimate; measure with --wisdom), measure or estimate")
+      ->check(CLI::IsMember({"auto", "measure", "estimate"}))->capture_default_str();
   cmd->add_option("--wisdom", a->wisdom, "FFTW wisdom file, read before and updated after");
   cmd->add_option("-o,--output", a->output, "spectrum as .exr (2D, exact float values) or .npy");
   cmd->add_option("--png", a->png, "tone-mapped PNG (2D): P/pmax as gray, DC suppressed");

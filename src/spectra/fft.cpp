@@ -20,6 +20,18 @@ std::mutex& plannerMutex() {
   return m;
 }
 
+// FFTW's threads must be initialized before any planner call, wisdom import included: wisdom
+// recorded by a threaded planner does not import into an uninitialized one (the import fails,
+// and a second run with the same --wisdom file would refuse its own file). Call with the
+// planner mutex held.
+void ensureFftwThreads() {
+  static bool ready = false;
+  if (!ready) {
+    fftw_init_threads();
+    ready = true;
+  }
+}
+
 enum class Kind { R2C, C2CForward, C2CBackward };
 
 struct PlanKey {
@@ -40,11 +52,7 @@ class PlanCache {
   }
   fftw_plan get(Kind kind, const std::vector<int>& shape, FftPlanning planning) {
     std::lock_guard<std::mutex> lock(plannerMutex());
-    static bool threadsReady = false;
-    if (!threadsReady) {
-      fftw_init_threads();
-      threadsReady = true;
-    }
+    ensureFftwThreads();
     const int threads = omp_get_max_threads();
     PlanKey key{kind, shape, threads, planning};
     auto it = plans_.find(key);
@@ -141,6 +149,7 @@ void fftBackwardComplex(const std::vector<int>& shape, Complex* in, Complex* out
 
 void importFftWisdom(const std::string& path) {
   std::lock_guard<std::mutex> lock(plannerMutex());
+  ensureFftwThreads();
   FILE* f = std::fopen(path.c_str(), "r");
   if (!f) return;
   const int ok = fftw_import_wisdom_from_file(f);
