@@ -42,24 +42,40 @@ find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED)   # header-only: the Joe-Kuo Sobol' direction-number table
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 checksums of farm shards
 
-file(GLOB ANISAMP_CORE_SOURCES CONFIGURE_DEPENDS
-  src/core/*.cpp src/io/*.cpp src/samplers/*.cpp src/spectra/*.cpp src/integrands/*.cpp
-  src/variance/*.cpp src/scenes/*.cpp)
-add_library(anisamp_core STATIC ${ANISAMP_CORE_SOURCES})
-target_include_directories(anisamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(anisamp_core PUBLIC
+# The library in layers, each a static library that links only the layers below it; the link
+# graph is the architecture (README "Layout"), and Layers.NoUpwardIncludes
+# (scripts/check_layers.py) fails the suite if a file includes a header of a layer above its own:
+#   core <- io <- samplers <- spectra <- integrands <- variance <- targets <- optimizers
+#        <- scenes <- evaluation <- cli
+# External libraries are linked where the core needs them and passed up.
+function(anisamp_layer name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(anisamp_${name} STATIC ${sources})
+  target_include_directories(anisamp_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(anisamp_${name} PUBLIC ${ARGN})
+endfunction()
+
+anisamp_layer(core src/core
   OpenMP::OpenMP_CXX PkgConfig::FFTW3 ${FFTW3_OMP_LIB} ${FFTW3F_OMP_LIB}
   Eigen3::Eigen OpenEXR::OpenEXR Imath::Imath PNG::PNG nlohmann_json::nlohmann_json Boost::headers
   OpenSSL::Crypto)
 target_compile_definitions(anisamp_core PUBLIC ANISAMP_VERSION="${PROJECT_VERSION}")
-
-# Libraries on top of the core, each in its own directory.
-add_subdirectory(targets)
-add_subdirectory(optimizers)
+anisamp_layer(io src/io anisamp_core)
+anisamp_layer(samplers src/samplers anisamp_io)
+anisamp_layer(spectra src/spectra anisamp_samplers)
+anisamp_layer(integrands src/integrands anisamp_spectra)
+anisamp_layer(variance src/variance anisamp_integrands)
+add_subdirectory(targets)     # anisamp_targets, on anisamp_variance
+add_subdirectory(optimizers)  # anisamp_optimizers, on anisamp_targets
+anisamp_layer(scenes src/scenes anisamp_optimizers)
+anisamp_layer(evaluation src/evaluation anisamp_scenes)
+# Everything below the CLI, for the tests, benchmarks and fuzz harnesses.
+add_library(anisamp_library INTERFACE)
+target_link_libraries(anisamp_library INTERFACE anisamp_evaluation)
 
 file(GLOB ANISAMP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(anisamp ${ANISAMP_CLI_SOURCES})
-target_link_libraries(anisamp PRIVATE anisamp_core anisamp_targets anisamp_optimizers CLI11::CLI11)
+target_link_libraries(anisamp PRIVATE anisamp_library CLI11::CLI11)
 set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(ANISAMP_BUILD_TESTS "Build the GoogleTest suite" ON)

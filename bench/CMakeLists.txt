@@ -4,5 +4,5 @@ file(GLOB ANISAMP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(src ${ANISAMP_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE anisamp_core anisamp_targets anisamp_optimizers)
+  target_link_libraries(${name} PRIVATE anisamp_library)
 endforeach()

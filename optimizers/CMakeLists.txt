@@ -1,4 +1,5 @@
-# optimizers/: point sets whose spectra match targets (Ceres L-BFGS on the NUFFT objective).
+# optimizers/: point sets whose spectra match targets (Ceres L-BFGS on the NUFFT objective); the
+# layer above targets.
 file(GLOB OPTIMIZER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(anisamp_optimizers STATIC ${OPTIMIZER_SOURCES})
 target_include_directories(anisamp_optimizers PUBLIC ${PROJECT_SOURCE_DIR})

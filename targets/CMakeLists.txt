@@ -1,4 +1,4 @@
-# targets/: target spectra, their presets and the matching metrics; a library on the core.
+# targets/: target spectra, their presets and the matching metrics; the layer above variance.
 file(GLOB PRESET_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.json)
 set(PRESET_ENTRIES "")
 foreach(f ${PRESET_FILES})
@@ -12,4 +12,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PRESET_FILES})
 file(GLOB TARGET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(anisamp_targets STATIC ${TARGET_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
 target_include_directories(anisamp_targets PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(anisamp_targets PUBLIC anisamp_core)
+target_link_libraries(anisamp_targets PUBLIC anisamp_variance)

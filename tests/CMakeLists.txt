@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per area of the core; each test case is its own CTest test.
 function(anisamp_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE anisamp_core anisamp_targets anisamp_optimizers GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE anisamp_library GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     ANISAMP_EXE="$<TARGET_FILE:anisamp>" ANISAMP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ANISAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -57,7 +57,7 @@ foreach(entry "Random|sample random -d 4" "Pmj02|sample padded --pairs pmj02 -d 
 endforeach()
 add_executable(tiny_renderer renderer_example/tiny_renderer.cpp ${RENDERER_TABLE_HEADERS})
 target_include_directories(tiny_renderer PRIVATE ${GENERATED}/renderer)
-target_link_libraries(tiny_renderer PRIVATE anisamp_core)
+target_link_libraries(tiny_renderer PRIVATE anisamp_scenes)
 add_test(NAME RendererExample.TablesRenderTheStockSceneUnbiased
          COMMAND tiny_renderer ${CMAKE_SOURCE_DIR}/scenes/dof-occluder.json)
 
@@ -65,6 +65,9 @@ add_test(NAME RendererExample.TablesRenderTheStockSceneUnbiased
 # repository, and every docs page a source comment cites exists (scripts/check_links.py).
 find_program(DEBIAN_PYTHON3_FOR_LINKS python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME Docs.LinksResolve COMMAND ${DEBIAN_PYTHON3_FOR_LINKS} ${CMAKE_SOURCE_DIR}/scripts/check_links.py ${CMAKE_SOURCE_DIR})
+# The layers are the architecture: no file includes a header of a layer above its own
+# (scripts/check_layers.py; the order is the link graph of CMakeLists.txt).
+add_test(NAME Layers.NoUpwardIncludes COMMAND ${DEBIAN_PYTHON3_FOR_LINKS} ${CMAKE_SOURCE_DIR}/scripts/check_layers.py ${CMAKE_SOURCE_DIR})
 
 # numpy.load reads what we write (Debian's python3-numpy, installed by scripts/setup.sh; the
 # Debian interpreter is asked for by path because another python3 may come first on PATH).
@@ -87,11 +90,11 @@ add_test(NAME CheckExample.UserProjectRunsAnisampCheckInCTest
 set(ANISAMP_FUZZ_HARNESSES point_files target_json scene_json checkpoint specs)
 foreach(h ${ANISAMP_FUZZ_HARNESSES})
   add_executable(fuzz_replay_${h} fuzz/fuzz_${h}.cpp fuzz/fuzz_replay.cpp)
-  target_link_libraries(fuzz_replay_${h} PRIVATE anisamp_core anisamp_targets anisamp_optimizers)
+  target_link_libraries(fuzz_replay_${h} PRIVATE anisamp_library)
   add_test(NAME Fuzz.Replay_${h} COMMAND fuzz_replay_${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${h})
   if(ANISAMP_FUZZ)
     add_executable(fuzz_${h} fuzz/fuzz_${h}.cpp)
-    target_link_libraries(fuzz_${h} PRIVATE anisamp_core anisamp_targets anisamp_optimizers)
+    target_link_libraries(fuzz_${h} PRIVATE anisamp_library)
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

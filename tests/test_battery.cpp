@@ -16,7 +16,7 @@
 #include "core/rng.h"
 #include "integrands/integrand.h"
 #include "scenes/scene.h"
-#include "variance/battery.h"
+#include "evaluation/battery.h"
 #include "test_util.h"
 
 namespace anisamp {

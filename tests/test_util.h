@@ -12,8 +12,12 @@
 #include <vector>
 
 #include "core/point_set.h"
+#include "scenes/pixel_integrand.h"
 
 namespace anisamp::test {
+
+// Every test sees the integrand registry the CLI sees (scene: and pixel: specs included).
+inline const bool kSceneIntegrandsRegistered = (registerSceneIntegrands(), true);
 
 // Number of points of set `s` in each cell of a grid with `cells[j]` cells along axes[j].
 // `nudge` is added to x * cells before flooring: points of exact constructions sit on k / cells,

@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
-#include "cli/evaluate_report.h"
+#include "evaluation/report.h"
 #include "core/error.h"
 #include "core/params.h"
 #include "core/rng.h"

@@ -6,8 +6,10 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "scenes/pixel_integrand.h"
 
 int main(int argc, char** argv) {
+  anisamp::registerSceneIntegrands();  // `scene:` and `pixel:` integrand specs
   CLI::App app{"anisamp " ANISAMP_VERSION
                ": design Monte Carlo sample patterns by their Fourier power spectra"};
   app.set_version_flag("--version", std::string("anisamp ") + ANISAMP_VERSION);

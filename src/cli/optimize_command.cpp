@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/evaluate_report.h"
-#include "cli/progress.h"
+#include "evaluation/report.h"
+#include "io/progress.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/progress.h"
+#include "io/progress.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/gnuplot.h"

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
-#include "cli/progress.h"
+#include "io/progress.h"
 #include "cli/sampler_flags.h"
 #include "core/error.h"
 #include "io/atomic_file.h"

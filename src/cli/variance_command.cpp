@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/progress.h"
+#include "io/progress.h"
 #include "cli/sampler_flags.h"
 #include "cli/variance_run.h"
 #include "core/error.h"

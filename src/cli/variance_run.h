@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/progress.h"
+#include "io/progress.h"
 #include "cli/sampler_flags.h"
 #include "variance/pair_variance.h"
 #include "variance/variance.h"

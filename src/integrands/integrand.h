@@ -74,7 +74,13 @@ struct IntegrandEntry {
   std::string name, dims, summary, keys;
   std::unique_ptr<Integrand> (*create)(const ParamSet&);
 };
+// Every registered integrand: this layer's, then those that higher layers registered. Register
+// before use (at start-up): entries are not removed, so references stay valid, but registering
+// while another thread looks names up is not supported.
 const std::vector<IntegrandEntry>& integrandRegistry();
+// Adds an integrand kind (or replaces the entry of that name): how a higher layer makes its
+// integrands available to spec strings without this layer including it.
+void registerIntegrand(const IntegrandEntry& entry);
 
 // Parses a spec string or a .json file; `dimsHint` is used by textures (1 or 2) and ignored
 // when 0.

@@ -1,11 +1,20 @@
-// The integrand registry: one line per integrand.
+// The integrand registry: one line per integrand of this layer; higher layers add theirs with
+// registerIntegrand() (the scenes layer: scene and pixel, scenes/pixel_integrand.h).
+#include <mutex>
+
 #include "integrands/analytic.h"
-#include "scenes/pixel_integrand.h"
 
 namespace anisamp {
 
-const std::vector<IntegrandEntry>& integrandRegistry() {
-  static const std::vector<IntegrandEntry> entries = {
+namespace {
+
+std::mutex& registryMutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::vector<IntegrandEntry>& mutableRegistry() {
+  static std::vector<IntegrandEntry> entries = {
       {"step", "1, 2", "half-plane indicator [x cos(theta) + y sin(theta) < c]", "theta=0 c=0.5 d=2", createStep},
       {"box", "1, 2", "rectangle indicator (rotated), clipped to the square", "cx cy=0.5 w h=0.25 angle=0 | d=1: a=0.25 b=0.75", createBox},
       {"disk", "1, 2", "disk indicator on the torus (Bessel J1 coefficients)", "cx cy=0.5 r=0.3 d=2", createDisk},
@@ -16,13 +25,22 @@ const std::vector<IntegrandEntry>& integrandRegistry() {
       {"embed", "2-5", "a lower-dimensional integrand g read on some axes (XY-only, UV-only)",
        "axes=xy d=4 g=disk g.KEY", createEmbed},
       {"cosine", "any", "c + a cos(2 pi k.x): one frequency pair", "k=1;0 a=1 c=0", createCosine},
-      {"scene", "2, 4, 5", "pixel (px, py) of a scene file, over its declared effects", "FILE px py grid super",
-       createSceneIntegrand},
-      {"pixel", "2, 4", "a defocus pixel without a scene file: pixel box x lens (square or disk), no wrapping",
-       "s=0.5 lens=square tex=checker tex.KEY | mask=step mask.KEY s1=1 front=constant front.KEY | d=4 grid super",
-       createPixelSpecIntegrand},
   };
   return entries;
+}
+
+}  // namespace
+
+const std::vector<IntegrandEntry>& integrandRegistry() { return mutableRegistry(); }
+
+void registerIntegrand(const IntegrandEntry& entry) {
+  std::lock_guard<std::mutex> lock(registryMutex());
+  for (auto& e : mutableRegistry())
+    if (e.name == entry.name) {
+      e = entry;  // registering again replaces (idempotent for the same entry)
+      return;
+    }
+  mutableRegistry().push_back(entry);
 }
 
 }  // namespace anisamp

@@ -58,6 +58,19 @@ std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene
   return std::make_unique<PixelIntegrand>(std::move(scene), px, py, grid, supersample, std::move(label));
 }
 
+void registerSceneIntegrands() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    registerIntegrand({"scene", "2, 4, 5", "pixel (px, py) of a scene file, over its declared effects",
+                       "FILE px py grid super", createSceneIntegrand});
+    registerIntegrand({"pixel", "2, 4",
+                       "a defocus pixel without a scene file: pixel box x lens (square or disk), no wrapping",
+                       "s=0.5 lens=square tex=checker tex.KEY | mask=step mask.KEY s1=1 front=constant front.KEY | d=4 "
+                       "grid super",
+                       createPixelSpecIntegrand});
+  });
+}
+
 std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p) {
   const std::string file = p.getString("file", "");
   if (file.empty()) throw InputError(p.context() + ": give the scene file: scene:FILE,px=X,py=Y");

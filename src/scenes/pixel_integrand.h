@@ -15,6 +15,10 @@
 
 namespace anisamp {
 
+// Registers `scene` and `pixel` with the integrand registry (integrands/integrand.h), once; the
+// CLI, the evaluation layer and the tests call it before reading specs.
+void registerSceneIntegrands();
+
 std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p);
 // `pixel:s=...,lens=...,tex=...`: a one-pixel scene given by its spec (pixel_spec_integrand.cpp).
 std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p);

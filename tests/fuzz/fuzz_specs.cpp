@@ -6,8 +6,10 @@
 #include "fuzz_input.h"
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
+#include "scenes/pixel_integrand.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  anisamp::registerSceneIntegrands();  // pixel: specs too, as the CLI reads them
   if (size == 0 || size > 256) return 0;
   const std::string spec(reinterpret_cast<const char*>(data + 1), size - 1);
   if (spec.find("scene:") != std::string::npos || spec.find(".json") != std::string::npos) return 0;  // files: other harnesses

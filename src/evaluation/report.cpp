@@ -1,4 +1,4 @@
-#include "cli/evaluate_report.h"
+#include "evaluation/report.h"
 
 #include <cmath>
 #include <functional>
@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cli/progress.h"
+#include "io/progress.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "spectra/profiles.h"
 #include "targets/metrics.h"
-#include "variance/battery.h"
+#include "evaluation/battery.h"
 #include "variance/variance.h"
 #include "core/rng.h"
 

@@ -1,4 +1,4 @@
-#include "variance/battery.h"
+#include "evaluation/battery.h"
 
 #include <cmath>
 #include <exception>
@@ -9,6 +9,7 @@
 #include "core/rng.h"
 #include "samplers/footprint_warp.h"
 #include "samplers/randomization.h"
+#include "scenes/pixel_integrand.h"
 
 namespace anisamp {
 
@@ -53,6 +54,7 @@ const std::vector<BatteryGroup>& batteryGroups(int d) {
 
 std::vector<BatteryIntegrand> defocusBattery(int d, double smin, double smax) {
   batteryGroups(d);  // checks d
+  registerSceneIntegrands();  // the battery's pixel: integrands
   if (d == 2)
     return {{"edges", "disk:r=0.3", kNoWarp},
             {"edges", "step:theta=30,c=0.4", kNoWarp},
@@ -138,6 +140,7 @@ std::vector<BatteryEntrant> rendererBaselines(std::size_t n, int d, const PointS
 BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const std::vector<BatteryEntrant>& entrants,
                          std::size_t n, int d, const BatteryOptions& o) {
   if (o.trials < 2) throw InputError("evaluation battery: --trials must be at least 2");
+  registerSceneIntegrands();
   BatteryResult result;
   result.points = n;
   result.integrands = integrands;

@@ -1,4 +1,4 @@
-#include "cli/progress.h"
+#include "io/progress.h"
 
 #include <unistd.h>
 

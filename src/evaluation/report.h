@@ -3,7 +3,7 @@
 // a target, and the predicted variance (exact and cones) of the pattern beside the baseline
 // samplers at the same N on integrands chosen from the target (defocused lightfields with slopes
 // inside and outside its wedges, an occluder spanning them), the evaluation battery with its
-// verdicts per integrand group (variance/battery.h), written as report.md (with the images) and
+// verdicts per integrand group (evaluation/battery.h), written as report.md (with the images) and
 // report.json in one directory.
 #pragma once
 #include <string>
@@ -22,7 +22,7 @@ struct EvaluationOptions {
   std::size_t trials = 400;             // empirical trials (CP-rotated) per sampler and integrand
   uint64_t seed = 1;
   bool quiet = false;
-  // The evaluation battery (variance/battery.h): the pattern, rotated, and with the footprint
+  // The evaluation battery (evaluation/battery.h): the pattern, rotated, and with the footprint
   // warp, against renderers' samplers on the integrands a defocus pixel holds; 0 trials: none.
   std::size_t batteryTrials = 400;
   // When the pattern is a sampler rather than a table (`evaluate --sampler SPEC`): its spec. The
