@@ -199,7 +199,12 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
       "optimize --target blue -d 2 -n 64 --iters 2 --round VAL -q --no-report" + o,
       "optimize --target blue -d 2 -n 64 --iters 2 --time-limit VAL -q --no-report" + o,
       "scene " + scene + " render --spp VAL -q", "scene " + scene + " render --spp 4 --trials VAL --variance-map " + dir + "/vm -q",
-      "scene " + scene + " render --spp 4 --shear oracle --slope-error VAL -q"};
+      "scene " + scene + " render --spp 4 --shear oracle --slope-error VAL -q",
+      "evaluate " + p + " --trials 10 --battery-trials VAL --baseline-sets 2 -q -o " + dir + "/ev",
+      "evaluate " + p + " --trials VAL --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
+      "evaluate " + p + " --trials 10 --battery-trials 4 --baseline-sets VAL -q -o " + dir + "/ev",
+      "evaluate --sampler random -d 2 -n VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
+      "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials VAL -q -o " + dir + "/o.npy --report " + dir + "/rep"};
   for (const std::string& c : commands)
     for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
       std::string cmd = c;

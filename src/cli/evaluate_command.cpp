@@ -10,6 +10,11 @@
 
 namespace anisamp {
 
+namespace {
+// Trials beyond this would take days at any N; a larger count is a typo, refused (exit 2).
+constexpr std::size_t kMaxTrials = 10000000;
+}  // namespace
+
 void addEvaluateCommand(CLI::App& app) {
   struct Args {
     std::vector<std::string> inputs;
@@ -29,9 +34,13 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--target", a->options.target, "preset or target JSON for the matching metrics");
   cmd->add_option("--integrands", a->integrands, "integrand specs (default: from the target and dimension)");
   cmd->add_option("-o,--output", a->options.dir, "report directory")->capture_default_str();
-  cmd->add_option("--trials", a->options.trials, "empirical trials per sampler and integrand")->capture_default_str();
+  cmd->add_option("--trials", a->options.trials, "empirical trials per sampler and integrand")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(2), kMaxTrials));
   addBatteryTrialsOption(*cmd, a->options.batteryTrials);
-  cmd->add_option("--baseline-sets", a->options.baselineSets, "realizations of each baseline")->capture_default_str();
+  cmd->add_option("--baseline-sets", a->options.baselineSets, "realizations of each baseline")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(4096)));
   cmd->add_option("-s,--seed", a->options.seed, "seed of the baselines and trials")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->options.quiet, "no progress bar");
   cmd->callback([a] {
@@ -56,7 +65,8 @@ void addEvaluateCommand(CLI::App& app) {
 void addBatteryTrialsOption(CLI::App& cmd, std::size_t& trials) {
   cmd.add_option("--battery-trials", trials, "trials of the evaluation battery per row and integrand (0: no battery)")
       ->capture_default_str()
-      ->check([](const std::string& v) { return v == "1" ? std::string("must be 0 or at least 2") : std::string(); });
+      ->check([](const std::string& v) { return v == "1" ? std::string("must be 0 or at least 2") : std::string(); })
+      ->check(CLI::Range(std::size_t(0), kMaxTrials));
 }
 
 }  // namespace anisamp
