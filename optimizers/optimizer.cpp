@@ -45,6 +45,50 @@ class ScaledObjective final : public ceres::FirstOrderFunction {
   double scale_;
 };
 
+// x = (cell + sigmoid(z)) / K per coordinate: the objective over unconstrained z whose points
+// stay in their cells; dL/dz = dL/dx sigmoid'(z) / K.
+class ConfinedObjective final : public ceres::FirstOrderFunction {
+ public:
+  ConfinedObjective(SpectralObjective& f, double scale, const std::vector<double>& cellLow, int cells)
+      : f_(f), scale_(scale), low_(cellLow), width_(1.0 / cells), x_(cellLow.size()), g_(cellLow.size()) {}
+  static double sigmoid(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+  void toPoints(const double* z, double* x) const {
+    for (std::size_t i = 0; i < low_.size(); ++i) x[i] = low_[i] + width_ * sigmoid(z[i]);
+  }
+  bool Evaluate(const double* z, double* cost, double* gradient) const override {
+    toPoints(z, x_.data());
+    if (!f_.evaluate(x_.data(), cost, gradient ? g_.data() : nullptr)) return false;
+    *cost *= scale_;
+    if (gradient)
+      for (std::size_t i = 0; i < low_.size(); ++i) {
+        const double sg = sigmoid(z[i]);
+        gradient[i] = scale_ * g_[i] * width_ * sg * (1.0 - sg);
+      }
+    return true;
+  }
+  int NumParameters() const override { return int(low_.size()); }
+
+ private:
+  SpectralObjective& f_;
+  double scale_;
+  const std::vector<double>& low_;
+  double width_;
+  mutable std::vector<double> x_, g_;
+};
+
+// The cells' lower corners of x and z = logit of the position inside them (kept off the cell
+// walls by 1e-9 of a cell, where the logit would overflow).
+void toCellCoordinates(const double* x, std::size_t count, int cells, std::vector<double>& low, std::vector<double>& z) {
+  low.resize(count);
+  z.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double c = std::min(double(cells - 1), std::floor(x[i] * cells));
+    low[i] = c / cells;
+    const double t = std::clamp(x[i] * cells - c, 1e-9, 1.0 - 1e-9);
+    z[i] = std::log(t / (1.0 - t));
+  }
+}
+
 class Callback final : public ceres::IterationCallback {
  public:
   explicit Callback(std::function<bool(const ceres::IterationSummary&)> f) : f_(std::move(f)) {}
@@ -82,6 +126,27 @@ double maxAbs(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+void validateStrata(const PointSet& sets, int cells) {
+  const std::size_t n = sets.points(), d = sets.dims();
+  if (cells < 1 || std::size_t(cells) * std::size_t(cells) != n)
+    throw InputError("--keep-strata: N = " + std::to_string(n) + " is not a square K x K (the strata are K x K cells)");
+  if (d != 2 && d != 4) throw InputError("--keep-strata: the strata are XY (2D) and XY, UV (4D) cells");
+  for (std::size_t s = 0; s < sets.sets(); ++s)
+    for (std::size_t pair = 0; pair < d / 2; ++pair) {
+      std::vector<char> seen(n, 0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double* p = sets.set(s) + k * d + 2 * pair;
+        const std::size_t i = std::min<std::size_t>(cells - 1, std::size_t(p[0] * cells));
+        const std::size_t j = std::min<std::size_t>(cells - 1, std::size_t(p[1] * cells));
+        if (seen[i * cells + j]++)
+          throw InputError(std::string("--keep-strata: set ") + std::to_string(s) + " has two points in one " +
+                           (pair ? "UV" : "XY") + " cell of the " + std::to_string(cells) + " x " +
+                           std::to_string(cells) + " grid; start from a set with one point per cell (--init dofnet, "
+                           "or jitter)");
+      }
+    }
+}
 
 Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options)
     : options_(options), objective_(target, n, options.nufft, options.objective) {
@@ -143,8 +208,14 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
       const double scale = 0.1 * spacing / gmax;
       bool lineSearchFailed = false, aborted = false;
       int performed = 0;
+      const int K = options_.strataCells;
+      std::vector<double> cellLow, z;
+      if (K > 0) toCellCoordinates(x, n * d, K, cellLow, z);
       if (options_.method == OptimizeMethod::Lbfgs) {
-        ceres::GradientProblem problem(new ScaledObjective(objective_, scale));
+        // Confined: the first step moves z by about 1, a tenth of a cell near its middle.
+        ceres::GradientProblem problem(K > 0 ? static_cast<ceres::FirstOrderFunction*>(new ConfinedObjective(
+                                                   objective_, 4.0 * K / gmax, cellLow, K))
+                                             : new ScaledObjective(objective_, scale));
         ceres::GradientProblemSolver::Options o;
         o.line_search_direction_type = ceres::LBFGS;
         o.max_num_iterations = roundIters;
@@ -161,7 +232,9 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
         });
         o.callbacks.push_back(&cb);
         ceres::GradientProblemSolver::Summary summary;
-        ceres::Solve(o, problem, x, &summary);
+        ceres::Solve(o, problem, K > 0 ? z.data() : x, &summary);
+        if (K > 0)
+          for (std::size_t i = 0; i < n * d; ++i) x[i] = cellLow[i] + ConfinedObjective::sigmoid(z[i]) / K;
         performed = int(summary.iterations.size()) - 1;
         aborted = summary.termination_type == ceres::USER_FAILURE;
         lineSearchFailed = summary.termination_type == ceres::FAILURE;
@@ -180,6 +253,9 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
           if (!(g > 0)) break;
           const double eta = 0.1 * spacing / (1.0 + double(done + k) / 50.0);
           for (std::size_t i = 0; i < n * d; ++i) x[i] -= eta * grad[i] / g;
+          if (K > 0)  // projected: back into the cell
+            for (std::size_t i = 0; i < n * d; ++i)
+              x[i] = std::clamp(x[i], cellLow[i] + 1e-9 / K, cellLow[i] + (1.0 - 1e-9) / K);
           ++performed;
           if (progress) progress({s, sets, done + k + 1, options_.iterations, c, 0.0, elapsed()});
         }

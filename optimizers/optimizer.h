@@ -19,6 +19,7 @@
 // target metric reached (every projection's zero-region mean below `stopZeroMean`), or no
 // progress (relative decrease below `functionTolerance` over a round).
 //
+// With strataCells > 0 the points never leave their start cells (OptimizeOptions::strataCells).
 // NUFFT tolerance: if a round stalls (its line search fails or it makes no progress) while eps
 // is looser than 1e-10, eps is tightened 100-fold and the round repeated; each tightening is
 // recorded in the result. Exact duplicate points in the initial set are separated by a seeded
@@ -47,7 +48,17 @@ struct OptimizeOptions {
   double stopZeroMean = 0;       // stop when every zero-region mean is below this (0 = off)
   double functionTolerance = 1e-7;
   NufftOptions nufft;            // eps of the objective's transforms
+  // Keep the start's strata: with K > 0 every coordinate stays inside the cell of width 1/K it
+  // starts in (L-BFGS optimizes z with x = (cell + sigmoid(z)) / K; gradient descent projects),
+  // so a start with one point per K x K cell in XY (and UV) keeps it: the jittered
+  // stratification that gives 2D rates survives while the rest of the spectrum is shaped.
+  // validateStrata() checks a start against it.
+  int strataCells = 0;
 };
+
+// Throws InputError unless every set has exactly one point per cell of the K x K grid in each
+// pair of axes (x, y) and, in 4D, (u, v), with K^2 = N: what --keep-strata needs of its start.
+void validateStrata(const PointSet& sets, int cells);
 
 struct ProgressInfo {
   std::size_t set = 0, sets = 0;

@@ -41,18 +41,30 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     start = time.time()
     reports = {}
+    # Seconds each N took (optimize and both evaluations), kept beside the outputs so that a
+    # --reuse run reports the time of the run that computed them.
+    timing_file = os.path.join(args.out_dir, "timing.json")
+    timing = {}
+    if args.reuse and os.path.exists(timing_file):
+        with open(timing_file) as f:
+            timing = json.load(f)
     for n in ns:
+        t0 = time.time()
+        computed = False
         table = os.path.join(args.out_dir, "optimized-%d.npy" % n)
         ev = os.path.join(args.out_dir, "evaluation-%d" % n)
         if not (args.reuse and os.path.exists(table)):
             run([EXE, "optimize", "-n", str(n), "-o", table, "--no-report", "-q"])
+            computed = True
         common = ["--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8", "--battery-trials",
                   str(args.trials), "-q"]
         if not (args.reuse and os.path.exists(os.path.join(ev, "report.json"))):
             run([EXE, "evaluate", table] + common + ["-o", ev])
+            computed = True
         evd = os.path.join(args.out_dir, "evaluation-dofnet-%d" % n)
         if not (args.reuse and os.path.exists(os.path.join(evd, "report.json"))):
             run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n)] + common + ["-o", evd])
+            computed = True
         with open(os.path.join(ev, "report.json")) as f:
             battery = json.load(f)["battery"]
         with open(os.path.join(evd, "report.json")) as f:
@@ -66,8 +78,12 @@ def main():
         battery["rows"] += [r for r in dof["rows"] if not r["baseline"]]
         battery["judgements"] += dof["judgements"]
         reports[n] = battery
+        if computed or str(n) not in timing:
+            timing[str(n)] = time.time() - t0
         print("N = %d done at %.0f s" % (n, time.time() - start), file=sys.stderr)
-    elapsed = time.time() - start
+    with open(timing_file, "w") as f:
+        json.dump(timing, f)
+    elapsed = sum(timing[str(n)] for n in ns)
     write_doc(args, ns, reports, elapsed)
 
 

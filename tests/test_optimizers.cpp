@@ -157,6 +157,53 @@ TEST(Optimizer, GradientDescentDriverAlsoDecreasesTheLoss) {
   EXPECT_LT(st.results[0].finalLoss, 0.5 * st.results[0].initialLoss);
 }
 
+// --keep-strata: every coordinate stays in the 1/K cell it starts in, so a start with one point
+// per XY and UV cell keeps it, with both drivers, while the loss still falls; starts without
+// that stratification and non-square N are refused.
+TEST(Optimizer, KeptStrataStayOnePointPerCellWhileTheLossFalls) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  for (OptimizeMethod m : {OptimizeMethod::Lbfgs, OptimizeMethod::GradientDescent}) {
+    OptimizeOptions o = options(60, 20);
+    o.method = m;
+    o.strataCells = 16;
+    Optimizer opt(blue, 256, o);
+    OptimizeState st;
+    st.points = start("jitter", 256, 2, 5);
+    const PointSet before = st.points;
+    ASSERT_TRUE(opt.run(st, {}, {}, {}));
+    EXPECT_LT(st.results[0].finalLoss, 0.7 * st.results[0].initialLoss) << toString(m);
+    EXPECT_NO_THROW(validateStrata(st.points, 16)) << toString(m);
+    double moved = 0;
+    for (std::size_t k = 0; k < 256; ++k)
+      for (int j = 0; j < 2; ++j) {
+        const double a = before.at(0, k, j), b = st.points.at(0, k, j);
+        EXPECT_EQ(std::floor(a * 16), std::floor(b * 16)) << "point " << k << " left its cell (" << toString(m) << ")";
+        moved = std::max(moved, std::abs(a - b));
+      }
+    EXPECT_GT(moved, 1e-3) << toString(m);
+  }
+  // 4D: XY and UV cells at once (dofnet is one point per cell in both).
+  OptimizeOptions o = options(20, 10);
+  o.strataCells = 16;
+  Target wedge = loadTarget("dof-wedge");
+  Optimizer opt(wedge, 256, o);
+  OptimizeState st;
+  st.points = start("dofnet", 256, 4, 2);
+  EXPECT_NO_THROW(validateStrata(st.points, 16));
+  ASSERT_TRUE(opt.run(st, {}, {}, {}));
+  EXPECT_NO_THROW(validateStrata(st.points, 16));
+  EXPECT_LT(st.results[0].finalLoss, st.results[0].initialLoss);
+  EXPECT_THROW(validateStrata(start("random", 256, 4, 1), 16), InputError);
+  EXPECT_THROW(validateStrata(start("random", 200, 2, 1), 14), InputError);
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("optimize -n 256 --init random --keep-strata -q --no-report -o " + dir + "/a.npy", &out));
+  EXPECT_NE(out.find("two points in one"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("optimize -n 200 --init dofnet --keep-strata -q --no-report -o " + dir + "/b.npy", &out));
+  EXPECT_NE(out.find("not a square"), std::string::npos) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/a.npy"));
+}
+
 TEST(Optimizer, CheckpointAndResumeGiveBitIdenticalPoints) {
   Target t = loadTarget("dof-wedge");
   const std::size_t n = 128;

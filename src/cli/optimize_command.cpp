@@ -3,6 +3,7 @@
 //   [-o FILE] [--report DIR] [--log FILE.jsonl] [--quiet]
 // With no arguments: the main job, 4D points toward dof-wedge, written with their spectra
 // before and after and the evaluation report under out/optimize/.
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -40,6 +41,7 @@ struct Args {
   // The report's battery: 100 trials keep the main job near two minutes on 2 cores (the battery
   // costs ~0.4 s per trial at N = 49152); `evaluate` defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
+  bool keepStrata = false;
 };
 
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
@@ -83,6 +85,7 @@ void run(Args& a) {
       a.eps = settings.at("eps");
       a.stopZeroMean = settings.at("stop_zero_mean");
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
+      a.keepStrata = settings.value("keep_strata", false);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
     }
@@ -100,7 +103,7 @@ void run(Args& a) {
   // content, which merge compares.
   const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
                                       {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
-                                      {"stop_zero_mean", a.stopZeroMean},
+                                      {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata},
                                       {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
@@ -163,6 +166,10 @@ void run(Args& a) {
   o.stopZeroMean = a.stopZeroMean;
   o.nufft.eps = a.eps;
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
+  if (a.keepStrata) {
+    o.strataCells = int(std::lround(std::sqrt(double(n))));
+    validateStrata(state.points, o.strataCells);
+  }
   Optimizer optimizer(target, n, o);
   ProgressBar bar("optimize", a.quiet);
   std::ofstream log;
@@ -255,6 +262,8 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
   addBatteryTrialsOption(*cmd, a->batteryTrials);
+  cmd->add_flag("--keep-strata", a->keepStrata,
+                "keep every point in the K x K XY (and UV) cell it starts in, N = K^2 (start: dofnet or jitter)");
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
   cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
