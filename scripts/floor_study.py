@@ -50,6 +50,7 @@ def main():
                 ("from dofnet, free", "dof-wedge", "1e-3", ["--init", "dofnet"]),
                 ("from dofnet, --keep-strata", "dof-wedge", "1e-3", ["--init", "dofnet", "--keep-strata"])]
     start = time.time()
+    total_seconds = 0.0  # optimize + evaluate of every variant, as recorded when computed
     results = []
     for k, (label, target, eps, extra) in enumerate(variants):
         table = os.path.join(args.out_dir, "table-%d.npy" % k)
@@ -65,9 +66,15 @@ def main():
             seconds = float(f.read())
         check = json.loads(subprocess.run([EXE, "check", table, "--target", "dof-wedge", "--json"],
                                           capture_output=True, text=True).stdout)
-        if not (args.reuse and os.path.exists(os.path.join(ev, "report.json"))):
+        ev_timing = ev + ".seconds"
+        if not (args.reuse and os.path.exists(os.path.join(ev, "report.json")) and os.path.exists(ev_timing)):
+            t0 = time.time()
             subprocess.run([EXE, "evaluate", table, "--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8",
                             "--battery-trials", str(args.trials), "-q", "-o", ev], check=True, capture_output=True)
+            with open(ev_timing, "w") as f:
+                f.write("%.1f\n" % (time.time() - t0))
+        with open(ev_timing) as f:
+            total_seconds += seconds + float(f.read())
         with open(os.path.join(ev, "report.json")) as f:
             battery = json.load(f)["battery"]
         results.append((label, eps, seconds, check, battery))
@@ -80,7 +87,7 @@ def main():
       "with `lambda` 4 and `low_frequency_boost` {radius 8, power 2} on its XY and UV terms (written by the script). "
       "Battery: %d trials per row and integrand; ratios are the geometric mean over each group of the table's "
       "variance over the best baseline's (Owen-scrambled Sobol' almost everywhere), as in [battery.md](battery.md).\n"
-      % (datetime.date.today().isoformat(), rates.cpu_model(), os.cpu_count(), time.time() - start, args.n,
+      % (datetime.date.today().isoformat(), rates.cpu_model(), os.cpu_count(), total_seconds, args.n,
          args.trials))
     w("## Zero-region mean power per projection (white noise = 1; `anisamp check --target dof-wedge`)\n")
     projections = [p["projection"] for p in results[0][3]["projections"]]

@@ -73,7 +73,7 @@ def run(case, trials, quick):
     if quick:
         ns = ",".join(ns.split(",")[:5])
         t = max(200, t // 4)
-    cmd = [EXE, "converge", "--sampler", sampler, "--integrand", integrand, "--n", ns,
+    cmd = [EXE, "converge", "--sampler", sampler, "--integrand", integrand, "-n", ns,
            "--trials", str(t), "--method", "empirical", "--json", "-q"] + extra
     out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
     series = json.loads(out)[0]
@@ -105,7 +105,7 @@ def main():
         rnds = sorted({x[5][x[5].index("--randomize") + 1] if "--randomize" in x[5] else "cp" for x in cases})
         dims = ["-d", "4"] if "-d" in c[5] else []
         cmd = [EXE, "converge", "--sampler", ",".join(samplers), "--integrand", ",".join(integrands),
-               "--n", c[3], "--trials", str(max(200, args.trials // 4)), "--method", "empirical",
+               "-n", c[3], "--trials", str(max(200, args.trials // 4)), "--method", "empirical",
                "--randomize", ",".join(rnds), "--plot", plot, "-q"] + dims
         subprocess.run(cmd, check=True, capture_output=True)
     cpu = cpu_model()

@@ -44,7 +44,7 @@ def main():
         if a.quick:
             ns = ",".join(n for n in ns.split(",") if int(n) <= 4096)
         rnd = extra[extra.index("--randomize") + 1] if "--randomize" in extra else "cp"
-        cmd = [EXE, "converge", "--sampler", sampler, "--integrand", integrand, "--n", ns,
+        cmd = [EXE, "converge", "--sampler", sampler, "--integrand", integrand, "-n", ns,
                "--method", "exact", "--json", "-q"] + extra
         t = time.time()
         series = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)[0]

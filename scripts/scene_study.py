@@ -58,7 +58,7 @@ def footprint(slope, base):
 
 def converge(sampler, pixel, randomize, trials):
     t0 = time.time()
-    out = sh("converge", "--sampler", sampler, "--integrand", integrand(pixel), "--n", ",".join(map(str, NS)),
+    out = sh("converge", "--sampler", sampler, "--integrand", integrand(pixel), "-n", ",".join(map(str, NS)),
              "--trials", trials, "--method", "empirical", "--randomize", randomize, "--fit-from", NS[0], "--json", "-q")
     s = json.loads(out)[0]
     return {"sampler": sampler, "randomize": randomize, "n": [p["n"] for p in s["points"]],

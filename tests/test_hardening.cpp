@@ -192,7 +192,7 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
       "variance " + p + " --integrand gauss --trials VAL --method empirical", "variance " + p + " --integrand gauss --shell-width VAL --method cones",
       "variance " + p + " --integrand gauss --remainder VAL", "variance " + p + " --integrand gauss --time-budget VAL",
       "variance " + p + " --integrand gauss --kmax VAL --method exact", "variance " + p + " --integrand gauss --pairs-grid VAL --method pairs",
-      "variance " + p + " --integrand disk:r=VAL", "converge --sampler random --integrand gauss --n 16,VAL --trials 10",
+      "variance " + p + " --integrand disk:r=VAL", "converge --sampler random --integrand gauss -n 16,VAL --trials 10",
       "target blue --res 8 -n VAL -o " + dir + "/t", "target blue --res VAL -o " + dir + "/t", "check " + p + " --target blue --tol VAL",
       "check " + p + " --target blue --eps VAL", "check " + p + " --golden " + dir + "/g.exr --z VAL",
       "optimize --target blue -d 2 -n 64 --iters VAL -q --no-report" + o, "optimize --target blue -d 2 -n 64 --iters 2 --eps VAL -q --no-report" + o,

@@ -1,5 +1,6 @@
 // `anisamp spectrum` end to end: image conventions, profiles, lists, slices, dense d-D output
 // and the errors for bad input (status 2).
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -175,8 +176,11 @@ TEST(SpectrumProfiles, RadialMeanOfAKnownSpectrumAndZeroAnisotropyForConstant) {
   auto flat = syntheticSpectrum(10, [](int, int) { return 1.0; });
   for (const Shell& sh : radialProfile(flat)) {
     EXPECT_DOUBLE_EQ(sh.mean, 1.0);
-    EXPECT_EQ(sh.anisotropyDb, -300.0);
+    EXPECT_TRUE(std::isnan(sh.anisotropyDb)) << sh.anisotropyDb;  // undefined, not a -300 dB sentinel
   }
+  const std::string csv = radialCsv(radialProfile(flat));
+  EXPECT_EQ(csv.find("-300"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",\n"), std::string::npos) << csv;  // the empty anisotropy field
 }
 
 TEST(SpectrumProfiles, ConesSeparateTheAxes) {

@@ -236,10 +236,22 @@ TEST(VarianceCli, ReportsEveryMethodAndRejectsBadInput) {
   EXPECT_EQ(2, test::runAnisamp("variance --sampler jitter -n 64 --integrand disk --randomize base-cp", &out));
   EXPECT_EQ(2, test::runAnisamp("variance --sampler jitter -n 64 --integrand disk --method fast", &out));
   const std::string dir = test::tempDir();
-  ASSERT_EQ(0, test::runAnisamp("converge --sampler random,jitter --integrand disk:r=0.3 --n 64,256,1024 "
+  ASSERT_EQ(0, test::runAnisamp("converge --sampler random,jitter --integrand disk:r=0.3 -n 64,256,1024 "
                                 "--trials 300 -o " + dir + "/c.csv --plot " + dir + "/c.png -q", &out));
   EXPECT_TRUE(test::fileExists(dir + "/c.png"));
   EXPECT_TRUE(test::fileExists(dir + "/c.csv"));
+  // -n means points in every subcommand: a sweep takes a list, -n repeated, or the old --n; the
+  // three spellings give the same table.
+  ASSERT_EQ(0, test::runAnisamp("converge --sampler jitter --integrand disk:r=0.3 -n 64 -n 256 --trials 50 -o " + dir +
+                                "/r.csv -q", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("converge --sampler jitter --integrand disk:r=0.3 --n 64,256 --trials 50 -o " + dir +
+                                "/o.csv -q", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("converge --sampler jitter --integrand disk:r=0.3 -n 64,256 --trials 50 -o " + dir +
+                                "/l.csv -q", &out)) << out;
+  EXPECT_EQ(test::readFile(dir + "/r.csv"), test::readFile(dir + "/l.csv"));
+  EXPECT_EQ(test::readFile(dir + "/o.csv"), test::readFile(dir + "/l.csv"));
+  EXPECT_EQ(2, test::runAnisamp("converge --sampler jitter --integrand disk -n 64 -q", &out));
+  EXPECT_NE(out.find("at least two point counts"), std::string::npos) << out;
 }
 
 TEST(Verdict, DisjointIntervalsDecideOverlappingOnesTie) {

@@ -28,17 +28,15 @@ struct Series {
   SlopeFit fit;
 };
 
-std::vector<std::size_t> parseCounts(const std::string& text) {
+std::vector<std::size_t> parseCounts(const std::vector<std::string>& items) {
   std::vector<std::size_t> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const std::string& item : items) {
     int64_t v;
     if (!parseInt64(item, v) || v < 1 || v > (int64_t(1) << 31))
-      throw InputError("--n: '" + item + "' is not a point count");
+      throw InputError("-n: '" + item + "' is not a point count");
     out.push_back(std::size_t(v));
   }
-  if (out.size() < 2) throw InputError("--n: give at least two point counts");
+  if (out.size() < 2) throw InputError("-n: give at least two point counts");
   return out;
 }
 
@@ -70,7 +68,8 @@ void addConvergeCommand(CLI::App& app) {
   struct Args {
     SamplerFlags sampler;
     VarianceRequest request;
-    std::string counts, output, plotPath, jsonPath;
+    std::vector<std::string> counts;
+    std::string output, plotPath, jsonPath;
     std::size_t fitFrom = 0;
     bool json = false, quiet = false;
   };
@@ -78,9 +77,14 @@ void addConvergeCommand(CLI::App& app) {
   a->request.methods = "empirical";
   CLI::App* cmd = app.add_subcommand("converge", "variance against N, fitted convergence rates");
   cmd->add_option("--sampler", a->sampler.name, "samplers (specs), comma separated")->required();
-  addSamplerFlags(*cmd, a->sampler, false);
+  a->sampler.sets = 16;  // realizations behind E[P_S] at each N (the help shows what runs)
+  addSamplerFlags(*cmd, a->sampler, false, false);
   addVarianceRequestFlags(*cmd, a->request);
-  cmd->add_option("--n", a->counts, "point counts, e.g. 256,1024,4096,16384")->required();
+  // -n means points in every subcommand; a sweep takes several: -n 256,1024 or -n 256 -n 1024
+  // (--n, the old spelling, still works).
+  cmd->add_option("-n,--points,--n", a->counts, "point counts, e.g. -n 256,1024,4096,16384 (or -n repeated)")
+      ->required()
+      ->delimiter(',');
   cmd->add_option("--fit-from", a->fitFrom, "fit the slope on N >= this (default: upper half)");
   cmd->add_option("-o,--output", a->output, "CSV table");
   cmd->add_option("--plot", a->plotPath, "log-log plot (PNG, drawn by gnuplot)");

@@ -5,8 +5,8 @@
 
 namespace anisamp {
 
-void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize) {
-  cmd.add_option("-n,--points", f.n, "points per set")->check(CLI::Range(1ul, 1ul << 31));
+void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize, bool withPoints) {
+  if (withPoints) cmd.add_option("-n,--points", f.n, "points per set")->check(CLI::Range(1ul, 1ul << 31));
   cmd.add_option("-d,--dims", f.dims, "dimension (default: the sampler's natural one)")
       ->check(CLI::Range(1, int(kMaxDimensions)));
   cmd.add_option("-m,--sets", f.sets, "number of realizations")->capture_default_str()

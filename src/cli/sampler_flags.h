@@ -25,7 +25,8 @@ struct SamplerFlags {
 
 // Adds -n -d -m -s and the sampler option flags (not the sampler name itself). Commands that
 // own the meaning of --randomize (variance) pass withRandomize = false.
-void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize = true);
+// `withPoints` false leaves -n to the command (converge: -n is its list of point counts).
+void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize = true, bool withPoints = true);
 // The sampler's name without the keys of a spec.
 std::string samplerName(const SamplerFlags& f);
 // The ParamSet made of the spec's keys and the flags that were given; InputError for malformed --param.

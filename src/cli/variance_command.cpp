@@ -86,6 +86,7 @@ void addVarianceCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("variance", "predict and measure Monte Carlo variance");
   cmd->add_option("inputs", a->inputs, "point-set files: their sets give E[P_S] and the trials");
   cmd->add_option("--sampler", a->sampler.name, "sampler name or spec NAME:KEY=V,...");
+  a->sampler.sets = 16;  // realizations behind E[P_S] (the help shows what runs)
   addSamplerFlags(*cmd, a->sampler, false);
   addVarianceRequestFlags(*cmd, a->request);
   cmd->add_flag("--json", a->json, "print the result as JSON");

@@ -158,7 +158,7 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
   rep.integral = f->integral();
   rep.randomization = digital ? r.randomize + (sheared ? " (base, before the shear)" : " (digital, in the sampler)")
                               : toString(rnd);
-  const std::size_t sets = cmd.count("-m") ? flagsIn.sets : 16;
+  const std::size_t sets = flagsIn.sets;
   if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) {
     rep.sets = sets;
     if (rnd == VarianceRandomization::BaseCranleyPatterson) {

@@ -1,6 +1,7 @@
 #include "spectra/profiles.h"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -27,7 +28,7 @@ struct Accumulator {
       s.variance = std::max(0.0, sumSquares / double(count) - s.mean * s.mean);
       s.anisotropyDb = (s.variance > 0 && s.mean > 0)
                            ? 10.0 * std::log10(s.variance / (s.mean * s.mean))
-                           : -300.0;
+                           : std::numeric_limits<double>::quiet_NaN();
     }
     return s;
   }
@@ -134,7 +135,9 @@ std::vector<uint8_t> toneMapSpectrum(const GrayImage& image, double pmax) {
 }
 
 namespace {
+// CSV number; NaN (an anisotropy of a shell without variation) as an empty field.
 std::string num(double v) {
+  if (std::isnan(v)) return "";
   std::ostringstream os;
   os.precision(10);
   os << v;

@@ -22,7 +22,9 @@ struct Shell {
   double radius = 0;      // centre radius i w
   std::size_t count = 0;  // frequencies in the shell
   double mean = 0, variance = 0;
-  double anisotropyDb = 0;  // 10 log10(variance / mean^2); -inf shown as -300 when variance = 0
+  // 10 log10(variance / mean^2); NaN where it is undefined (no variation, or zero mean): an empty
+  // field in CSV, null in JSON (a -300 dB sentinel would plot as data).
+  double anisotropyDb = 0;
 };
 
 std::vector<Shell> radialProfile(const DenseSpectrum& spec, double shellWidth = 1.0);
