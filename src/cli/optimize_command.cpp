@@ -38,8 +38,8 @@ struct Args {
   WriteOptions write;  // .h outputs: value type, namespace, array name
   ShardFlags shard;
   bool quiet = false, noReport = false;
-  // The report's battery: 100 trials keep the main job near two minutes on 2 cores (the battery
-  // costs ~0.4 s per trial at N = 49152); `evaluate` defaults to 400 for tighter intervals.
+  // The report's battery: 100 trials (~0.3 s each at N = 49152 on 2 cores); `evaluate`
+  // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
   bool keepStrata = false;
 };
@@ -230,6 +230,10 @@ void run(Args& a) {
     eo.quiet = a.quiet;
     eo.seed = a.seed;
     eo.batteryTrials = a.batteryTrials;
+    // The main job's report at half evaluate's defaults (8 realizations per baseline, 200
+    // trials), so that the whole job stays near two minutes on 2 cores.
+    eo.baselineSets = 8;
+    eo.trials = 200;
     eo.extraSpectra.push_back({"initial (" + settings.at("init").get<std::string>() + ")", initial});
     std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
               << writeEvaluationReport(state.points, eo) << "\n";

@@ -32,7 +32,6 @@ std::vector<Baseline> baselinesFor(int d) {
             {"sobol (owen)", "sobol", "randomize=owen"}};
   return {{"random", "random", ""},
           {"padded (mj pairs)", "padded", "pairs=mj"},
-          {"padded (cmj pairs)", "padded", "pairs=cmj"},
           {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"},
           {"padded (pmj02 pairs)", "padded", "pairs=pmj02", true},
           {"sobol (owen)", "sobol", "randomize=owen"}};
