@@ -41,17 +41,23 @@ double checkedCoordinate(double v, const ReadOptions& o, const std::string& wher
 
 void decodeCoordinates(const std::string& content, std::size_t offset, std::size_t width,
                        const ReadOptions& o, const std::string& path, std::vector<double>& out) {
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const std::size_t at = offset + i * width;
-    double v;
-    if (width == 8) {
-      std::memcpy(&v, content.data() + at, 8);
-    } else {
+  // One copy of the little-endian values, then one pass that checks them; the message naming
+  // the byte is built only for a coordinate that fails (building it for each of 4e6 values
+  // cost 0.2 s).
+  const std::size_t count = out.size();
+  if (width == 8) {
+    std::memcpy(out.data(), content.data() + offset, count * 8);
+  } else {
+    for (std::size_t i = 0; i < count; ++i) {
       float f;
-      std::memcpy(&f, content.data() + at, 4);
-      v = f;
+      std::memcpy(&f, content.data() + offset + i * 4, 4);
+      out[i] = f;
     }
-    out[i] = checkedCoordinate(v, o, path + ": byte " + std::to_string(at));
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const double v = out[i];
+    if (v >= 0.0 && v < 1.0) continue;  // NaN fails both comparisons
+    out[i] = checkedCoordinate(v, o, path + ": byte " + std::to_string(offset + i * width));
   }
 }
 
