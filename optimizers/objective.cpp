@@ -30,7 +30,16 @@ SpectralObjective::SpectralObjective(const Target& target, std::size_t n, const 
 
 SpectralObjective::~SpectralObjective() = default;
 
+void SpectralObjective::addPrefixTerm(const Target& target, std::size_t m, double weight) {
+  if (m < 1 || m >= n_) throw InputError("a prefix term needs 1 <= m < N (m = " + std::to_string(m) + ")");
+  if (!(weight > 0 && std::isfinite(weight))) throw InputError("a prefix term's weight must be positive");
+  PrefixTerm t{std::make_unique<SpectralObjective>(target, m, nufft_, method_), weight, {}};
+  t.gradient.resize(m * std::size_t(d_));
+  prefixes_.push_back(std::move(t));
+}
+
 void SpectralObjective::setTolerance(double eps) {
+  for (auto& t : prefixes_) t.objective->setTolerance(eps);
   nufft_.eps = eps;
   validateNufftOptions(nufft_);
   plans_.clear();
@@ -117,6 +126,14 @@ bool SpectralObjective::evaluate(const double* x, double* cost, double* gradient
   *cost = 0.0;
   if (gradient) std::fill(gradient, gradient + n_ * d_, 0.0);
   for (std::size_t p = 0; p < rendered_.projections.size(); ++p) evaluateProjection(p, x, cost, gradient);
+  for (auto& t : prefixes_) {
+    // The first m points are a table of their own (points are stored point-major).
+    double c = 0;
+    if (!t.objective->evaluate(x, &c, gradient ? t.gradient.data() : nullptr)) return false;
+    *cost += t.weight * c;
+    if (gradient)
+      for (std::size_t i = 0; i < t.gradient.size(); ++i) gradient[i] += t.weight * t.gradient[i];
+  }
   if (!std::isfinite(*cost)) return false;
   if (gradient)
     for (std::size_t i = 0; i < n_ * std::size_t(d_); ++i)

@@ -32,7 +32,12 @@ class SpectralObjective {
   int dims() const { return d_; }
   // L(x) and, if gradient is not null, dL/dx (n x d). Returns false if L is not finite.
   bool evaluate(const double* x, double* cost, double* gradient);
-  // Changes the NUFFT tolerance (new plans).
+  // Progressive (nested) tables: adds the loss of the first m points against the target rendered
+  // for m points (its own radii and zero regions), with weight `weight`, so that the table can be
+  // cut at m and still match. Its gradient touches the first m points only.
+  void addPrefixTerm(const Target& target, std::size_t m, double weight = 1.0);
+  std::size_t prefixTerms() const { return prefixes_.size(); }
+  // Changes the NUFFT tolerance (new plans), of the prefix terms too.
   void setTolerance(double eps);
   double tolerance() const { return nufft_.eps; }
   const RenderedTarget& rendered() const { return rendered_; }
@@ -50,6 +55,12 @@ class SpectralObjective {
   std::vector<std::vector<double>> power_;
   std::vector<std::vector<int>> activeModes_;  // per projection: grid indices with W > 0
   std::vector<std::vector<int>> activeNu_;     // their frequency vectors, k per mode, decoded once
+  struct PrefixTerm {
+    std::unique_ptr<SpectralObjective> objective;
+    double weight;
+    std::vector<double> gradient;
+  };
+  std::vector<PrefixTerm> prefixes_;
   // Work buffers reused by every evaluation (the hot path of an optimization).
   std::vector<double> coords_, residual_;
   std::vector<Complex> sums_, weighted_, atPoints_;

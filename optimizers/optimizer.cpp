@@ -151,6 +151,8 @@ void validateStrata(const PointSet& sets, int cells) {
 Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options)
     : options_(options), objective_(target, n, options.nufft, options.objective) {
   if (options_.iterations < 0) throw InputError("--iters must be >= 0");
+  if (options_.nestedLevels < 0 || options_.nestedLevels > 30) throw InputError("--nested must be in 0..30");
+  for (int j = 1; j <= options_.nestedLevels && (n >> j) >= 16; ++j) objective_.addPrefixTerm(target, n >> j);
   if (options_.roundIterations < 1) throw InputError("round iterations must be >= 1");
 }
 

@@ -54,6 +54,10 @@ struct OptimizeOptions {
   // stratification that gives 2D rates survives while the rest of the spectrum is shaped.
   // validateStrata() checks a start against it.
   int strataCells = 0;
+  // Progressive tables: with L > 0 the loss adds the prefixes of N/2, N/4, ..., N/2^L points
+  // (those of at least 16), each against the target rendered for its own size
+  // (SpectralObjective::addPrefixTerm), so that the table can be cut at each.
+  int nestedLevels = 0;
 };
 
 // Throws InputError unless every set has exactly one point per cell of the K x K grid in each

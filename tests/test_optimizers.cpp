@@ -204,6 +204,53 @@ TEST(Optimizer, KeptStrataStayOnePointPerCellWhileTheLossFalls) {
   EXPECT_FALSE(test::fileExists(dir + "/a.npy"));
 }
 
+// --nested: a progressive table's prefixes match the targets of their own sizes. The loss of
+// the first N/4 points against the N/4 target is what the nested run also minimizes; an
+// unnested run leaves that prefix a quarter of a blue-noise set, far from blue noise itself.
+TEST(Optimizer, NestedTablePrefixesMeetTheirOwnTargets) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  const std::size_t n = 1024;
+  auto optimizeWith = [&](int levels) {
+    OptimizeOptions o = options(100, 25);
+    o.nestedLevels = levels;
+    Optimizer opt(blue, n, o);
+    EXPECT_EQ(opt.objective().prefixTerms(), std::size_t(levels));
+    OptimizeState st;
+    st.points = start("random", n, 2, 4);
+    EXPECT_TRUE(opt.run(st, {}, {}, {}));
+    return st.points;
+  };
+  const PointSet flat = optimizeWith(0), nested = optimizeWith(2);
+  auto lossOf = [&](const PointSet& ps, std::size_t m) {
+    SpectralObjective f(blue, m, NufftOptions{}, ObjectiveMethod::Nufft);
+    double c = 0;
+    f.evaluate(ps.prefix(m).set(0), &c, nullptr);
+    return c;
+  };
+  constexpr double kPrefixGain = 0.5;  // the nested prefix at least halves the flat one's loss
+  for (std::size_t m : {n / 2, n / 4}) {
+    const double lf = lossOf(flat, m), ln = lossOf(nested, m);
+    EXPECT_LT(ln, kPrefixGain * lf) << "prefix of " << m << ": nested " << ln << ", flat " << lf;
+  }
+  // The price is paid at full size: the whole nested table is no longer at the flat optimum
+  // (which is near 0 here), but it stays far below its random start.
+  constexpr double kFullGain = 0.05;
+  const double startLoss = lossOf(start("random", n, 2, 4), n);
+  EXPECT_LT(lossOf(nested, n), kFullGain * startLoss) << "nested " << lossOf(nested, n) << ", start " << startLoss;
+  EXPECT_GT(lossOf(nested, n), lossOf(flat, n));
+  EXPECT_THROW(PointSet(1, 8, 2).prefix(9), InputError);
+  // The CLI: optimize --nested and convert --prefix.
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("optimize --target blue -d 2 -n 256 --nested 2 --iters 20 -q --no-report -o " + dir +
+                                "/t.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("convert " + dir + "/t.npy --prefix 64 -o " + dir + "/p.npy", &out)) << out;
+  const PointSet whole = readPointSet(dir + "/t.npy"), cut = readPointSet(dir + "/p.npy");
+  ASSERT_EQ(cut.points(), 64u);
+  for (std::size_t i = 0; i < 64 * 2; ++i) EXPECT_EQ(cut.data()[i], whole.data()[i]);
+  EXPECT_EQ(2, test::runAnisamp("optimize --target blue -d 2 -n 256 --nested -1 -q --no-report -o " + dir + "/x.npy", &out));
+}
+
 TEST(Optimizer, CheckpointAndResumeGiveBitIdenticalPoints) {
   Target t = loadTarget("dof-wedge");
   const std::size_t n = 128;

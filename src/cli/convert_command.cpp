@@ -1,5 +1,6 @@
-// anisamp convert IN... -o OUT [--wrap]: read point sets (all realizations of all inputs, which
-// must agree in N and d), check them, and write them in the format of OUT.
+// anisamp convert IN... -o OUT [--wrap] [--prefix M]: read point sets (all realizations of all
+// inputs, which must agree in N and d), check them, optionally keep the first M points of each
+// (a progressive table cut at M), and write them in the format of OUT.
 #include "cli/commands.h"
 
 namespace anisamp {
@@ -8,18 +9,22 @@ void addConvertCommand(CLI::App& app) {
   struct Args {
     std::vector<std::string> inputs;
     bool wrap = false;
+    std::size_t prefix = 0;
     PointOutputOptions out;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("convert", "convert and validate point-set files");
   cmd->add_option("inputs", a->inputs, "input files (.txt .bin .npy)")->required();
   cmd->add_flag("--wrap", a->wrap, "map coordinates outside [0,1) into it (mod 1)");
+  cmd->add_option("--prefix", a->prefix, "keep the first M points of every set (a progressive table cut at M)")
+      ->check(CLI::Range(std::size_t(1), std::size_t(1) << 31));
   addPointOutputOptions(*cmd, a->out);
   cmd->callback([a] {
     PointSet all;
     ReadOptions ro;
     ro.wrap = a->wrap;
     for (const auto& in : a->inputs) all.append(readPointSet(in, ro), in);
+    if (a->prefix) all = all.prefix(a->prefix);
     emitPoints(all, a->out, "points");
   });
 }

@@ -42,6 +42,7 @@ struct Args {
   // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
   bool keepStrata = false;
+  int nested = 0;
 };
 
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
@@ -86,6 +87,7 @@ void run(Args& a) {
       a.stopZeroMean = settings.at("stop_zero_mean");
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
+      a.nested = settings.value("nested", 0);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
     }
@@ -103,7 +105,7 @@ void run(Args& a) {
   // content, which merge compares.
   const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
                                       {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
-                                      {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata},
+                                      {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
                                       {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
@@ -166,6 +168,7 @@ void run(Args& a) {
   o.stopZeroMean = a.stopZeroMean;
   o.nufft.eps = a.eps;
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
+  o.nestedLevels = a.nested;
   if (a.keepStrata) {
     o.strataCells = int(std::lround(std::sqrt(double(n))));
     validateStrata(state.points, o.strataCells);
@@ -266,6 +269,10 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
   addBatteryTrialsOption(*cmd, a->batteryTrials);
+  cmd->add_option("--nested", a->nested,
+                  "progressive table: also match the prefixes of N/2, ..., N/2^L points to their own targets")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 30));
   cmd->add_flag("--keep-strata", a->keepStrata,
                 "keep every point in the K x K XY (and UV) cell it starts in, N = K^2 (start: dofnet or jitter)");
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");

@@ -22,6 +22,14 @@ std::size_t checkedCoordinates(std::size_t sets, std::size_t points, std::size_t
 PointSet::PointSet(std::size_t sets, std::size_t points, std::size_t dims)
     : sets_(sets), points_(points), dims_(dims), data_(checkedCoordinates(sets, points, dims), 0.0) {}
 
+PointSet PointSet::prefix(std::size_t m) const {
+  if (m < 1 || m > points_)
+    throw InputError("a prefix of " + std::to_string(m) + " points of sets of " + std::to_string(points_));
+  PointSet out(sets_, m, dims_);
+  for (std::size_t s = 0; s < sets_; ++s) std::copy(set(s), set(s) + m * dims_, out.set(s));
+  return out;
+}
+
 PointSet PointSet::realization(std::size_t s) const {
   PointSet one(1, points_, dims_);
   std::copy(set(s), set(s) + points_ * dims_, one.set(0));

@@ -37,6 +37,9 @@ class PointSet {
 
   // One realization as its own PointSet (copy).
   PointSet realization(std::size_t set) const;
+  // The first m points of every set (a progressive table cut at m); InputError unless
+  // 1 <= m <= points().
+  PointSet prefix(std::size_t m) const;
   // A PointSet with only the given axes, in that order (for projections).
   PointSet project(const std::vector<int>& axes) const;
   // Appends the realizations of `other`; throws InputError unless N and d agree.
