@@ -21,6 +21,8 @@ namespace {
 
 struct Baseline {
   std::string label, name, params;
+  uint64_t stream;     // its realizations' seed stream: fixed, so that adding or removing a
+                       // baseline leaves the others' realizations (and reports) as they were
   bool pmj02 = false;  // the PMJ02 tables, reused by the battery (they cost ~1 s per 2D set)
 };
 
@@ -28,13 +30,14 @@ std::vector<Baseline> baselinesFor(int d) {
   // What a renderer would pick instead belongs here: Owen-scrambled Sobol' (pbrt-v4, Mitsuba 3,
   // Cycles) and PMJ02 (RenderMan; pbrt-v4 pads it to 4D with independent pairs).
   if (d == 2)
-    return {{"random", "random", ""}, {"mj", "mj", ""}, {"cmj", "cmj", ""}, {"pmj02", "pmj02", "", true},
-            {"sobol (owen)", "sobol", "randomize=owen"}};
-  return {{"random", "random", ""},
-          {"padded (mj pairs)", "padded", "pairs=mj"},
-          {"xuyv (mj)", "xuyv", "xu=mj,yv=mj"},
-          {"padded (pmj02 pairs)", "padded", "pairs=pmj02", true},
-          {"sobol (owen)", "sobol", "randomize=owen"}};
+    return {{"random", "random", "", 0}, {"mj", "mj", "", 1}, {"cmj", "cmj", "", 2}, {"pmj02", "pmj02", "", 3, true},
+            {"sobol (owen)", "sobol", "randomize=owen", 4}};
+  // (Stream 2 was padded cmj pairs, dropped: mj pairs stand for it.)
+  return {{"random", "random", "", 0},
+          {"padded (mj pairs)", "padded", "pairs=mj", 1},
+          {"xuyv (mj)", "xuyv", "xu=mj,yv=mj", 3},
+          {"padded (pmj02 pairs)", "padded", "pairs=pmj02", 4, true},
+          {"sobol (owen)", "sobol", "randomize=owen", 5}};
 }
 
 // Wedge slopes of the target's XU projection, if any.
@@ -301,7 +304,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   PointSet pmj02Sets;  // kept for the battery's PMJ02 tables
   for (std::size_t b = 0; b < baselines.size(); ++b) {
     auto sampler = makeSampler(baselines[b].name, ParamSet::parse(baselines[b].params, baselines[b].name));
-    PointSet sets = generatePointSet(*sampler, points.points(), d, o.baselineSets, deriveSeed(o.seed, b));
+    PointSet sets = generatePointSet(*sampler, points.points(), d, o.baselineSets, deriveSeed(o.seed, baselines[b].stream));
     evaluateSets(baselines[b].label, sets);
     if (baselines[b].pmj02) pmj02Sets = std::move(sets);
     bar.update(0.3 + (o.batteryTrials ? 0.4 : 0.7) * double(b + 1) / double(baselines.size()));
