@@ -26,6 +26,14 @@ inline double medianSeconds(int repeats, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
+// The benchmarks' command line: -o FILE.md and --quick (other arguments are left to the caller).
+inline void parseCommonArgs(int argc, char** argv, std::string& out, bool& quick) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "-o" && i + 1 < argc) out = argv[++i];
+    else if (std::string(argv[i]) == "--quick") quick = true;
+  }
+}
+
 // "CPU model, N cores, date" for the tables.
 inline std::string machineLine() {
   std::string model = "unknown CPU";

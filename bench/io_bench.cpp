@@ -17,10 +17,7 @@ using namespace anisamp;
 int main(int argc, char** argv) {
   std::string out;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-  }
+  bench::parseCommonArgs(argc, argv, out, quick);
   const std::size_t n = quick ? 100000 : 1000000;
   const int d = 4;
   PointSet ps(1, n, d);

@@ -75,10 +75,7 @@ void exactAndPairsTable(const Case& c, std::size_t sets, std::ostringstream& md)
 int main(int argc, char** argv) {
   std::string out;
   bool quick = false;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-  }
+  bench::parseCommonArgs(argc, argv, out, quick);
   std::ostringstream md;
   md << "Machine: " << bench::machineLine() << ", " << omp_get_max_threads() << " threads\n\n";
   md << "#### Exact and pairs: accuracy against time\n\n";

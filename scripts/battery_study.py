@@ -133,14 +133,9 @@ def write_doc(args, ns, reports, elapsed):
         for g in groups:
             cells = []
             for n in ns:
-                cell = "-"
-                for j in reports[n]["judgements"]:
-                    if j["label"] == judged:
-                        for s in j["groups"]:
-                            if s["group"] == g:
-                                cell = "%d / %d / %d (%s)" % (s["wins"], s["ties"], s["losses"],
-                                                             fmt(s["geometric_mean_ratio"]))
-                cells.append(cell)
+                summaries = [j["groups"] for j in reports[n]["judgements"] if j["label"] == judged]
+                cells.append(rates.group_cell(summaries[0], g)
+                             if summaries and any(x["group"] == g for x in summaries[0]) else "-")
             w("| %s | %s |" % (g, " | ".join(cells)))
         w("")
     if len(ns) >= 3:

@@ -102,11 +102,7 @@ def main():
     w("| group | " + " | ".join(r[0] for r in results) + " |")
     w("|---|" + "---|" * len(results))
     for g in groups:
-        cells = []
-        for r in results:
-            j = r[4]["judgements"][0]
-            s = [x for x in j["groups"] if x["group"] == g][0]
-            cells.append("%d / %d / %d (%.3g)" % (s["wins"], s["ties"], s["losses"], s["geometric_mean_ratio"]))
+        cells = [rates.group_cell(r[4]["judgements"][0]["groups"], g) for r in results]
         w("| %s | %s |" % (g, " | ".join(cells)))
     w("")
     rates.write_generated_doc(args.o, out, "floor-study-notes.md")

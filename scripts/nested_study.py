@@ -72,11 +72,7 @@ def main():
     w(header)
     w("|---|" + "---|" * (len(CUTS) * len(TABLES)))
     for g in groups:
-        cells = []
-        for m in CUTS:
-            for label, _ in TABLES:
-                s = [x for x in results[label][m] if x["group"] == g][0]
-                cells.append("%d / %d / %d (%.3g)" % (s["wins"], s["ties"], s["losses"], s["geometric_mean_ratio"]))
+        cells = [rates.group_cell(results[label][m], g) for m in CUTS for label, _ in TABLES]
         w("| %s | %s |" % (g, " | ".join(cells)))
     w("")
     rates.write_generated_doc(args.o, out, "nested-study-notes.md")

@@ -54,6 +54,12 @@ def write_generated_doc(path, lines, notes_name=None):
     print("wrote " + path, file=sys.stderr)
 
 
+def group_cell(groups, name):
+    """A battery group summary (report.json's judgements[].groups) as 'wins / ties / losses (ratio)'."""
+    s = [x for x in groups if x["group"] == name][0]
+    return "%d / %d / %d (%.3g)" % (s["wins"], s["ties"], s["losses"], s["geometric_mean_ratio"])
+
+
 def cpu_model():
     """The CPU's model name, for the tables' machine line."""
     for line in open("/proc/cpuinfo"):
