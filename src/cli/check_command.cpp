@@ -41,6 +41,7 @@ int checkGolden(const PointSet& points, const Args& a) {
   std::vector<int> axes = a.proj.empty() ? std::vector<int>{0, 1} : parseProjection(a.proj, d);
   SpectrumOptions o;
   o.nufft.eps = a.eps;
+  o.nufft.planning = FftPlanning::Estimate;  // one transform per size: measuring costs more than it saves
   DenseSpectrum spec = computeDenseSpectrum(points, axes, R, o);
   GrayImage mine = spectrumImage(spec);
   const int shells = R;
@@ -82,6 +83,7 @@ int checkTarget(const PointSet& points, const Args& a) {
   if (a.tolL2 >= 0) tol.l2 = a.tolL2;
   SpectrumOptions o;
   o.nufft.eps = a.eps;
+  o.nufft.planning = FftPlanning::Estimate;  // one transform per size: measuring costs more than it saves
   MatchReport rep = matchPointSet(t, points, o);
   auto failures = checkAgainst(rep, tol);
   if (a.json) {
