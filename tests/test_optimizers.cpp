@@ -313,6 +313,18 @@ TEST(Optimizer, InterruptedCliRunLeavesAValidCheckpointAndNoOutput) {
   ASSERT_EQ(0, test::runAnisamp(common + "-o " + dir + "/straight.npy", &log)) << log;
   PointSet a = readPointSet(out), b = readPointSet(dir + "/straight.npy");
   EXPECT_EQ(0, std::memcmp(a.data().data(), b.data().data(), a.data().size() * 8));
+  // --resume alone continues exactly the interrupted run: it writes the run's -o (not the
+  // default), keeps checkpointing to the run's checkpoint, and ends with the same points.
+  const std::string out2 = dir + "/opt2.npy", ck2 = dir + "/opt2.ckpt";
+  std::remove(out2.c_str());
+  std::remove(ck2.c_str());
+  EXPECT_EQ(130, test::runAnisamp(common + "-o " + out2 + " --checkpoint " + ck2 + " --interrupt-after-iters 25", &log));
+  ASSERT_EQ(0, test::runAnisamp("optimize --resume " + ck2 + " -q", &log)) << log;
+  ASSERT_TRUE(test::fileExists(out2)) << log;
+  PointSet c = readPointSet(out2);
+  EXPECT_EQ(0, std::memcmp(c.data().data(), b.data().data(), c.data().size() * 8));
+  EXPECT_EQ(loadCheckpoint(ck2, &settings).iterationsDone[0], 60) << "the resumed run stopped checkpointing";
+  EXPECT_NE(settings.find("\"outputs\""), std::string::npos) << settings;
   // A corrupted checkpoint is an error naming the file, not a crash.
   test::writeRaw(dir + "/bad.ckpt", "anisamp-checkpoint 1\n{\"sets\": 1}\n");
   EXPECT_EQ(2, test::runAnisamp(common + "--resume " + dir + "/bad.ckpt", &log));

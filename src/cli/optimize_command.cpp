@@ -43,6 +43,8 @@ struct Args {
   std::size_t batteryTrials = 100;
   bool keepStrata = false;
   int nested = 0;
+  // Which outputs the command line names (the others come from a resumed checkpoint).
+  bool outputGiven = false, reportGiven = false, checkpointGiven = false;
 };
 
 // The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
@@ -88,6 +90,12 @@ void run(Args& a) {
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
       a.nested = settings.value("nested", 0);
+      // The interrupted run's outputs: a resumed run writes where it would have and keeps
+      // checkpointing (to its checkpoint, or the file resumed from), unless told otherwise.
+      const nlohmann::json outputs = settings.value("outputs", nlohmann::json::object());
+      if (!a.outputGiven && outputs.contains("points")) a.output = outputs.at("points").get<std::string>();
+      if (!a.reportGiven && outputs.contains("report")) a.report = outputs.at("report").get<std::string>();
+      if (!a.checkpointGiven) a.checkpoint = outputs.value("checkpoint", a.resume);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
     }
@@ -156,6 +164,9 @@ void run(Args& a) {
   PointSet initial = state.points;
   settings = runSettings;
   if (a.shard.active()) settings["shard"] = shardSettings;
+  // Not part of runSettings (shards of one farm differ in them, and merge compares settings).
+  settings["outputs"] = {{"points", a.output}, {"report", a.noReport ? std::string() : a.report},
+                         {"checkpoint", a.checkpoint.empty() ? checkpointPath : a.checkpoint}};
   RenderedTarget rendered = renderTarget(target, n, 0);
   for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
   OptimizeOptions o;
@@ -286,6 +297,9 @@ void addOptimizeCommand(CLI::App& app) {
       if (!a->resume.empty()) throw InputError("--resume: a shard resumes from its own checkpoint (-o FILE.ckpt) by itself");
       checkShardOutput(a->shard, a->output);
     }
+    a->outputGiven = cmd->count("-o") > 0;
+    a->reportGiven = cmd->count("--report") > 0 || a->noReport;
+    a->checkpointGiven = cmd->count("--checkpoint") > 0;
     run(*a);
   });
 }
