@@ -98,7 +98,8 @@ TEST(Hardening, OutputsReplaceSymlinksInsteadOfWritingThroughThem) {
 
 // Multi-file outputs are staged: an error before commit() leaves the directory as it was (absent,
 // or with its old files) and no temporary behind; commit() makes a new directory in one rename,
-// or moves each file into an existing one, replacing same-named files and keeping the others.
+// or moves each file into an existing one, replacing same-named files, removing the last
+// commit's files it does not write again, and keeping the files it never wrote.
 TEST(Hardening, MultiFileOutputsAppearTogetherOrNotAtAll) {
   const std::string dir = test::freshTempDir();
   auto entries = [&](const std::string& d) {
@@ -122,7 +123,7 @@ TEST(Hardening, MultiFileOutputsAppearTogetherOrNotAtAll) {
     EXPECT_FALSE(test::fileExists(dir + "/report/a.txt"));  // nothing visible before commit
     out.commit();
   }
-  EXPECT_EQ(entries(dir + "/report"), (std::vector<std::string>{"a.txt", "b.txt"}));
+  EXPECT_EQ(entries(dir + "/report"), (std::vector<std::string>{kOutputListName, "a.txt", "b.txt"}));
   test::writeRaw(dir + "/report/keep.txt", "old");
   {
     StagedDirectory out(dir + "/report");
@@ -130,12 +131,26 @@ TEST(Hardening, MultiFileOutputsAppearTogetherOrNotAtAll) {
     out.commit();
   }
   EXPECT_EQ(test::readFile(dir + "/report/a.txt"), "new");
-  EXPECT_EQ(test::readFile(dir + "/report/keep.txt"), "old");
+  EXPECT_EQ(test::readFile(dir + "/report/keep.txt"), "old");  // not ours: kept
+  // b.txt was the last run's and this run did not write it: removed, so that two runs never mix.
+  EXPECT_FALSE(test::fileExists(dir + "/report/b.txt"));
+  EXPECT_EQ(test::readFile(dir + "/report/" + kOutputListName), "a.txt\n");
   EXPECT_EQ(entries(dir), std::vector<std::string>{"report"});
   // The CLI's multi-file writers use it: a target's images land together.
   std::string out;
   ASSERT_EQ(0, test::runAnisamp("target blue -n 256 -o " + dir + "/t", &out)) << out;
-  EXPECT_EQ(entries(dir + "/t").size(), 4u) << out;
+  EXPECT_EQ(entries(dir + "/t").size(), 5u) << out;  // T and W as EXR and PNG, and the list
+  // Two reports into one directory never mix: a 2D report after a 4D one leaves no XU image.
+  ASSERT_EQ(0, test::runAnisamp("sample sobol --randomize owen -n 64 -d 4 -o " + dir + "/p4.npy", &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("sample sobol --randomize owen -n 64 -d 2 -o " + dir + "/p2.npy", &out)) << out;
+  const std::string ev = " --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev";
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/p4.npy" + ev, &out)) << out;
+  ASSERT_TRUE(test::fileExists(dir + "/ev/spectrum-xu.png"));
+  test::writeRaw(dir + "/ev/notes.txt", "mine");
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/p2.npy" + ev, &out)) << out;
+  EXPECT_FALSE(test::fileExists(dir + "/ev/spectrum-xu.png")) << "a stale file of the 4D report stayed";
+  EXPECT_TRUE(test::fileExists(dir + "/ev/spectrum-xy.png"));
+  EXPECT_EQ(test::readFile(dir + "/ev/notes.txt"), "mine");
 }
 
 // Numeric options that were silently accepted.

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <cstdlib>
@@ -83,6 +84,13 @@ StagedDirectory::~StagedDirectory() {
 
 void StagedDirectory::commit() {
   std::error_code ec;
+  // The list of what this commit writes, staged with the files.
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(staging_)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (const auto& n : names) list += n + "\n";
+  writeFileAtomically(staging_ + "/" + kOutputListName, list);
   if (!std::filesystem::exists(dir_, ec)) {
     if (std::rename(staging_.c_str(), dir_.c_str()) == 0) {
       committed_ = true;
@@ -90,6 +98,14 @@ void StagedDirectory::commit() {
     }
   }
   ensureDirectory(dir_);
+  // The previous commit's files that this one does not write again: removed, so that the
+  // directory never mixes two runs (only names from the list, never the user's files).
+  std::ifstream previous(dir_ + "/" + kOutputListName);
+  std::string old;
+  while (std::getline(previous, old))
+    if (!old.empty() && old.find('/') == std::string::npos && old != ".." && old != "." &&
+        !std::binary_search(names.begin(), names.end(), old))
+      std::filesystem::remove(dir_ + "/" + old, ec);
   for (const auto& entry : std::filesystem::directory_iterator(staging_)) {
     const std::string target = dir_ + "/" + entry.path().filename().string();
     if (std::rename(entry.path().c_str(), target.c_str()) != 0)

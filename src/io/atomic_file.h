@@ -37,6 +37,12 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 // commit() only, so an error part-way leaves `dir` as it was. When `dir` does not exist yet, the
 // temporary directory is renamed to it in one step; otherwise each file is renamed into it (each
 // file atomically). Without commit() the destructor removes the temporary directory.
+// Two runs never mix: `dir` holds a list of the files the last commit wrote (kOutputListName),
+// and a commit removes the files of that list that it does not write again (a 2D report after a
+// 4D one leaves no stale XU image behind). Files the list does not name (the user's, or the
+// points beside a report) are never touched.
+constexpr const char* kOutputListName = ".anisamp-outputs";
+
 class StagedDirectory {
  public:
   explicit StagedDirectory(const std::string& dir);
