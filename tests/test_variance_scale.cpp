@@ -305,7 +305,7 @@ TEST(ExactVariance, BoundCoversAStratifiedSetBeyondACoefficientTable) {
   PointSet ps = generatePointSet(*s, 49152, 4, 2, 5);  // the main job's N
   // The evaluation report's occluder (a disk card at slope 1 over a step at 0.25).
   auto f = makeIntegrand("occluder:d=4,s1=1,s2=0.25,mask=disk,mask.r=0.25,bg=step,bg.c=0.45");
-  // The evaluation report's frequency set (evaluate_report.cpp): no slabs, every component, one
+  // The evaluation report's frequency set (src/evaluation/report.cpp): no slabs, every component, one
   // set for all its integrands, so a closed-form lightfield takes the set past the table.
   auto lightfield = makeIntegrand("lightfield:d=4,tex=disk,tex.r=0.3,s=0.625");
   SpectralVarianceOptions o = defaults();
