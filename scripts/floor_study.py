@@ -7,7 +7,9 @@ N = 16384 with tables optimized toward dof-wedge (200 L-BFGS iterations):
   with its XY and UV terms weighted 4x and their lowest modes boosted (W times 1 + (8/|nu|)^2, as
   the XU/YV terms are) at 1e-5;
 - keeping the start's strata: from dofnet (one point per cell of the 128 x 128 XY and UV grids),
-  free and with --keep-strata (every point stays in its XY and UV cell).
+  free and with --keep-strata (every point stays in its XY and UV cell);
+- a per-depth-band table (slopes [0.55, 0.7]), judged by the battery on its own band (the
+  battery's wedge slopes follow the target), as a renderer picking a table per pixel would use it.
 Each: `anisamp check`'s zero-region means per projection and the battery's group verdicts
 (`anisamp evaluate`, 200 trials).
 
@@ -34,6 +36,24 @@ def boosted_target(path):
         json.dump(t, f, indent=1)
 
 
+def band_target(path):
+    """dof-wedge narrowed to the depth band s in [0.55, 0.7] with its XYUV plane radius raised to
+    1.0 N^(1/4) (scripts/band_targets.py: 42-53 % below rotated Owen-Sobol' in its band at N = 4096; 1.4 does not finish at 16384): one of a few tables a renderer would pick per
+    pixel by the depth oracle."""
+    with open(os.path.join(ROOT, "targets", "presets", "dof-wedge.json")) as f:
+        t = json.load(f)
+    t["name"] = "dof-band-0.55-0.7"
+    for p in t["projections"]:
+        shape = p["shape"]
+        for s in (shape["shapes"] if shape["type"] == "union" else [shape]):
+            if s["type"] in ("wedge", "sheared_planes"):
+                s["smin"], s["smax"] = 0.55, 0.7
+            if s["type"] == "sheared_planes":
+                s["rho"] = 1.0
+    with open(path, "w") as f:
+        json.dump(t, f, indent=1)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=16384)
@@ -45,10 +65,13 @@ def main():
     os.makedirs(args.out_dir, exist_ok=True)
     target_file = os.path.join(args.out_dir, "dof-wedge-xyuv-floors.json")
     boosted_target(target_file)
+    band_file = os.path.join(args.out_dir, "dof-band-0.55-0.7.json")
+    band_target(band_file)
     variants = [("preset, eps 1e-3", "dof-wedge", "1e-3", []), ("preset, eps 1e-5", "dof-wedge", "1e-5", []),
                 ("XY, UV weighted 4x + boost, eps 1e-5", target_file, "1e-5", []),
                 ("from dofnet, free", "dof-wedge", "1e-3", ["--init", "dofnet"]),
-                ("from dofnet, --keep-strata", "dof-wedge", "1e-3", ["--init", "dofnet", "--keep-strata"])]
+                ("from dofnet, --keep-strata", "dof-wedge", "1e-3", ["--init", "dofnet", "--keep-strata"]),
+                ("depth band s in [0.55, 0.7], judged on its band", band_file, "1e-3", [])]
     start = time.time()
     total_seconds = 0.0  # optimize + evaluate of every variant, as recorded when computed
     results = []
@@ -69,7 +92,8 @@ def main():
         ev_timing = ev + ".seconds"
         if not (args.reuse and os.path.exists(os.path.join(ev, "report.json")) and os.path.exists(ev_timing)):
             t0 = time.time()
-            subprocess.run([EXE, "evaluate", table, "--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8",
+            # Judged against its own target: the battery's wedge slopes are then the target's.
+            subprocess.run([EXE, "evaluate", table, "--target", target, "--trials", "20", "--baseline-sets", "8",
                             "--battery-trials", str(args.trials), "-q", "-o", ev], check=True, capture_output=True)
             with open(ev_timing, "w") as f:
                 f.write("%.1f\n" % (time.time() - t0))
