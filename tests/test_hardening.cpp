@@ -219,7 +219,15 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
       "evaluate " + p + " --trials VAL --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
       "evaluate " + p + " --trials 10 --battery-trials 4 --baseline-sets VAL -q -o " + dir + "/ev",
       "evaluate --sampler random -d 2 -n VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
-      "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials VAL -q -o " + dir + "/o.npy --report " + dir + "/rep"};
+      "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials VAL -q -o " + dir + "/o.npy --report " + dir + "/rep",
+      "optimize --target blue -d 2 -n 64 --iters 2 --nested VAL -q --no-report" + o,
+      "optimize --target blue -d 2 -n 64 --iters 2 --checkpoint-every VAL -q --no-report" + o,
+      "variance " + p + " --integrand gauss --kmax-axis VAL", "variance " + p + " --integrand gauss --kmax-plane VAL",
+      "variance " + p + " --integrand gauss --kmax-rest VAL",
+      "spectrum " + p + " --slice 1,1 --slice-len VAL -o " + dir + "/sl.csv",
+      "sample random -n 16 -m 8 --shard VAL/4 -o " + dir + "/sh.npy", "sample random -n 16 -m 8 --set-range 0:VAL -o " + dir + "/sh.npy",
+      "farm init " + dir + "/farm --shards VAL -- sample random -n 16 -m 8",
+      "convert " + p + " --prefix VAL -o " + dir + "/pp.npy", "scene " + scene + " oracle --at VAL,3"};
   for (const std::string& c : commands)
     for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
       std::string cmd = c;
