@@ -20,17 +20,6 @@ CUTS = [1024, 4096, 16384]
 TABLES = [("flat", []), ("nested (--nested 4)", ["--nested", "4"])]
 
 
-def timed(cmd, sidecar, reuse, product):
-    """Runs cmd unless reusing `product`; returns the seconds it took (kept in `sidecar`)."""
-    if not (reuse and os.path.exists(product) and os.path.exists(sidecar)):
-        t0 = time.time()
-        subprocess.run(cmd, check=True, capture_output=True)
-        with open(sidecar, "w") as f:
-            f.write("%.1f\n" % (time.time() - t0))
-    with open(sidecar) as f:
-        return float(f.read())
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--trials", type=int, default=200)
@@ -43,7 +32,7 @@ def main():
     results = {}
     for k, (label, extra) in enumerate(TABLES):
         table = os.path.join(args.out_dir, "table-%d.npy" % k)
-        seconds = timed([EXE, "optimize", "-n", str(N), "-o", table, "--no-report", "-q"] + extra,
+        seconds = rates.timed_run([EXE, "optimize", "-n", str(N), "-o", table, "--no-report", "-q"] + extra,
                         table + ".seconds", args.reuse, table)
         total += seconds
         results[label] = {"seconds": seconds}
@@ -51,7 +40,7 @@ def main():
             cut = os.path.join(args.out_dir, "table-%d-%d.npy" % (k, m))
             subprocess.run([EXE, "convert", table, "--prefix", str(m), "-o", cut], check=True, capture_output=True)
             ev = os.path.join(args.out_dir, "evaluation-%d-%d" % (k, m))
-            total += timed([EXE, "evaluate", cut, "--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8",
+            total += rates.timed_run([EXE, "evaluate", cut, "--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8",
                             "--battery-trials", str(args.trials), "-q", "-o", ev], ev + ".seconds", args.reuse,
                            os.path.join(ev, "report.json"))
             with open(os.path.join(ev, "report.json")) as f:

@@ -6,7 +6,7 @@ the table with the machine and date, plus one log-log plot per group under docs/
 
 Usage: scripts/rates.py [--trials T] [--quick]   (from the repository root, after a build)
 """
-import argparse, datetime, json, os, platform, subprocess, sys
+import argparse, datetime, json, os, platform, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "anisamp")
@@ -52,6 +52,19 @@ def write_generated_doc(path, lines, notes_name=None):
         f.write(text)
     os.replace(tmp, path)
     print("wrote " + path, file=sys.stderr)
+
+
+def timed_run(cmd, sidecar, reuse, product):
+    """Runs cmd (checked, output captured) unless `reuse` and both `product` and `sidecar` exist;
+    returns the seconds it took, kept in the sidecar file so that a --reuse run reports the time
+    of the run that computed `product`."""
+    if not (reuse and os.path.exists(product) and os.path.exists(sidecar)):
+        t0 = time.time()
+        subprocess.run(cmd, check=True, capture_output=True)
+        with open(sidecar, "w") as f:
+            f.write("%.1f\n" % (time.time() - t0))
+    with open(sidecar) as f:
+        return float(f.read())
 
 
 def group_cell(groups, name):

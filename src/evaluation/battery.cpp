@@ -1,5 +1,6 @@
 #include "evaluation/battery.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -132,8 +133,10 @@ std::vector<BatteryEntrant> rendererBaselines(std::size_t n, int d, const PointS
   BatteryEntrant p;
   p.label = d == 2 ? "pmj02 (tables)" : "padded (pmj02 tables)";
   p.sets = &pmj02;
+  p.shipped = true;
   out.push_back(p);
   fresh("sobol (owen)", "sobol:randomize=owen");
+  out.back().shipped = true;
   return out;
 }
 
@@ -158,6 +161,16 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
                        std::to_string(e.sets->dims()) + "D, the battery runs " + std::to_string(n) + " in " +
                        std::to_string(d) + "D");
   const std::size_t F = fs.size(), T = o.trials;
+  // The distinct warp slopes, and each integrand's index among them (-1: no warp).
+  std::vector<double> slopes;
+  std::vector<int> slopeIndex(F, -1);
+  for (std::size_t i = 0; i < F; ++i) {
+    const double w = integrands[i].warpSlope;
+    if (std::isnan(w)) continue;
+    auto it = std::find(slopes.begin(), slopes.end(), w);
+    slopeIndex[i] = int(it - slopes.begin());
+    if (it == slopes.end()) slopes.push_back(w);
+  }
   for (std::size_t ei = 0; ei < entrants.size(); ++ei) {
     const BatteryEntrant& e = entrants[ei];
     const uint64_t seed = deriveSeed(o.seed, labelStream(e.stream.empty() ? e.label : e.stream));
@@ -165,7 +178,9 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
     std::exception_ptr failure;
 #pragma omp parallel
     {
-      std::vector<double> pts(n * d), warped(e.footprintWarp ? n * d : 0);
+      std::vector<double> pts(n * d);
+      // One warped copy per distinct slope, made once per trial (several integrands share a slope).
+      std::vector<std::vector<double>> warped(e.footprintWarp ? slopes.size() : 0, std::vector<double>(n * d));
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t t = 0; t < T; ++t) {
         try {
@@ -178,14 +193,15 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
             e.sampler->generate(n, d, s, pts.data());
             if (e.rotate) cranleyPattersonShift(pts.data(), n, d, deriveSeed(s, 0x5eed));
           }
+          for (std::size_t k = 0; k < warped.size(); ++k) {
+            std::copy(pts.begin(), pts.end(), warped[k].begin());
+            applyFootprintWarp(warped[k].data(), n, d, slopes[k], slopes[k]);
+          }
           for (std::size_t i = 0; i < F; ++i) {
-            if (!e.footprintWarp) {
+            if (!e.footprintWarp)
               estimates[i * T + t] = monteCarloEstimate(*fs[i], pts.data(), n, d);
-            } else if (!std::isnan(integrands[i].warpSlope)) {
-              std::copy(pts.begin(), pts.end(), warped.begin());
-              applyFootprintWarp(warped.data(), n, d, integrands[i].warpSlope, integrands[i].warpSlope);
-              estimates[i * T + t] = monteCarloEstimate(*fs[i], warped.data(), n, d);
-            }
+            else if (slopeIndex[i] >= 0)
+              estimates[i * T + t] = monteCarloEstimate(*fs[i], warped[slopeIndex[i]].data(), n, d);
           }
         } catch (...) {
 #pragma omp critical

@@ -67,6 +67,7 @@ struct BatteryEntrant {
                                          // digitally randomized: Sampler::randomizedDigitally())
   bool footprintWarp = false;            // warp onto the pixel footprint at the integrand's slope
   bool baseline = true;                  // false: the pattern being judged (not a competitor)
+  bool shipped = false;                  // what production renderers ship (PMJ02, Owen-Sobol')
 };
 
 // What renderers ship and what this project builds from the classics, at N (d = 2 or 4):

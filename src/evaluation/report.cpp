@@ -97,7 +97,7 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
     // What a renderer with a per-pixel depth oracle does (scenes/oracle.h): warp onto the
     // pixel's footprint. The pattern warped, against the two shipped samplers warped.
     for (const auto& e : std::vector<BatteryEntrant>(entrants)) {
-      if (e.baseline && e.label != "sobol (owen)" && e.sets == nullptr) continue;  // warp the shipped ones
+      if (e.baseline && !e.shipped) continue;
       BatteryEntrant w = e;
       w.label = e.label + " + warp";
       w.stream = (e.stream.empty() ? e.label : e.stream) + " + warp";
@@ -120,7 +120,7 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
      << "realizations, rotated; Owen-scrambled Sobol' is a fresh scramble per trial, not rotated"
      << (o.patternSampler.empty() ? std::string()
                                   : "; " + o.label + " is a fresh realization per trial" +
-                                        (makeSamplerFromSpec(o.patternSampler)->randomizedDigitally() ? ", not rotated" : ", rotated"))
+                                        (pattern.rotate ? ", rotated" : ", not rotated"))
      << ". "
      << (d == 4 ? "Rows marked + warp map each trial onto the pixel's sheared footprint at the integrand's depth "
                   "(what a renderer with a depth oracle does; pixel integrands only) and are judged against the "

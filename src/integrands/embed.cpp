@@ -106,6 +106,8 @@ std::unique_ptr<Integrand> createEmbed(const ParamSet& p) {
   ParamSet gParams = p.extractPrefixed("g", "embedded integrand");
   if (gParams.has("d")) throw InputError(p.context() + ": the embedded integrand's dimension follows from 'axes'");
   const std::string gName = p.getString("g", "disk");
+  // The embedded integrand's dimension is the number of axes: given as its 'd' key, except to
+  // cosine, whose dimension is the length of its frequency k (checked below for every kind).
   if (gName != "cosine") gParams.set("d", std::to_string(axes.size()));
   auto g = makeIntegrand(gName, gParams);
   if (g->dims() != int(axes.size()))
