@@ -51,8 +51,19 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 checksums of farm 
 function(anisamp_layer name dir)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(anisamp_${name} STATIC ${sources})
-  target_include_directories(anisamp_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  anisamp_public_layer(${name})
   target_link_libraries(anisamp_${name} PUBLIC ${ARGN})
+endfunction()
+# What makes a layer part of the installed package (cmake/install.cmake): its exported name
+# (anisamp::${name}) and its include paths, the source tree when building and
+# include/anisamp when installed (headers include each other as "layer/header.h", so that
+# directory is on the path; consumers write <anisamp/layer/header.h> through include/).
+function(anisamp_public_layer name)
+  set_target_properties(anisamp_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(anisamp_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include/anisamp> $<INSTALL_INTERFACE:include>)
+  set_property(GLOBAL APPEND PROPERTY ANISAMP_LAYERS anisamp_${name})
 endfunction()
 
 anisamp_layer(core src/core
@@ -69,14 +80,18 @@ add_subdirectory(targets)     # anisamp_targets, on anisamp_variance
 add_subdirectory(optimizers)  # anisamp_optimizers, on anisamp_targets
 anisamp_layer(scenes src/scenes anisamp_optimizers)
 anisamp_layer(evaluation src/evaluation anisamp_scenes)
-# Everything below the CLI, for the tests, benchmarks and fuzz harnesses.
+# Everything below the CLI, for the tests, benchmarks and fuzz harnesses, and for users as
+# anisamp::anisamp.
 add_library(anisamp_library INTERFACE)
 target_link_libraries(anisamp_library INTERFACE anisamp_evaluation)
+set_target_properties(anisamp_library PROPERTIES EXPORT_NAME anisamp)
 
 file(GLOB ANISAMP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(anisamp ${ANISAMP_CLI_SOURCES})
 target_link_libraries(anisamp PRIVATE anisamp_library CLI11::CLI11)
-set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} EXPORT_NAME cli)
+
+include(cmake/install.cmake)  # `cmake --install`: libraries, headers, anisamp, package files
 
 option(ANISAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ANISAMP_BUILD_BENCH "Build the benchmarks under bench/" ON)

@@ -2,5 +2,5 @@
 # layer above targets.
 file(GLOB OPTIMIZER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(anisamp_optimizers STATIC ${OPTIMIZER_SOURCES})
-target_include_directories(anisamp_optimizers PUBLIC ${PROJECT_SOURCE_DIR})
+anisamp_public_layer(optimizers)
 target_link_libraries(anisamp_optimizers PUBLIC anisamp_targets Ceres::ceres)

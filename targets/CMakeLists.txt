@@ -11,5 +11,5 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PRESET_FILES})
 
 file(GLOB TARGET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(anisamp_targets STATIC ${TARGET_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/presets.cpp)
-target_include_directories(anisamp_targets PUBLIC ${PROJECT_SOURCE_DIR})
+anisamp_public_layer(targets)
 target_link_libraries(anisamp_targets PUBLIC anisamp_variance)

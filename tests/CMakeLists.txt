@@ -77,12 +77,27 @@ add_test(NAME Npy.ReadableByNumpy
           -DPYTHON=${DEBIAN_PYTHON3}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/npy_numpy_check.cmake)
 
-# The user-project example of `anisamp check` in CTest (tests/check_example), built and run as a
-# project of its own, exactly as a user would.
+# The installed package (cmake/install.cmake), as a user gets it: the build installed into a
+# scratch prefix, then two projects of their own built and tested against it, exactly as a user
+# would: tests/consumer_example (the library by find_package and by pkg-config, generating a
+# table, computing its spectrum, checking it) and tests/check_example (`anisamp check` in CTest
+# through the package's anisamp_add_spectrum_test).
+set(ANISAMP_TEST_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/installed)
+add_test(NAME Package.InstallsIntoAPrefix
+  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${ANISAMP_TEST_PREFIX})
+set_tests_properties(Package.InstallsIntoAPrefix PROPERTIES FIXTURES_SETUP installed_package)
+add_test(NAME Package.ConsumerBuildsAgainstTheInstalledLibrary
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumer_example
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer_example --build-generator ${CMAKE_GENERATOR}
+          --build-options -DCMAKE_PREFIX_PATH=${ANISAMP_TEST_PREFIX} -DCMAKE_BUILD_TYPE=Release
+          --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
 add_test(NAME CheckExample.UserProjectRunsAnisampCheckInCTest
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/check_example
           ${CMAKE_CURRENT_BINARY_DIR}/check_example --build-generator ${CMAKE_GENERATOR}
-          --build-options -DANISAMP=$<TARGET_FILE:anisamp> --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+          --build-options -DCMAKE_PREFIX_PATH=${ANISAMP_TEST_PREFIX}
+          --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+set_tests_properties(Package.ConsumerBuildsAgainstTheInstalledLibrary CheckExample.UserProjectRunsAnisampCheckInCTest
+                     PROPERTIES FIXTURES_REQUIRED installed_package)
 
 # Fuzzing harnesses (tests/fuzz): every build replays each over its committed corpus (seeds and
 # every input that ever failed) as a normal test; scripts/fuzz.sh fuzzes them with clang's
