@@ -163,8 +163,9 @@ TEST(Hardening, NumericOptionsOutOfRangeAreRefused) {
   const std::string dir = test::tempDir();
   ASSERT_EQ(0, test::runAnisamp("sample jitter -n 64 -o " + dir + "/p.npy", &out)) << out;
   ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 8 -o " + dir + "/g.exr", &out)) << out;
-  for (const char* z : {"nan", "inf", "-1", "0"})
-    EXPECT_EQ(2, test::runAnisamp("check " + dir + "/p.npy --golden " + dir + "/g.exr --z " + z, &out)) << z << ": " << out;
+  for (const char* alpha : {"nan", "inf", "-1", "0", "1"})
+    EXPECT_EQ(2, test::runAnisamp("check " + dir + "/p.npy --golden " + dir + "/g.exr --alpha " + alpha, &out))
+        << alpha << ": " << out;
 }
 
 // Sizes that cannot fit are refused before allocating, naming the need and the limit (once
@@ -209,7 +210,7 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
       "variance " + p + " --integrand gauss --kmax VAL --method exact", "variance " + p + " --integrand gauss --pairs-grid VAL --method pairs",
       "variance " + p + " --integrand disk:r=VAL", "converge --sampler random --integrand gauss -n 16,VAL --trials 10",
       "target blue --res 8 -n VAL -o " + dir + "/t", "target blue --res VAL -o " + dir + "/t", "check " + p + " --target blue --tol VAL",
-      "check " + p + " --target blue --eps VAL", "check " + p + " --golden " + dir + "/g.exr --z VAL",
+      "check " + p + " --target blue --eps VAL", "check " + p + " --golden " + dir + "/g.exr --alpha VAL",
       "optimize --target blue -d 2 -n 64 --iters VAL -q --no-report" + o, "optimize --target blue -d 2 -n 64 --iters 2 --eps VAL -q --no-report" + o,
       "optimize --target blue -d 2 -n 64 --iters 2 --round VAL -q --no-report" + o,
       "optimize --target blue -d 2 -n 64 --iters 2 --time-limit VAL -q --no-report" + o,

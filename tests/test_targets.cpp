@@ -350,7 +350,8 @@ TEST(CheckCommand, PassesWhatMatchesAndFailsWhiteNoiseWithTheExpectedMessage) {
   EXPECT_NE(out.find("4D"), std::string::npos) << out;
 }
 
-TEST(CheckCommand, GoldenComparesRingsStatistically) {
+// A spectrum image (`anisamp spectrum -o X.exr`) still serves as a one-projection golden.
+TEST(CheckCommand, SpectrumImageServesAsAGolden) {
   const std::string dir = test::tempDir();
   ASSERT_EQ(0, test::runAnisamp("spectrum --sampler nrooks -n 256 -m 64 -s 1 --res 24 -o " + dir + "/golden.exr -q"));
   ASSERT_EQ(0, test::runAnisamp("sample nrooks -n 256 -m 64 -s 2 -o " + dir + "/other.npy"));
@@ -358,7 +359,7 @@ TEST(CheckCommand, GoldenComparesRingsStatistically) {
   std::string out;
   EXPECT_EQ(0, test::runAnisamp("check " + dir + "/other.npy --golden " + dir + "/golden.exr", &out)) << out;
   EXPECT_EQ(1, test::runAnisamp("check " + dir + "/jitter.npy --golden " + dir + "/golden.exr", &out)) << out;
-  EXPECT_NE(out.find("standard errors"), std::string::npos) << out;
+  EXPECT_NE(out.find("FAIL golden"), std::string::npos) << out;
   EXPECT_EQ(sizeof(float), 4u);
   GrayImage g = readExr(dir + "/golden.exr");
   EXPECT_EQ(g.sets, 64);

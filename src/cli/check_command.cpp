@@ -1,13 +1,11 @@
 // anisamp check FILE... --target PRESET|FILE [--tol X] [--tol-l2 Y] [--json]
-// anisamp check FILE... --golden SPEC.exr [--proj P] [--z Z]
-// The spectrum-matching regression test: exit 0 when every metric is within tolerance, 1 when
-// not (naming the projection, the metric and by how much), 2 on bad input.
-//
-// Golden comparison: a periodogram fluctuates per frequency like an exponential variable, so
-// single pixels are never compared. Both spectra are averaged over radial shells of width 1;
-// the mean of c frequencies over M realizations has standard error mean / sqrt(c M) (M read
-// from the golden's "anisampSets" attribute, infinite if absent); a shell fails when the two
-// means differ by more than Z (default 5) combined standard errors.
+// anisamp check FILE... --golden GOLDEN.json|SPEC.exr [--proj P (for .exr)] [--alpha A] [--json]
+// anisamp check FILE... --write-golden GOLDEN.json [--proj xy,xu,...] [--res R] [--joint-res R]
+//                       [--source TEXT] [--alpha A]
+// The spectrum-matching regression test: exit 0 when every metric is within tolerance (or every
+// bin matches the golden), 1 when not (naming the projection, the metric or bin and by how
+// much), 2 on bad input. The golden test (rings, cones and cells per projection, a family-wise
+// false-alarm rate alpha) is targets/golden.h's.
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,6 +13,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "spectra/profiles.h"
+#include "targets/golden.h"
 #include "targets/metrics.h"
 
 namespace anisamp {
@@ -27,53 +26,96 @@ namespace {
 
 struct Args {
   std::vector<std::string> inputs;
-  std::string target, golden, proj;
-  double tol = -1, tolL2 = -1, z = 5.0, eps = 1e-9;
+  std::string target, golden, writeGolden, proj, source;
+  double tol = -1, tolL2 = -1, alpha = 0, eps = 1e-9;
+  int res = 32, jointRes = 6;
   bool json = false;
 };
 
-int checkGolden(const PointSet& points, const Args& a) {
-  GrayImage golden = readExr(a.golden);
-  if (golden.width != golden.height || golden.width % 2 == 0)
-    throw InputError(a.golden + ": a golden spectrum must be square with odd side 2R+1");
-  const int R = golden.width / 2;
-  const int d = int(points.dims());
-  std::vector<int> axes = a.proj.empty() ? std::vector<int>{0, 1} : parseProjection(a.proj, d);
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char c : text + ";") {
+    if (c == ';' || c == ' ') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  return out;
+}
+
+SpectrumOptions checkSpectrumOptions(const Args& a) {
   SpectrumOptions o;
   o.nufft.eps = a.eps;
   o.nufft.planning = FftPlanning::Estimate;  // one transform per size: measuring costs more than it saves
-  DenseSpectrum spec = computeDenseSpectrum(points, axes, R, o);
-  GrayImage mine = spectrumImage(spec);
-  const int shells = R;
-  std::vector<double> sumG(shells + 1, 0), sumM(shells + 1, 0);
-  std::vector<std::size_t> count(shells + 1, 0);
-  for (int row = 0; row < golden.height; ++row)
-    for (int col = 0; col < golden.width; ++col) {
-      const double r = std::hypot(col - R, row - R);
-      const int i = int(std::floor(r + 0.5));
-      if (i == 0 || i > shells) continue;
-      sumG[i] += golden.at(col, row);
-      sumM[i] += mine.at(col, row);
-      count[i]++;
+  return o;
+}
+
+int writeGoldenFile(const PointSet& points, const Args& a) {
+  // --proj takes a list: "xy,xu" (letters) or projections separated by ';' or spaces.
+  std::vector<std::string> projs;
+  if (a.proj.empty()) {
+    projs = defaultGoldenProjections(int(points.dims()));
+  } else if (a.proj.find_first_of("; ") != std::string::npos || a.proj.find_first_of("0123456789") != std::string::npos) {
+    projs = splitList(a.proj);
+  } else {
+    std::string item;
+    for (char c : a.proj + ",") {
+      if (c == ',') {
+        if (!item.empty()) projs.push_back(item);
+        item.clear();
+      } else {
+        item += c;
+      }
     }
-  int failures = 0;
-  nlohmann::json rings = nlohmann::json::array();
-  const double Mg = golden.sets > 0 ? double(golden.sets) : INFINITY, Mm = double(points.sets());
-  for (int i = 1; i <= shells; ++i) {
-    if (!count[i]) continue;
-    const double g = sumG[i] / count[i], m = sumM[i] / count[i];
-    const double se = std::sqrt(g * g / (count[i] * Mg) + m * m / (count[i] * Mm));
-    const double zscore = se > 0 ? std::abs(m - g) / se : (m == g ? 0.0 : INFINITY);
-    if (zscore > a.z) {
-      ++failures;
-      std::cerr << "check: golden " << a.golden << ": shell |nu| = " << i << ": mean power " << m
-                << " against golden " << g << " (" << zscore << " standard errors, limit " << a.z << ")\n";
-    }
-    rings.push_back({{"radius", i}, {"power", m}, {"golden", g}, {"z", zscore}});
   }
-  if (a.json) std::cout << nlohmann::json({{"golden", a.golden}, {"failures", failures}, {"shells", rings}}).dump(1) << "\n";
-  if (!failures) std::cerr << "check: spectrum matches golden " << a.golden << " in all " << shells << " shells\n";
-  return failures ? 1 : 0;
+  std::string source = a.source;
+  if (source.empty())
+    for (const auto& in : a.inputs) source += (source.empty() ? "" : " ") + in;
+  const GoldenSpectrum g = makeGolden(points, projs, a.res, a.jointRes, source, a.alpha > 0 ? a.alpha : kGoldenDefaultAlpha,
+                                      checkSpectrumOptions(a));
+  writeGolden(a.writeGolden, g);
+  std::cerr << "check: wrote golden " << a.writeGolden << " (" << points.describe() << "; projections";
+  for (const auto& p : g.projections) std::cerr << " " << p.label << " R=" << p.radius;
+  std::cerr << "; alpha " << g.alpha << ")\n";
+  return 0;
+}
+
+int checkGolden(const PointSet& points, const Args& a) {
+  const bool exr = a.golden.size() > 4 && a.golden.compare(a.golden.size() - 4, 4, ".exr") == 0;
+  if (!exr && !a.proj.empty())
+    throw InputError("check --golden " + a.golden + ": --proj applies to .exr goldens; a .json golden names its projections");
+  const GoldenSpectrum golden =
+      exr ? readGoldenExr(a.golden, a.proj.empty() ? "xy" : a.proj, int(points.dims())) : readGolden(a.golden);
+  const GoldenComparison c = compareWithGolden(golden, points, a.alpha, checkSpectrumOptions(a));
+  auto binJson = [](const GoldenBin& b) {
+    return nlohmann::json{{"projection", b.projection}, {"kind", b.kind}, {"bin", b.name}, {"frequencies", b.frequencies},
+                          {"golden", b.golden}, {"measured", b.measured}, {"p_value", b.pValue}};
+  };
+  if (a.json) {
+    nlohmann::json fails = nlohmann::json::array();
+    for (const auto& b : c.failures) fails.push_back(binJson(b));
+    std::cout << nlohmann::json({{"golden", a.golden}, {"source", golden.source}, {"alpha", c.alpha}, {"bins", c.bins},
+                                 {"threshold", c.threshold}, {"passed", c.passed()}, {"worst", binJson(c.worst)},
+                                 {"failures", fails}})
+                     .dump(1)
+              << "\n";
+  }
+  const std::size_t shown = std::min<std::size_t>(c.failures.size(), 20);
+  for (std::size_t i = 0; i < shown; ++i) {
+    const GoldenBin& b = c.failures[i];
+    std::cerr << "check: FAIL golden " << a.golden << " projection " << b.projection << " " << b.kind << " " << b.name
+              << ": mean power " << b.measured << " against golden " << b.golden << " (" << b.frequencies
+              << " frequencies, p = " << b.pValue << " < alpha / bins = " << c.threshold << ")\n";
+  }
+  if (c.failures.size() > shown) std::cerr << "check: ... and " << c.failures.size() - shown << " more bins fail\n";
+  if (c.passed())
+    std::cerr << "check: " << points.describe() << " matches golden " << a.golden << " in all " << c.bins
+              << " bins (rings, cones, cells; family-wise false-alarm rate " << c.alpha << "; smallest p "
+              << c.worst.pValue << " in " << c.worst.projection << " " << c.worst.kind << " " << c.worst.name << ")\n";
+  return c.passed() ? 0 : 1;
 }
 
 int checkTarget(const PointSet& points, const Args& a) {
@@ -122,18 +164,33 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("--tol", a->tol, "tolerance of zero-region and zone mean power (white noise = 1)")
       ->check(finiteIn(0, 1e6));
   cmd->add_option("--tol-l2", a->tolL2, "tolerance of the weighted RMS error")->check(finiteIn(0, 1e6));
-  cmd->add_option("--golden", a->golden, "golden spectrum EXR to compare with, ring by ring");
-  cmd->add_option("--proj", a->proj, "projection for --golden (default xy)");
-  cmd->add_option("--z", a->z, "standard errors allowed per ring for --golden")
-      ->check(finiteIn(1e-6, 1e6))
+  cmd->add_option("--golden", a->golden,
+                  "golden to compare with: a .json from --write-golden (rings, cones and cells of each of its "
+                  "projections) or a spectrum .exr (one projection, --proj)");
+  cmd->add_option("--write-golden", a->writeGolden, "write the inputs' mean spectra as a golden .json");
+  cmd->add_option("--proj", a->proj,
+                  "projections of --write-golden (xy,xu,xyuv; or axis lists 0,2;1,3; default every pair of axes and, in 3D/4D, all "
+                  "axes jointly), or the projection of an .exr --golden (default xy)");
+  cmd->add_option("--res", a->res, "grid radius of --write-golden's 2D projections")
+      ->check(CLI::Range(1, 4096))
       ->capture_default_str();
+  cmd->add_option("--joint-res", a->jointRes, "grid radius of --write-golden's joint projections (3 or more axes)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--source", a->source, "what made the points, recorded in the golden (default: the input files)");
+  cmd->add_option("--alpha", a->alpha,
+                  "family-wise false-alarm rate of the golden test (default: the golden's, 0.01 when written)")
+      ->check(finiteIn(1e-12, 0.5));
   cmd->add_option("--eps", a->eps, "nufft tolerance of the spectra")->check(finiteIn(1e-15, 1e-2))->capture_default_str();
   cmd->add_flag("--json", a->json, "print the metrics as JSON");
   cmd->callback([a] {
-    if (a->target.empty() == a->golden.empty()) throw InputError("check: give --target or --golden (one of them)");
+    const int modes = int(!a->target.empty()) + int(!a->golden.empty()) + int(!a->writeGolden.empty());
+    if (modes != 1) throw InputError("check: give one of --target, --golden or --write-golden");
     PointSet points;
     for (const auto& in : a->inputs) points.append(readPointSet(in), in);
-    runCheckExit = a->golden.empty() ? checkTarget(points, *a) : checkGolden(points, *a);
+    runCheckExit = !a->writeGolden.empty() ? writeGoldenFile(points, *a)
+                   : a->golden.empty()     ? checkTarget(points, *a)
+                                           : checkGolden(points, *a);
   });
 }
 

@@ -21,3 +21,8 @@ anisamp_add_spectrum_test(NAME missing_file_is_not_a_mismatch
                           POINTS ${CMAKE_CURRENT_SOURCE_DIR}/no-such-file.txt TARGET wide-cross
                           EXPECT mismatch)
 set_tests_properties(missing_file_is_not_a_mismatch PROPERTIES WILL_FAIL TRUE)
+# A golden (anisamp check lattice-1024.txt --write-golden lattice-golden.json --res 16): the
+# lattice against its own recorded spectrum, bin by bin (rings, cones, cells).
+anisamp_add_spectrum_test(NAME lattice_matches_its_golden
+                          POINTS ${CMAKE_CURRENT_SOURCE_DIR}/lattice-1024.txt
+                          GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/lattice-golden.json)
