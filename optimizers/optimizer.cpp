@@ -14,16 +14,20 @@
 #include "core/rng.h"
 #include "core/torus.h"
 #include "io/atomic_file.h"
+#include "optimizers/pairing.h"
 
 namespace anisamp {
 
 OptimizeMethod parseOptimizeMethod(const std::string& s) {
   if (s == "lbfgs") return OptimizeMethod::Lbfgs;
   if (s == "gd") return OptimizeMethod::GradientDescent;
-  throw InputError("--method: '" + s + "' is not one of lbfgs, gd");
+  if (s == "pairing") return OptimizeMethod::Pairing;
+  throw InputError("--method: '" + s + "' is not one of lbfgs, gd, pairing");
 }
 
-std::string toString(OptimizeMethod m) { return m == OptimizeMethod::Lbfgs ? "lbfgs" : "gd"; }
+std::string toString(OptimizeMethod m) {
+  return m == OptimizeMethod::Lbfgs ? "lbfgs" : m == OptimizeMethod::GradientDescent ? "gd" : "pairing";
+}
 
 namespace {
 
@@ -154,6 +158,57 @@ Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions&
   if (options_.nestedLevels < 0 || options_.nestedLevels > 30) throw InputError("--nested must be in 0..30");
   for (int j = 1; j <= options_.nestedLevels && (n >> j) >= 16; ++j) objective_.addPrefixTerm(target, n >> j);
   if (options_.roundIterations < 1) throw InputError("round iterations must be >= 1");
+  if (options_.method == OptimizeMethod::Pairing) {
+    if (target.dims != 4) throw InputError("--method pairing pairs (x, y) with (u, v): the target must be 4D");
+    if (options_.strataCells > 0) throw InputError("--method pairing moves no point: --keep-strata does not apply");
+    if (options_.nestedLevels > 0) throw InputError("--method pairing has no prefix terms: --nested does not apply");
+  }
+}
+
+bool Optimizer::runPairing(OptimizeState& state, std::size_t s, const std::function<void(const ProgressInfo&)>& progress,
+                           const std::function<void(const OptimizeState&)>& checkpoint,
+                           const std::function<bool()>& interrupted, std::string& reason) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t n = state.points.points(), sets = state.points.sets();
+  double* x = state.points.set(s);
+  PairingSearch search(objective_.rendered());
+  int& done = state.iterationsDone[s];
+  // The terms a swap cannot change (XY, UV) are constant: the whole loss is theirs plus the
+  // search's.
+  double whole = 0;
+  objective_.evaluate(x, &whole, nullptr);
+  const double fixed = whole - search.reset(x, n);
+  const uint64_t seed = deriveSeed(0x9a1e, state.firstSet + s);
+  while (done < options_.iterations) {
+    if (interrupted && interrupted()) return false;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options_.timeLimit > 0 && elapsed > options_.timeLimit) {
+      reason = "time limit";
+      return true;
+    }
+    const int roundIters = std::min(options_.roundIterations, options_.iterations - done);
+    std::vector<double> saved(x, x + n * 4);
+    search.reset(x, n);  // exact sums at every round boundary: a resumed run starts from the same state
+    std::size_t kept = 0;
+    for (int k = 0; k < roundIters; ++k) {
+      if (interrupted && interrupted()) {
+        std::copy(saved.begin(), saved.end(), x);  // back to the round boundary
+        return false;
+      }
+      kept += search.run(x, 1, seed, done + k);
+      if (progress) {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        progress({s, sets, done + k + 1, options_.iterations, fixed + search.loss(), 0.0, t});
+      }
+    }
+    done += roundIters;
+    if (checkpoint) checkpoint(state);
+    if (kept == 0) {
+      reason = "no progress";
+      return true;
+    }
+  }
+  return true;
 }
 
 bool Optimizer::run(OptimizeState& state, const std::function<void(const ProgressInfo&)>& progress,
@@ -178,7 +233,7 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
     if (!objective_.evaluate(x, &cost, grad.data()))
       throw InputError("optimize: the objective is not finite at the initial points of set " + std::to_string(s));
     SetResult& result = state.results[s];
-    if (state.iterationsDone[s] == 0) {
+    if (state.iterationsDone[s] == 0 && options_.method != OptimizeMethod::Pairing) {
       // Coincident points get identical gradients and would move as one forever: separate
       // exact duplicates by a deterministic jitter of 1e-6 of the point spacing.
       const std::size_t moved = separateDuplicates(x, n, d, spacing * 1e-6, deriveSeed(0xd0b1e, state.firstSet + s));
@@ -192,7 +247,10 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
     // (gradient x scale) moves the points by ~0.1 spacing.
     int& done = state.iterationsDone[s];
     std::string reason = "iterations";
-    while (done < options_.iterations) {
+    if (options_.method == OptimizeMethod::Pairing && done == 0) result.initialLoss = cost;
+    if (options_.method == OptimizeMethod::Pairing && !runPairing(state, s, progress, checkpoint, interrupted, reason))
+      return false;
+    while (options_.method != OptimizeMethod::Pairing && done < options_.iterations) {
       if (interrupted && interrupted()) return false;
       if (options_.timeLimit > 0 && elapsed() > options_.timeLimit) {
         reason = "time limit";

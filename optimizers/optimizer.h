@@ -12,6 +12,10 @@
 //   gd     gradient descent with a fixed schedule: step eta_k = eta_0 / (1 + k / 50) along
 //          -grad / max|grad|, eta_0 a tenth of the mean point spacing; a baseline to compare
 //          drivers against.
+//   pairing  (4D) no point moves: only which (u, v) goes with which (x, y) changes, by greedy
+//          swaps (optimizers/pairing.h); an iteration is a sweep of N proposals. The XY and UV
+//          projections stay exactly the start's (a net's, from dofnet), and only the target's
+//          terms that pair them (XU, YV, XYUV) can improve.
 // The objective is scaled so that the first line-search step moves points by about a tenth of
 // the mean point spacing.
 //
@@ -35,7 +39,7 @@
 
 namespace anisamp {
 
-enum class OptimizeMethod { Lbfgs, GradientDescent };
+enum class OptimizeMethod { Lbfgs, GradientDescent, Pairing };
 OptimizeMethod parseOptimizeMethod(const std::string& s);
 std::string toString(OptimizeMethod m);
 
@@ -104,6 +108,10 @@ class Optimizer {
   SpectralObjective& objective() { return objective_; }
 
  private:
+  // The rounds of --method pairing for set s (from its iterationsDone); false if interrupted.
+  bool runPairing(OptimizeState& state, std::size_t s, const std::function<void(const ProgressInfo&)>& progress,
+                  const std::function<void(const OptimizeState&)>& checkpoint,
+                  const std::function<bool()>& interrupted, std::string& reason);
   OptimizeOptions options_;
   SpectralObjective objective_;
 };

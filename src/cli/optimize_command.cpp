@@ -1,5 +1,5 @@
 // anisamp optimize [--target PRESET|FILE] [-n N] [-d D] [-m SETS] [--init SAMPLER|FILE]
-//   [--method lbfgs|gd] [--iters K] [--time-limit S] [--eps E] [--checkpoint F] [--resume F]
+//   [--method lbfgs|gd|pairing] [--iters K] [--time-limit S] [--eps E] [--checkpoint F] [--resume F]
 //   [-o FILE] [--report DIR] [--log FILE.jsonl] [--quiet]
 // With no arguments: the main job, 4D points toward dof-wedge, written with their spectra
 // before and after and the evaluation report under out/optimize/.
@@ -265,7 +265,7 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("-m,--sets", a->sets, "independent sets (different seeds), for sample tables")->capture_default_str();
   cmd->add_option("-s,--seed", a->seed, "seed of the initial sets and the report")->capture_default_str();
   cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, sobol:randomize=owen in 4D)");
-  cmd->add_option("--method", a->method, "lbfgs (Ceres) or gd (gradient descent)")->capture_default_str();
+  cmd->add_option("--method", a->method, "lbfgs (Ceres), gd (gradient descent) or pairing (4D: swaps which (u, v) goes with which (x, y); XY and UV stay the start's, e.g. --init dofnet; an iteration is a sweep of N proposals)")->capture_default_str();
   cmd->add_option("--objective", a->objective, "nufft or direct (exact sums, small problems)")->capture_default_str();
   cmd->add_option("--iters", a->iters, "iterations per set")->capture_default_str();
   cmd->add_option("--round", a->round, "iterations per round (wrap, metrics, checkpoint)")->capture_default_str();
