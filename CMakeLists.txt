@@ -41,6 +41,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED)   # header-only: the Joe-Kuo Sobol' direction-number table
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 checksums of farm shards
+find_package(lemon REQUIRED CONFIG)  # minimum-cost assignments (optimizers/projection_snap.h); variables only
 
 # The library in layers, each a static library that links only the layers below it; the link
 # graph is the architecture (README "Layout"), and Layers.NoUpwardIncludes

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libceres-dev libfftw3-dev libopenexr-dev libimath-dev libcli11-dev
   nlohmann-json3-dev libpng-dev libboost-dev libgtest-dev libbenchmark-dev
-  libssl-dev gnuplot-nox python3 python3-numpy parallel
+  libssl-dev liblemon-dev gnuplot-nox python3 python3-numpy parallel
 )
 missing=()
 for p in "${packages[@]}"; do

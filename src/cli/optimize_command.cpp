@@ -19,6 +19,7 @@
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "optimizers/optimizer.h"
+#include "optimizers/projection_snap.h"
 #include "samplers/sampler.h"
 
 namespace anisamp {
@@ -41,7 +42,7 @@ struct Args {
   // The report's battery: 100 trials (~0.3 s each at N = 49152 on 2 cores); `evaluate`
   // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
-  bool keepStrata = false;
+  bool keepStrata = false, snapToStart = false;
   int nested = 0;
   // Which outputs the command line names (the others come from a resumed checkpoint).
   bool outputGiven = false, reportGiven = false, checkpointGiven = false;
@@ -89,6 +90,9 @@ void run(Args& a) {
       a.stopZeroMean = settings.at("stop_zero_mean");
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
+      a.snapToStart = settings.value("snap_to_start", false);
+      a.init = settings.value("init", a.init);  // the start, for --snap-to-start
+      a.seed = settings.value("seed", a.seed);
       a.nested = settings.value("nested", 0);
       // The interrupted run's outputs: a resumed run writes where it would have and keeps
       // checkpointing (to its checkpoint, or the file resumed from), unless told otherwise.
@@ -114,6 +118,7 @@ void run(Args& a) {
   const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
                                       {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
                                       {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
+                                      {"snap_to_start", a.snapToStart},
                                       {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
@@ -180,6 +185,7 @@ void run(Args& a) {
   o.nufft.eps = a.eps;
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
   o.nestedLevels = a.nested;
+  if (a.snapToStart && d != 4) throw InputError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
   if (a.keepStrata) {
     o.strataCells = int(std::lround(std::sqrt(double(n))));
     validateStrata(state.points, o.strataCells);
@@ -219,6 +225,15 @@ void run(Args& a) {
                       " was not written");
   }
   if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
+  if (a.snapToStart) {
+    // The start again (a resumed run regenerates it from the settings), then the optimized
+    // table's XY and UV replaced by the start's (optimizers/projection_snap.h).
+    const PointSet start = initialSets(a, d, n, SetRange{state.firstSet, state.points.sets()});
+    for (const SnapResult& r : snapProjections(state.points, start, {{0, 1}, {2, 3}}))
+      std::cerr << "anisamp: set " << r.set << ": " << (r.axes[0] == 0 ? "XY" : "UV")
+                << " snapped to the start's (mean move " << r.meanDisplacement << ", largest " << r.maxDisplacement
+                << " point spacings)\n";
+  }
   const std::size_t slash = a.output.rfind('/');
   if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
   if (a.shard.active()) {
@@ -286,6 +301,9 @@ void addOptimizeCommand(CLI::App& app) {
       ->check(CLI::Range(0, 30));
   cmd->add_flag("--keep-strata", a->keepStrata,
                 "keep every point in the K x K XY (and UV) cell it starts in, N = K^2 (start: dofnet or jitter)");
+  cmd->add_flag("--snap-to-start", a->snapToStart,
+                "4D: after optimizing, give each point the start's XY and UV positions matched to its own by a "
+                "minimum-cost assignment (from dofnet: XY and UV are nets again, the pairing is the optimized one)");
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
   cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
