@@ -7,12 +7,15 @@
 #include <cstring>
 #include <numeric>
 #include <vector>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/rng.h"
 #include "io/point_io.h"
 #include "optimizers/projection_snap.h"
 #include "samplers/sampler.h"
+#include "targets/target.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -104,6 +107,47 @@ TEST(ProjectionSnapCli, OptimizeSnapToStartEqualsOptimizeThenConvertSnapTo) {
       << out;
   EXPECT_EQ(2, test::runAnisamp("convert " + dir + "/free.npy --snap-to " + dir + "/missing.npy -o " + dir + "/y.npy", &out))
       << out;
+}
+
+// The design of docs/joint-study.md at N = 1024, judged by the evaluation battery as a renderer
+// would use it (the table rotated per pixel, Owen-scrambled Sobol' freshly scrambled): dof-wedge
+// with its XYUV radius at 0.7 N^(1/3), optimized from dofnet and snapped back to dofnet's XY and
+// UV. Its in-wedge periodic lightfields must beat the best baseline (geometric-mean ratio below
+// 0.9; measured 0.76 at 200 trials), and in focus, XY-only and UV-only it must lose nowhere (its
+// XY and UV are the start's nets; a free optimization loses there at larger N).
+TEST(ProjectionSnapAcceptance, SnappedJointDesignWinsInTheWedgeAndLosesNowhereInFocusXyOrUv) {
+  const std::string dir = test::freshTempDir();
+  nlohmann::json t = nlohmann::json::parse(presetJson("dof-wedge"));
+  t["name"] = "dof-wedge-joint-cube-1024";
+  for (auto& p : t["projections"])
+    if (p["axes"] == "xyuv") {
+      const double radius = 0.7 * std::cbrt(1024.0);
+      p["shape"]["rho"] = radius / std::pow(1024.0, 0.25);
+      p["shape"]["radius_max"] = int(radius) + 1;
+    }
+  std::ofstream(dir + "/cube.json") << t.dump();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 --target " + dir + "/cube.json --init dofnet --init-best-of 16 --snap-to-start -q "
+                                "--no-report -o " + dir + "/table.npy", &out))
+      << out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/table.npy --target " + dir + "/cube.json --trials 20 "
+                                "--baseline-sets 8 --battery-trials 200 -q -o " + dir + "/ev", &out))
+      << out;
+  std::ifstream in(dir + "/ev/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  constexpr double kWedgeRatio = 0.9;
+  bool sawWedge = false;
+  for (const auto& g : report["battery"]["judgements"][0]["groups"]) {
+    const std::string name = g["group"];
+    if (name == "wedge-periodic") {
+      sawWedge = true;
+      EXPECT_LT(g["geometric_mean_ratio"].get<double>(), kWedgeRatio) << g.dump();
+      EXPECT_EQ(g["losses"].get<int>(), 0) << g.dump();
+    }
+    if (name == "in-focus" || name == "xy-only" || name == "uv-only")
+      EXPECT_EQ(g["losses"].get<int>(), 0) << name << ": " << g.dump();
+  }
+  EXPECT_TRUE(sawWedge);
 }
 
 }  // namespace

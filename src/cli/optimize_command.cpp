@@ -20,6 +20,7 @@
 #include "io/checksum.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/projection_snap.h"
+#include "optimizers/start_selection.h"
 #include "samplers/sampler.h"
 
 namespace anisamp {
@@ -43,6 +44,7 @@ struct Args {
   // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
   bool keepStrata = false, snapToStart = false;
+  int initBestOf = 1;
   int nested = 0;
   // Which outputs the command line names (the others come from a resumed checkpoint).
   bool outputGiven = false, reportGiven = false, checkpointGiven = false;
@@ -58,6 +60,7 @@ std::string defaultInit(int d) { return d == 2 ? "cmj" : "sobol:randomize=owen";
 PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
   const std::string init = a.init.empty() ? defaultInit(d) : a.init;
   if (init.find('.') != std::string::npos && init.find(':') == std::string::npos) {
+    if (a.initBestOf > 1) throw InputError("--init-best-of chooses among a sampler's realizations, not a file's sets");
     PointSet ps = readPointSet(init, ReadOptions{true});
     if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
     if (!a.shard.active()) return ps;
@@ -69,7 +72,10 @@ PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range)
       std::copy(ps.set(range.first + k), ps.set(range.first + k) + ps.points() * ps.dims(), part.set(k));
     return part;
   }
-  return generatePointSetRange(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed);
+  if (a.initBestOf > 1 && d != 4)
+    throw InputError("--init-best-of chooses 4D starts by their XY and UV low frequencies; the target is " +
+                     std::to_string(d) + "D");
+  return bestStarts(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed, a.initBestOf, {{0, 1}, {2, 3}});
 }
 
 void run(Args& a) {
@@ -91,6 +97,7 @@ void run(Args& a) {
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
       a.snapToStart = settings.value("snap_to_start", false);
+      a.initBestOf = settings.value("init_best_of", 1);
       a.init = settings.value("init", a.init);  // the start, for --snap-to-start
       a.seed = settings.value("seed", a.seed);
       a.nested = settings.value("nested", 0);
@@ -118,7 +125,7 @@ void run(Args& a) {
   const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
                                       {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
                                       {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
-                                      {"snap_to_start", a.snapToStart},
+                                      {"snap_to_start", a.snapToStart}, {"init_best_of", a.initBestOf},
                                       {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
@@ -301,6 +308,11 @@ void addOptimizeCommand(CLI::App& app) {
       ->check(CLI::Range(0, 30));
   cmd->add_flag("--keep-strata", a->keepStrata,
                 "keep every point in the K x K XY (and UV) cell it starts in, N = K^2 (start: dofnet or jitter)");
+  cmd->add_option("--init-best-of", a->initBestOf,
+                  "4D: each set starts from the best of K realizations of --init, the one with the least power at "
+                  "its lowest XY and UV frequencies (optimizers/start_selection.h)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   cmd->add_flag("--snap-to-start", a->snapToStart,
                 "4D: after optimizing, give each point the start's XY and UV positions matched to its own by a "
                 "minimum-cost assignment (from dofnet: XY and UV are nets again, the pairing is the optimized one)");
