@@ -228,7 +228,11 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
       "spectrum " + p + " --slice 1,1 --slice-len VAL -o " + dir + "/sl.csv",
       "sample random -n 16 -m 8 --shard VAL/4 -o " + dir + "/sh.npy", "sample random -n 16 -m 8 --set-range 0:VAL -o " + dir + "/sh.npy",
       "farm init " + dir + "/farm --shards VAL -- sample random -n 16 -m 8",
-      "convert " + p + " --prefix VAL -o " + dir + "/pp.npy", "scene " + scene + " oracle --at VAL,3"};
+      "convert " + p + " --prefix VAL -o " + dir + "/pp.npy", "scene " + scene + " oracle --at VAL,3",
+      "optimize --target dof-wedge -n 64 --iters 1 --init dofnet --init-best-of VAL -q --no-report" + o,
+      "optimize --target dof-wedge -n 64 --iters VAL --init dofnet --method pairing -q --no-report" + o,
+      "check " + p + " --write-golden " + dir + "/wg.json --res VAL", "check " + p + " --write-golden " + dir +
+      "/wg.json --joint-res VAL"};
   for (const std::string& c : commands)
     for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
       std::string cmd = c;
