@@ -18,21 +18,6 @@ namespace {
 
 constexpr int kMaxGoldenRadius = 4096;
 
-std::string axisLabel(const std::vector<int>& axes, int dims) {
-  static const char* letters4 = "xyuv";
-  static const char* letters5 = "xyuvt";
-  std::string s;
-  for (int a : axes) {
-    if (dims <= 5) {
-      s += (dims == 5 ? letters5 : letters4)[a];
-    } else {
-      if (!s.empty()) s += ",";
-      s += std::to_string(a);
-    }
-  }
-  return s;
-}
-
 // One of each pair nu, -nu: the first non-zero component positive.
 bool inHalfSpace(const int* nu, int k) {
   for (int j = 0; j < k; ++j)
@@ -50,11 +35,11 @@ struct BinValues {
 std::vector<std::string> defaultGoldenProjections(int dims) {
   std::vector<std::string> out;
   for (int a = 0; a < dims; ++a)
-    for (int b = a + 1; b < dims; ++b) out.push_back(axisLabel({a, b}, dims));
+    for (int b = a + 1; b < dims; ++b) out.push_back(projectionLabel({a, b}, dims));
   if (dims == 3 || dims == 4) {
     std::vector<int> all(dims);
     for (int a = 0; a < dims; ++a) all[a] = a;
-    out.push_back(axisLabel(all, dims));
+    out.push_back(projectionLabel(all, dims));
   }
   return out;
 }
@@ -75,7 +60,7 @@ GoldenSpectrum makeGolden(const PointSet& points, const std::vector<std::string>
   for (const std::string& label : projections) {
     GoldenProjection p;
     p.axes = label.find(',') != std::string::npos ? parseAxes(label, g.dims) : parseProjection(label, g.dims);
-    p.label = axisLabel(p.axes, g.dims);
+    p.label = projectionLabel(p.axes, g.dims);
     p.radius = p.axes.size() == 2 ? radius : jointRadius;
     SpectrumMoments moments = spectrumMoments(points, p.axes, p.radius, options);
     p.power = std::move(moments.mean);
@@ -162,7 +147,7 @@ GoldenSpectrum readGolden(const std::string& path) {
       seen[a.get<long>()] = true;
       p.axes.push_back(int(a.get<long>()));
     }
-    p.label = axisLabel(p.axes, g.dims);
+    p.label = projectionLabel(p.axes, g.dims);
     p.radius = int(integer(projs[i], "radius", where, 1, p.axes.size() == 2 ? kMaxGoldenRadius : 64));
     std::size_t modes = 1;
     for (std::size_t a = 0; a < p.axes.size(); ++a) modes *= std::size_t(2 * p.radius + 1);
@@ -203,7 +188,7 @@ GoldenSpectrum readGoldenExr(const std::string& path, const std::string& project
   GoldenProjection p;
   p.axes = parseProjection(projection, dims);
   if (p.axes.size() != 2) throw InputError(path + ": a spectrum image is one 2D projection, not " + projection);
-  p.label = axisLabel(p.axes, dims);
+  p.label = projectionLabel(p.axes, dims);
   p.radius = image.width / 2;
   const int side = image.width;
   p.power.resize(std::size_t(side) * side);

@@ -42,6 +42,36 @@ TEST(SpectrumCli, ImageHasDcAtCentreFirstAxisHorizontalSecondAxisUp) {
   EXPECT_TRUE(test::fileExists(dir + "/diag.png"));
 }
 
+// PNG width and height from its IHDR chunk (bytes 16..23, big-endian).
+std::pair<int, int> pngSize(const std::string& path) {
+  const std::string b = test::readFile(path);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](std::size_t i) {
+    return (int(uint8_t(b[i])) << 24) | (int(uint8_t(b[i + 1])) << 16) | (int(uint8_t(b[i + 2])) << 8) | int(uint8_t(b[i + 3]));
+  };
+  return {be(16), be(20)};
+}
+
+// --png is a figure (axes, colour bar: at least 768 pixels wide, not one pixel per frequency),
+// in dB by default or linear; a joint (k > 2) projection and an unknown scale are bad input.
+TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
+  const std::string dir = tempDir();
+  std::string out;
+  ASSERT_EQ(0, runAnisamp("sample jitter -n 256 -m 4 -o " + dir + "/j.npy", &out)) << out;
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/db.png -q", &out)) << out;
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/lin.png --png-scale linear -q", &out))
+      << out;
+  for (const char* f : {"/db.png", "/lin.png"}) {
+    const auto [w, h] = pngSize(dir + f);
+    EXPECT_GE(w, 768) << f;
+    EXPECT_GT(h, 300) << f;
+  }
+  EXPECT_NE(test::readFile(dir + "/db.png"), test::readFile(dir + "/lin.png")) << "the two scales drew the same image";
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/x.png --png-scale log -q", &out)) << out;
+  ASSERT_EQ(0, runAnisamp("sample padded -d 4 -n 64 -o " + dir + "/p4.npy", &out)) << out;
+  EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/p4.npy --proj xyu --res 4 --png " + dir + "/y.png -q", &out)) << out;
+}
+
 // The wisdom file escape hatch: a first run writes it, a second run imports it (FFTW's threads
 // are initialized before the import; they were not, and the second run refused its own file),
 // gives the same spectrum, and a file that is not FFTW wisdom is an input error naming it.

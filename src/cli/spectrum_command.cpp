@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/commands.h"
+#include "io/gnuplot.h"
 #include "io/progress.h"
 #include "cli/sampler_flags.h"
 #include "core/error.h"
@@ -28,6 +29,7 @@ struct SpectrumArgs {
   std::string proj, axes, method = "auto", fftw = "auto", wisdom;
   int radius = 64;
   double eps = 1e-6, upsampling = 2.0, shellWidth = 1.0, pngMax = 2.0;
+  std::string pngScale = "db";
   std::string output, png, radial, profiles, sliceSpec, sliceOut, freqs, freqsOut;
   int cones = 0, sliceLength = -1;
   bool json = false, quiet = false;
@@ -135,8 +137,17 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
     written.push_back(a.output);
   }
   if (!a.png.empty()) {
-    GrayImage img = spectrumImage(spec);
-    writePng(a.png, img.width, img.height, toneMapSpectrum(img, a.pngMax));
+    if (axes.size() != 2) throw InputError("--png " + a.png + ": a figure shows a 2D projection (use -o X.npy for k-D grids)");
+    if (a.pngScale != "db" && a.pngScale != "linear")
+      throw InputError("--png-scale: '" + a.pngScale + "' is not db or linear");
+    SpectrumFigure fig;
+    const std::string label = projectionLabel(axes, d);
+    fig.xAxis = label.substr(0, 1);
+    fig.yAxis = label.substr(label.size() - 1);
+    fig.title = "power spectrum " + label + ", " + points.describe();
+    fig.decibels = a.pngScale == "db";
+    fig.linearMax = a.pngMax;
+    plotSpectrumFigure(a.png, spectrumImage(spec), fig);
     written.push_back(a.png);
   }
   std::vector<Shell> radial = radialProfile(spec, a.shellWidth);
@@ -226,8 +237,10 @@ void addSpectrumCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "measure", "estimate"}))->capture_default_str();
   cmd->add_option("--wisdom", a->wisdom, "FFTW wisdom file, read before and updated after");
   cmd->add_option("-o,--output", a->output, "spectrum as .exr (2D, exact float values) or .npy");
-  cmd->add_option("--png", a->png, "tone-mapped PNG (2D): P/pmax as gray, DC suppressed");
-  cmd->add_option("--png-max", a->pngMax, "power shown as white in the PNG")->capture_default_str();
+  cmd->add_option("--png", a->png,
+                  "figure (2D): the spectrum with frequency axes, a colour bar and DC marked (gnuplot)");
+  cmd->add_option("--png-scale", a->pngScale, "colour scale of --png: db (10 log10 P) or linear")->capture_default_str();
+  cmd->add_option("--png-max", a->pngMax, "top of the linear --png scale")->capture_default_str();
   cmd->add_option("--radial", a->radial, "radial mean power and anisotropy (.csv or .json)");
   cmd->add_option("--shell-width", a->shellWidth, "radial shell width")->capture_default_str();
   cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle")

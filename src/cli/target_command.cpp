@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "io/gnuplot.h"
 #include "core/error.h"
 #include "io/point_io.h"
 #include "spectra/spectrum.h"
@@ -67,10 +68,35 @@ void addTargetCommand(CLI::App& app) {
       GrayImage T = gridImage(p.power, p.radius), W = gridImage(p.weight, p.radius);
       writeExr(base + "-T.exr", T);
       writeExr(base + "-W.exr", W);
-      writePng(base + "-T.png", T.width, T.height, toneMapSpectrum(T, 2.0));
-      float wmax = 0;
-      for (float v : W.pixels) wmax = std::max(wmax, v);
-      writePng(base + "-W.png", W.width, W.height, toneMapSpectrum(W, wmax > 0 ? wmax : 1.0));
+      // T on a linear scale (0 in the zero regions, 1 white noise); W on a log scale, since the
+      // low-frequency boost puts its weights decades above the rest.
+      SpectrumFigure fig;
+      fig.xAxis = p.spec.label.substr(0, 1);
+      fig.yAxis = p.spec.label.substr(p.spec.label.size() - 1);
+      fig.title = t.name + " " + p.spec.label + ": target power T";
+      fig.decibels = false;
+      fig.linearMax = 2.0;
+      plotSpectrumFigure(base + "-T.png", T, fig);
+      HeatmapStyle ws;
+      ws.title = t.name + " " + p.spec.label + ": weight W";
+      ws.colourLabel = "weight W (log scale)";
+      ws.xLabel = "nu_" + fig.xAxis + " (integer frequency)";
+      ws.yLabel = "nu_" + fig.yAxis;
+      ws.xOffset = ws.yOffset = -p.radius;
+      ws.logScale = true;
+      ws.markOrigin = true;
+      // The floor a third of the smallest weight: weights of 1 stand apart from W = 0 (black).
+      float wmin = 0, wmax = 0;
+      for (float v : W.pixels)
+        if (v > 0) {
+          wmin = wmin > 0 ? std::min(wmin, v) : v;
+          wmax = std::max(wmax, v);
+        }
+      if (wmax > 0) {
+        ws.low = wmin / 3.0;
+        ws.high = std::max(double(wmax), ws.low * 10.0);
+      }
+      plotHeatmap(base + "-W.png", W, ws);
       std::cerr << "anisamp: wrote " << shown << "-{T,W}.{exr,png} (R = " << p.radius << ")\n";
     }
     out.commit();

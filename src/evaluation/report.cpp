@@ -1,4 +1,5 @@
 #include "evaluation/report.h"
+#include "io/gnuplot.h"
 
 #include <cmath>
 #include <functional>
@@ -229,7 +230,11 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
       const std::string stem = (si == 0 ? std::string("spectrum") : "spectrum-" + std::to_string(si)) + "-" + label;
       GrayImage img = spectrumImage(spec);
       writeExr(out.path(stem + ".exr"), img);
-      writePng(out.path(stem + ".png"), img.width, img.height, toneMapSpectrum(img));
+      SpectrumFigure fig;
+      fig.xAxis = label.substr(0, 1);
+      fig.yAxis = label.substr(1, 1);
+      fig.title = sources[si].first + ": " + label;
+      plotSpectrumFigure(out.path(stem + ".png"), img, fig);
       writeFileAtomically(out.path(stem + "-radial.csv"), radialCsv(radialProfile(spec)));
       md << " ![" << sources[si].first << " " << label << "](" << stem << ".png) |";
       spectraJson.push_back({{"source", sources[si].first}, {"projection", label}, {"exr", stem + ".exr"},

@@ -1,5 +1,7 @@
 #include "io/gnuplot.h"
 
+#include <limits>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -59,36 +61,43 @@ void plotHeatmap(const std::string& pngPath, const GrayImage& image, const Heatm
   double lo = style.low, hi = style.high;
   if (!(lo < hi)) {
     std::vector<double> values;
+    const bool positive = style.logScale || style.decibels;
     for (float v : image.pixels)
-      if (std::isfinite(v) && (!style.logScale || v > 0)) values.push_back(v);
+      if (std::isfinite(v) && (!positive || v > 0)) values.push_back(v);
     std::sort(values.begin(), values.end());
-    lo = values.empty() ? (style.logScale ? 1.0 : 0.0) : values.front();
+    lo = values.empty() ? (positive ? 1.0 : 0.0) : values.front();
     hi = values.empty() ? lo : values.back();
     // A log scale starts at the 1 % quantile of the positive values (and at most 8 decades below
     // the top): rounding-level values (1e-30 where a pixel is constant) would otherwise stretch
     // the scale over dozens of decades. Smaller values are drawn at the floor.
-    if (style.logScale && !values.empty())
+    if (positive && !values.empty())
       lo = std::max(values[values.size() / 100], hi * 1e-8);
-    if (!(lo < hi)) hi = style.logScale ? lo * 10 : lo + 1;
+    if (!(lo < hi)) hi = positive ? lo * 10 : lo + 1;
   }
+  // In dB the colour axis is linear in 10 log10 v; the floor and top are converted with it.
+  auto shown = [&](double v) { return style.decibels ? 10.0 * std::log10(v) : v; };
+  const double floorValue = lo;
   std::ostringstream s;
   s.precision(9);
   s << "set title \"" << gnuplotQuote(style.title) << "\"\n"
     << "set xlabel \"" << gnuplotQuote(style.xLabel) << "\"\nset ylabel \"" << gnuplotQuote(style.yLabel) << "\"\n"
     << "set cblabel \"" << gnuplotQuote(style.colourLabel) << "\"\n"
-    << "set xrange [-0.5:" << image.width - 0.5 << "]\nset yrange [-0.5:" << image.height - 0.5 << "]\n"
+    << "set xrange [" << style.xOffset - 0.5 << ":" << style.xOffset + image.width - 0.5 << "]\nset yrange ["
+    << style.yOffset - 0.5 << ":" << style.yOffset + image.height - 0.5 << "]\n"
     << "set size ratio -1\nset tics out\nset palette defined (0 '#000004', 1 '#3b0f70', 2 '#8c2981', 3 '#de4968', "
        "4 '#fe9f6d', 5 '#fcfdbf')\n"
-    << "set cbrange [" << lo << ":" << hi << "]\n";
-  if (style.logScale) s << "set logscale cb\nset format cb '10^{%L}'\n";
-  s << "plot '-' matrix with image notitle\n";
+    << "set cbrange [" << shown(lo) << ":" << shown(hi) << "]\n";
+  if (style.logScale && !style.decibels) s << "set logscale cb\nset format cb '10^{%L}'\n";
+  if (style.markOrigin)
+    s << "set label 1 '+' at 0,0 center front textcolor rgb '#00c0ff' font ',16'\n";
+  s << "plot '-' matrix using ($1 + " << style.xOffset << "):($2 + " << style.yOffset << "):3 with image notitle\n";
   // gnuplot's matrix rows go upwards in y: write the image's bottom row first.
   for (int y = image.height - 1; y >= 0; --y) {
     for (int x = 0; x < image.width; ++x) {
       double v = image.at(x, y);
-      if (!std::isfinite(v)) v = lo;
-      if (style.logScale) v = std::max(v, lo);
-      s << (x ? " " : "") << v;
+      if (!std::isfinite(v)) v = floorValue;
+      if (style.logScale || style.decibels) v = std::max(v, floorValue);
+      s << (x ? " " : "") << shown(v);
     }
     s << "\n";
   }
@@ -96,6 +105,31 @@ void plotHeatmap(const std::string& pngPath, const GrayImage& image, const Heatm
   const int width = std::max(768, std::min(2048, image.width * 2 + 220));
   const int height = int(std::lround(double(width - 220) * image.height / image.width)) + 140;
   plotWithGnuplot(pngPath, s.str(), width, height);
+}
+
+void plotSpectrumFigure(const std::string& pngPath, const GrayImage& spectrum, const SpectrumFigure& figure) {
+  if (spectrum.width != spectrum.height || spectrum.width % 2 == 0)
+    throw InputError(pngPath + ": a spectrum figure needs a square image of odd side 2R+1");
+  HeatmapStyle style;
+  style.title = figure.title;
+  style.xLabel = "nu_" + figure.xAxis + " (integer frequency)";
+  style.yLabel = "nu_" + figure.yAxis;
+  const int R = spectrum.width / 2;
+  style.xOffset = style.yOffset = -R;
+  style.markOrigin = true;
+  if (figure.decibels) {
+    style.decibels = true;
+    style.colourLabel = "power, dB of white noise (10 log10 P)";
+  } else {
+    style.colourLabel = "power P (white noise = 1)";
+    style.low = 0;
+    style.high = figure.linearMax;
+  }
+  // DC holds N (the set's own mean): drawn at the top of the scale it would flatten everything
+  // else, so it is left out of the range and marked instead.
+  GrayImage shown = spectrum;
+  shown.at(R, R) = std::numeric_limits<float>::quiet_NaN();
+  plotHeatmap(pngPath, shown, style);
 }
 
 }  // namespace anisamp

@@ -20,12 +20,29 @@ void plotWithGnuplot(const std::string& pngPath, const std::string& script, int 
 struct HeatmapStyle {
   std::string title, colourLabel = "value", xLabel = "pixel x", yLabel = "pixel y";
   bool logScale = false;      // a logarithmic colour axis (values below its floor drawn at the floor)
-  double low = 0, high = 0;   // colour range; low == high: the data's range (log: from the 1 %
-                              // quantile of the positive values, at most 8 decades below the top)
+  bool decibels = false;      // values drawn as 10 log10(v) on a linear colour axis (floor as log)
+  double low = 0, high = 0;   // colour range; low == high: the data's range (log and dB: from the
+                              // 1 % quantile of the positive values, at most 8 decades below the top)
+  // Axis coordinates: column c is at x = c + xOffset, image row r at y = (height - 1 - r) + yOffset
+  // (so a spectrum image of radius R has xOffset = yOffset = -R: frequencies).
+  double xOffset = 0, yOffset = 0;
+  bool markOrigin = false;    // a small cross at (0, 0): a spectrum's DC
 };
 
 // The image as a heat map with axes, ticks, a colour bar and its label (row 0 of `image` at
 // the top, as everywhere in image_io.h). The PNG is at least 768 pixels wide.
 void plotHeatmap(const std::string& pngPath, const GrayImage& image, const HeatmapStyle& style);
+
+// A power spectrum image (spectrumImage's layout: column nu_0 + R, row R - nu_1) as a figure:
+// frequency axes named after the projection's axes (e.g. "nu_x", "nu_u"), a colour bar in dB of
+// white noise (10 log10 P; P = 1 is 0 dB) by default or linear in [0, linearMax], DC marked.
+// A zero region at 1e-7 and one at 1e-2 then look 50 dB apart, where a linear scale shows both
+// black.
+struct SpectrumFigure {
+  std::string title, xAxis = "x", yAxis = "y";
+  bool decibels = true;
+  double linearMax = 2.0;  // the top of a linear scale
+};
+void plotSpectrumFigure(const std::string& pngPath, const GrayImage& spectrum, const SpectrumFigure& figure);
 
 }  // namespace anisamp

@@ -124,16 +124,6 @@ GrayImage spectrumImage(const DenseSpectrum& spec) {
   return img;
 }
 
-std::vector<uint8_t> toneMapSpectrum(const GrayImage& image, double pmax) {
-  std::vector<uint8_t> out(image.pixels.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double v = std::clamp(double(image.pixels[i]) / pmax, 0.0, 1.0);
-    out[i] = uint8_t(std::lround(255.0 * v));
-  }
-  out[std::size_t(image.height / 2) * image.width + image.width / 2] = 0;  // the DC
-  return out;
-}
-
 namespace {
 // CSV number; NaN (an anisotropy of a shell without variation) as an empty field.
 std::string num(double v) {

@@ -49,11 +49,6 @@ std::vector<SlicePoint> exactSlice(const PointSet& points, const std::vector<int
 
 // The EXR image of a 2D spectrum (exact values, see io/image_io.h for the layout).
 GrayImage spectrumImage(const DenseSpectrum& spec);
-// The PNG tone map for eyes: gray = 255 * clamp(P / pmax, 0, 1), with the DC pixel set to 0 so
-// that P(0) = N does not hide the rest. pmax defaults to 2 (twice white noise), so white noise
-// is mid-gray and low-energy regions are dark.
-std::vector<uint8_t> toneMapSpectrum(const GrayImage& image, double pmax = 2.0);
-
 // CSV (header row) and JSON renderings.
 std::string radialCsv(const std::vector<Shell>& shells);
 std::string conesCsv(const std::vector<ConeProfile>& cones);

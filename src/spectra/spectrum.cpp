@@ -75,6 +75,20 @@ std::vector<int> parseProjection(const std::string& proj, int d) {
   return a;
 }
 
+std::string projectionLabel(const std::vector<int>& axes, int d) {
+  static const std::string names = "xyuvt";
+  std::string s;
+  for (int a : axes) {
+    if (d <= int(names.size()) && a >= 0 && a < d) {
+      s += names[a];
+    } else {
+      if (!s.empty()) s += ",";
+      s += std::to_string(a);
+    }
+  }
+  return s;
+}
+
 std::vector<int> parseAxes(const std::string& text, int d) {
   std::vector<int> a;
   std::stringstream ss(text);

@@ -64,6 +64,8 @@ std::vector<double> gridInNumpyOrder(const std::vector<double>& grid, int k, int
 // Parses --proj xy|uv|xu|yv|xyuv|...|all (axis letters x y u v t) or --axes i,j[,...] for a set
 // of dimension d.
 std::vector<int> parseProjection(const std::string& proj, int d);
+// The inverse: axes as letters (x y u v t) for d <= 5 ("xu", "xyuv"), else as "0,2".
+std::string projectionLabel(const std::vector<int>& axes, int d);
 std::vector<int> parseAxes(const std::string& axes, int d);
 
 // The method `auto` picks for n points, `modes` frequencies of dimension k, tolerance eps.
