@@ -67,6 +67,10 @@ TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
     EXPECT_GT(h, 300) << f;
   }
   EXPECT_NE(test::readFile(dir + "/db.png"), test::readFile(dir + "/lin.png")) << "the two scales drew the same image";
+  // --radial with a .png: the radial power and anisotropy figure (two panels).
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --radial " + dir + "/radial.png -q", &out)) << out;
+  EXPECT_GE(pngSize(dir + "/radial.png").first, 768);
+  EXPECT_GT(pngSize(dir + "/radial.png").second, 800) << "two panels";
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/x.png --png-scale log -q", &out)) << out;
   ASSERT_EQ(0, runAnisamp("sample padded -d 4 -n 64 -o " + dir + "/p4.npy", &out)) << out;
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/p4.npy --proj xyu --res 4 --png " + dir + "/y.png -q", &out)) << out;

@@ -375,6 +375,8 @@ TEST(EvaluateCommand, WritesTheReportWithMetricsAndBaselines) {
   EXPECT_NE(md.find("## Target dof-wedge"), std::string::npos);
   EXPECT_NE(md.find("padded (mj pairs)"), std::string::npos);
   EXPECT_NE(md.find("spectrum-xu.png"), std::string::npos);
+  EXPECT_NE(md.find("radial-xu.png"), std::string::npos) << "no radial power / anisotropy figure";
+  EXPECT_TRUE(test::fileExists(dir + "/ev/radial-xu.png"));
   EXPECT_TRUE(test::fileExists(dir + "/ev/spectrum-yv.exr"));
   EXPECT_TRUE(test::fileExists(dir + "/ev/report.json"));
 }

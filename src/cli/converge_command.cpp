@@ -41,25 +41,19 @@ std::vector<std::size_t> parseCounts(const std::vector<std::string>& items) {
 }
 
 void plot(const std::string& path, const std::vector<Series>& series) {
-  std::ostringstream script;
-  script << "set logscale xy\nset format y '10^{%L}'\nset grid\n"
-         << "set xlabel 'N (samples)'\nset ylabel 'variance'\nset key outside bottom center vertical maxrows 6\n"
-         << "set title 'Convergence of Monte Carlo variance'\nplot ";
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const Series& s = series[i];
+  LinePanel panel;
+  panel.title = "Convergence of Monte Carlo variance (error bars: 95 % intervals)";
+  panel.xLabel = "N (samples)";
+  panel.yLabel = "variance";
+  panel.logX = panel.logY = true;
+  for (const Series& s : series) {
     std::ostringstream title;
     title.precision(3);
-    title << s.sampler << " / " << s.integrand.substr(0, 40) << " (" << s.method << ", "
-          << s.randomization << "): O(N^{"
-          << s.fit.slope << "})";
-    script << (i ? ", " : "") << "'-' using 1:2 with linespoints lw 2 title \"" << gnuplotQuote(title.str()) << "\"";
+    title << s.sampler << " / " << s.integrand << " (" << s.method << ", " << s.randomization << "): slope "
+          << s.fit.slope << " +- " << s.fit.standardError;
+    panel.series.push_back({title.str(), s.n, s.variance, s.low, s.high});
   }
-  script << "\n";
-  for (const Series& s : series) {
-    for (std::size_t k = 0; k < s.n.size(); ++k) script << s.n[k] << " " << s.variance[k] << "\n";
-    script << "e\n";
-  }
-  plotWithGnuplot(path, script.str(), 900, 650);
+  plotLinePanels(path, {panel});
 }
 
 }  // namespace

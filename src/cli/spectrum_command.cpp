@@ -153,8 +153,11 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
   std::vector<Shell> radial = radialProfile(spec, a.shellWidth);
   summary["radial"] = shellsJson(radial);
   if (!a.radial.empty()) {
-    writeFileAtomically(a.radial, endsWith(a.radial, ".json") ? shellsJson(radial).dump(1) + "\n"
-                                                              : radialCsv(radial));
+    if (endsWith(a.radial, ".png"))
+      plotRadialProfiles(a.radial, "spectrum " + projectionLabel(axes, d), {{points.describe(), radial}});
+    else
+      writeFileAtomically(a.radial, endsWith(a.radial, ".json") ? shellsJson(radial).dump(1) + "\n"
+                                                                : radialCsv(radial));
     written.push_back(a.radial);
   }
   if (a.cones > 0) {
@@ -241,7 +244,7 @@ void addSpectrumCommand(CLI::App& app) {
                   "figure (2D): the spectrum with frequency axes, a colour bar and DC marked (gnuplot)");
   cmd->add_option("--png-scale", a->pngScale, "colour scale of --png: db (10 log10 P) or linear")->capture_default_str();
   cmd->add_option("--png-max", a->pngMax, "top of the linear --png scale")->capture_default_str();
-  cmd->add_option("--radial", a->radial, "radial mean power and anisotropy (.csv or .json)");
+  cmd->add_option("--radial", a->radial, "radial mean power and anisotropy (.csv, .json, or .png: a figure)");
   cmd->add_option("--shell-width", a->shellWidth, "radial shell width")->capture_default_str();
   cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle")
       ->check(CLI::Range(1, 65536));

@@ -223,10 +223,13 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   for (std::size_t i = 0; i < sources.size(); ++i) md << "---|";
   md << "\n";
   nlohmann::json spectraJson = nlohmann::json::array();
+  std::vector<std::string> radialFigures;
   for (const auto& [label, axes] : projections) {
     md << "| " << label << " |";
+    std::vector<std::pair<std::string, std::vector<Shell>>> profiles;
     for (std::size_t si = 0; si < sources.size(); ++si) {
       DenseSpectrum spec = computeDenseSpectrum(*sources[si].second, axes, radius, so);
+      profiles.push_back({sources[si].first, radialProfile(spec)});
       const std::string stem = (si == 0 ? std::string("spectrum") : "spectrum-" + std::to_string(si)) + "-" + label;
       GrayImage img = spectrumImage(spec);
       writeExr(out.path(stem + ".exr"), img);
@@ -235,14 +238,19 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
       fig.yAxis = label.substr(1, 1);
       fig.title = sources[si].first + ": " + label;
       plotSpectrumFigure(out.path(stem + ".png"), img, fig);
-      writeFileAtomically(out.path(stem + "-radial.csv"), radialCsv(radialProfile(spec)));
+      writeFileAtomically(out.path(stem + "-radial.csv"), radialCsv(profiles.back().second));
       md << " ![" << sources[si].first << " " << label << "](" << stem << ".png) |";
       spectraJson.push_back({{"source", sources[si].first}, {"projection", label}, {"exr", stem + ".exr"},
                              {"png", stem + ".png"}, {"radial", stem + "-radial.csv"}});
     }
     md << "\n";
+    plotRadialProfiles(out.path("radial-" + label + ".png"), label, profiles);
+    radialFigures.push_back("radial-" + label + ".png");
   }
+  md << "\nRadial mean power and anisotropy per projection:\n\n";
+  for (const std::string& f : radialFigures) md << "![" << f << "](" << f << ")\n";
   report["spectra"] = spectraJson;
+  report["radial_figures"] = radialFigures;
   bar.update(0.2);
   // Matching metrics.
   if (target) {

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@ void plotWithGnuplot(const std::string& pngPath, const std::string& script, int 
   std::string tmp = pngPath + ".tmp.XXXXXX";
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) throw InputError(pngPath + ": cannot create a temporary file beside it");
+  ::fchmod(fd, 0644);  // mkstemp's 0600 would make every figure private (as AtomicFile does)
   ::close(fd);
   std::ostringstream full;
   full << "set terminal pngcairo size " << width << "," << height << " enhanced font ',10'\n"
@@ -130,6 +132,56 @@ void plotSpectrumFigure(const std::string& pngPath, const GrayImage& spectrum, c
   GrayImage shown = spectrum;
   shown.at(R, R) = std::numeric_limits<float>::quiet_NaN();
   plotHeatmap(pngPath, shown, style);
+}
+
+void plotLinePanels(const std::string& pngPath, const std::vector<LinePanel>& panels, int width) {
+  if (panels.empty()) throw InputError(pngPath + ": a plot needs at least one panel");
+  // Each panel: 420 pixels of plot plus 22 per legend line (one series per line, in full).
+  std::vector<int> heights;
+  int total = 0;
+  for (const LinePanel& p : panels) {
+    heights.push_back(420 + 22 * int(p.series.size()));
+    total += heights.back();
+  }
+  std::ostringstream s;
+  s.precision(10);
+  s << "set multiplot\nset grid\nset key bmargin left vertical Left reverse maxcols 1\n";
+  int top = 0;
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const LinePanel& p = panels[i];
+    s << "set origin 0," << double(total - top - heights[i]) / total << "\nset size 1," << double(heights[i]) / total
+      << "\n";
+    top += heights[i];
+    s << "set bmargin " << 4 + int(p.series.size()) << "\n";  // room for the legend under the x label
+    s << "set title \"" << gnuplotQuote(p.title) << "\"\nset xlabel \"" << gnuplotQuote(p.xLabel) << "\"\nset ylabel \""
+      << gnuplotQuote(p.yLabel) << "\"\n";
+    s << (p.logX ? "set logscale x\n" : "unset logscale x\n")
+      << (p.logY ? "set logscale y\nset format y '10^{%L}'\n" : "unset logscale y\nset format y '%g'\n");
+    s << "plot ";
+    for (std::size_t k = 0; k < p.series.size(); ++k) {
+      const LineSeries& l = p.series[k];
+      const bool bars = !l.low.empty() && l.low.size() == l.y.size() && l.high.size() == l.y.size();
+      s << (k ? ", " : "") << "'-' using " << (bars ? "1:2:3:4 with yerrorlines" : "1:2 with linespoints")
+        << " lw 2 pt 7 ps 0.6 lc " << k + 1 << " title \"" << gnuplotQuote(l.label) << "\"";
+    }
+    if (p.series.empty()) s << "NaN notitle";
+    s << "\n";
+    for (const LineSeries& l : p.series) {
+      const bool bars = !l.low.empty() && l.low.size() == l.y.size() && l.high.size() == l.y.size();
+      for (std::size_t j = 0; j < l.x.size() && j < l.y.size(); ++j) {
+        if (!std::isfinite(l.y[j]) || (p.logY && l.y[j] <= 0)) {
+          s << "\n";  // a gap, not a point at a sentinel
+          continue;
+        }
+        s << l.x[j] << " " << l.y[j];
+        if (bars) s << " " << l.low[j] << " " << l.high[j];
+        s << "\n";
+      }
+      s << "e\n";
+    }
+  }
+  s << "unset multiplot\n";
+  plotWithGnuplot(pngPath, s.str(), width, total);
 }
 
 }  // namespace anisamp

@@ -3,6 +3,7 @@
 // renames it into place, so a failed plot never leaves a partial image.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "io/image_io.h"
 
@@ -32,6 +33,20 @@ struct HeatmapStyle {
 // The image as a heat map with axes, ticks, a colour bar and its label (row 0 of `image` at
 // the top, as everywhere in image_io.h). The PNG is at least 768 pixels wide.
 void plotHeatmap(const std::string& pngPath, const GrayImage& image, const HeatmapStyle& style);
+
+// Line plots in one or more panels stacked vertically (one figure): each panel has its axes,
+// optional log scales, and series drawn as lines with points, with error bars where a series
+// has low/high (the interval around y). Legends are written in full, below each panel.
+struct LineSeries {
+  std::string label;
+  std::vector<double> x, y, low, high;  // low/high empty: no error bars
+};
+struct LinePanel {
+  std::string title, xLabel, yLabel;
+  bool logX = false, logY = false;
+  std::vector<LineSeries> series;
+};
+void plotLinePanels(const std::string& pngPath, const std::vector<LinePanel>& panels, int width = 1000);
 
 // A power spectrum image (spectrumImage's layout: column nu_0 + R, row R - nu_1) as a figure:
 // frequency axes named after the projection's axes (e.g. "nu_x", "nu_u"), a colour bar in dB of

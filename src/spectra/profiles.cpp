@@ -1,5 +1,7 @@
 #include "spectra/profiles.h"
 
+#include "io/gnuplot.h"
+
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -159,6 +161,30 @@ std::string sliceCsv(const std::vector<SlicePoint>& slice) {
     s += std::to_string(p.t) + "," + std::to_string(p.nu[0]) + "," + std::to_string(p.nu[1]) +
          "," + num(p.power) + "\n";
   return s;
+}
+
+void plotRadialProfiles(const std::string& pngPath, const std::string& title,
+                        const std::vector<std::pair<std::string, std::vector<Shell>>>& profiles) {
+  LinePanel power, anisotropy;
+  power.title = title + ": radial mean power";
+  power.xLabel = anisotropy.xLabel = "|nu| (integer frequency)";
+  power.yLabel = "mean power (white noise = 1)";
+  power.logY = true;
+  anisotropy.title = title + ": anisotropy (variance / mean^2 in a shell; 0 dB for an isotropic random set)";
+  anisotropy.yLabel = "anisotropy (dB)";
+  for (const auto& [label, shells] : profiles) {
+    LineSeries p{label, {}, {}, {}, {}}, a{label, {}, {}, {}, {}};
+    for (const Shell& sh : shells) {
+      if (sh.radius <= 0) continue;  // DC
+      p.x.push_back(sh.radius);
+      p.y.push_back(sh.mean);
+      a.x.push_back(sh.radius);
+      a.y.push_back(sh.anisotropyDb);
+    }
+    power.series.push_back(std::move(p));
+    anisotropy.series.push_back(std::move(a));
+  }
+  plotLinePanels(pngPath, {power, anisotropy});
 }
 
 }  // namespace anisamp

@@ -28,6 +28,10 @@ struct Shell {
 };
 
 std::vector<Shell> radialProfile(const DenseSpectrum& spec, double shellWidth = 1.0);
+// A figure of radial profiles (psa-style): mean power against radius (log scale; white noise is
+// 1) and anisotropy in dB against radius, one curve per labelled profile (gnuplot).
+void plotRadialProfiles(const std::string& pngPath, const std::string& title,
+                        const std::vector<std::pair<std::string, std::vector<Shell>>>& profiles);
 
 struct ConeProfile {
   int cone = 0;
