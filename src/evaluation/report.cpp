@@ -346,7 +346,11 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
     const double N = double(points.points());
     for (const auto& row : rows) {
       const auto& e = row.empirical[i];
-      md << "| " << row.label << " | " << fmt(row.exact[i].variance) << " +- " << fmt(row.exact[i].standardError) << " | "
+      // One table (one set) has no spread over sets: its exact variance is that table's, not an
+      // estimate with an error of 0.
+      const std::string spread =
+          row.exact[i].standardError > 0 ? " +- " + fmt(row.exact[i].standardError) : std::string(" (this table)");
+      md << "| " << row.label << " | " << fmt(row.exact[i].variance) << spread << " | "
          << fmt(row.exact[i].truncationBound) << (row.exact[i].converged ? "" : " *") << " | "
          << fmt(row.cones[i].variance) << " | "
          << fmt(e.variance) << " [" << fmt(e.ciLow) << ", " << fmt(e.ciHigh) << "] | " << fmt(N * e.variance) << " | "
