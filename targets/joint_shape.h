@@ -26,8 +26,9 @@ class JointShape {
   virtual ShapeValue at(const int* nu, double unit) const = 0;
   virtual std::vector<Zone> zones() const = 0;
   virtual int zoneOf(const int* nu, double unit) const = 0;
-  // Largest radius (units of N^(1/k)) where the shape constrains anything.
-  virtual double extent() const = 0;
+  // Largest radius where the shape constrains anything, in integer frequencies, for
+  // unit = N^(1/k).
+  virtual double extent(double unit) const = 0;
   // Cap on the grid radius in integer frequencies, whatever N: the grid has (2R+1)^k modes and
   // its FFT (2 (2R+1))^k cells (16 in 4D: 1.2 million modes, 0.3 GiB of FFT grid).
   virtual int maximumGridRadius() const = 0;

@@ -24,7 +24,7 @@ class JointBlue final : public JointShape {
   }
   std::vector<Zone> zones() const override { return {{"zero ball rho=" + num(rho_), true}}; }
   int zoneOf(const int* nu, double unit) const override { return inside(nu, unit) ? 0 : -1; }
-  double extent() const override { return rho_; }
+  double extent(double unit) const override { return rho_ * unit; }
   int maximumGridRadius() const override { return radiusMax_; }
 
  private:

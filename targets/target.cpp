@@ -160,7 +160,7 @@ int targetGridRadius(const Target& t, std::size_t n) {
 
 int jointGridRadius(const ProjectionTargetSpec& p, std::size_t n) {
   const double unit = std::pow(double(n), 1.0 / double(p.axes.size()));
-  return std::max(1, std::min(p.joint->maximumGridRadius(), int(std::ceil(p.joint->extent() * unit))));
+  return std::max(1, std::min(p.joint->maximumGridRadius(), int(std::ceil(p.joint->extent(unit)))));
 }
 
 int RenderedTarget::planeRadius() const {

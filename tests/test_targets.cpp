@@ -297,6 +297,25 @@ TEST(TargetRealizability, WarnsWhenZerosNearTheDegreesOfFreedomAndWhenTDoesNotTe
   }
 }
 
+// sheared_planes' radius_exponent: dof-wedge-joint's XYUV radius is 0.7 N^(1/3) (the closed form
+// at each N), where dof-wedge's is 0.6 N^(1/4); everything else is dof-wedge's.
+TEST(TargetPresets, JointPresetGrowsItsPlaneRadiusLikeTheCubeRootOfN) {
+  const Target joint = loadTarget("dof-wedge-joint"), base = loadTarget("dof-wedge");
+  for (std::size_t n : {1024u, 4096u, 16384u, 65536u}) {
+    const RenderedTarget a = renderTarget(joint, n, 0), b = renderTarget(base, n, 0);
+    ASSERT_EQ(a.projections.size(), b.projections.size());
+    for (std::size_t p = 0; p < a.projections.size(); ++p) {
+      if (a.projections[p].axes() == 4) {
+        EXPECT_EQ(a.projections[p].radius, int(std::ceil(0.7 * std::cbrt(double(n))))) << "N = " << n;
+        EXPECT_EQ(b.projections[p].radius, int(std::ceil(0.6 * std::pow(double(n), 0.25)))) << "N = " << n;
+      } else {
+        EXPECT_EQ(a.projections[p].power, b.projections[p].power) << a.projections[p].spec.label << ", N = " << n;
+        EXPECT_EQ(a.projections[p].weight, b.projections[p].weight) << a.projections[p].spec.label << ", N = " << n;
+      }
+    }
+  }
+}
+
 TEST(TargetFiles, BadFilesNameTheFileAndTheKey) {
   auto expectError = [](const std::string& json, const std::string& fragment) {
     try {
