@@ -71,6 +71,10 @@ TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
   ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --radial " + dir + "/radial.png -q", &out)) << out;
   EXPECT_GE(pngSize(dir + "/radial.png").first, 768);
   EXPECT_GT(pngSize(dir + "/radial.png").second, 800) << "two panels";
+  // --profiles with a .png: the cone profiles figure (one curve per cone, legends in full).
+  ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --cones 8 --profiles " + dir + "/cones.png -q", &out))
+      << out;
+  EXPECT_GE(pngSize(dir + "/cones.png").first, 768);
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/x.png --png-scale log -q", &out)) << out;
   ASSERT_EQ(0, runAnisamp("sample padded -d 4 -n 64 -o " + dir + "/p4.npy", &out)) << out;
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/p4.npy --proj xyu --res 4 --png " + dir + "/y.png -q", &out)) << out;

@@ -164,7 +164,10 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
     auto cones = coneProfiles(spec, a.cones, a.shellWidth);
     summary["cones"] = conesJson(cones);
     if (!a.profiles.empty()) {
-      writeFileAtomically(a.profiles, endsWith(a.profiles, ".json") ? conesJson(cones).dump(1) + "\n"
+      if (endsWith(a.profiles, ".png"))
+        plotConeProfiles(a.profiles, "spectrum " + projectionLabel(axes, d), cones);
+      else
+        writeFileAtomically(a.profiles, endsWith(a.profiles, ".json") ? conesJson(cones).dump(1) + "\n"
                                                                     : conesCsv(cones));
       written.push_back(a.profiles);
     }
@@ -248,7 +251,7 @@ void addSpectrumCommand(CLI::App& app) {
   cmd->add_option("--shell-width", a->shellWidth, "radial shell width")->capture_default_str();
   cmd->add_option("--cones", a->cones, "directional profiles in K cones over the half circle")
       ->check(CLI::Range(1, 65536));
-  cmd->add_option("--profiles", a->profiles, "directional profiles file (.csv or .json)");
+  cmd->add_option("--profiles", a->profiles, "directional profiles file (.csv, .json, or .png: a figure)");
   cmd->add_option("--slice", a->sliceSpec, "exact 1D slice along integer direction p,q");
   cmd->add_option("--slice-len", a->sliceLength, "slice length in steps (default R)")
       ->check(CLI::Range(0, 1 << 24));

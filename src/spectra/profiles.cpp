@@ -3,6 +3,7 @@
 #include "io/gnuplot.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -185,6 +186,26 @@ void plotRadialProfiles(const std::string& pngPath, const std::string& title,
     anisotropy.series.push_back(std::move(a));
   }
   plotLinePanels(pngPath, {power, anisotropy});
+}
+
+void plotConeProfiles(const std::string& pngPath, const std::string& title, const std::vector<ConeProfile>& cones) {
+  LinePanel panel;
+  panel.title = title + ": mean power in " + std::to_string(cones.size()) + " cones over the half circle";
+  panel.xLabel = "|nu| (integer frequency)";
+  panel.yLabel = "mean power (white noise = 1)";
+  panel.logY = true;
+  for (const ConeProfile& c : cones) {
+    char label[64];
+    std::snprintf(label, sizeof label, "cone %d: %.1f deg", c.cone, c.angle * 180.0 / M_PI);
+    LineSeries l{label, {}, {}, {}, {}};
+    for (const Shell& sh : c.shells) {
+      if (sh.radius <= 0 || sh.count == 0) continue;
+      l.x.push_back(sh.radius);
+      l.y.push_back(sh.mean);
+    }
+    panel.series.push_back(std::move(l));
+  }
+  plotLinePanels(pngPath, {panel});
 }
 
 }  // namespace anisamp

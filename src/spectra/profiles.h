@@ -40,6 +40,9 @@ struct ConeProfile {
 };
 // InputError unless the spectrum is 2D and cones >= 1.
 std::vector<ConeProfile> coneProfiles(const DenseSpectrum& spec, int cones, double shellWidth = 1.0);
+// A figure of cone profiles: mean power against radius in each cone (log scale), one curve per
+// cone labelled by its centre angle in degrees (gnuplot).
+void plotConeProfiles(const std::string& pngPath, const std::string& title, const std::vector<ConeProfile>& cones);
 
 // Exact power along the integer direction (p, q) of the projection `axes` of `points`:
 // frequencies t (p, q) / gcd(p, q) for t = 0..length.
