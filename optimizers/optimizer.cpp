@@ -165,7 +165,8 @@ Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions&
   }
 }
 
-bool Optimizer::runPairing(OptimizeState& state, std::size_t s, const std::function<void(const ProgressInfo&)>& progress,
+bool Optimizer::runPairing(OptimizeState& state, std::size_t s, double initialCost,
+                           const std::function<void(const ProgressInfo&)>& progress,
                            const std::function<void(const OptimizeState&)>& checkpoint,
                            const std::function<bool()>& interrupted, std::string& reason) {
   const auto start = std::chrono::steady_clock::now();
@@ -173,11 +174,10 @@ bool Optimizer::runPairing(OptimizeState& state, std::size_t s, const std::funct
   double* x = state.points.set(s);
   PairingSearch search(objective_.rendered());
   int& done = state.iterationsDone[s];
-  // The terms a swap cannot change (XY, UV) are constant: the whole loss is theirs plus the
-  // search's.
-  double whole = 0;
-  objective_.evaluate(x, &whole, nullptr);
-  const double fixed = whole - search.reset(x, n);
+  // The terms a swap cannot change (XY, UV) are constant: the whole loss (the caller's, at x) is
+  // theirs plus the search's.
+  const double fixed = initialCost - search.reset(x, n);
+  bool atBoundary = true;  // the search's sums are exact at x already
   const uint64_t seed = deriveSeed(0x9a1e, state.firstSet + s);
   while (done < options_.iterations) {
     if (interrupted && interrupted()) return false;
@@ -188,7 +188,9 @@ bool Optimizer::runPairing(OptimizeState& state, std::size_t s, const std::funct
     }
     const int roundIters = std::min(options_.roundIterations, options_.iterations - done);
     std::vector<double> saved(x, x + n * 4);
-    search.reset(x, n);  // exact sums at every round boundary: a resumed run starts from the same state
+    // Exact sums at every round boundary: a resumed run starts from the same state.
+    if (!atBoundary) search.reset(x, n);
+    atBoundary = false;
     std::size_t kept = 0;
     for (int k = 0; k < roundIters; ++k) {
       if (interrupted && interrupted()) {
@@ -248,7 +250,7 @@ bool Optimizer::run(OptimizeState& state, const std::function<void(const Progres
     int& done = state.iterationsDone[s];
     std::string reason = "iterations";
     if (options_.method == OptimizeMethod::Pairing && done == 0) result.initialLoss = cost;
-    if (options_.method == OptimizeMethod::Pairing && !runPairing(state, s, progress, checkpoint, interrupted, reason))
+    if (options_.method == OptimizeMethod::Pairing && !runPairing(state, s, cost, progress, checkpoint, interrupted, reason))
       return false;
     while (options_.method != OptimizeMethod::Pairing && done < options_.iterations) {
       if (interrupted && interrupted()) return false;

@@ -108,8 +108,10 @@ class Optimizer {
   SpectralObjective& objective() { return objective_; }
 
  private:
-  // The rounds of --method pairing for set s (from its iterationsDone); false if interrupted.
-  bool runPairing(OptimizeState& state, std::size_t s, const std::function<void(const ProgressInfo&)>& progress,
+  // The rounds of --method pairing for set s (from its iterationsDone), whose loss at its current
+  // points is initialCost; false if interrupted.
+  bool runPairing(OptimizeState& state, std::size_t s, double initialCost,
+                  const std::function<void(const ProgressInfo&)>& progress,
                   const std::function<void(const OptimizeState&)>& checkpoint,
                   const std::function<bool()>& interrupted, std::string& reason);
   OptimizeOptions options_;

@@ -3,10 +3,8 @@
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/gamma.hpp>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -94,13 +92,9 @@ void writeGolden(const std::string& path, const GoldenSpectrum& g) {
 }
 
 GoldenSpectrum readGolden(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("golden " + path + ": cannot read the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ss.str());
+    j = nlohmann::json::parse(readWholeFile(path));
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError("golden " + path + ": not JSON (" + std::string(e.what()) + ")");
   }

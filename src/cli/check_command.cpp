@@ -32,11 +32,16 @@ struct Args {
   bool json = false;
 };
 
-std::vector<std::string> splitList(const std::string& text) {
+// --write-golden's --proj list: letter projections separated by commas ("xy,xu,xyuv"), or, where
+// an axis is a number ("0,2;1,3"), separated by ';' (the commas are inside each); spaces always
+// separate.
+std::vector<std::string> projectionList(const std::string& text) {
+  const bool numeric = text.find_first_of("0123456789") != std::string::npos;
+  const std::string separators = numeric ? "; " : ",; ";
   std::vector<std::string> out;
   std::string item;
-  for (char c : text + ";") {
-    if (c == ';' || c == ' ') {
+  for (char c : text + " ") {
+    if (separators.find(c) != std::string::npos) {
       if (!item.empty()) out.push_back(item);
       item.clear();
     } else {
@@ -54,23 +59,8 @@ SpectrumOptions checkSpectrumOptions(const Args& a) {
 }
 
 int writeGoldenFile(const PointSet& points, const Args& a) {
-  // --proj takes a list: "xy,xu" (letters) or projections separated by ';' or spaces.
-  std::vector<std::string> projs;
-  if (a.proj.empty()) {
-    projs = defaultGoldenProjections(int(points.dims()));
-  } else if (a.proj.find_first_of("; ") != std::string::npos || a.proj.find_first_of("0123456789") != std::string::npos) {
-    projs = splitList(a.proj);
-  } else {
-    std::string item;
-    for (char c : a.proj + ",") {
-      if (c == ',') {
-        if (!item.empty()) projs.push_back(item);
-        item.clear();
-      } else {
-        item += c;
-      }
-    }
-  }
+  const std::vector<std::string> projs =
+      a.proj.empty() ? defaultGoldenProjections(int(points.dims())) : projectionList(a.proj);
   std::string source = a.source;
   if (source.empty())
     for (const auto& in : a.inputs) source += (source.empty() ? "" : " ") + in;
