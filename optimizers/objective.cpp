@@ -12,6 +12,7 @@ SpectralObjective::SpectralObjective(const Target& target, std::size_t n, const 
                                      ObjectiveMethod method)
     : rendered_(renderTarget(target, n, 0)), n_(n), d_(target.dims), nufft_(nufft), method_(method) {
   validateNufftOptions(nufft_);
+  nufft_.pointsHint = n;  // every transform is of these n points: the auto upsampling's model
   for (const auto& p : rendered_.projections) {
     std::vector<int> active, nus;
     int nu[4];

@@ -153,6 +153,58 @@ TEST(Nufft, Type1MatchesDirectWithin10EpsForEveryToleranceAndDimension) {
   }
 }
 
+// upsampling = auto: the plan resolves it to one of the two tested sigmas, by a model whose
+// choice only moves time; the auto plan must meet eps exactly as the chosen sigma does.
+TEST(Nufft, AutoUpsamplingPicksATestedSigmaAndMeetsEps) {
+  struct Case { int d; std::size_t n; int radius; double eps; };
+  for (const Case& c : {Case{4, 3000, 6, 1e-3}, Case{2, 20000, 16, 1e-6}, Case{2, 500, 40, 1e-3},
+                        Case{3, 2000, 8, 1e-9}, Case{2, 2000, 20, 1e-11}}) {
+    auto pts = randomPoints(c.n, c.d, 900 + c.d);
+    NufftOptions o;
+    o.eps = c.eps;
+    o.upsampling = kNufftAutoUpsampling;
+    o.pointsHint = c.n;
+    o.planning = FftPlanning::Estimate;
+    NufftPlan plan(c.d, std::vector<int>(c.d, 2 * c.radius + 1), o);
+    const double sigma = plan.upsampling();
+    EXPECT_TRUE(sigma == 2.0 || sigma == 1.25) << "d=" << c.d << " sigma=" << sigma;
+    if (c.eps < kNufftTightestLowUpsampling) EXPECT_EQ(sigma, 2.0) << "eps " << c.eps << " needs sigma 2";
+    plan.setPoints(pts.data(), c.n);
+    std::vector<Complex> F(plan.modeCount());
+    plan.type1(static_cast<const double*>(nullptr), F.data());
+    const double err = relativeL2(F, directSums(pts, c.d, c.radius));
+    EXPECT_LT(err, kNufftClearance * c.eps) << "d=" << c.d << " eps=" << c.eps << " sigma=" << sigma << " err=" << err;
+    // Bit for bit the plan with that sigma named: auto is a choice, not another transform.
+    EXPECT_EQ(nufftSums(pts, c.d, c.radius, c.eps, sigma), F) << "d=" << c.d;
+  }
+}
+
+// The model's two regimes (nufft.h): a 4D grid is sigma^4 times its modes, so the optimizer's
+// joint term takes 1.25; a million points on a 2D grid spend their time spreading, so 2.
+TEST(Nufft, AutoUpsamplingFollowsGridAgainstSpreadingCost) {
+  NufftOptions o;
+  o.eps = 1e-3;
+  o.upsampling = kNufftAutoUpsampling;
+  o.pointsHint = 16384;
+  EXPECT_EQ(chooseUpsampling(4, std::vector<int>(4, 35), o), 1.25);
+  o.eps = 1e-6;
+  o.pointsHint = 1000000;
+  EXPECT_EQ(chooseUpsampling(2, std::vector<int>(2, 1025), o), 2.0);
+  EXPECT_EQ(chooseUpsampling(3, std::vector<int>(3, 65), o), 2.0);
+  o.upsampling = 1.25;  // a named sigma is kept
+  EXPECT_EQ(chooseUpsampling(3, std::vector<int>(3, 65), o), 1.25);
+  EXPECT_EQ(parseNufftUpsampling("auto", "--upsampling"), kNufftAutoUpsampling);
+  EXPECT_EQ(parseNufftUpsampling("1.25", "--upsampling"), 1.25);
+  EXPECT_EQ(nufftUpsamplingName(kNufftAutoUpsampling), "auto");
+  EXPECT_EQ(nufftUpsamplingName(1.25), "1.25");
+  try {
+    parseNufftUpsampling("1.5", "--upsampling");
+    ADD_FAILURE() << "1.5 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--upsampling '1.5'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Nufft, Type2IsTheAdjointOfType1) {
   for (int d : {1, 2, 3}) {
     const int radius = d == 1 ? 50 : (d == 2 ? 12 : 5);

@@ -31,6 +31,9 @@ std::atomic<bool> gInterrupted{false};
 extern "C" void onSignal(int) { gInterrupted = true; }
 
 struct Args {
+  // NUFFT upsampling of the objective; a checkpoint without the key (written before the
+  // choice existed) resumes with 2, as it ran.
+  std::string upsampling = "auto";
   std::string target = "dof-wedge", init, method = "lbfgs", objective = "nufft";
   std::size_t n = 0, sets = 1;
   int dims = 0, iters = 200, round = 25, interruptAfter = -1;
@@ -93,6 +96,7 @@ void run(Args& a) {
       a.objective = settings.at("objective");
       a.round = settings.at("round");
       a.eps = settings.at("eps");
+      a.upsampling = settings.value("upsampling", std::string("2"));
       a.stopZeroMean = settings.at("stop_zero_mean");
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
@@ -123,7 +127,7 @@ void run(Args& a) {
   // The run's settings, stored in its checkpoint; a farm shard adds what else decides set i's
   // content, which merge compares.
   const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
-                                      {"round", a.round}, {"eps", a.eps}, {"iters", a.iters},
+                                      {"round", a.round}, {"eps", a.eps}, {"upsampling", a.upsampling}, {"iters", a.iters},
                                       {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
                                       {"snap_to_start", a.snapToStart}, {"init_best_of", a.initBestOf},
                                       {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
@@ -190,6 +194,7 @@ void run(Args& a) {
   o.timeLimit = a.timeLimit;
   o.stopZeroMean = a.stopZeroMean;
   o.nufft.eps = a.eps;
+  o.nufft.upsampling = parseNufftUpsampling(a.upsampling, "--upsampling");
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
   o.nestedLevels = a.nested;
   if (a.snapToStart && d != 4) throw InputError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
@@ -294,6 +299,7 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--time-limit", a->timeLimit, "seconds for the whole run (0: none)")->capture_default_str();
   cmd->add_option("--stop-zero-mean", a->stopZeroMean, "stop once every zero-region mean is below this")->capture_default_str();
   cmd->add_option("--eps", a->eps, "NUFFT tolerance of the objective")->capture_default_str();
+  cmd->add_option("--upsampling", a->upsampling, "NUFFT grid upsampling of the objective: 2, 1.25 or auto (per projection, whichever is faster; in 4D 1.25 is 3-6x faster)")->capture_default_str();
   cmd->add_option("--checkpoint", a->checkpoint, "checkpoint file, written every few seconds and on SIGINT/SIGTERM");
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "seconds between checkpoints")->capture_default_str();
   cmd->add_option("--resume", a->resume, "continue from a checkpoint");

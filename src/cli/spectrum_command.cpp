@@ -28,7 +28,8 @@ struct SpectrumArgs {
   SamplerFlags sampler;
   std::string proj, axes, method = "auto", fftw = "auto", wisdom;
   int radius = 64;
-  double eps = 1e-6, upsampling = 2.0, shellWidth = 1.0, pngMax = 2.0;
+  std::string upsampling = "auto";
+  double eps = 1e-6, shellWidth = 1.0, pngMax = 2.0;
   std::string pngScale = "db";
   std::string output, png, radial, profiles, sliceSpec, sliceOut, freqs, freqsOut;
   int cones = 0, sliceLength = -1;
@@ -105,7 +106,7 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
   SpectrumOptions options;
   options.method = parseSpectrumMethod(a.method);
   options.nufft.eps = a.eps;
-  options.nufft.upsampling = a.upsampling;
+  options.nufft.upsampling = parseNufftUpsampling(a.upsampling, "--upsampling");
   // One command makes one transform per set and grid size: FFTW_MEASURE's planning (0.3-2.5 s
   // per size) costs more than it saves unless a wisdom file carries it to the next run.
   const bool measure = a.fftw == "measure" || (a.fftw == "auto" && !a.wisdom.empty());
@@ -238,7 +239,7 @@ void addSpectrumCommand(CLI::App& app) {
   cmd->add_option("--res", a->radius, "frequency radius R: grid -R..R per axis")->capture_default_str();
   cmd->add_option("--method", a->method, "auto, direct (exact) or nufft")->capture_default_str();
   cmd->add_option("--eps", a->eps, "nufft relative tolerance, 1e-12..1e-2")->capture_default_str();
-  cmd->add_option("--upsampling", a->upsampling, "nufft grid upsampling: 2 or 1.25")->capture_default_str();
+  cmd->add_option("--upsampling", a->upsampling, "nufft grid upsampling: 2, 1.25 or auto (whichever of the two is faster for these points and modes; both meet --eps)")->capture_default_str();
   cmd->add_option("--fftw", a->fftw, "FFTW planning: auto (estimate; measure with --wisdom), measure or estimate")
       ->check(CLI::IsMember({"auto", "measure", "estimate"}))->capture_default_str();
   cmd->add_option("--wisdom", a->wisdom, "FFTW wisdom file, read before and updated after");

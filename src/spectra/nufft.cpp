@@ -20,9 +20,10 @@ void validateNufftOptions(const NufftOptions& o) {
     os << "--eps " << o.eps << " is outside the accepted range [1e-12, 1e-2]";
     throw InputError(os.str());
   }
+  if (o.upsampling == kNufftAutoUpsampling) return;  // chooseUpsampling honours the eps limit
   if (!(o.upsampling >= 1.25 && o.upsampling <= 2.0)) {
     std::ostringstream os;
-    os << "--upsampling " << o.upsampling << " is outside [1.25, 2] (use 2 or 1.25)";
+    os << "--upsampling " << o.upsampling << " is outside [1.25, 2] (use 2, 1.25 or auto)";
     throw InputError(os.str());
   }
   if (o.upsampling < 2.0 && o.eps < kNufftTightestLowUpsampling) {
@@ -57,6 +58,59 @@ EsKernel esKernelFor(double eps, double sigma) {
   }
   k.beta = betaOverWidth * k.width;
   return k;
+}
+
+namespace {
+
+// The fine grid's side for M modes at upsampling sigma with a kernel of width w.
+int fineSide(int modes, double sigma, int width) {
+  return nextSmoothSize(std::max(int(std::ceil(sigma * modes)), 2 * width));
+}
+
+// Seconds per kernel tap spread or interpolated, and per c log2 c of an FFT of c cells (fitted
+// to bench/nufft_upsampling_bench; only their ratio matters for the choice).
+constexpr double kTapSeconds = 1.0e-9;
+constexpr double kKernelValueSeconds = 8.0e-9;
+constexpr double kFftSeconds = 1.0e-9;
+
+double modelledSeconds(int dims, const std::vector<int>& modes, double eps, double sigma, std::size_t points) {
+  const EsKernel k = esKernelFor(eps, sigma);
+  double cells = 1, taps = 1;
+  for (int j = 0; j < dims; ++j) {
+    cells *= fineSide(modes[j], sigma, k.width);
+    taps *= k.width;
+  }
+  const double n = double(points);
+  return n * (taps * kTapSeconds + dims * k.width * kKernelValueSeconds) + cells * std::log2(cells) * kFftSeconds;
+}
+
+}  // namespace
+
+double chooseUpsampling(int dims, const std::vector<int>& modes, const NufftOptions& options) {
+  if (options.upsampling != kNufftAutoUpsampling) return options.upsampling;
+  if (options.eps < kNufftTightestLowUpsampling) return 2.0;
+  std::size_t points = options.pointsHint;
+  if (points == 0) {
+    points = 1;
+    for (int m : modes) points *= std::size_t(m);
+  }
+  const double wide = modelledSeconds(dims, modes, options.eps, 2.0, points);
+  const double narrow = modelledSeconds(dims, modes, options.eps, 1.25, points);
+  return narrow < wide ? 1.25 : 2.0;
+}
+
+double parseNufftUpsampling(const std::string& text, const std::string& key) {
+  if (text == "auto") return kNufftAutoUpsampling;
+  if (text == "2" || text == "2.0") return 2.0;
+  if (text == "1.25") return 1.25;
+  throw InputError(key + " '" + text + "': expected 2, 1.25 or auto");
+}
+
+std::string nufftUpsamplingName(double upsampling) {
+  if (upsampling == kNufftAutoUpsampling) return "auto";
+  std::ostringstream os;
+  os << upsampling;
+  return os.str();
 }
 
 // Enough slabs to keep 2 x 8 threads busy in each parity pass.
@@ -223,6 +277,7 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
   validateNufftOptions(options_);
   if (dims_ < 1 || dims_ > 4 || int(modes_.size()) != dims_)
     throw InputError("nufft: dimension " + std::to_string(dims_) + " is not supported (1..4)");
+  if (int(modes_.size()) == dims_) options_.upsampling = chooseUpsampling(dims_, modes_, options_);
   kernel_ = esKernelFor(options_.eps, options_.upsampling);
   // Owned here until the plan is complete: a rejected option never leaks it.
   std::unique_ptr<Impl> owned(new Impl);
@@ -237,8 +292,7 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
     if (modes_[j] < 1 || modes_[j] % 2 == 0)
       throw InputError("nufft: mode count " + std::to_string(modes_[j]) + " must be odd (2R+1)");
     im.radius.push_back(modes_[j] / 2);
-    fine_.push_back(nextSmoothSize(std::max(int(std::ceil(options_.upsampling * modes_[j])),
-                                            2 * kernel_.width)));
+    fine_.push_back(fineSide(modes_[j], options_.upsampling, kernel_.width));
     modeCount_ *= std::size_t(modes_[j]);
   }
   im.fine = fine_;

@@ -26,6 +26,7 @@
 //   plan.type1(nullptr, F.data());     // F(nu) = sum_k exp(-2 pi i nu.x_k), first axis fastest
 #pragma once
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "spectra/fft.h"
@@ -36,9 +37,16 @@ namespace anisamp {
 // (per axis), which lifts double rounding to ~1e-11 in 2D: such plans accept eps >= 1e-9 only.
 constexpr double kNufftTightestLowUpsampling = 1e-9;
 
+// NufftOptions::upsampling = kNufftAutoUpsampling: each plan picks sigma = 2 or 1.25 by
+// chooseUpsampling's cost model.
+constexpr double kNufftAutoUpsampling = 0.0;
+
 struct NufftOptions {
   double eps = 1e-6;         // requested relative tolerance, 1e-12 .. 1e-2
-  double upsampling = 2.0;   // sigma: 2 (default) or 1.25 (smaller grid, wider kernel)
+  double upsampling = 2.0;   // sigma: 2 (default), 1.25 (smaller grid, wider kernel) or auto (0)
+  // Points per transform that the plan should expect, for the auto cost model (0: as many as
+  // modes). Only the choice of sigma depends on it, never a result's accuracy.
+  std::size_t pointsHint = 0;
   FftPlanning planning = FftPlanning::Measure;
   // Keep every point's kernel weights from setPoints (n x dims x w doubles and ints) and reuse
   // them in each type-1 spread: for many transforms of the same points with different weights
@@ -55,6 +63,21 @@ struct EsKernel {
   double operator()(double z) const;  // phi(z), 0 outside [-1, 1]
 };
 EsKernel esKernelFor(double eps, double upsampling);
+
+// The sigma a plan of these modes uses: options.upsampling itself unless it is auto; auto picks
+// whichever of 2 and 1.25 has the smaller modelled time per transform,
+//   spread   pointsHint x w^d taps at kTapSeconds each, plus d w kernel values per point, and
+//   FFT      c log2(c) x kFftSeconds for a fine grid of c cells,
+// (constants fitted to bench/nufft_upsampling_bench on this project's 2-core machine; the
+// choice only moves time, both sigmas meet eps). Below eps 1e-9 only sigma = 2 is accurate.
+// In 4D, where the grid is sigma^4 times the modes, 1.25 is 4-6x faster for the optimizer's
+// joint term; for sparse 2D grids with many points 2 stays faster.
+double chooseUpsampling(int dims, const std::vector<int>& modes, const NufftOptions& options);
+
+// "2", "1.25" or "auto" (kNufftAutoUpsampling); anything else throws InputError naming `key`.
+double parseNufftUpsampling(const std::string& text, const std::string& key);
+// The inverse, for settings files and reports: "2", "1.25" or "auto".
+std::string nufftUpsamplingName(double upsampling);
 
 class NufftPlan {
  public:
@@ -77,6 +100,7 @@ class NufftPlan {
   std::size_t modeCount() const { return modeCount_; }
   const std::vector<int>& fineShape() const { return fine_; }
   const EsKernel& kernel() const { return kernel_; }
+  double upsampling() const { return options_.upsampling; }  // sigma in use (auto resolved)
 
   struct Impl;
 

@@ -128,7 +128,9 @@ void fourierSumsDense(const double* coords, std::size_t n, int k, int radius,
   if (method == SpectrumMethod::Direct) {
     directDenseSums(coords, n, k, modes, out);
   } else {
-    NufftPlan plan(k, modes, nufft);
+    NufftOptions sized = nufft;
+    if (sized.pointsHint == 0) sized.pointsHint = n;
+    NufftPlan plan(k, modes, sized);
     plan.setPoints(coords, n);
     plan.type1(static_cast<const double*>(nullptr), out);
   }
@@ -154,10 +156,12 @@ DenseSpectrum computeDenseSpectrum(const PointSet& points, const std::vector<int
   if (method == SpectrumMethod::Nufft && k > 4)
     throw InputError("spectrum: nufft supports 1 to 4 axes; use --method direct for " +
                      std::to_string(k));
+  NufftOptions nufft = options.nufft;
+  if (nufft.pointsHint == 0) nufft.pointsHint = points.points();
   // Working memory: power (8 B) + one complex sum (16 B) per mode, plus nufft's upsampled grid.
   double bytes = double(total) * 24.0;
   if (method == SpectrumMethod::Nufft)
-    bytes += double(total) * std::pow(options.nufft.upsampling, k) * 16.0 * 2.0;
+    bytes += double(total) * std::pow(chooseUpsampling(k, std::vector<int>(k, spec.side()), nufft), k) * 16.0 * 2.0;
   if (bytes > double(options.memoryLimit)) {
     std::ostringstream os;
     os << "spectrum: a dense " << k << "D grid of side " << spec.side() << " (" << total
@@ -172,7 +176,7 @@ DenseSpectrum computeDenseSpectrum(const PointSet& points, const std::vector<int
   std::vector<double> coords(points.points() * k);
   std::unique_ptr<NufftPlan> plan;
   if (method == SpectrumMethod::Nufft) {
-    plan = std::make_unique<NufftPlan>(k, std::vector<int>(k, spec.side()), options.nufft);
+    plan = std::make_unique<NufftPlan>(k, std::vector<int>(k, spec.side()), nufft);
     spec.eps = options.nufft.eps;
     spec.kernelWidth = plan->kernel().width;
   }
