@@ -9,7 +9,10 @@ function(anisamp_test name)
     ANISAMP_EXE="$<TARGET_FILE:anisamp>" ANISAMP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
     ANISAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${name} anisamp)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # ctest -j runs as many test processes as cores, each with as many OpenMP threads: libgomp's
+  # default active wait then spins idle threads against the other processes' work (an optimize
+  # at N = 1024 took 4.7 s beside a second job, 1.5 s with passive waiting; docs/performance.md).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 endfunction()
 
 file(GLOB ANISAMP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "io/point_io.h"
+#include "optimizers/optimizer.h"
 #include "optimizers/projection_snap.h"
 #include "samplers/sampler.h"
 #include "targets/target.h"
@@ -109,28 +110,53 @@ TEST(ProjectionSnapCli, OptimizeSnapToStartEqualsOptimizeThenConvertSnapTo) {
       << out;
 }
 
-// The design of docs/joint-study.md at N = 1024, judged by the evaluation battery as a renderer
-// would use it (the table rotated per pixel, Owen-scrambled Sobol' freshly scrambled): dof-wedge
-// with its XYUV radius at 0.7 N^(1/3), optimized from dofnet and snapped back to dofnet's XY and
-// UV. Its in-wedge periodic lightfields must beat the best baseline (geometric-mean ratio below
-// 0.9; measured 0.76 at 200 trials), and in focus, XY-only and UV-only it must lose nowhere (its
-// XY and UV are the start's nets; a free optimization loses there at larger N).
+// Which runs snap and choose their start by default (optimize's resolveDesignDefaults): a 4D
+// digitally randomized net start does, a random start, a point file, --nested and
+// --no-snap-to-start do not; the checkpoint records what was resolved, so a resumed run does
+// what the interrupted one would have.
+TEST(ProjectionSnapCli, DefaultsSnapOnlyANetStartAndTheCheckpointRecordsIt) {
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  auto run = [&](const std::string& flags, const std::string& name) {
+    EXPECT_EQ(0, test::runAnisamp("optimize -n 256 --iters 2 --no-report " + flags + " --checkpoint " + dir + "/" + name +
+                                  ".ck -o " + dir + "/" + name + ".npy", &out))
+        << out;
+    std::string settings;
+    loadCheckpoint(dir + "/" + name + ".ck", &settings);
+    return std::make_pair(out.find("snapped to the start's") != std::string::npos, settings);
+  };
+  auto [netSnapped, netCk] = run("", "net");
+  EXPECT_TRUE(netSnapped) << "the default dofnet start is not snapped";
+  EXPECT_NE(netCk.find("\"snap_to_start\":true"), std::string::npos);
+  EXPECT_NE(netCk.find("\"init_best_of\":16"), std::string::npos);
+  EXPECT_NE(netCk.find("\"init\":\"dofnet\""), std::string::npos);
+  EXPECT_FALSE(run("--no-snap-to-start", "off").first);
+  auto [randomSnapped, randomCk] = run("--init random", "random");
+  EXPECT_FALSE(randomSnapped) << "a random start is snapped";
+  EXPECT_NE(randomCk.find("\"snap_to_start\":false"), std::string::npos);
+  EXPECT_FALSE(run("--nested 1", "nested").first);
+  ASSERT_EQ(0, test::runAnisamp("sample dofnet -n 256 -d 4 -o " + dir + "/start.npy", &out)) << out;
+  auto [fileSnapped, fileCk] = run("--init " + dir + "/start.npy", "file");
+  EXPECT_FALSE(fileSnapped) << "a point-file start is snapped without --snap-to-start";
+  EXPECT_NE(fileCk.find("\"init_best_of\":1"), std::string::npos);
+  EXPECT_EQ(2, test::runAnisamp("optimize -n 256 --iters 2 --no-report --snap-to-start --no-snap-to-start -o " + dir +
+                                "/x.npy", &out))
+      << out;
+}
+
+// The main job's defaults at N = 1024 (docs/optimizer.md): dof-wedge-joint (the XYUV radius at
+// 0.7 N^(1/3)), the best of 16 dofnet starts, snapped back to dofnet's XY and UV; judged by the
+// evaluation battery as a renderer would use it (the table rotated per pixel, Owen-scrambled
+// Sobol' freshly scrambled). Its in-wedge periodic lightfields must beat the best baseline
+// (geometric-mean ratio below 0.9; measured 0.67-0.76 at 200 trials), and in focus, XY-only and
+// UV-only it must lose nowhere (its XY and UV are the start's nets; a free optimization loses
+// there at larger N).
 TEST(ProjectionSnapAcceptance, SnappedJointDesignWinsInTheWedgeAndLosesNowhereInFocusXyOrUv) {
   const std::string dir = test::freshTempDir();
-  nlohmann::json t = nlohmann::json::parse(presetJson("dof-wedge"));
-  t["name"] = "dof-wedge-joint-cube-1024";
-  for (auto& p : t["projections"])
-    if (p["axes"] == "xyuv") {
-      const double radius = 0.7 * std::cbrt(1024.0);
-      p["shape"]["rho"] = radius / std::pow(1024.0, 0.25);
-      p["shape"]["radius_max"] = int(radius) + 1;
-    }
-  std::ofstream(dir + "/cube.json") << t.dump();
   std::string out;
-  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 --target " + dir + "/cube.json --init dofnet --init-best-of 16 --snap-to-start -q "
-                                "--no-report -o " + dir + "/table.npy", &out))
-      << out;
-  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/table.npy --target " + dir + "/cube.json --trials 20 "
+  ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 --no-report -o " + dir + "/table.npy", &out)) << out;
+  EXPECT_NE(out.find("snapped to the start's"), std::string::npos) << out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/table.npy --target dof-wedge-joint --trials 20 "
                                 "--baseline-sets 8 --battery-trials 200 -q -o " + dir + "/ev", &out))
       << out;
   std::ifstream in(dir + "/ev/report.json");

@@ -107,4 +107,9 @@ inline int runAnisamp(const std::string& args, std::string* out = nullptr, const
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
+// runAnisamp with the working directory `dir` (for commands whose default outputs are relative).
+inline int runAnisampIn(const std::string& dir, const std::string& args, std::string* out = nullptr) {
+  return runAnisamp(args, out, "--chdir=" + dir);
+}
+
 }  // namespace anisamp::test

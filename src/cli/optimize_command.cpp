@@ -7,10 +7,12 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "evaluation/report.h"
@@ -18,6 +20,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
+#include "io/run_directory.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/projection_snap.h"
 #include "optimizers/start_selection.h"
@@ -34,35 +37,93 @@ struct Args {
   // NUFFT upsampling of the objective; a checkpoint without the key (written before the
   // choice existed) resumes with 2, as it ran.
   std::string upsampling = "auto";
-  std::string target = "dof-wedge", init, method = "lbfgs", objective = "nufft";
+  std::string target = "dof-wedge-joint", init, method = "lbfgs", objective = "nufft";
   std::size_t n = 0, sets = 1;
   int dims = 0, iters = 200, round = 25, interruptAfter = -1;
   double timeLimit = 0, eps = 1e-3, stopZeroMean = 0, checkpointEvery = 5;
   uint64_t seed = 1;
-  std::string checkpoint, resume, output = "out/optimize/points.npy", report = "out/optimize", log;
+  // Outputs: by default each run gets its own directory under kRunsParent (resolveOutputs).
+  std::string checkpoint, resume, output, report, runDir, log;
+  bool force = false;
   WriteOptions write;  // .h outputs: value type, namespace, array name
   ShardFlags shard;
   bool quiet = false, noReport = false;
   // The report's battery: 100 trials (~0.3 s each at N = 49152 on 2 cores); `evaluate`
   // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
-  bool keepStrata = false, snapToStart = false;
-  int initBestOf = 1;
+  bool keepStrata = false, snapToStart = false, noSnapToStart = false;
+  int initBestOf = 0;  // 0: resolveDesignDefaults decides
   int nested = 0;
   // Which outputs the command line names (the others come from a resumed checkpoint).
   bool outputGiven = false, reportGiven = false, checkpointGiven = false;
 };
 
-// The main job's size: chosen so that the default run takes one to two minutes on 2 cores.
-constexpr std::size_t kMainJobPoints = 49152;
+// The main job's size: chosen so that the default run takes one to two minutes on 2 cores, and
+// a power of two, so that the default 4D start (dofnet) is a net.
+constexpr std::size_t kMainJobPoints = 16384;
+// Realizations the default 4D start is chosen from (optimizers/start_selection.h).
+constexpr int kDefaultBestOf = 16;
 
-std::string defaultInit(int d) { return d == 2 ? "cmj" : "sobol:randomize=owen"; }
+std::string defaultInit(int d) { return d == 2 ? "cmj" : d == 4 ? "dofnet" : "sobol:randomize=owen"; }
+
+// Where runs without -o, --report or --run-dir go: one directory each, and `latest`.
+constexpr const char* kRunsParent = "out/optimize";
+
+// The run's outputs (a resumed run's come from its checkpoint, see run()):
+//   --run-dir DIR          points DIR/points.npy, report DIR, checkpoint DIR/points.npy.ckpt;
+//   -o FILE                points FILE, report beside it in FILE-without-extension + "-report";
+//   neither (the main job) a fresh directory kRunsParent/<target>-n<N>-s<seed>-<UTC time>.
+// A run directory is never another run's: a fresh one is claimed exclusively, a named one must be
+// missing or empty, or an earlier run's with --force (io/run_directory.h). Returns the run
+// directory, empty when the outputs are plain files.
+std::string resolveOutputs(Args& a, std::size_t n) {
+  if (!a.runDir.empty() && a.outputGiven) throw InputError("--run-dir holds the points as points.npy: give --run-dir or -o, not both");
+  if (a.force && a.runDir.empty() && a.outputGiven)
+    throw InputError("--force replaces an earlier run's --run-dir; -o files are replaced atomically without it");
+  std::string dir;
+  if (!a.runDir.empty()) {
+    takeRunDirectory(a.runDir, a.force);
+    dir = a.runDir;
+  } else if (!a.outputGiven) {
+    if (a.force) throw InputError("--force needs the --run-dir to replace (a fresh run directory is never another run's)");
+    dir = claimFreshRunDirectory(kRunsParent, runDirectoryName(a.target, n, a.seed, std::time(nullptr)));
+  }
+  if (!dir.empty()) {
+    a.output = dir + "/points.npy";
+    if (!a.reportGiven) a.report = dir;
+  } else if (!a.reportGiven) {
+    const std::size_t slash = a.output.rfind('/'), dot = a.output.rfind('.');
+    a.report = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? a.output.substr(0, dot) : a.output) +
+               "-report";
+  }
+  return dir;
+}
+
+bool isPointFile(const std::string& init) {
+  return init.find('.') != std::string::npos && init.find(':') == std::string::npos;
+}
+
+// The defaults that make `anisamp optimize` the design of docs/optimizer.md in 4D: start from
+// dofnet (XY, UV, XU and YV all (0,m,2)-nets), the best of 16 realizations, and after
+// optimizing snap XY and UV back to the start's nets. Snapping is on by default only where it
+// keeps something: a start that is a digitally randomized net or sequence (a random start's XY
+// is no better than the optimized one), and not for progressive (--nested) or --keep-strata
+// tables, whose prefixes and cells a global assignment would break.
+void resolveDesignDefaults(Args& a, int d) {
+  if (a.snapToStart && a.noSnapToStart) throw InputError("--snap-to-start and --no-snap-to-start: give one");
+  if (a.init.empty()) a.init = defaultInit(d);
+  const bool samplerStart = !isPointFile(a.init);
+  if (a.initBestOf == 0) a.initBestOf = d == 4 && samplerStart ? kDefaultBestOf : 1;
+  if (!a.snapToStart && !a.noSnapToStart)
+    a.snapToStart = d == 4 && samplerStart && a.method != "pairing" && a.nested == 0 && !a.keepStrata &&
+                    makeSamplerFromSpec(a.init)->randomizedDigitally();
+}
 
 // The initial sets at global indices range.first ..: realizations of the init sampler, or those
 // sets of an init file (which then holds every set of the table, or just these when not sharded).
 PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
   const std::string init = a.init.empty() ? defaultInit(d) : a.init;
-  if (init.find('.') != std::string::npos && init.find(':') == std::string::npos) {
+  if (isPointFile(init)) {
     if (a.initBestOf > 1) throw InputError("--init-best-of chooses among a sampler's realizations, not a file's sets");
     PointSet ps = readPointSet(init, ReadOptions{true});
     if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
@@ -100,7 +161,9 @@ void run(Args& a) {
       a.stopZeroMean = settings.at("stop_zero_mean");
       if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
       a.keepStrata = settings.value("keep_strata", false);
+      // Checkpoints written before these keys existed ran without them.
       a.snapToStart = settings.value("snap_to_start", false);
+      a.noSnapToStart = !a.snapToStart;
       a.initBestOf = settings.value("init_best_of", 1);
       a.init = settings.value("init", a.init);  // the start, for --snap-to-start
       a.seed = settings.value("seed", a.seed);
@@ -111,6 +174,7 @@ void run(Args& a) {
       if (!a.outputGiven && outputs.contains("points")) a.output = outputs.at("points").get<std::string>();
       if (!a.reportGiven && outputs.contains("report")) a.report = outputs.at("report").get<std::string>();
       if (!a.checkpointGiven) a.checkpoint = outputs.value("checkpoint", a.resume);
+      a.runDir = outputs.value("run_dir", std::string());
     } catch (const nlohmann::json::exception& e) {
       throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
     }
@@ -122,6 +186,9 @@ void run(Args& a) {
   const int d = a.dims ? a.dims : target.dims;
   if (d != target.dims) throw InputError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
   if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
+  resolveDesignDefaults(a, d);
+  // A resumed run writes where the interrupted one would have (its checkpoint's outputs).
+  const std::string runDir = a.resume.empty() ? resolveOutputs(a, a.n ? a.n : kMainJobPoints) : a.runDir;
   const SetRange range = resolveShard(a.shard, a.sets);
   const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
   // The run's settings, stored in its checkpoint; a farm shard adds what else decides set i's
@@ -130,7 +197,7 @@ void run(Args& a) {
                                       {"round", a.round}, {"eps", a.eps}, {"upsampling", a.upsampling}, {"iters", a.iters},
                                       {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
                                       {"snap_to_start", a.snapToStart}, {"init_best_of", a.initBestOf},
-                                      {"init", a.init.empty() ? defaultInit(d) : a.init}, {"seed", a.seed}};
+                                      {"init", a.init}, {"seed", a.seed}};
   nlohmann::json shardSettings;
   if (a.shard.active()) {
     std::ifstream targetFile(a.target);
@@ -182,7 +249,7 @@ void run(Args& a) {
   if (a.shard.active()) settings["shard"] = shardSettings;
   // Not part of runSettings (shards of one farm differ in them, and merge compares settings).
   settings["outputs"] = {{"points", a.output}, {"report", a.noReport ? std::string() : a.report},
-                         {"checkpoint", a.checkpoint.empty() ? checkpointPath : a.checkpoint}};
+                         {"checkpoint", a.checkpoint.empty() ? checkpointPath : a.checkpoint}, {"run_dir", runDir}};
   RenderedTarget rendered = renderTarget(target, n, 0);
   for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
   OptimizeOptions o;
@@ -276,8 +343,23 @@ void run(Args& a) {
     eo.baselineSets = 8;
     eo.trials = 200;
     eo.extraSpectra.push_back({"initial (" + settings.at("init").get<std::string>() + ")", initial});
+    std::ostringstream made;
+    made << "Made by `anisamp optimize`: target " << a.target << ", start " << a.init;
+    if (a.initBestOf > 1) made << " (each set the best of " << a.initBestOf << " realizations)";
+    made << ", " << a.method << ", " << a.iters << " iterations, seed " << a.seed
+         << (a.snapToStart ? ", XY and UV snapped back to the start's" : ", not snapped") << ".";
+    eo.provenance = made.str();
     std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
               << writeEvaluationReport(state.points, eo) << "\n";
+  }
+  // The main job's runs: out/optimize/latest is the newest finished one.
+  if (runDir.rfind(std::string(kRunsParent) + "/", 0) == 0 && runDir.find('/', std::strlen(kRunsParent) + 1) == std::string::npos) {
+    try {
+      pointLatestAt(kRunsParent, runDir);
+      std::cerr << "anisamp: " << kRunsParent << "/latest -> " << runDir << "\n";
+    } catch (const InputError& e) {
+      std::cerr << "anisamp: warning: " << e.what() << "\n";
+    }
   }
 }
 
@@ -287,11 +369,11 @@ void addOptimizeCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("optimize", "optimize point sets toward a target spectrum (the main job)");
   cmd->add_option("--target", a->target, "preset or target JSON")->capture_default_str();
-  cmd->add_option("-n,--points", a->n, "points per set (default 49152, the main job's size)");
+  cmd->add_option("-n,--points", a->n, "points per set (default 16384, the main job's size)");
   cmd->add_option("-d,--dims", a->dims, "dimension (default: the target's)");
   cmd->add_option("-m,--sets", a->sets, "independent sets (different seeds), for sample tables")->capture_default_str();
   cmd->add_option("-s,--seed", a->seed, "seed of the initial sets and the report")->capture_default_str();
-  cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, sobol:randomize=owen in 4D)");
+  cmd->add_option("--init", a->init, "initial sampler spec or point file (default cmj in 2D, dofnet in 4D, sobol:randomize=owen otherwise)");
   cmd->add_option("--method", a->method, "lbfgs (Ceres), gd (gradient descent) or pairing (4D: swaps which (u, v) goes with which (x, y); XY and UV stay the start's, e.g. --init dofnet; an iteration is a sweep of N proposals)")->capture_default_str();
   cmd->add_option("--objective", a->objective, "nufft or direct (exact sums, small problems)")->capture_default_str();
   cmd->add_option("--iters", a->iters, "iterations per set")->capture_default_str();
@@ -303,9 +385,15 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--checkpoint", a->checkpoint, "checkpoint file, written every few seconds and on SIGINT/SIGTERM");
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "seconds between checkpoints")->capture_default_str();
   cmd->add_option("--resume", a->resume, "continue from a checkpoint");
-  cmd->add_option("-o,--output", a->output, "optimized points (.npy .txt .bin .h)")->capture_default_str();
+  cmd->add_option("-o,--output", a->output,
+                  "optimized points (.npy .txt .bin .h); the report then goes beside it, to FILE-without-extension-report/ "
+                  "(default: points.npy in the run directory)");
+  cmd->add_option("--run-dir", a->runDir,
+                  "directory for this run's points, report and checkpoint; must be missing or empty (default: a fresh "
+                  "out/optimize/<target>-n<N>-s<seed>-<UTC time>/, and out/optimize/latest points at the newest)");
+  cmd->add_flag("--force", a->force, "empty an earlier run's --run-dir first (only one that anisamp made)");
   addHeaderOptions(*cmd, a->write);
-  cmd->add_option("--report", a->report, "evaluation report directory ('' for none)")->capture_default_str();
+  cmd->add_option("--report", a->report, "evaluation report directory ('' for none; default: the run directory)");
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
   addBatteryTrialsOption(*cmd, a->batteryTrials);
   cmd->add_option("--nested", a->nested,
@@ -316,12 +404,15 @@ void addOptimizeCommand(CLI::App& app) {
                 "keep every point in the K x K XY (and UV) cell it starts in, N = K^2 (start: dofnet or jitter)");
   cmd->add_option("--init-best-of", a->initBestOf,
                   "4D: each set starts from the best of K realizations of --init, the one with the least power at "
-                  "its lowest XY and UV frequencies (optimizers/start_selection.h)")
-      ->capture_default_str()
+                  "its lowest XY and UV frequencies (optimizers/start_selection.h); default 16 for a 4D sampler "
+                  "start, 1 otherwise")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--snap-to-start", a->snapToStart,
                 "4D: after optimizing, give each point the start's XY and UV positions matched to its own by a "
-                "minimum-cost assignment (from dofnet: XY and UV are nets again, the pairing is the optimized one)");
+                "minimum-cost assignment (from dofnet: XY and UV are nets again, the pairing is the optimized one); "
+                "the default for a 4D start that is a digitally randomized net (dofnet, sobol), unless --nested "
+                "or --keep-strata");
+  cmd->add_flag("--no-snap-to-start", a->noSnapToStart, "4D: keep the optimized XY and UV as they are");
   cmd->add_option("--log", a->log, "JSON-lines log of every iteration");
   cmd->add_option("--interrupt-after-iters", a->interruptAfter, "raise SIGINT after K iterations (tests)")->group("");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");

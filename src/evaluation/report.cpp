@@ -197,6 +197,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   nlohmann::json report = {{"label", o.label}, {"sets", points.sets()}, {"points", points.points()}, {"dims", d}};
   std::ostringstream md;
   md << "# Evaluation of " << o.label << "\n\n" << points.describe() << ".\n\n";
+  if (!o.provenance.empty()) md << o.provenance << "\n\n";
   // Target and projections.
   std::unique_ptr<Target> target;
   RenderedTarget rendered;

@@ -29,6 +29,8 @@ struct EvaluationOptions {
   // battery then draws a fresh realization per trial (rotated unless its own randomization is
   // digital, owen or xor), the other sections use the realizations given as points.
   std::string patternSampler;
+  // How the points were made, one line under the title (e.g. the optimizer's settings); empty: none.
+  std::string provenance;
   // Extra point sets shown as spectra only (e.g. the optimizer's initial sets), with labels.
   std::vector<std::pair<std::string, PointSet>> extraSpectra;
 };
