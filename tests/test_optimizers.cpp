@@ -331,6 +331,39 @@ TEST(Optimizer, InterruptedCliRunLeavesAValidCheckpointAndNoOutput) {
   EXPECT_NE(log.find("bad.ckpt"), std::string::npos) << log;
 }
 
+// The checkpoint carries the tightened NUFFT tolerance: a run interrupted after its tolerance
+// was tightened and resumed in a fresh optimizer (built with the original eps) ends with the
+// uninterrupted run's points, bit for bit.
+TEST(Optimizer, ResumeAfterATighteningEqualsTheUninterruptedRun) {
+  Target blue = targetFrom(R"({"type": "blue", "rho": 0.7})");
+  OptimizeOptions o = options(400, 20);
+  o.nufft.eps = 1e-2;
+  o.functionTolerance = 1e-12;
+  const std::size_t n = 256;
+  const PointSet init = start("cmj", n, 2, 4);
+  Optimizer whole(blue, n, o);
+  OptimizeState full;
+  full.points = init;
+  ASSERT_TRUE(whole.run(full, {}, {}, {}));
+  ASSERT_FALSE(full.results[0].events.empty()) << "no tightening to resume across";
+  Optimizer first(blue, n, o);
+  OptimizeState part;
+  part.points = init;
+  bool stop = false;
+  EXPECT_FALSE(first.run(part, {}, [&](const OptimizeState& s) { stop = s.tolerance[0] < o.nufft.eps; },
+                         [&] { return stop; }));
+  ASSERT_LT(part.tolerance[0], o.nufft.eps) << "stopped before the tightening";
+  const std::string path = test::tempDir() + "/tightened.ckpt";
+  saveCheckpoint(path, part, "{}");
+  std::string settings;
+  OptimizeState resumed = loadCheckpoint(path, &settings);
+  EXPECT_EQ(resumed.tolerance[0], part.tolerance[0]);
+  Optimizer second(blue, n, o);
+  ASSERT_TRUE(second.run(resumed, {}, {}, {}));
+  EXPECT_EQ(0, std::memcmp(resumed.points.data().data(), full.points.data().data(), full.points.data().size() * 8))
+      << "the run resumed at eps " << part.tolerance[0] << " differs from the uninterrupted one";
+}
+
 TEST(OptimizerHardCases, DuplicatePointsInTheInitialSet) {
   Target blue = targetFrom(R"({"type": "blue", "rho": 0.6})");
   PointSet p = start("random", 64, 2, 1);
