@@ -205,6 +205,30 @@ TEST(Nufft, AutoUpsamplingFollowsGridAgainstSpreadingCost) {
   }
 }
 
+// The spreader's kernel taps come from polynomials fitted at plan time (nufft.h): at every
+// tolerance and both upsamplings they must match phi itself within the fit's tolerance
+// (eps / 20), checked here at random offsets independent of the fit's own grid.
+TEST(Nufft, KernelPolynomialMatchesTheKernelWithinATwentiethOfEps) {
+  Rng rng(5);
+  for (double sigma : {2.0, 1.25})
+    for (double eps : {1e-2, 1e-3, 1e-4, 1e-6, 1e-8, 1e-9, 1e-10, 1e-12}) {
+      if (sigma < 2.0 && eps < kNufftTightestLowUpsampling) continue;
+      const EsKernel k = esKernelFor(eps, sigma);
+      const double tolerance = 0.05 * eps;
+      const EsKernelPolynomial p = EsKernelPolynomial::fit(k, tolerance);
+      ASSERT_EQ(p.width, k.width);
+      EXPECT_LE(p.maxError, tolerance) << "sigma " << sigma << " eps " << eps;
+      double worst = 0, out[32];
+      for (int c = 0; c < 2000; ++c) {
+        const double f = c == 0 ? 0.0 : rng.uniform();
+        p.taps(f, out);
+        for (int t = 0; t < k.width; ++t) worst = std::max(worst, std::abs(out[t] - k((f + t) / (k.width / 2.0) - 1.0)));
+      }
+      EXPECT_LE(worst, tolerance) << "sigma " << sigma << " eps " << eps << " w " << k.width << " degree " << p.degree
+                                  << (p.exact ? " (exact)" : "");
+    }
+}
+
 TEST(Nufft, Type2IsTheAdjointOfType1) {
   for (int d : {1, 2, 3}) {
     const int radius = d == 1 ? 50 : (d == 2 ? 12 : 5);

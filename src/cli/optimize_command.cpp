@@ -1,8 +1,9 @@
 // anisamp optimize [--target PRESET|FILE] [-n N] [-d D] [-m SETS] [--init SAMPLER|FILE]
 //   [--method lbfgs|gd|pairing] [--iters K] [--time-limit S] [--eps E] [--checkpoint F] [--resume F]
-//   [-o FILE] [--report DIR] [--log FILE.jsonl] [--quiet]
-// With no arguments: the main job, 4D points toward dof-wedge, written with their spectra
-// before and after and the evaluation report under out/optimize/.
+//   [-o FILE | --run-dir DIR [--force]] [--report DIR] [--log FILE.jsonl] [--quiet]
+// With no arguments: the main job, 16384 4D points toward dof-wedge-joint from the best of 16
+// dofnet starts, snapped back to the start's XY and UV, written with their spectra before and
+// after and the evaluation report into a fresh out/optimize/<run>/ (out/optimize/latest).
 #include <cmath>
 #include <atomic>
 #include <chrono>

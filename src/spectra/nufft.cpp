@@ -113,6 +113,76 @@ std::string nufftUpsamplingName(double upsampling) {
   return os.str();
 }
 
+EsKernelPolynomial EsKernelPolynomial::fit(const EsKernel& kernel, double tolerance) {
+  EsKernelPolynomial p;
+  p.kernel = kernel;
+  p.width = kernel.width;
+  const double half = kernel.width / 2.0;
+  auto exactTap = [&](int t, double f) { return kernel((f + t) / half - 1.0); };
+  // Checked on a grid 8x finer than any degree used, ends included.
+  constexpr int kChecks = 8 * (kMaxDegree + 1);
+  for (int degree = std::max(4, kernel.width); degree <= kMaxDegree; ++degree) {
+    // Chebyshev interpolation in s = 2f - 1 at degree + 1 nodes, then the monomial coefficients
+    // of each tap's interpolant (Chebyshev-to-power by the three-term recurrence).
+    const int m = degree + 1;
+    std::vector<double> coef(std::size_t(m) * p.width, 0.0);
+    std::vector<double> cheb(m), tPrev(m), tCur(m), tNext(m);
+    for (int t = 0; t < p.width; ++t) {
+      for (int k = 0; k < m; ++k) {
+        double c = 0;
+        for (int i = 0; i < m; ++i) {
+          const double theta = M_PI * (i + 0.5) / m;
+          c += exactTap(t, 0.5 * (std::cos(theta) + 1.0)) * std::cos(k * theta);
+        }
+        cheb[k] = c * (k == 0 ? 1.0 : 2.0) / m;
+      }
+      // power[j] += cheb[k] * (coefficient of s^j in T_k).
+      std::vector<double> power(m, 0.0);
+      std::fill(tPrev.begin(), tPrev.end(), 0.0);
+      std::fill(tCur.begin(), tCur.end(), 0.0);
+      tPrev[0] = 1.0;  // T_0
+      if (m > 1) tCur[1] = 1.0;  // T_1
+      for (int j = 0; j < m; ++j) power[j] += cheb[0] * tPrev[j];
+      for (int k = 1; k < m; ++k) {
+        for (int j = 0; j < m; ++j) power[j] += cheb[k] * tCur[j];
+        for (int j = 0; j < m; ++j) tNext[j] = (j > 0 ? 2.0 * tCur[j - 1] : 0.0) - tPrev[j];
+        tPrev.swap(tCur);
+        tCur.swap(tNext);
+      }
+      for (int j = 0; j < m; ++j) coef[std::size_t(degree - j) * p.width + t] = power[j];
+    }
+    p.degree = degree;
+    p.coefficients = coef;
+    double worst = 0;
+    double out[kMaxKernelWidth];
+    for (int c = 0; c <= kChecks; ++c) {
+      const double f = std::min(double(c) / kChecks, std::nextafter(1.0, 0.0));
+      p.taps(f, out);
+      for (int t = 0; t < p.width; ++t) worst = std::max(worst, std::abs(out[t] - exactTap(t, f)));
+    }
+    p.maxError = worst;
+    if (worst <= tolerance) return p;
+  }
+  p.exact = true;
+  p.maxError = 0;
+  return p;
+}
+
+void EsKernelPolynomial::taps(double f, double* out) const {
+  if (exact) {
+    const double half = width / 2.0;
+    for (int t = 0; t < width; ++t) out[t] = kernel((f + t) / half - 1.0);
+    return;
+  }
+  const double s = 2.0 * f - 1.0;
+  const double* c = coefficients.data();
+  for (int t = 0; t < width; ++t) out[t] = c[t];
+  for (int d = 1; d <= degree; ++d) {
+    const double* row = c + std::size_t(d) * width;
+    for (int t = 0; t < width; ++t) out[t] = out[t] * s + row[t];
+  }
+}
+
 // Enough slabs to keep 2 x 8 threads busy in each parity pass.
 constexpr int kNufftSlabs = 32;
 
@@ -120,6 +190,7 @@ struct NufftPlan::Impl {
   int D = 0, W = 0;
   double halfWidth = 0;
   EsKernel kernel;
+  EsKernelPolynomial polynomial;  // the kernel's taps by Horner's rule (nufft.h)
   std::vector<int> fine, modes, radius;
   std::vector<std::size_t> stride;                 // C-order strides of the fine grid
   std::vector<std::vector<double>> correction;      // per axis: 1 / (n_j phihat_j(nu))
@@ -154,10 +225,14 @@ struct NufftPlan::Impl {
     for (int j = 0; j < D; ++j) {
       const double u = x[j] * fine[j];
       const int l0 = int(std::ceil(u - halfWidth));
+      // The first tap sits f cells past u - w/2: f in [0, 1).
+      polynomial.taps(std::clamp(double(l0) - (u - halfWidth), 0.0, std::nextafter(1.0, 0.0)), ker[j]);
+      // u is in [0, fine): l0 >= -w/2 and l0 + w - 1 < fine + w/2, one wrap at most.
       for (int t = 0; t < W; ++t) {
-        ker[j][t] = kernel((l0 + t - u) / halfWidth);
-        int l = (l0 + t) % fine[j];
-        idx[j][t] = l < 0 ? l + fine[j] : l;
+        int l = l0 + t;
+        if (l < 0) l += fine[j];
+        else if (l >= fine[j]) l -= fine[j];
+        idx[j][t] = l;
       }
     }
   }
@@ -286,6 +361,8 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
   im.W = kernel_.width;
   im.halfWidth = kernel_.width / 2.0;
   im.kernel = kernel_;
+  // A twentieth of eps: the taps' error stays well inside the transform's tolerance.
+  im.polynomial = EsKernelPolynomial::fit(kernel_, 0.05 * options_.eps);
   im.modes = modes_;
   modeCount_ = 1;
   for (int j = 0; j < dims_; ++j) {

@@ -64,6 +64,23 @@ struct EsKernel {
 };
 EsKernel esKernelFor(double eps, double upsampling);
 
+// The kernel's w tap values for a point at fraction f in [0, 1) past its first tap's cell,
+// phi((f + t) / (w/2) - 1) for t = 0..w-1, as w polynomials in s = 2f - 1 evaluated together by
+// Horner's rule (no exp or sqrt per tap; the loop over taps vectorizes). fit() raises the degree
+// until the largest error on a fine grid of f, over all taps, is below `tolerance`; maxError is
+// that measured error. Where no degree up to kMaxDegree reaches it (tolerances near double
+// rounding), `exact` is set and taps() evaluates phi itself.
+struct EsKernelPolynomial {
+  static constexpr int kMaxDegree = 24;
+  int width = 0, degree = 0;
+  bool exact = false;
+  double maxError = 0;
+  EsKernel kernel;
+  std::vector<double> coefficients;  // (degree + 1) x width, highest degree first
+  static EsKernelPolynomial fit(const EsKernel& kernel, double tolerance);
+  void taps(double f, double* out) const;
+};
+
 // The sigma a plan of these modes uses: options.upsampling itself unless it is auto; auto picks
 // whichever of 2 and 1.25 has the smaller modelled time per transform,
 //   spread   pointsHint x w^d taps at kTapSeconds each, plus d w kernel values per point, and
