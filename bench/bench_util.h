@@ -1,7 +1,10 @@
 // Small timing harness shared by the benchmarks (wall clock, median of repeats).
 #pragma once
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -26,11 +29,13 @@ inline double medianSeconds(int repeats, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
-// The benchmarks' command line: -o FILE.md and --quick (other arguments are left to the caller).
+// The benchmarks' command line: -o FILE.md, --quick and --threads T (OpenMP threads; other
+// arguments are left to the caller).
 inline void parseCommonArgs(int argc, char** argv, std::string& out, bool& quick) {
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "-o" && i + 1 < argc) out = argv[++i];
     else if (std::string(argv[i]) == "--quick") quick = true;
+    else if (std::string(argv[i]) == "--threads" && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
   }
 }
 

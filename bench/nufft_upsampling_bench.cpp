@@ -62,11 +62,7 @@ double sampledError(const std::vector<double>& pts, int d, int radius, const std
 int main(int argc, char** argv) {
   bool quick = false;
   std::string out;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
-  }
+  bench::parseCommonArgs(argc, argv, out, quick);
   std::vector<Shape> shapes = {
       {"optimizer 2D projection", 2, 4096, 64, 1e-3},
       {"optimizer 2D projection", 2, 65536, 256, 1e-3},

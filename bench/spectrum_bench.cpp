@@ -26,11 +26,7 @@ using namespace anisamp;
 int main(int argc, char** argv) {
   bool quick = false;
   std::string out;
-  for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "-o") && i + 1 < argc) out = argv[++i];
-    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) omp_set_num_threads(std::atoi(argv[++i]));
-  }
+  bench::parseCommonArgs(argc, argv, out, quick);
   const std::vector<std::size_t> ns = quick ? std::vector<std::size_t>{1000, 100000}
                                             : std::vector<std::size_t>{1000, 10000, 100000, 1000000};
   const std::vector<int> radii = quick ? std::vector<int>{64, 256} : std::vector<int>{64, 256, 512};
