@@ -99,13 +99,14 @@ std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& wh
   if (type == "blue") return makeBlueShape(k);
   if (type == "jitter") return makeJitterShape(k);
   if (type == "hairline") return makeHairlineShape(k);
+  if (type == "cross") return makeCrossShape(k);
   if (type == "band") return makeBandShape(k);
   if (type == "wedge") return makeWedgeShape(k);
   if (type == "image") return makeImageShape(k, baseDir);
   if (type == "min" || type == "union" || type == "max" || type == "sum")
     return makeComposedShape(k, type == "union" ? "min" : type, baseDir, depth);
   throw InputError(where + ".\"type\": unknown shape '" + type +
-                   "' (blue, jitter, hairline, band, wedge, image, min, union, max, sum)");
+                   "' (blue, jitter, hairline, cross, band, wedge, image, min, union, max, sum)");
 }
 
 }  // namespace anisamp

@@ -11,6 +11,7 @@ namespace anisamp {
 std::unique_ptr<Shape> makeBlueShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeJitterShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeHairlineShape(ShapeKeys& k);
+std::unique_ptr<Shape> makeCrossShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeBandShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k);
 std::unique_ptr<Shape> makeImageShape(ShapeKeys& k, const std::string& baseDir);

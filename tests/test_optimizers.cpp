@@ -453,21 +453,17 @@ TEST(OptimizerHardCases, LooseNufftToleranceIsDetectedAndTightened) {
   EXPECT_LT(r.finalLoss, 1e-3 * r.initialLoss);
 }
 
-// Item 3 of the optimizer's contract, at a size a test can afford: the main job's defaults
-// (dof-wedge, padded multi-jitter start, 200 L-BFGS iterations) at N = 1024 must beat padded
-// and xuyv multi-jitter on defocused textures whose slopes lie inside the wedge. The exact
-// variance is truncated at K = 12; the comparison adds each side's truncation bound and two
-// standard errors of the baselines' 16-set estimates against the optimized set, so it fails
-// only if the optimized set is worse beyond every stated error.
+// Item 3 of the optimizer's contract, at a size a test can afford: the main job's defaults at
+// N = 1024 must beat what renderers ship on defocused textures whose slopes lie inside the wedge.
 TEST(OptimizerAcceptance, DofWedgeBeatsOwenSobolAndPmj02OnInWedgeLightfieldsAtSmallN) {
-  // The main job's design at N = 1024: four tables optimized toward dof-wedge from
-  // Owen-scrambled Sobol' (the default 4D start, seeds 1..4) against what renderers ship,
-  // Owen-scrambled Sobol' 4D and PMJ02 padded to 4D (32 realizations each), and xuyv. Variance by
-  // the pair sum (no truncation; the mean over the sets), on defocused disk textures at three
-  // slopes inside the wedge. The tables must be lower than PMJ02 and xuyv by more than two
-  // standard errors of the difference (they are 3-4x lower), and lower than Owen-Sobol' by more
-  // than one: their lead over it here is 7-20 %, and four tables spread by 4-17 % of their mean
-  // (docs/designed-rates.md has the same comparison from N = 256 to 65536).
+  // The main job's design at N = 1024: four tables made by the defaults (dof-wedge-joint from
+  // the best of 16 dofnet starts, snapped back to the start's XY and UV; sets 0..3) against what
+  // renderers ship, Owen-scrambled Sobol' 4D and PMJ02 padded to 4D (32 realizations each), and
+  // xuyv. Variance by the pair sum (no truncation; the mean over the sets), on defocused disk
+  // textures at three slopes inside the wedge. The tables must be lower than PMJ02 and xuyv by
+  // more than two standard errors of the difference, and lower than Owen-Sobol' by more than one
+  // (the periodic in-wedge edge textures are at 0.3-0.9 of Owen-Sobol's variance at this N,
+  // docs/battery.md, which has the same comparison from N = 256 to 65536).
   const std::string dir = test::tempDir();
   std::string out;
   ASSERT_EQ(0, test::runAnisamp("optimize -n 1024 -m 4 -q --no-report -o " + dir + "/opt.npy", &out)) << out;
