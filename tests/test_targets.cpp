@@ -57,6 +57,28 @@ TEST(TargetShapes, BlueIsZeroInsideRhoSqrtNAndOneOutside) {
   EXPECT_EQ(W(p, 0, 0), 0.0);  // the DC is never constrained
 }
 
+TEST(TargetShapes, CrossIsZeroOnTheHyperbolicCrossInsideItsRadius) {
+  // kappa N = 64 at N = 1024: (|a|+1)(|b|+1) <= 64, and |nu| <= 0.9 sqrt(N) = 28.8.
+  auto r = renderTarget(oneShape(R"({"type": "cross", "kappa": 0.0625, "rho": 0.9})"), kN, 40);
+  const auto& p = r.projections[0];
+  EXPECT_TRUE(symmetric(p));
+  int zeros = 0;
+  for (int b = -40; b <= 40; ++b)
+    for (int a = -40; a <= 40; ++a) {
+      if (a == 0 && b == 0) continue;
+      const bool inside = (std::abs(a) + 1) * (std::abs(b) + 1) <= 64 && std::hypot(a, b) <= 28.8;
+      zeros += inside;
+      EXPECT_EQ(T(p, a, b), inside ? 0.0 : 1.0) << a << "," << b;
+      EXPECT_EQ(W(p, a, b), inside ? 1.0 : 0.0) << a << "," << b;
+    }
+  EXPECT_EQ(T(p, 28, 0), 0.0);   // far along an axis: inside (29 x 1 <= 64, radius 28 <= 28.8)
+  EXPECT_EQ(T(p, 29, 0), 1.0);   // beyond the radius
+  EXPECT_EQ(T(p, 7, 7), 0.0);    // 8 x 8 = 64 is the edge: (7,7) in, (8,7) out
+  EXPECT_EQ(T(p, 8, 7), 1.0);
+  EXPECT_EQ(W(p, 0, 0), 0.0);
+  EXPECT_GT(zeros, 0);
+}
+
 TEST(TargetShapes, BandFollowsItsDirectionAndWidth) {
   auto r = renderTarget(oneShape(R"({"type": "band", "angle": 90, "width": 0.125, "rho": 1})"), kN, 40);
   const auto& p = r.projections[0];
