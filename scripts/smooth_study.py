@@ -1,0 +1,247 @@
+#!/usr/bin/env python3
+"""Regenerates docs/smooth-study.md: why the main job's design loses on smooth textures, and what
+three changes to it buy. Variants of `anisamp optimize` (the main job's defaults unless said),
+each judged by the evaluation battery (`anisamp evaluate TABLE --target dof-wedge
+--battery-trials 200`), and two spectrum measurements:
+  - N = 4096: a hyperbolic-cross zero region (target shape `cross`, what a (0,m,2)-net has) added
+    to XU and YV (kappa 1/64, 1/16), the same without the snap, the cross in every projection
+    without the snap, and two more optimize-then-snap rounds (50 iterations each) after the first;
+  - N = 16384: a 4D zero ball of radius 0.45 N^(1/4) added to the joint term, and the sheared
+    planes twice as thick (width_freq 2);
+  - the XU power in the bands |nu_u| <= 3 along the nu_x axis (where a pixel's box edges put
+    their energy), snapped and not;
+  - the mean power on the sheared planes' lowest modes (|nu_j| <= 3), designed table against
+    Owen-scrambled Sobol'.
+
+Usage: scripts/smooth_study.py [--reuse] [--out-dir DIR]   (repository root, after a build; ~35 min)
+"""
+import argparse, datetime, itertools, json, os, subprocess, sys, time
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import rates  # noqa: E402  (cpu_model, group_cell, write_generated_doc)
+
+EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
+PRESET = os.path.join(ROOT, "targets", "presets", "dof-wedge-joint.json")
+EVALUATE = ["--target", "dof-wedge", "--trials", "20", "--baseline-sets", "8", "--battery-trials", "200", "-q"]
+
+
+def run(cmd):
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
+
+
+def preset():
+    with open(PRESET) as f:
+        return json.load(f)
+
+
+def with_cross(kappa, axes):
+    t = preset()
+    t["name"] = "joint-cross-%d" % round(1 / kappa)
+    for p in t["projections"]:
+        if p["axes"] in axes:
+            cross = {"type": "cross", "kappa": kappa, "rho": 0.9}
+            if p["shape"]["type"] == "union":
+                p["shape"]["shapes"].append(cross)
+            else:
+                p["shape"] = {"type": "union", "shapes": [p["shape"], cross]}
+    return t
+
+
+def with_ball():
+    t = preset()
+    t["name"] = "joint-ball"
+    t["projections"].append({"axes": "xyuv", "lambda": 16, "shape": {"type": "blue", "rho": 0.45, "radius_max": 8}})
+    return t
+
+
+def with_thick_planes():
+    t = preset()
+    t["name"] = "joint-thick"
+    for p in t["projections"]:
+        if p["axes"] == "xyuv":
+            p["shape"]["width_freq"] = 2
+    return t
+
+
+# (name, N, target JSON or None for the preset, extra optimize flags, what it is)
+VARIANTS = [
+    ("default-4096", 4096, None, [], "the main job's defaults"),
+    ("cross64-4096", 4096, with_cross(1 / 64, ("xu", "yv")), [], "+ cross kappa 1/64 in XU, YV"),
+    ("cross16-4096", 4096, with_cross(1 / 16, ("xu", "yv")), [], "+ cross kappa 1/16 in XU, YV"),
+    ("cross16-free-4096", 4096, with_cross(1 / 16, ("xu", "yv")), ["--no-snap-to-start"],
+     "+ cross 1/16 in XU, YV, not snapped"),
+    ("crossall16-free-4096", 4096, with_cross(1 / 16, ("xu", "yv", "xy", "uv")), ["--no-snap-to-start"],
+     "+ cross 1/16 in every projection, not snapped"),
+    ("default-16384", 16384, None, [], "the main job's defaults"),
+    ("ball-16384", 16384, with_ball(), [], "+ 4D zero ball 0.45 N^(1/4)"),
+    ("thick-16384", 16384, with_thick_planes(), [], "sheared planes 2 frequencies thick"),
+]
+
+
+def make_tables(args, timing):
+    for name, n, target, extra, _ in VARIANTS:
+        table = os.path.join(args.out_dir, name + ".npy")
+        if args.reuse and os.path.exists(table):
+            continue
+        cmd = [EXE, "optimize", "-n", str(n), "--no-report", "-q", "-o", table] + extra
+        if target is not None:
+            path = os.path.join(args.out_dir, name + ".json")
+            with open(path, "w") as f:
+                json.dump(target, f, indent=1)
+            cmd += ["--target", path]
+        t0 = time.time()
+        run(cmd)
+        timing[name] = time.time() - t0
+    # The net itself as a table (one realization, rotated per trial like any table): how much of
+    # the smooth-pixel gap is the rotation rather than the design.
+    net = os.path.join(args.out_dir, "dofnet-table-16384.npy")
+    if not (args.reuse and os.path.exists(net)):
+        run([EXE, "sample", "dofnet", "-n", "16384", "-d", "4", "-s", "2", "-o", net])
+    # Optimize-then-snap rounds from one explicit dofnet start (the start must be known to snap to).
+    start = os.path.join(args.out_dir, "rounds-start.npy")
+    rounds = [os.path.join(args.out_dir, "rounds-%d.npy" % k) for k in (1, 2, 3)]
+    if not (args.reuse and os.path.exists(rounds[-1])):
+        target = os.path.join(args.out_dir, "cross16-4096.json")
+        run([EXE, "sample", "dofnet", "-n", "4096", "-d", "4", "-s", "3", "-o", start])
+        run([EXE, "optimize", "--target", target, "-n", "4096", "--init", start, "--snap-to-start", "--no-report", "-q",
+             "-o", rounds[0]])
+        for k in (1, 2):
+            free = os.path.join(args.out_dir, "rounds-%d-free.npy" % k)
+            run([EXE, "optimize", "--target", target, "-n", "4096", "--init", rounds[k - 1], "--iters", "50",
+                 "--no-report", "-q", "-o", free])
+            run([EXE, "convert", free, "--snap-to", start, "-o", rounds[k]])
+
+
+def evaluations(args):
+    tables = [v[0] for v in VARIANTS] + ["dofnet-table-16384", "rounds-1", "rounds-3"]
+    out = {}
+    for name in tables:
+        ev = os.path.join(args.out_dir, "ev-" + name)
+        if not (args.reuse and os.path.exists(os.path.join(ev, "report.json"))):
+            run([EXE, "evaluate", os.path.join(args.out_dir, name + ".npy")] + EVALUATE + ["-o", ev])
+        with open(os.path.join(ev, "report.json")) as f:
+            out[name] = json.load(f)["battery"]
+    return out
+
+
+def judged(battery):
+    return [j for j in battery["judgements"] if "warp" not in j["label"]][0]
+
+
+def ratio_rows(battery):
+    """Per integrand: (group, spec, designed / Owen-Sobol' empirical variance)."""
+    rows = {r["label"]: r for r in battery["rows"]}
+    label = judged(battery)["label"]
+    sobol = rows["sobol (owen)"]["results"]
+    return [(r["group"], r["spec"], rows[label]["results"][i]["empirical"] / r["empirical"])
+            for i, r in enumerate(sobol)]
+
+
+def xu_axis_bands(path):
+    """Mean XU power on |nu_u| = 1..3 for 17 <= |nu_x| < 58 (both axes' bands), white noise = 1."""
+    spec = path + ".xu.npy"
+    run([EXE, "spectrum", path, "--proj", "xu", "--res", "128", "-o", spec, "-q"])
+    P, R = np.load(spec), 128
+    vals = [P[R + c, R + a] for c in (1, 2, 3) for a in range(17, 58)] + \
+           [P[R + a, R + c] for c in (1, 2, 3) for a in range(17, 58)]
+    return float(np.mean(vals))
+
+
+def plane_low_modes(path):
+    """Mean 4D power over the modes |nu_j| <= 3 within one frequency of the planes s in [0.25, 1]."""
+    spec = path + ".xyuv.npy"
+    run([EXE, "spectrum", path, "--axes", "all", "--res", "3", "--method", "direct", "-o", spec, "-q"])
+    R = 3
+    P = np.load(spec).reshape((2 * R + 1,) * 4)  # first axis fastest: P[v][u][y][x]
+    vals = []
+    for a, b, c, d in itertools.product(range(-R, R + 1), repeat=4):
+        if (a, b) == (0, 0) or (c, d) == (0, 0):
+            continue
+        if any(abs(c - s * a) <= 1 and abs(d - s * b) <= 1 for s in np.linspace(0.25, 1, 31)):
+            vals.append(P[d + R, c + R, b + R, a + R])
+    return float(np.mean(vals))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--reuse", action="store_true", help="keep tables and reports already in --out-dir")
+    ap.add_argument("--out-dir", default=os.path.join(ROOT, "out", "smooth-study"))
+    ap.add_argument("-o", default=os.path.join(ROOT, "docs", "smooth-study.md"))
+    args = ap.parse_args()
+    os.makedirs(args.out_dir, exist_ok=True)
+    start = time.time()
+    timing_file = os.path.join(args.out_dir, "timing.json")
+    timing = {}
+    if args.reuse and os.path.exists(timing_file):
+        with open(timing_file) as f:
+            timing = json.load(f)
+    make_tables(args, timing)
+    with open(timing_file, "w") as f:
+        json.dump(timing, f)
+    reports = evaluations(args)
+    sobol = {}
+    for n in (4096, 16384):
+        path = os.path.join(args.out_dir, "sobol-%d.npy" % n)
+        if not (args.reuse and os.path.exists(path)):
+            run([EXE, "sample", "sobol", "--randomize", "owen", "-n", str(n), "-d", "4", "-m", "4", "-o", path])
+        sobol[n] = path
+
+    out = []
+    w = out.append
+    w("# Smooth textures: where the main job's design loses, and three changes tried\n")
+    w("Generated by `scripts/smooth_study.py` on %s, %s (%d cores; about 35 minutes from scratch). Tables of N 4D points by "
+      "`anisamp optimize` (the main job's defaults unless the row says otherwise; targets built from "
+      "`targets/presets/dof-wedge-joint.json` and kept beside the tables), each judged by `anisamp evaluate "
+      "TABLE --target dof-wedge --battery-trials 200 --baseline-sets 8` (the table rotated per trial, "
+      "Owen-scrambled Sobol' freshly scrambled: [battery.md](battery.md)).\n"
+      % (datetime.date.today().isoformat(), rates.cpu_model(), os.cpu_count()))
+    w("## Verdicts per group (wins / ties / losses against the best baseline, geometric-mean ratio)\n")
+    names = [v[0] for v in VARIANTS] + ["dofnet-table-16384", "rounds-1", "rounds-3"]
+    what = {v[0]: "N = %d, %s" % (v[1], v[4]) for v in VARIANTS}
+    what["dofnet-table-16384"] = "N = 16384, one dofnet realization as a table (not optimized)"
+    what["rounds-1"] = "N = 4096, cross 1/16, from one dofnet start, snapped (round 1)"
+    what["rounds-3"] = "the same after two more rounds of 50 iterations and a snap"
+    groups = [g["group"] for g in judged(reports[names[0]])["groups"]]
+    w("| table | " + " | ".join(groups) + " |")
+    w("|---|" + "---|" * len(groups))
+    for name in names:
+        summary = judged(reports[name])["groups"]
+        w("| %s | %s |" % (what[name], " | ".join(rates.group_cell(summary, g) for g in groups)))
+    w("")
+    w("## Smooth and periodic in-wedge integrands: variance / Owen-Sobol's\n")
+    specs = [(g, s) for g, s, _ in ratio_rows(reports[names[0]]) if "gauss" in s or g == "wedge-periodic"]
+    w("| table | " + " | ".join("`%s`" % s for _, s in specs) + " |")
+    w("|---|" + "---|" * len(specs))
+    for name in names:
+        r = {s: v for _, s, v in ratio_rows(reports[name])}
+        w("| %s | %s |" % (what[name], " | ".join("%.2f" % r[s] for _, s in specs)))
+    w("")
+    w("## Spectra\n")
+    w("Mean XU power on the bands 1 <= |nu_u| <= 3, 17 <= |nu_x| < 58 and the mirror bands (white noise = 1; "
+      "a net's hyperbolic cross is low there):\n")
+    w("| table | XU bands |")
+    w("|---|---|")
+    for name, path in [("dofnet (one realization, N = 4096)", None), ("cross16-4096", None),
+                       ("cross16-free-4096", None), ("default-4096", None)]:
+        if path is None and name.startswith("dofnet"):
+            path = os.path.join(args.out_dir, "rounds-start.npy")
+        elif path is None:
+            path = os.path.join(args.out_dir, name + ".npy")
+        w("| %s | %.3f |" % (what.get(name, name), xu_axis_bands(path)))
+    w("")
+    w("Mean 4D power on the sheared planes' lowest modes (|nu_j| <= 3, within one frequency of a plane "
+      "s in [0.25, 1]):\n")
+    w("| N | designed (main job's defaults) | Owen-scrambled Sobol' (4 realizations) |")
+    w("|---|---|---|")
+    for n in (4096, 16384):
+        w("| %d | %.3g | %.3g |" % (n, plane_low_modes(os.path.join(args.out_dir, "default-%d.npy" % n)),
+                                    plane_low_modes(sobol[n])))
+    w("")
+    rates.write_generated_doc(args.o, out, "smooth-study-notes.md")
+
+
+if __name__ == "__main__":
+    main()
