@@ -215,7 +215,7 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   so.nufft.planning = FftPlanning::Estimate;
   // Spectra.
   md << "## Spectra\n\nExpected power spectra (mean periodogram over the sets) on -" << radius << ".." << radius
-     << "; PNG gray = 255 min(P/2, 1), white noise mid-gray, DC black; EXR exact values.\n\n";
+     << "; PNG: figures with frequency axes and a colour bar of 10 log10 P (white noise = 0 dB, DC marked); EXR: the exact values.\n\n";
   std::vector<std::pair<std::string, const PointSet*>> sources = {{o.label, &points}};
   for (const auto& [label, ps] : o.extraSpectra) sources.push_back({label, &ps});
   md << "| projection |";
