@@ -205,6 +205,11 @@ struct NufftPlan::Impl {
   // with many weight vectors.
   std::vector<double> kerCache;
   std::vector<int> idxCache;
+  // setPoints' sort temporaries (about 43 MB for 1e6 points in 2D), kept between calls so that
+  // repeated calls neither reallocate nor first-touch them: the optimizer calls setPoints for
+  // every projection on every evaluation.
+  std::vector<double> wrapped;
+  std::vector<std::size_t> key, offsets;
 
   void cachedFootprint(std::size_t i, int (*idx)[kMaxKernelWidth], double (*ker)[kMaxKernelWidth]) const {
     if (kerCache.empty()) {
@@ -424,8 +429,10 @@ void NufftPlan::setPoints(const double* points, std::size_t n) {
     blocks[j] = std::size_t((fine_[j] + 7) / 8);
     blockCount *= blocks[j];
   }
-  std::vector<double> wrapped(n * D);
-  std::vector<std::size_t> key(n);
+  std::vector<double>& wrapped = im.wrapped;
+  std::vector<std::size_t>& key = im.key;
+  wrapped.resize(n * D);
+  key.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     std::size_t b = 0;
     for (int j = 0; j < D; ++j) {
@@ -439,7 +446,8 @@ void NufftPlan::setPoints(const double* points, std::size_t n) {
     key[k] = slab * blockCount + b;
   }
   // Counting sort by key (stable: deterministic order within a bin).
-  std::vector<std::size_t> offsets(std::size_t(S) * blockCount + 1, 0);
+  std::vector<std::size_t>& offsets = im.offsets;
+  offsets.assign(std::size_t(S) * blockCount + 1, 0);
   for (std::size_t k = 0; k < n; ++k) offsets[key[k] + 1]++;
   for (std::size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
   im.slabStart.resize(S + 1);
