@@ -2,6 +2,7 @@
 // and the errors for bad input (status 2).
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "io/image_io.h"
@@ -78,6 +79,23 @@ TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/x.png --png-scale log -q", &out)) << out;
   ASSERT_EQ(0, runAnisamp("sample padded -d 4 -n 64 -o " + dir + "/p4.npy", &out)) << out;
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/p4.npy --proj xyu --res 4 --png " + dir + "/y.png -q", &out)) << out;
+}
+
+// Figures go wherever the user points them: a directory with underscores, spaces and a quote
+// in its name (gnuplot's enhanced-text escaping once turned "a_b" into "a\\_b" in the output
+// path, and gnuplot then wrote the PNG to standard output), and nothing binary on the terminal.
+TEST(SpectrumCli, FiguresLandInDirectoriesWithUnderscoresSpacesAndQuotes) {
+  const std::string dir = tempDir() + "/my_figures dir's";
+  std::filesystem::create_directories(dir);
+  std::string out;
+  ASSERT_EQ(0, runAnisamp("sample jitter -n 256 -o '" + tempDir() + "/j.npy'", &out)) << out;
+  ASSERT_EQ(0, runAnisamp("spectrum '" + tempDir() + "/j.npy' --res 16 -q --png \"" + dir + "/sp_ec.png\" --radial \"" +
+                              dir + "/rad_ial.png\"",
+                          &out))
+      << out;
+  EXPECT_GE(pngSize(dir + "/sp_ec.png").first, 768);
+  EXPECT_GE(pngSize(dir + "/rad_ial.png").first, 768);
+  EXPECT_EQ(out.find("PNG"), std::string::npos) << "image bytes on the terminal";
 }
 
 // The wisdom file escape hatch: a first run writes it, a second run imports it (FFTW's threads

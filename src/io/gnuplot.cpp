@@ -26,6 +26,15 @@ std::string gnuplotQuote(const std::string& text) {
   return out;
 }
 
+std::string gnuplotPath(const std::string& path) {
+  std::string out;
+  for (char c : path) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 void plotWithGnuplot(const std::string& pngPath, const std::string& script, int width, int height) {
   // The temporary is created exclusively (mkstemp: never an existing file or symlink) with an
   // unpredictable name; gnuplot writes into it; it is fsynced and renamed into place.
@@ -36,9 +45,11 @@ void plotWithGnuplot(const std::string& pngPath, const std::string& script, int 
   ::close(fd);
   std::ostringstream full;
   full << "set terminal pngcairo size " << width << "," << height << " enhanced font ',10'\n"
-       << "set output \"" << gnuplotQuote(tmp) << "\"\n"
+       << "set output \"" << gnuplotPath(tmp) << "\"\n"
        << script << "\nunset output\n";
-  FILE* gp = popen("gnuplot 2>&1", "w");
+  // gnuplot's messages go to standard error; its standard output never reaches ours (where it
+  // would write the PNG itself if the output could not be opened).
+  FILE* gp = popen("gnuplot > /dev/null", "w");
   if (!gp) throw InputError(pngPath + ": cannot run gnuplot (install gnuplot-nox; scripts/setup.sh does)");
   const std::string text = full.str();
   std::fwrite(text.data(), 1, text.size(), gp);

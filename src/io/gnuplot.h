@@ -10,8 +10,11 @@
 namespace anisamp {
 
 // Escapes text for a double-quoted gnuplot string in enhanced mode (quotes, backslashes, and
-// underscores kept literal).
+// underscores kept literal): titles, labels, legends.
 std::string gnuplotQuote(const std::string& text);
+// Escapes a file name for a double-quoted gnuplot string (quotes and backslashes only: an
+// underscore in a path is a character of the path, not enhanced-text markup).
+std::string gnuplotPath(const std::string& path);
 
 // Runs `script` (which must not set the terminal or output) with the pngcairo terminal of
 // `width` x `height` pixels writing to `pngPath`. InputError naming `pngPath` when gnuplot is
