@@ -526,11 +526,17 @@ TEST(Poisson, MinimumToroidalDistanceHolds) {
 }
 
 TEST(Poisson, UnattainableRadiusIsAClearErrorNotAHang) {
-  try {
-    make("poisson", 500, 2, 1, 1, "radius=0.99");
-    FAIL() << "radius 0.99 was reached by dart throwing";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot reach this radius"), std::string::npos);
+  // 2D, and 4D with many points, where the whole throw budget (2000 N + 10^6) took minutes
+  // before the acceptance-rate prediction stopped it once the set had jammed.
+  for (auto [n, d] : {std::pair<std::size_t, int>{500, 2}, {20000, 4}}) {
+    try {
+      make("poisson", n, d, 1, 1, "radius=0.99");
+      FAIL() << "radius 0.99 was reached by dart throwing, d = " << d;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot reach this radius"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("too few for the rest"), std::string::npos)
+          << "d = " << d << ": stopped by the whole budget, not by the prediction: " << e.what();
+    }
   }
 }
 

@@ -4,7 +4,10 @@
 // sqrt(2 / (sqrt(3) N)) (hexagonal, 2D), (sqrt(2)/N)^(1/3) (FCC, 3D), (2/N)^(1/4) (D4, 4D).
 // Default radius 0.75: random sequential adsorption jams near 0.78 in 2D, so dart throwing can
 // only reach values somewhat below that; a radius it cannot reach ends with an InputError after
-// a bounded number of throws (attempts = 2000 N + 10^6), never a hang.
+// a bounded number of throws, never a hang: 2000 N + 10^6 in all, and as soon as the points
+// still missing, thrown at the acceptance rate of the last 10^5 throws, would need more than
+// what is left of that budget (the rate only falls as the set fills: the prediction is
+// optimistic, so a run it stops could not have finished).
 // A uniform grid of cells no smaller than the minimum distance makes each candidate test look at
 // 3^d cells, so N = 65536 in 2D takes a fraction of a second.
 #include <cmath>
@@ -49,16 +52,25 @@ class PoissonSampler final : public Sampler {
     Rng rng(seed);
     std::size_t placed = 0;
     const uint64_t maxAttempts = 2000ull * n + 1000000ull;
-    uint64_t attempts = 0;
+    constexpr uint64_t kWindow = 100000;
+    uint64_t attempts = 0, placedAtWindowStart = 0;
     std::vector<double> c(d);
     std::vector<long> cell(d);
     while (placed < n) {
-      if (++attempts > maxAttempts) {
+      ++attempts;
+      bool hopeless = attempts > maxAttempts;
+      if (attempts % kWindow == 0) {
+        const double rate = double(placed - placedAtWindowStart) / double(kWindow);
+        hopeless = hopeless || double(n - placed) > rate * double(maxAttempts - attempts);
+        placedAtWindowStart = placed;
+      }
+      if (hopeless) {
         std::ostringstream os;
         os << "sampler poisson: placed only " << placed << " of " << n << " points at radius "
-           << radius_ << " (minimum distance " << dmin << ") after " << maxAttempts
-           << " throws; dart throwing cannot reach this radius, use a smaller --radius "
-              "(default 0.75)";
+           << radius_ << " (minimum distance " << dmin << ") after " << attempts << " throws";
+        if (attempts > maxAttempts) os << ", all that are allowed";
+        else os << ", too few for the rest in the " << maxAttempts << " allowed at the current rate";
+        os << "; dart throwing cannot reach this radius, use a smaller --radius (default 0.75)";
         throw InputError(os.str());
       }
       for (int j = 0; j < d; ++j) {
