@@ -6,7 +6,7 @@ each judged by the evaluation battery (`anisamp evaluate TABLE --target dof-wedg
   - N = 4096: a hyperbolic-cross zero region (target shape `cross`, what a (0,m,2)-net has) added
     to XU and YV (kappa 1/64, 1/16), the same without the snap, the cross in every projection
     without the snap, and two more optimize-then-snap rounds (50 iterations each) after the first;
-  - N = 16384: a 4D zero ball of radius 0.45 N^(1/4) added to the joint term, and the sheared
+  - N = 16384: the cross (kappa 1/64) again, a 4D zero ball of radius 0.45 N^(1/4) added to the joint term, and the sheared
     planes twice as thick (width_freq 2);
   - the XU power in the bands |nu_u| <= 3 along the nu_x axis (where a pixel's box edges put
     their energy), snapped and not;
@@ -76,6 +76,7 @@ VARIANTS = [
     ("crossall16-free-4096", 4096, with_cross(1 / 16, ("xu", "yv", "xy", "uv")), ["--no-snap-to-start"],
      "+ cross 1/16 in every projection, not snapped"),
     ("default-16384", 16384, None, [], "the main job's defaults"),
+    ("cross64-16384", 16384, with_cross(1 / 64, ("xu", "yv")), [], "+ cross kappa 1/64 in XU, YV"),
     ("ball-16384", 16384, with_ball(), [], "+ 4D zero ball 0.45 N^(1/4)"),
     ("thick-16384", 16384, with_thick_planes(), [], "sheared planes 2 frequencies thick"),
 ]
