@@ -249,20 +249,34 @@ struct NufftPlan::Impl {
     for (std::size_t i = begin; i < end; ++i) {
       cachedFootprint(i, idx, ker);
       const V v = weights ? weights[original[i]] : V(1.0);
+      // The innermost axis' taps are contiguous unless they wrap: then the inner loop is a
+      // unit-stride run the compiler vectorizes (same operations, same order: bit-identical).
+      const int first = idx[D - 1][0];
+      const bool run = idx[D - 1][W - 1] == first + W - 1;
       if (D == 1) {
         for (int a = 0; a < W; ++a) grid[idx[0][a]] += v * ker[0][a];
       } else if (D == 2) {
         for (int a = 0; a < W; ++a) {
           V* row = grid + idx[0][a] * stride[0];
           const V va = v * ker[0][a];
-          for (int b = 0; b < W; ++b) row[idx[1][b]] += va * ker[1][b];
+          if (run) {
+            V* p = row + first;
+            for (int b = 0; b < W; ++b) p[b] += va * ker[1][b];
+          } else {
+            for (int b = 0; b < W; ++b) row[idx[1][b]] += va * ker[1][b];
+          }
         }
       } else if (D == 3) {
         for (int a = 0; a < W; ++a)
           for (int b = 0; b < W; ++b) {
             V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
             const V vb = v * (ker[0][a] * ker[1][b]);
-            for (int c = 0; c < W; ++c) row[idx[2][c]] += vb * ker[2][c];
+            if (run) {
+              V* p = row + first;
+              for (int c = 0; c < W; ++c) p[c] += vb * ker[2][c];
+            } else {
+              for (int c = 0; c < W; ++c) row[idx[2][c]] += vb * ker[2][c];
+            }
           }
       } else {
         for (int a = 0; a < W; ++a)
@@ -270,7 +284,12 @@ struct NufftPlan::Impl {
             for (int c = 0; c < W; ++c) {
               V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
               const V vc = v * (ker[0][a] * ker[1][b] * ker[2][c]);
-              for (int e = 0; e < W; ++e) row[idx[3][e]] += vc * ker[3][e];
+              if (run) {
+                V* p = row + first;
+                for (int e = 0; e < W; ++e) p[e] += vc * ker[3][e];
+              } else {
+                for (int e = 0; e < W; ++e) row[idx[3][e]] += vc * ker[3][e];
+              }
             }
       }
     }
@@ -294,6 +313,9 @@ struct NufftPlan::Impl {
     int idx[4][kMaxKernelWidth];
     double ker[4][kMaxKernelWidth];
     footprint(x, idx, ker);
+    // As in spreading: a unit-stride inner run unless the innermost taps wrap.
+    const int first = idx[D - 1][0];
+    const bool run = idx[D - 1][W - 1] == first + W - 1;
     Complex sum = 0.0;
     if (D == 1) {
       for (int a = 0; a < W; ++a) sum += grid[idx[0][a]] * ker[0][a];
@@ -301,7 +323,12 @@ struct NufftPlan::Impl {
       for (int a = 0; a < W; ++a) {
         const Complex* row = grid + idx[0][a] * stride[0];
         Complex s = 0.0;
-        for (int b = 0; b < W; ++b) s += row[idx[1][b]] * ker[1][b];
+        if (run) {
+          const Complex* p = row + first;
+          for (int b = 0; b < W; ++b) s += p[b] * ker[1][b];
+        } else {
+          for (int b = 0; b < W; ++b) s += row[idx[1][b]] * ker[1][b];
+        }
         sum += s * ker[0][a];
       }
     } else if (D == 3) {
@@ -309,7 +336,12 @@ struct NufftPlan::Impl {
         for (int b = 0; b < W; ++b) {
           const Complex* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
           Complex s = 0.0;
-          for (int c = 0; c < W; ++c) s += row[idx[2][c]] * ker[2][c];
+          if (run) {
+            const Complex* p = row + first;
+            for (int c = 0; c < W; ++c) s += p[c] * ker[2][c];
+          } else {
+            for (int c = 0; c < W; ++c) s += row[idx[2][c]] * ker[2][c];
+          }
           sum += s * (ker[0][a] * ker[1][b]);
         }
     } else {
@@ -319,7 +351,12 @@ struct NufftPlan::Impl {
             const Complex* row =
                 grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
             Complex s = 0.0;
-            for (int e = 0; e < W; ++e) s += row[idx[3][e]] * ker[3][e];
+            if (run) {
+              const Complex* p = row + first;
+              for (int e = 0; e < W; ++e) s += p[e] * ker[3][e];
+            } else {
+              for (int e = 0; e < W; ++e) s += row[idx[3][e]] * ker[3][e];
+            }
             sum += s * (ker[0][a] * ker[1][b] * ker[2][c]);
           }
     }
