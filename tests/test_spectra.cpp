@@ -180,7 +180,9 @@ TEST(Nufft, AutoUpsamplingPicksATestedSigmaAndMeetsEps) {
 }
 
 // The model's two regimes (nufft.h): a 4D grid is sigma^4 times its modes, so the optimizer's
-// joint term takes 1.25; a million points on a 2D grid spend their time spreading, so 2.
+// joint term takes 1.25; a million points in 3D spend their time spreading (w^3 taps), so 2
+// (measured 0.30 s against 0.56 s, docs/performance.md). The 2D million-point case is a near tie
+// in time; the model's choice there (2) is checked as the model's, not as the faster one.
 TEST(Nufft, AutoUpsamplingFollowsGridAgainstSpreadingCost) {
   NufftOptions o;
   o.eps = 1e-3;
