@@ -83,7 +83,11 @@ std::string resolveOutputs(Args& a, std::size_t n) {
     throw InputError("--force replaces an earlier run's --run-dir; -o files are replaced atomically without it");
   std::string dir;
   if (!a.runDir.empty()) {
-    takeRunDirectory(a.runDir, a.force);
+    try {
+      takeRunDirectory(a.runDir, a.force);
+    } catch (const InputError& e) {
+      throw InputError(std::string(e.what()) + (a.force ? "; give another --run-dir" : "; give --force to replace an earlier run's files, or another --run-dir"));
+    }
     dir = a.runDir;
   } else if (!a.outputGiven) {
     if (a.force) throw InputError("--force needs the --run-dir to replace (a fresh run directory is never another run's)");

@@ -61,13 +61,13 @@ void takeRunDirectory(const std::string& dir, bool force) {
   if (!fs::exists(dir, ec)) {
     ensureDirectory(dir);
   } else if (!fs::is_directory(dir, ec)) {
-    throw InputError(dir + ": exists and is not a directory; give another --run-dir");
+    throw InputError(dir + ": exists and is not a directory");
   } else if (holdsFilesOtherThanTheMarker(dir)) {
     if (!force)
-      throw InputError(dir + ": holds another run's files; give --force to replace them, or another --run-dir");
+      throw InputError(dir + ": holds another run's files");
     if (!fs::exists(dir + "/" + kRunMarkerName, ec))
       throw InputError(dir + ": not an anisamp run directory (no " + kRunMarkerName +
-                       "), so --force does not empty it; remove its files yourself or give another --run-dir");
+                       "), so it is never emptied; remove its files yourself");
     for (const auto& entry : fs::directory_iterator(dir)) {
       fs::remove_all(entry.path(), ec);
       if (ec) throw InputError(entry.path().string() + ": cannot remove it (" + ec.message() + ")");
