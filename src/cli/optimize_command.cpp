@@ -8,7 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -97,9 +97,7 @@ std::string resolveOutputs(Args& a, std::size_t n) {
     a.output = dir + "/points.npy";
     if (!a.reportGiven) a.report = dir;
   } else if (!a.reportGiven) {
-    const std::size_t slash = a.output.rfind('/'), dot = a.output.rfind('.');
-    a.report = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? a.output.substr(0, dot) : a.output) +
-               "-report";
+    a.report = std::filesystem::path(a.output).replace_extension().string() + "-report";
   }
   return dir;
 }
@@ -127,7 +125,7 @@ void resolveDesignDefaults(Args& a, int d) {
 // The initial sets at global indices range.first ..: realizations of the init sampler, or those
 // sets of an init file (which then holds every set of the table, or just these when not sharded).
 PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
-  const std::string init = a.init.empty() ? defaultInit(d) : a.init;
+  const std::string& init = a.init;  // resolveDesignDefaults has filled it in
   if (isPointFile(init)) {
     if (a.initBestOf > 1) throw InputError("--init-best-of chooses among a sampler's realizations, not a file's sets");
     PointSet ps = readPointSet(init, ReadOptions{true});
@@ -192,6 +190,9 @@ void run(Args& a) {
   if (d != target.dims) throw InputError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
   if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
   resolveDesignDefaults(a, d);
+  // One spelling per value in the settings ("2.0" and "2" are the same run for resume and merge).
+  const double upsampling = parseNufftUpsampling(a.upsampling, "--upsampling");
+  a.upsampling = nufftUpsamplingName(upsampling);
   // A resumed run writes where the interrupted one would have (its checkpoint's outputs).
   const std::string runDir = a.resume.empty() ? resolveOutputs(a, a.n ? a.n : kMainJobPoints) : a.runDir;
   const SetRange range = resolveShard(a.shard, a.sets);
@@ -266,7 +267,7 @@ void run(Args& a) {
   o.timeLimit = a.timeLimit;
   o.stopZeroMean = a.stopZeroMean;
   o.nufft.eps = a.eps;
-  o.nufft.upsampling = parseNufftUpsampling(a.upsampling, "--upsampling");
+  o.nufft.upsampling = upsampling;
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
   o.nestedLevels = a.nested;
   if (a.snapToStart && d != 4) throw InputError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
@@ -358,7 +359,7 @@ void run(Args& a) {
               << writeEvaluationReport(state.points, eo) << "\n";
   }
   // The main job's runs: out/optimize/latest is the newest finished one.
-  if (runDir.rfind(std::string(kRunsParent) + "/", 0) == 0 && runDir.find('/', std::strlen(kRunsParent) + 1) == std::string::npos) {
+  if (!runDir.empty() && std::filesystem::path(runDir).parent_path() == kRunsParent) {
     try {
       pointLatestAt(kRunsParent, runDir);
       std::cerr << "anisamp: " << kRunsParent << "/latest -> " << runDir << "\n";
@@ -386,7 +387,7 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_option("--time-limit", a->timeLimit, "seconds for the whole run (0: none)")->capture_default_str();
   cmd->add_option("--stop-zero-mean", a->stopZeroMean, "stop once every zero-region mean is below this")->capture_default_str();
   cmd->add_option("--eps", a->eps, "NUFFT tolerance of the objective")->capture_default_str();
-  cmd->add_option("--upsampling", a->upsampling, "NUFFT grid upsampling of the objective: 2, 1.25 or auto (per projection, whichever is faster; in 4D 1.25 is 3-6x faster)")->capture_default_str();
+  cmd->add_option("--upsampling", a->upsampling, "NUFFT grid upsampling of the objective: 2, 1.25 or auto (per projection, whichever is faster; in 4D 1.25 is 2.5-4x faster per transform)")->capture_default_str();
   cmd->add_option("--checkpoint", a->checkpoint, "checkpoint file, written every few seconds and on SIGINT/SIGTERM");
   cmd->add_option("--checkpoint-every", a->checkpointEvery, "seconds between checkpoints")->capture_default_str();
   cmd->add_option("--resume", a->resume, "continue from a checkpoint");

@@ -16,20 +16,19 @@
 
 namespace anisamp {
 
-std::string gnuplotQuote(const std::string& text) {
+std::string gnuplotPath(const std::string& path) {
   std::string out;
-  for (char c : text) {
+  for (char c : path) {
     if (c == '"' || c == '\\') out += '\\';
-    if (c == '_') out += "\\\\";  // keep underscores literal in enhanced text
     out += c;
   }
   return out;
 }
 
-std::string gnuplotPath(const std::string& path) {
+std::string gnuplotQuote(const std::string& text) {
   std::string out;
-  for (char c : path) {
-    if (c == '"' || c == '\\') out += '\\';
+  for (char c : gnuplotPath(text)) {
+    if (c == '_') out += "\\\\";  // keep underscores literal in enhanced text
     out += c;
   }
   return out;

@@ -16,9 +16,8 @@ namespace anisamp {
 namespace fs = std::filesystem;
 
 std::string runDirectoryName(const std::string& target, std::size_t n, uint64_t seed, std::time_t when) {
-  std::string base = fs::path(target).filename().string();
-  const std::size_t dot = base.rfind(".json");
-  if (dot != std::string::npos && dot + 5 == base.size()) base.erase(dot);
+  const fs::path file = fs::path(target).filename();
+  std::string base = (file.extension() == ".json" ? file.stem() : file).string();
   for (char& c : base)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
   if (base.empty() || base == "." || base == "..") base = "run";

@@ -394,7 +394,7 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
   validateNufftOptions(options_);
   if (dims_ < 1 || dims_ > 4 || int(modes_.size()) != dims_)
     throw InputError("nufft: dimension " + std::to_string(dims_) + " is not supported (1..4)");
-  if (int(modes_.size()) == dims_) options_.upsampling = chooseUpsampling(dims_, modes_, options_);
+  options_.upsampling = chooseUpsampling(dims_, modes_, options_);
   kernel_ = esKernelFor(options_.eps, options_.upsampling);
   // Owned here until the plan is complete: a rejected option never leaks it.
   std::unique_ptr<Impl> owned(new Impl);

@@ -87,8 +87,8 @@ struct EsKernelPolynomial {
 //   FFT      c log2(c) x kFftSeconds for a fine grid of c cells,
 // (constants fitted to bench/nufft_upsampling_bench on this project's 2-core machine; the
 // choice only moves time, both sigmas meet eps). Below eps 1e-9 only sigma = 2 is accurate.
-// In 4D, where the grid is sigma^4 times the modes, 1.25 is 4-6x faster for the optimizer's
-// joint term; for sparse 2D grids with many points 2 stays faster.
+// In 4D, where the grid is sigma^4 times the modes, 1.25 is 2.5-4x faster per transform of the
+// optimizer's joint term; with a million points in 3D (w^3 taps each) 2 stays faster.
 double chooseUpsampling(int dims, const std::vector<int>& modes, const NufftOptions& options);
 
 // "2", "1.25" or "auto" (kNufftAutoUpsampling); anything else throws InputError naming `key`.
