@@ -333,14 +333,36 @@ TEST(EvaluateCommand, WritesTheBatteryWithAVerdictPerGroup) {
       groups.insert(g["group"].get<std::string>());
       EXPECT_EQ(g["wins"].get<int>() + g["ties"].get<int>() + g["losses"].get<int>() > 0, true);
     }
-    if (j["label"].get<std::string>().find("+ warp") == std::string::npos)
+    if (j["label"].get<std::string>().find("+ warp") == std::string::npos) {
       EXPECT_EQ(groups.size(), batteryGroups(4).size());
+    }
+    // Each group's best and worst integrand bracket its geometric mean, each ratio inside its
+    // own 95 % interval.
+    for (const auto& g : j["groups"]) {
+      const double lo = g["lowest"]["ratio"], hi = g["highest"]["ratio"], mean = g["geometric_mean_ratio"];
+      EXPECT_LE(lo, mean * (1 + 1e-12)) << g.dump();
+      EXPECT_GE(hi, mean * (1 - 1e-12)) << g.dump();
+      for (const char* end : {"lowest", "highest"}) {
+        EXPECT_LE(g[end]["ratio_ci95"][0].get<double>(), g[end]["ratio"].get<double>()) << g.dump();
+        EXPECT_GE(g[end]["ratio_ci95"][1].get<double>(), g[end]["ratio"].get<double>()) << g.dump();
+      }
+      EXPECT_FALSE(g["usual_best_baseline"].get<std::string>().empty());
+    }
   }
   for (const auto& row : battery["rows"])
     for (const auto& x : row["results"])
       EXPECT_NEAR(x["n_times_empirical"].get<double>(), 256 * x["empirical"].get<double>(), 1e-12);
   const std::string md = test::readFile(dir + "/ev/report.md");
   EXPECT_NE(md.find("### Battery verdicts"), std::string::npos);
+  // The page opens with its verdict: before the evidence, one row per group saying where the
+  // group's slopes lie against the wedge.
+  const std::size_t verdict = md.find("## Verdict\n"), spectra = md.find("## Spectra");
+  ASSERT_NE(verdict, std::string::npos);
+  ASSERT_LT(verdict, spectra);
+  const std::string page = md.substr(verdict, spectra - verdict);
+  for (const auto& g : batteryGroups(4))
+    EXPECT_NE(page.find("| " + g.name + " | " + g.wedge + " |"), std::string::npos) << g.name << " in\n" << page;
+  EXPECT_NE(page.find("| no target given |"), std::string::npos) << "no wedge to place the integrands in\n" << page;
   EXPECT_NE(md.find("sobol (owen) + warp"), std::string::npos);
   // The same table under another file name gives the same numbers (the pattern's stream is named
   // by its role, not its label).

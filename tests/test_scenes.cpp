@@ -276,10 +276,15 @@ TEST(Scenes, StockSceneRendersOracleAndTarget) {
   ASSERT_EQ(0, test::runAnisamp("scene " + scene + " oracle -o " + dir + "/oracle", &out)) << out;
   EXPECT_NE(out.find("wedge pixels"), std::string::npos);
   EXPECT_TRUE(test::fileExists(dir + "/oracle/class.exr"));
+  // The maps are figures (axes and a colour bar, at least 768 pixels wide), not 48 x 32 grays.
+  for (const char* map : {"class", "slope-min", "slope-max", "depth-min", "depth-max", "shear-slope"})
+    EXPECT_GE(test::pngSize(dir + "/oracle/" + map + ".png").first, 768) << map;
   ASSERT_EQ(0, test::runAnisamp("scene " + scene + " render --sampler padded:pairs=mj --spp 16 --shear oracle -o " + dir +
                                 "/r.exr --png " + dir + "/r.png --variance-map " + dir + "/var --trials 4 -q", &out)) << out;
   EXPECT_TRUE(test::fileExists(dir + "/var/variance.exr"));
   EXPECT_TRUE(test::fileExists(dir + "/var/variance.png"));
+  // The render's PNG draws each pixel as an 8 x 8 square (384 pixels wide for 48 x 32).
+  EXPECT_EQ(test::pngSize(dir + "/r.png"), std::make_pair(384, 256));
   // The oracle of one pixel, the torus shear for comparison, a reference and the RMSE against it.
   ASSERT_EQ(0, test::runAnisamp("scene " + scene + " oracle --at 25,10", &out)) << out;
   const auto at = nlohmann::json::parse(out.substr(out.find('{')));

@@ -43,16 +43,6 @@ TEST(SpectrumCli, ImageHasDcAtCentreFirstAxisHorizontalSecondAxisUp) {
   EXPECT_TRUE(test::fileExists(dir + "/diag.png"));
 }
 
-// PNG width and height from its IHDR chunk (bytes 16..23, big-endian).
-std::pair<int, int> pngSize(const std::string& path) {
-  const std::string b = test::readFile(path);
-  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
-  auto be = [&](std::size_t i) {
-    return (int(uint8_t(b[i])) << 24) | (int(uint8_t(b[i + 1])) << 16) | (int(uint8_t(b[i + 2])) << 8) | int(uint8_t(b[i + 3]));
-  };
-  return {be(16), be(20)};
-}
-
 // --png is a figure (axes, colour bar: at least 768 pixels wide, not one pixel per frequency),
 // in dB by default or linear; a joint (k > 2) projection and an unknown scale are bad input.
 TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
@@ -63,19 +53,19 @@ TEST(SpectrumCli, PngIsAFigureWithAxesInDecibelsOrLinear) {
   ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/lin.png --png-scale linear -q", &out))
       << out;
   for (const char* f : {"/db.png", "/lin.png"}) {
-    const auto [w, h] = pngSize(dir + f);
+    const auto [w, h] = test::pngSize(dir + f);
     EXPECT_GE(w, 768) << f;
     EXPECT_GT(h, 300) << f;
   }
   EXPECT_NE(test::readFile(dir + "/db.png"), test::readFile(dir + "/lin.png")) << "the two scales drew the same image";
   // --radial with a .png: the radial power and anisotropy figure (two panels).
   ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --radial " + dir + "/radial.png -q", &out)) << out;
-  EXPECT_GE(pngSize(dir + "/radial.png").first, 768);
-  EXPECT_GT(pngSize(dir + "/radial.png").second, 800) << "two panels";
+  EXPECT_GE(test::pngSize(dir + "/radial.png").first, 768);
+  EXPECT_GT(test::pngSize(dir + "/radial.png").second, 800) << "two panels";
   // --profiles with a .png: the cone profiles figure (one curve per cone, legends in full).
   ASSERT_EQ(0, runAnisamp("spectrum " + dir + "/j.npy --res 16 --cones 8 --profiles " + dir + "/cones.png -q", &out))
       << out;
-  EXPECT_GE(pngSize(dir + "/cones.png").first, 768);
+  EXPECT_GE(test::pngSize(dir + "/cones.png").first, 768);
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/j.npy --res 16 --png " + dir + "/x.png --png-scale log -q", &out)) << out;
   ASSERT_EQ(0, runAnisamp("sample padded -d 4 -n 64 -o " + dir + "/p4.npy", &out)) << out;
   EXPECT_EQ(2, runAnisamp("spectrum " + dir + "/p4.npy --proj xyu --res 4 --png " + dir + "/y.png -q", &out)) << out;
@@ -93,8 +83,8 @@ TEST(SpectrumCli, FiguresLandInDirectoriesWithUnderscoresSpacesAndQuotes) {
                               dir + "/rad_ial.png\"",
                           &out))
       << out;
-  EXPECT_GE(pngSize(dir + "/sp_ec.png").first, 768);
-  EXPECT_GE(pngSize(dir + "/rad_ial.png").first, 768);
+  EXPECT_GE(test::pngSize(dir + "/sp_ec.png").first, 768);
+  EXPECT_GE(test::pngSize(dir + "/rad_ial.png").first, 768);
   EXPECT_EQ(out.find("PNG"), std::string::npos) << "image bytes on the terminal";
 }
 

@@ -13,6 +13,7 @@
 #include "spectra/spectrum.h"
 #include "targets/metrics.h"
 #include "targets/target.h"
+#include "targets/target_files.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -240,6 +241,72 @@ TEST(TargetCommand, JointTermIsWrittenAsANumpyGridIndexedByFrequency) {
   EXPECT_GT(zeros, 100u);
 }
 
+// A joint term's slice through the origin holds exactly the grid's values with the other
+// frequencies 0 (brute force over the grid by gridFrequency), on every axis pair.
+TEST(TargetFiles, JointGridSliceHoldsTheGridWithTheOtherFrequenciesZero) {
+  const RenderedTarget r = renderTarget(loadTarget("dof-wedge-joint"), 4096, 0);
+  const RenderedProjection& joint = r.projections.back();
+  ASSERT_EQ(joint.axes(), 4);
+  const int R = joint.radius, side = joint.side();
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      const std::vector<double> slice = jointGridSlice(joint.power, 4, R, a, b);
+      ASSERT_EQ(slice.size(), std::size_t(side) * side);
+      int nu[4];
+      std::size_t seen = 0;
+      for (std::size_t m = 0; m < joint.power.size(); ++m) {
+        gridFrequency(m, 4, R, nu);
+        bool onSlice = true;
+        for (int j = 0; j < 4; ++j) onSlice = onSlice && (j == a || j == b || nu[j] == 0);
+        if (!onSlice) continue;
+        ++seen;
+        ASSERT_EQ(slice[std::size_t(nu[b] + R) * side + std::size_t(nu[a] + R)], joint.power[m])
+            << "pair " << a << "," << b << " at (" << nu[a] << "," << nu[b] << ")";
+      }
+      EXPECT_EQ(seen, slice.size());
+    }
+}
+
+// `target` draws a joint term's slices that hold a constraint off DC, and only those; each is a
+// figure (>= 768 wide). For dof-wedge-joint the sheared planes nu_u = s nu_x, nu_v = s nu_y
+// (one frequency thick) cut the XU and YV slices along the double wedge, out to the grid's
+// edge, and every other slice only near DC (where s nu rounds to 0 or 1).
+TEST(TargetCommand, JointTermSlicesAreDrawnWhereTheyHoldAConstraint) {
+  const std::string dir = test::tempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("target dof-wedge-joint -n 4096 -o " + dir, &out)) << out;
+  const RenderedTarget r = renderTarget(loadTarget("dof-wedge-joint"), 4096, 0);
+  const RenderedProjection& joint = r.projections.back();
+  const char* letters = "xyuv";
+  int drawn = 0;
+  double reach[4][4] = {};  // the farthest constrained frequency of each slice
+  for (int a = 0; a < 4; ++a)
+    for (int b = a + 1; b < 4; ++b) {
+      const std::vector<double> w = jointGridSlice(joint.weight, 4, joint.radius, a, b);
+      bool constrained = false;
+      const int side = joint.side(), R = joint.radius;
+      for (std::size_t i = 0; i < w.size(); ++i)
+        if (i != w.size() / 2 && w[i] > 0) {
+          constrained = true;
+          reach[a][b] = std::max(reach[a][b], std::hypot(double(int(i) % side - R), double(int(i) / side - R)));
+        }
+      const std::string stem = dir + "/dof-wedge-joint-xyuv-slice-" + letters[a] + letters[b];
+      EXPECT_EQ(constrained, test::fileExists(stem + "-T.png")) << stem;
+      EXPECT_EQ(constrained, test::fileExists(stem + "-W.png")) << stem;
+      if (constrained) {
+        ++drawn;
+        EXPECT_GE(test::pngSize(stem + "-T.png").first, 768) << stem;
+      }
+    }
+  EXPECT_TRUE(test::fileExists(dir + "/dof-wedge-joint-xyuv-slice-xu-T.png")) << "the XU slice holds the planes";
+  EXPECT_TRUE(test::fileExists(dir + "/dof-wedge-joint-xyuv-slice-yv-T.png"));
+  EXPECT_GE(drawn, 2);
+  // x, y, u, v = 0, 1, 2, 3: the wedge reaches farther in XU and YV than anything in XY or UV.
+  EXPECT_GT(reach[0][2], 1.5 * reach[0][1]) << "XU " << reach[0][2] << " against XY " << reach[0][1];
+  EXPECT_GT(reach[1][3], 1.5 * reach[2][3]) << "YV " << reach[1][3] << " against UV " << reach[2][3];
+  EXPECT_NE(out.find("slices"), std::string::npos) << out;
+}
+
 TEST(TargetShapes, ImageShapeReadsBackWhatTargetWrote) {
   const std::string dir = test::tempDir();
   ASSERT_EQ(0, test::runAnisamp("target wide-cross -n 1024 -o " + dir));
@@ -442,6 +509,9 @@ TEST(EvaluateCommand, StatesAVerdictPerIntegrandAgainstTheBestBaseline) {
     if (integrand.find("lightfield") != std::string::npos && integrand.find("s=0.625") != std::string::npos) {
       sawInWedge = true;
       EXPECT_EQ(verdict, "loss") << integrand << " against " << v["best_baseline"];
+      // The target's wedge (0.25..1) holds the middle slope, and the ratio's interval lies above 1.
+      EXPECT_EQ(v["slopes"], "inside the wedge (its middle slope)");
+      EXPECT_GT(v["ratio_ci95"][0].get<double>(), 1.0) << v.dump();
     }
   }
   EXPECT_TRUE(sawInWedge) << report["verdicts"].dump();

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <utility>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -110,6 +111,16 @@ inline int runAnisamp(const std::string& args, std::string* out = nullptr, const
 // runAnisamp with the working directory `dir` (for commands whose default outputs are relative).
 inline int runAnisampIn(const std::string& dir, const std::string& args, std::string* out = nullptr) {
   return runAnisamp(args, out, "--chdir=" + dir);
+}
+
+// PNG width and height from its IHDR chunk (bytes 16..23, big-endian); {0, 0} if not a PNG.
+inline std::pair<int, int> pngSize(const std::string& path) {
+  const std::string b = readFile(path);
+  if (b.size() < 24 || b.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](std::size_t i) {
+    return (int(uint8_t(b[i])) << 24) | (int(uint8_t(b[i + 1])) << 16) | (int(uint8_t(b[i + 2])) << 8) | int(uint8_t(b[i + 3]));
+  };
+  return {be(16), be(20)};
 }
 
 }  // namespace anisamp::test

@@ -1,6 +1,7 @@
 // Variance engine: the identity against closed forms and against real Monte Carlo runs, cones
 // tending to exact, randomize-then-warp, known rates, and the numerically hard cases.
 #include <cmath>
+#include <random>
 
 #include "core/error.h"
 #include "integrands/integrand.h"
@@ -264,6 +265,49 @@ TEST(Verdict, DisjointIntervalsDecideOverlappingOnesTie) {
   EXPECT_EQ(compareByIntervals(low, overlap), Verdict::Tie);
   EXPECT_EQ(compareByIntervals(overlap, high), Verdict::Tie);
   EXPECT_STREQ(toString(Verdict::Win), "win");
+}
+
+}  // namespace
+}  // namespace anisamp
+
+namespace anisamp {
+namespace {
+
+// The F interval of a variance ratio: for equal trial counts it is symmetric on a log scale
+// (the F quantiles are reciprocal: low * high = ratio^2), and over many pairs of normal samples
+// whose true variances differ by 2 it covers 2 about 95 % of the time (400 repetitions: the
+// coverage's binomial standard deviation is 0.011; kCoverageSlack is 3 of them).
+TEST(VarianceRatio, FIntervalIsLogSymmetricAndCoversTheTrueRatio) {
+  constexpr double kCoverageSlack = 0.033;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  int covered = 0;
+  constexpr int kRepetitions = 400;
+  for (int r = 0; r < kRepetitions; ++r) {
+    std::vector<double> a(50), b(50);
+    for (double& x : a) x = std::sqrt(2.0) * normal(rng);
+    for (double& x : b) x = normal(rng);
+    const VarianceRatio v = varianceRatio(summarizeEstimates(a), summarizeEstimates(b));
+    ASSERT_LT(v.low, v.ratio);
+    ASSERT_GT(v.high, v.ratio);
+    ASSERT_NEAR(v.low * v.high / (v.ratio * v.ratio), 1.0, 1e-9) << "equal trials: reciprocal F quantiles";
+    covered += v.low <= 2.0 && 2.0 <= v.high;
+  }
+  EXPECT_NEAR(double(covered) / kRepetitions, 0.95, kCoverageSlack) << covered << " of " << kRepetitions;
+}
+
+// A zero variance (a net integrating an aligned texture exactly) gives no interval: both zero
+// is a ratio of 1, only the other zero an infinite ratio; never a NaN.
+TEST(VarianceRatio, ZeroVariancesGiveNoNaN) {
+  EmpiricalVariance zero, some;
+  zero.trials = some.trials = 10;
+  some.variance = 1e-6;
+  const VarianceRatio both = varianceRatio(zero, zero), other = varianceRatio(some, zero), mine = varianceRatio(zero, some);
+  EXPECT_EQ(both.ratio, 1.0);
+  EXPECT_TRUE(std::isinf(other.ratio));
+  EXPECT_EQ(mine.ratio, 0.0);
+  EXPECT_EQ(mine.low, 0.0);
+  EXPECT_EQ(mine.high, 0.0);
 }
 
 }  // namespace

@@ -15,32 +15,13 @@
 #include "io/gnuplot.h"
 #include "io/image_io.h"
 #include "scenes/oracle.h"
+#include "scenes/oracle_maps.h"
 #include "scenes/render.h"
 #include "targets/target.h"
 
 namespace anisamp {
 
 namespace {
-
-GrayImage imageOf(const std::vector<double>& v, int W, int H) {
-  GrayImage img;
-  img.width = W;
-  img.height = H;
-  img.pixels.resize(v.size());
-  for (int y = 0; y < H; ++y)  // scene row 0 is the bottom of the screen: flip for images
-    for (int x = 0; x < W; ++x) img.at(x, H - 1 - y) = float(v[std::size_t(y) * W + x]);
-  return img;
-}
-
-// PNG for eyes: gray = 255 (v / vmax)^(1/2.2).
-void writeTonePng(const std::string& path, const GrayImage& img, double vmax) {
-  std::vector<uint8_t> g(img.pixels.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const double v = vmax > 0 ? std::clamp(double(img.pixels[i]) / vmax, 0.0, 1.0) : 0.0;
-    g[i] = uint8_t(std::lround(255.0 * std::pow(v, 1.0 / 2.2)));
-  }
-  writePng(path, img.width, img.height, g);
-}
 
 double maxOf(const std::vector<double>& v) {
   double m = 0;
@@ -89,7 +70,7 @@ void addSceneCommand(CLI::App& app) {
   render->add_option("--compare", a->compare, "reference image (EXR of the same size): report the RMSE against it");
   render->add_flag("--json", a->json, "print the render's figures as JSON on stdout");
   render->add_option("-o,--output", a->output, "image EXR");
-  render->add_option("--png", a->png, "image PNG (gamma 2.2, white = the brightest pixel)");
+  render->add_option("--png", a->png, "image PNG (gamma 2.2, white = the brightest pixel; pixels drawn as squares up to 384 wide)");
   render->add_flag("--reference", a->reference, "a reference: 4096 samples per pixel unless --spp is given");
   render->add_option("--variance-map", a->varianceDir, "directory for the per-pixel variance over --trials (EXR, PNG)");
   render->add_option("--trials", a->trials, "trials per pixel for --variance-map")
@@ -126,41 +107,15 @@ void addSceneCommand(CLI::App& app) {
       std::cout << j.dump() << "\n";
       return;
     }
-    auto o = runOracle(s);
-    const int W = s.camera().width, H = s.camera().height;
-    std::vector<double> smin(o.size()), smax(o.size()), kind(o.size()), dmin(o.size()), dmax(o.size()),
-        shear(o.size());
-    for (std::size_t i = 0; i < o.size(); ++i) {
-      shear[i] = o[i].shearSlope;
-      smin[i] = o[i].slopeMin;
-      smax[i] = o[i].slopeMax;
-      kind[i] = double(int(o[i].kind));
-      dmin[i] = o[i].depthMin;
-      dmax[i] = o[i].depthMax;
-    }
+    const std::vector<PixelOracle> o = runOracle(s);
     StagedDirectory out(a->dir);  // every map appears together, or none
-    const std::pair<const char*, std::vector<double>*> maps[] = {
-        {"slope-min", &smin}, {"slope-max", &smax}, {"class", &kind}, {"depth-min", &dmin}, {"depth-max", &dmax}, {"shear-slope", &shear}};
-    for (const auto& [name, v] : maps) {
-      GrayImage img = imageOf(*v, W, H);
-      writeExr(out.path(std::string(name) + ".exr"), img);
-      double lo = 0, hi = 0;
-      for (double x : *v) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-      }
-      std::vector<uint8_t> g(img.pixels.size());
-      for (std::size_t i = 0; i < g.size(); ++i)
-        g[i] = uint8_t(hi > lo ? std::lround(255.0 * (img.pixels[i] - lo) / (hi - lo)) : 0);
-      writePng(out.path(std::string(name) + ".png"), W, H, g);
-    }
+    const OracleMapSummary m = writeOracleMaps(s, o, out);
     out.commit();
-    std::size_t counts[3] = {0, 0, 0};
-    for (const auto& p : o) counts[int(p.kind)]++;
-    std::cerr << "anisamp: oracle of " << a->file << ": " << counts[1] << " line pixels, " << counts[2]
-              << " wedge pixels, " << counts[0] << " background; maps in " << a->dir
-              << "/{slope-min,slope-max,class,depth-min,depth-max,shear-slope}.{exr,png} (class: 0 none, 1 line, 2 wedge; PNG "
-                 "scaled min..max)\n";
+    std::string names;
+    for (const auto& n : m.names) names += (names.empty() ? "" : ",") + n;
+    std::cerr << "anisamp: oracle of " << a->file << ": " << m.line << " line pixels, " << m.wedge << " wedge pixels, "
+              << m.none << " background; maps in " << a->dir << "/{" << names
+              << "}.{exr,png} (PNG: heat maps with a colour bar; class: 0 none, 1 line, 2 wedge)\n";
   });
   target->callback([a] {
     Scene s = Scene::load(a->file);
@@ -210,11 +165,12 @@ void addSceneCommand(CLI::App& app) {
     o.progress = [&](double f) { bar.update(f); };
     RenderResult r = renderScene(s, o);
     bar.finish();
-    GrayImage img = imageOf(r.mean, r.width, r.height);
+    GrayImage img = sceneImage(r.mean, r.width, r.height);
     const std::string what = a->sampler + ", " + std::to_string(o.spp) + " spp" +
                              (o.oracleShear ? ", " + a->shear + " shear" : "");
     if (!a->output.empty()) writeExr(a->output, img);
-    if (!a->png.empty()) writeTonePng(a->png, img, maxOf(r.mean));
+    if (!a->png.empty())  // at least 384 pixels wide: a 48 x 32 render is drawn 8 x 8 per pixel
+      writeTonePng(a->png, img, maxOf(r.mean), std::max(1, (384 + img.width - 1) / img.width));
     if (!a->plot.empty()) {
       HeatmapStyle style;
       style.title = a->file + ": " + what;
@@ -226,7 +182,7 @@ void addSceneCommand(CLI::App& app) {
     meanVariance /= double(r.variance.size());
     if (!a->varianceDir.empty()) {
       StagedDirectory out(a->varianceDir);
-      GrayImage v = imageOf(r.variance, r.width, r.height);
+      GrayImage v = sceneImage(r.variance, r.width, r.height);
       writeExr(out.path("variance.exr"), v);
       HeatmapStyle style;
       style.title = "per-pixel variance over " + std::to_string(o.trials) + " trials: " + what;
@@ -235,14 +191,7 @@ void addSceneCommand(CLI::App& app) {
       plotHeatmap(out.path("variance.png"), v, style);
       out.commit();
     }
-    if (!a->compare.empty()) {
-      double ss = 0;
-      for (std::size_t i = 0; i < img.pixels.size(); ++i) {
-        const double e = double(img.pixels[i]) - double(reference.pixels[i]);
-        ss += e * e;
-      }
-      rmse = std::sqrt(ss / double(img.pixels.size()));
-    }
+    if (!a->compare.empty()) rmse = rmseBetween(img, reference, a->compare);
     std::cerr << "anisamp: rendered " << a->file << " (" << r.width << " x " << r.height << ", " << what << ")";
     if (o.trials > 1) std::cerr << "; mean per-pixel variance " << meanVariance;
     if (!a->compare.empty()) std::cerr << "; RMSE against " << a->compare << " " << rmse;

@@ -36,19 +36,22 @@ uint64_t labelStream(const std::string& label) {
 
 const std::vector<BatteryGroup>& batteryGroups(int d) {
   static const std::vector<BatteryGroup> groups4 = {
-      {"wedge-periodic", "lightfields (periodic, torus) at slopes inside the wedge: edges and a smooth texture"},
-      {"wedge-pixel", "pixel box x square lens, no wrapping, slopes inside the wedge: checkerboard, disk edge, "
-                      "smooth blob, oblique step"},
-      {"wedge-pixel-disk", "the same pixels through a disk aperture (concentric map)"},
-      {"occluder", "a front card's edge over a textured back plane (a double wedge): periodic and pixel"},
-      {"outside-wedge", "slopes below the wedge and far above it, periodic and pixel"},
-      {"in-focus", "pixels at s = 0: the texture depends on x, y alone"},
-      {"xy-only", "periodic integrands of x, y alone"},
-      {"uv-only", "periodic integrands of u, v alone (a lens-only term)"}};
+      {"wedge-periodic", "lightfields (periodic, torus) at slopes inside the wedge: edges and a smooth texture",
+       "inside"},
+      {"wedge-pixel",
+       "pixel box x square lens, no wrapping, slopes inside the wedge: checkerboard, disk edge, smooth blob, oblique step",
+       "inside"},
+      {"wedge-pixel-disk", "the same pixels through a disk aperture (concentric map)", "inside"},
+      {"occluder", "a front card's edge over a textured back plane (a double wedge): periodic and pixel",
+       "spans it (the wedge's ends)"},
+      {"outside-wedge", "slopes below the wedge and far above it, periodic and pixel", "outside"},
+      {"in-focus", "pixels at s = 0: the texture depends on x, y alone", "no defocus (s = 0)"},
+      {"xy-only", "periodic integrands of x, y alone", "no lens dependence"},
+      {"uv-only", "periodic integrands of u, v alone (a lens-only term)", "no pixel dependence"}};
   static const std::vector<BatteryGroup> groups2 = {
-      {"edges", "periodic indicators: disk, oblique step, rotated box"},
-      {"smooth", "periodic smooth: isotropic and anisotropic Gaussians"},
-      {"pixel", "non-periodic pixel textures (no wrapping): checkerboard, disk edge, smooth blob"}};
+      {"edges", "periodic indicators: disk, oblique step, rotated box", "2D: no wedge"},
+      {"smooth", "periodic smooth: isotropic and anisotropic Gaussians", "2D: no wedge"},
+      {"pixel", "non-periodic pixel textures (no wrapping): checkerboard, disk edge, smooth blob", "2D: no wedge"}};
   if (d != 2 && d != 4) throw InputError("the evaluation battery covers 2D and 4D (not " + std::to_string(d) + "D)");
   return d == 2 ? groups2 : groups4;
 }
@@ -239,22 +242,33 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
       // Both exact (zero variance: a net integrating an aligned texture exactly) is a tie at 1.
       const double ratio = vb > 0 ? vp / vb : (vp > 0 ? std::numeric_limits<double>::infinity() : 1.0);
       j.verdicts.push_back({result.descriptions[i], integrands[i].group, best->label,
-                            compareByIntervals(judged.empirical[i], best->empirical[i]), ratio});
+                            compareByIntervals(judged.empirical[i], best->empirical[i]), ratio,
+                            varianceRatio(judged.empirical[i], best->empirical[i])});
     }
     for (const auto& g : batteryGroups(d)) {
-      BatteryGroupSummary s{g.name, 0, 0, 0, 0.0};
+      BatteryGroupSummary s;
+      s.group = g.name;
       double logSum = 0;
       int count = 0;
       bool zero = false, infinite = false;
+      std::vector<std::pair<std::string, int>> bestCounts;  // in row order of first appearance
       for (const auto& v : j.verdicts)
         if (v.group == g.name) {
           (v.verdict == Verdict::Win ? s.wins : v.verdict == Verdict::Loss ? s.losses : s.ties)++;
+          if (count == 0 || v.ratio < s.lowest.ratio) s.lowest = v;
+          if (count == 0 || v.ratio > s.highest.ratio) s.highest = v;
+          auto it = std::find_if(bestCounts.begin(), bestCounts.end(), [&](const auto& b) { return b.first == v.bestBaseline; });
+          if (it == bestCounts.end()) bestCounts.push_back({v.bestBaseline, 1});
+          else ++it->second;
           if (v.ratio == 0) zero = true;
           else if (std::isinf(v.ratio)) infinite = true;
           else logSum += std::log(v.ratio);
           ++count;
         }
       if (count == 0) continue;
+      s.usualBestBaseline = std::max_element(bestCounts.begin(), bestCounts.end(), [](const auto& a, const auto& b) {
+                              return a.second < b.second;
+                            })->first;
       // A zero variance against a non-zero one is an infinite ratio either way: the mean is then
       // 0 or infinity, and NaN when both occur.
       s.geometricMeanRatio = zero && infinite ? std::numeric_limits<double>::quiet_NaN()

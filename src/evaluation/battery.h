@@ -48,6 +48,7 @@ struct BatteryIntegrand {
 
 struct BatteryGroup {
   std::string name, description;
+  std::string wedge;  // where its slopes lie against the target's wedge, in words
 };
 
 // The groups in report order, and the integrands for d = 2 or 4 with the wedge's slopes.
@@ -92,13 +93,18 @@ struct BatteryRow {
 struct BatteryVerdict {
   std::string integrand, group, bestBaseline;
   Verdict verdict;
-  double ratio;  // pattern / best baseline (empirical variance)
+  double ratio;            // pattern / best baseline (empirical variance)
+  VarianceRatio interval;  // the ratio with its 95 % interval (variance.h)
 };
 
 struct BatteryGroupSummary {
   std::string group;
   int wins = 0, ties = 0, losses = 0;
   double geometricMeanRatio = 0;  // of pattern / best baseline over the group
+  // The group's best and worst integrands for the pattern (lowest and highest ratio), with
+  // their intervals, and the baseline that was best most often (ties: the first to appear).
+  BatteryVerdict lowest, highest;
+  std::string usualBestBaseline;
 };
 
 struct BatteryResult {

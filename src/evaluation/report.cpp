@@ -54,15 +54,24 @@ bool wedgeSlopes(const RenderedTarget& r, double& smin, double& smax) {
   return false;
 }
 
-std::vector<std::string> defaultIntegrands(int d, const RenderedTarget* r) {
-  if (d == 2) return {"disk:r=0.3", "step:theta=30,c=0.4", "gauss:sigma=0.1"};
+// The report's variance integrands when none are given, each with where it lies against the
+// target's wedge (in words).
+std::vector<std::pair<std::string, std::string>> defaultIntegrands(int d, const RenderedTarget* r) {
+  if (d == 2) return {{"disk:r=0.3", "2D: no wedge"}, {"step:theta=30,c=0.4", "2D: no wedge"}, {"gauss:sigma=0.1", "2D: no wedge"}};
   double smin = 0.25, smax = 1.0;
-  if (!(r && wedgeSlopes(*r, smin, smax))) smin = smax = 0.5;
+  const bool hasWedge = r && wedgeSlopes(*r, smin, smax);
+  if (!hasWedge) smin = smax = 0.5;
   std::ostringstream in, out, occ;
   in << "lightfield:d=4,tex=disk,tex.r=0.3,s=" << 0.5 * (smin + smax);
   out << "lightfield:d=4,tex=disk,tex.r=0.3,s=" << smax + 1.5;
   occ << "occluder:d=4,mask=disk,mask.r=0.25,s1=" << smax << ",s2=" << smin << ",bg=step,bg.c=0.45";
-  return {in.str(), out.str(), occ.str()};
+  if (!hasWedge) {
+    const std::string why = r ? "the target has no wedge" : "no target given";
+    return {{in.str(), why}, {out.str(), why}, {occ.str(), why}};
+  }
+  return {{in.str(), "inside the wedge (its middle slope)"},
+          {out.str(), "outside the wedge (1.5 above its largest slope)"},
+          {occ.str(), "spans the wedge (front and back at its ends)"}};
 }
 
 std::string fmt(double v) {
@@ -76,9 +85,14 @@ std::string ciText(const EmpiricalVariance& e, double N) {
   return fmt(N * e.variance) + " [" + fmt(N * e.ciLow) + ", " + fmt(N * e.ciHigh) + "]";
 }
 
+std::string ratioText(const VarianceRatio& r) {
+  return fmt(r.ratio) + " [" + fmt(r.low) + ", " + fmt(r.high) + "]";
+}
+
 // The battery's section of report.md, and its JSON.
 nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const EvaluationOptions& o, double smin,
-                            double smax, std::ostringstream& md, const std::function<void(double)>& progress) {
+                            double smax, std::ostringstream& md, std::ostringstream& summary,
+                            const std::function<void(double)>& progress) {
   const int d = int(points.dims());
   const std::size_t n = points.points();
   std::vector<BatteryEntrant> entrants;
@@ -155,6 +169,23 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
     rowsJson.push_back({{"label", row.label}, {"baseline", row.baseline}, {"footprint_warp", row.footprintWarp},
                         {"results", results}});
   }
+  summary << "Evaluation battery (" << o.batteryTrials << " trials per integrand and row" << (d == 4 ? ", wedge slopes " + fmt(smin) + ".." + fmt(smax) : "")
+          << "): is " << o.label << " better than what renderers ship? Per group, wins / ties / losses against the best "
+             "baseline (disjoint 95 % intervals), the geometric mean of the variance ratios (below 1: "
+          << o.label << " is better), and the group's best and worst integrand with the ratio's 95 % interval (F "
+             "distribution; a verdict needs disjoint intervals, about 99.7 %, so an interval that excludes 1 can "
+             "still be a tie). Details: [the battery](#evaluation-battery-at-n--" << n << ").\n\n";
+  for (const auto& j : r.judgements) {
+    summary << "**" << j.label << "**\n\n| group | slopes | wins / ties / losses | ratio (geometric mean) | best integrand: ratio [95 %] | worst integrand: ratio [95 %] | best baseline (most often) |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& g : batteryGroups(d))
+      for (const auto& s : j.groups)
+        if (s.group == g.name)
+          summary << "| " << g.name << " | " << g.wedge << " | " << s.wins << " / " << s.ties << " / " << s.losses << " | "
+                  << fmt(s.geometricMeanRatio) << " | `" << s.lowest.integrand << "`: " << ratioText(s.lowest.interval)
+                  << " | `" << s.highest.integrand << "`: " << ratioText(s.highest.interval) << " | " << s.usualBestBaseline
+                  << " |\n";
+    summary << "\n";
+  }
   md << "### Battery verdicts\n\n| group |";
   for (const auto& j : r.judgements) md << " " << j.label << ": wins / ties / losses | ratio (geometric mean) |";
   md << "\n|---|";
@@ -177,10 +208,15 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
     nlohmann::json verdicts = nlohmann::json::array(), groups = nlohmann::json::array();
     for (const auto& v : j.verdicts)
       verdicts.push_back({{"integrand", v.integrand}, {"group", v.group}, {"best_baseline", v.bestBaseline},
-                          {"verdict", toString(v.verdict)}, {"ratio", v.ratio}});
+                          {"verdict", toString(v.verdict)}, {"ratio", v.ratio},
+                          {"ratio_ci95", {v.interval.low, v.interval.high}}});
     for (const auto& s : j.groups)
       groups.push_back({{"group", s.group}, {"wins", s.wins}, {"ties", s.ties}, {"losses", s.losses},
-                        {"geometric_mean_ratio", s.geometricMeanRatio}});
+                        {"geometric_mean_ratio", s.geometricMeanRatio}, {"usual_best_baseline", s.usualBestBaseline},
+                        {"lowest", {{"integrand", s.lowest.integrand}, {"ratio", s.lowest.ratio},
+                                    {"ratio_ci95", {s.lowest.interval.low, s.lowest.interval.high}}}},
+                        {"highest", {{"integrand", s.highest.integrand}, {"ratio", s.highest.ratio},
+                                     {"ratio_ci95", {s.highest.interval.low, s.highest.interval.high}}}}});
     judgementsJson.push_back({{"label", j.label}, {"verdicts", verdicts}, {"groups", groups}});
   }
   return {{"points", n}, {"trials", o.batteryTrials}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
@@ -195,9 +231,10 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
   StagedDirectory out(o.dir);  // the report's files appear together, or none
   ProgressBar bar("evaluate", o.quiet);
   nlohmann::json report = {{"label", o.label}, {"sets", points.sets()}, {"points", points.points()}, {"dims", d}};
-  std::ostringstream md;
-  md << "# Evaluation of " << o.label << "\n\n" << points.describe() << ".\n\n";
-  if (!o.provenance.empty()) md << o.provenance << "\n\n";
+  // The page: its title, a verdict that fits on a screen (summary), then the evidence (md).
+  std::ostringstream head, summary, md;
+  head << "# Evaluation of " << o.label << "\n\n" << points.describe() << ".\n\n";
+  if (!o.provenance.empty()) head << o.provenance << "\n\n";
   // Target and projections.
   std::unique_ptr<Target> target;
   RenderedTarget rendered;
@@ -274,9 +311,21 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
        << (failures.empty() ? "passes" : "fails") << " the target's tolerances (`anisamp check`).\n";
     report["target"] = {{"name", target->name}, {"l2", m.l2}, {"zero_mean", m.zeroMean}, {"projections", mj},
                         {"passes", failures.empty()}};
+    summary << "Target " << target->name << ": " << (failures.empty() ? "**passes**" : "**fails**")
+            << " its tolerances (l2 " << fmt(m.l2) << ", zero-region mean " << fmt(m.zeroMean)
+            << "; [per projection](#target-" << target->name << ")).\n\n";
   }
   // Variance against the baselines.
-  std::vector<std::string> specs = o.integrands.empty() ? defaultIntegrands(d, target ? &rendered : nullptr) : o.integrands;
+  std::vector<std::string> specs, roles;
+  if (o.integrands.empty()) {
+    for (const auto& [spec, role] : defaultIntegrands(d, target ? &rendered : nullptr)) {
+      specs.push_back(spec);
+      roles.push_back(role);
+    }
+  } else {
+    specs = o.integrands;
+    roles.assign(specs.size(), "given by --integrands");
+  }
   std::vector<std::unique_ptr<Integrand>> integrands;
   std::vector<const Integrand*> ptrs;
   for (const auto& s : specs) {
@@ -332,12 +381,13 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
      << "frequency set leaves out; where it is above 1% of the value (marked *) the empirical column is the one to trust.\n\n";
   nlohmann::json vj = nlohmann::json::array();
   struct VerdictRow {
-    std::string integrand, baseline;
+    std::string integrand, baseline, role;
     Verdict verdict;
+    VarianceRatio ratio;
   };
   std::vector<VerdictRow> verdicts;
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    md << "### " << ptrs[i]->describe() << "\n\n| sampler | exact (+- std. error) | remainder bound | cones (16) | empirical [95% CI] | N x empirical | exact / best baseline |\n|---|---|---|---|---|---|---|\n";
+    md << "### " << ptrs[i]->describe() << "\n\nSlopes: " << roles[i] << ".\n\n| sampler | exact (+- std. error) | remainder bound | cones (16) | empirical [95% CI] | N x empirical | exact / best baseline |\n|---|---|---|---|---|---|---|\n";
     double best = INFINITY;
     std::size_t bestEmpirical = 1;
     for (std::size_t r = 1; r < rows.size(); ++r) {
@@ -363,29 +413,45 @@ std::string writeEvaluationReport(const PointSet& points, const EvaluationOption
                     {"empirical", e.variance}, {"ci95", {e.ciLow, e.ciHigh}}, {"n_times_empirical", N * e.variance}});
     }
     const Verdict verdict = compareByIntervals(rows[0].empirical[i], rows[bestEmpirical].empirical[i]);
-    verdicts.push_back({ptrs[i]->describe(), rows[bestEmpirical].label, verdict});
+    verdicts.push_back({ptrs[i]->describe(), rows[bestEmpirical].label, roles[i], verdict,
+                        varianceRatio(rows[0].empirical[i], rows[bestEmpirical].empirical[i])});
     md << "\nVerdict against the best baseline by empirical variance (" << rows[bestEmpirical].label << "): **"
        << toString(verdict) << "** (" << toString(Verdict::Win) << " / " << toString(Verdict::Loss)
        << ": the 95 % intervals are disjoint, below / above; otherwise a tie).\n\n";
   }
-  md << "### Verdicts\n\n| integrand | best baseline | " << o.label << " |\n|---|---|---|\n";
+  const std::string verdictHeader = "| integrand | slopes | best baseline | " + o.label +
+                                    " | variance ratio [95 %] |\n|---|---|---|---|---|\n";
+  md << "### Verdicts\n\n" << verdictHeader;
+  summary << "Variance at N = " << points.points() << " on " << verdicts.size() << " integrands (" << o.trials
+          << " CP-rotated trials; ratio = " << o.label << "'s empirical variance / the best baseline's, 95 % interval "
+             "from the F distribution):\n\n" << verdictHeader;
   nlohmann::json verdictJson = nlohmann::json::array();
   for (const auto& v : verdicts) {
-    md << "| " << v.integrand << " | " << v.baseline << " | " << toString(v.verdict) << " |\n";
-    verdictJson.push_back({{"integrand", v.integrand}, {"best_baseline", v.baseline}, {"verdict", toString(v.verdict)}});
+    const std::string line = "| " + v.integrand + " | " + v.role + " | " + v.baseline + " | " + toString(v.verdict) +
+                             " | " + ratioText(v.ratio) + " |\n";
+    md << line;
+    summary << line;
+    verdictJson.push_back({{"integrand", v.integrand}, {"slopes", v.role}, {"best_baseline", v.baseline},
+                           {"verdict", toString(v.verdict)}, {"ratio", v.ratio.ratio},
+                           {"ratio_ci95", {v.ratio.low, v.ratio.high}}});
   }
   md << "\n";
+  summary << "\n";
   report["verdicts"] = verdictJson;
   if (o.batteryTrials) {
     double smin = 0.25, smax = 1.0;
     if (target && !wedgeSlopes(rendered, smin, smax)) smin = smax = 0.5;
-    report["battery"] = writeBattery(points, pmj02Sets, o, smin, smax, md, [&](double f) { bar.update(0.7 + 0.3 * f); });
+    report["battery"] =
+        writeBattery(points, pmj02Sets, o, smin, smax, md, summary, [&](double f) { bar.update(0.7 + 0.3 * f); });
   }
   bar.finish();
   report["variance"] = vj;
   report["variance_frequency_set"] = describe(radii0, d);
   writeFileAtomically(out.path("report.json"), report.dump(1) + "\n");
-  writeFileAtomically(out.path("report.md"), md.str());
+  writeFileAtomically(out.path("report.md"), head.str() + "## Verdict\n\n" + summary.str() +
+                                                "The evidence follows: spectra, target metrics, variance per integrand" +
+                                                (o.batteryTrials ? std::string(", the battery") : std::string()) + ".\n\n" +
+                                                md.str());
   out.commit();
   return out.finalPath("report.md");
 }

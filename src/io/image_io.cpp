@@ -10,6 +10,8 @@
 #include <png.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 
@@ -103,6 +105,34 @@ void writePng(const std::string& path, int width, int height, const std::vector<
 
 void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb) {
   writePngRows(path, width, height, PNG_COLOR_TYPE_RGB, 3, rgb);
+}
+
+}  // namespace anisamp
+
+namespace anisamp {
+
+void writeTonePng(const std::string& path, const GrayImage& image, double white, int scale) {
+  if (scale < 1) throw InputError(path + ": a PNG scale must be at least 1 (got " + std::to_string(scale) + ")");
+  const int W = image.width * scale, H = image.height * scale;
+  std::vector<uint8_t> g(std::size_t(W) * std::size_t(H));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const double v = white > 0 ? std::clamp(double(image.at(x / scale, y / scale)) / white, 0.0, 1.0) : 0.0;
+      g[std::size_t(y) * W + x] = uint8_t(std::lround(255.0 * std::pow(v, 1.0 / 2.2)));
+    }
+  writePng(path, W, H, g);
+}
+
+double rmseBetween(const GrayImage& a, const GrayImage& b, const std::string& what) {
+  if (a.width != b.width || a.height != b.height)
+    throw InputError(what + ": the images are " + std::to_string(a.width) + " x " + std::to_string(a.height) + " and " +
+                     std::to_string(b.width) + " x " + std::to_string(b.height));
+  double ss = 0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const double e = double(a.pixels[i]) - double(b.pixels[i]);
+    ss += e * e;
+  }
+  return a.pixels.empty() ? 0.0 : std::sqrt(ss / double(a.pixels.size()));
 }
 
 }  // namespace anisamp

@@ -27,5 +27,11 @@ GrayImage readExr(const std::string& path);
 void writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& gray);
 // 8-bit RGB PNG (rgb has 3 bytes per pixel).
 void writePngRgb(const std::string& path, int width, int height, const std::vector<uint8_t>& rgb);
+// A radiance image for eyes: gray = 255 min(v / white, 1)^(1/2.2) (gamma 2.2; white <= 0: all
+// black), each image pixel drawn as a square of `scale` x `scale` PNG pixels (nearest, so a
+// 48 x 32 render can be looked at without a viewer's blur).
+void writeTonePng(const std::string& path, const GrayImage& image, double white, int scale = 1);
+// Root-mean-square difference of two images of the same size (InputError naming `what` if not).
+double rmseBetween(const GrayImage& a, const GrayImage& b, const std::string& what);
 
 }  // namespace anisamp

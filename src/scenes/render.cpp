@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <memory>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -66,6 +67,23 @@ RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
     }
   }
   return r;
+}
+
+}  // namespace anisamp
+
+namespace anisamp {
+
+GrayImage sceneImage(const std::vector<double>& values, int width, int height) {
+  if (values.size() != std::size_t(width) * std::size_t(height))
+    throw std::logic_error("sceneImage: " + std::to_string(values.size()) + " values for " + std::to_string(width) +
+                           " x " + std::to_string(height) + " pixels");
+  GrayImage img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(values.size());
+  for (int y = 0; y < height; ++y)  // scene row 0 is the bottom of the screen: flip for images
+    for (int x = 0; x < width; ++x) img.at(x, height - 1 - y) = float(values[std::size_t(y) * width + x]);
+  return img;
 }
 
 }  // namespace anisamp

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/image_io.h"
 #include "samplers/shear.h"
 #include "scenes/oracle.h"
 #include "scenes/scene.h"
@@ -36,5 +37,9 @@ struct RenderResult {
 };
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& options);
+
+// Per-pixel values (scene row 0 at the bottom of the screen, as renders and the oracle store
+// them) as an image (row 0 at the top, image_io.h).
+GrayImage sceneImage(const std::vector<double>& values, int width, int height);
 
 }  // namespace anisamp

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -566,6 +567,20 @@ Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVari
   if (pattern.ciHigh < other.ciLow) return Verdict::Win;
   if (pattern.ciLow > other.ciHigh) return Verdict::Loss;
   return Verdict::Tie;
+}
+
+VarianceRatio varianceRatio(const EmpiricalVariance& pattern, const EmpiricalVariance& other) {
+  VarianceRatio r;
+  if (!(other.variance > 0)) {
+    r.ratio = pattern.variance > 0 ? INFINITY : 1.0;
+    return r;
+  }
+  r.ratio = pattern.variance / other.variance;
+  if (pattern.trials < 2 || other.trials < 2) return r;
+  boost::math::fisher_f f(double(pattern.trials) - 1.0, double(other.trials) - 1.0);
+  r.low = r.ratio / boost::math::quantile(f, 0.975);
+  r.high = r.ratio / boost::math::quantile(f, 0.025);
+  return r;
 }
 
 const char* toString(Verdict v) { return v == Verdict::Win ? "win" : v == Verdict::Loss ? "loss" : "tie"; }

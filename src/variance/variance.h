@@ -38,6 +38,7 @@
 // CP-rotated variance and says it does not match).
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -160,6 +161,16 @@ double monteCarloEstimate(const Integrand& f, const double* pts, std::size_t n, 
 enum class Verdict { Win, Tie, Loss };
 Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVariance& other);
 const char* toString(Verdict v);
+
+// The ratio of two empirical variances, pattern / other, and its 95 % interval from the F
+// distribution with (T_pattern - 1, T_other - 1) degrees of freedom: the interval for the ratio
+// of the true variances when the estimates are normal and the two samples independent (as the
+// chi-square intervals assume). Both variances 0: ratio 1 and the interval [0, inf]; only
+// `other` 0: ratio inf.
+struct VarianceRatio {
+  double ratio = 1, low = 0, high = INFINITY;
+};
+VarianceRatio varianceRatio(const EmpiricalVariance& pattern, const EmpiricalVariance& other);
 
 // T trials; trial t uses deriveSeed(seed, t) and, for `cp`, a fresh shift. Threads over trials;
 // deterministic on any thread count.
