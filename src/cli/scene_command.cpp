@@ -1,4 +1,4 @@
-// anisamp scene FILE info | oracle [-o DIR] [--at X,Y] | target [-n N] [-o FILE] |
+// anisamp scene FILE info | oracle [-o DIR] [--at X,Y] | target [-o FILE] |
 //   render --sampler S --spp N [--shear none|oracle|oracle-torus] [--slope-error E]
 //   [--randomize cp|sampler] [-o image.exr] [--png image.png] [--plot image-map.png]
 //   [--reference] [--compare reference.exr] [--variance-map DIR --trials T] [--json]

@@ -128,10 +128,12 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
   const double N = double(n);
   md << "## Evaluation battery at N = " << n << "\n\n"
      << "Is " << o.label << " better than what a renderer already uses? N x empirical variance [95% interval] over "
-     << o.batteryTrials << " trials on each integrand a defocus pixel holds" << (d == 4 ? " (wedge slopes " + fmt(smin) + ".." + fmt(smax) + ")" : "")
+     << o.batteryTrials << " trials on each integrand "
+     << (d == 4 ? "a defocus pixel holds (wedge slopes " + fmt(smin) + ".." + fmt(smax) + ")" : std::string("of the 2D battery"))
      << ". Randomization as renderers do it: a fixed table (" << (o.patternSampler.empty() ? o.label + ", and " : std::string())
-     << "the padded PMJ02 tables, "
-     << o.baselineSets << " of them) is Cranley-Patterson rotated per trial; random, multi-jitter and xuyv are fresh "
+     << (d == 4 ? "the padded PMJ02 tables, " : "the PMJ02 tables, ") << o.baselineSets
+     << " of them) is Cranley-Patterson rotated per trial; "
+     << (d == 4 ? "random, padded multi-jitter and xuyv" : "random and multi-jitter") << " are fresh "
      << "realizations, rotated; Owen-scrambled Sobol' is a fresh scramble per trial, not rotated"
      << (o.patternSampler.empty() ? std::string()
                                   : "; " + o.label + " is a fresh realization per trial" +
