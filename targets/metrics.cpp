@@ -7,7 +7,7 @@
 namespace anisamp {
 
 MatchReport matchMetrics(const RenderedTarget& target, const std::vector<DenseSpectrum>& spectra) {
-  if (spectra.size() != target.projections.size()) throw std::logic_error("metrics: spectra/projections mismatch");
+  if (spectra.size() != target.projections.size()) throw InternalError("metrics: spectra/projections mismatch");
   MatchReport rep;
   double pooledNum = 0, pooledDen = 0, zeroSum = 0;
   std::size_t zeroCount = 0;

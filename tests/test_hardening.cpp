@@ -261,3 +261,27 @@ TEST(Hardening, InterruptedOptimizeFlushesItsLogAndExits130) {
 
 }  // namespace
 }  // namespace anisamp
+
+namespace anisamp {
+namespace {
+
+// One hierarchy, one mapping (core/error.h): each kind ends a command with its own status, and
+// anything that is not the toolkit's own error is an internal error, never a silent success.
+TEST(Errors, EachKindEndsACommandWithItsDocumentedExitStatus) {
+  EXPECT_EQ(exitStatusFor(InputError("bad file")), 2);
+  EXPECT_EQ(exitStatusFor(OptionError("--res: out of range")), 2);
+  EXPECT_EQ(exitStatusFor(InternalError("broken contract")), 3);
+  EXPECT_EQ(exitStatusFor(Interrupted("SIGINT")), 130);
+  EXPECT_EQ(exitStatusFor(std::bad_alloc()), 3);
+  EXPECT_EQ(exitStatusFor(std::logic_error("x")), 3);
+  EXPECT_STREQ(errorLabelFor(OptionError("x")), "error");
+  EXPECT_STREQ(errorLabelFor(Interrupted("x")), "interrupted");
+  EXPECT_STREQ(errorLabelFor(std::runtime_error("x")), "internal error");
+  // An option error is an input error (callers that catch InputError see it).
+  const OptionError option("--x");
+  EXPECT_NE(dynamic_cast<const InputError*>(&option), nullptr);
+  EXPECT_EQ(kCheckFailedExitStatus, 1);
+}
+
+}  // namespace
+}  // namespace anisamp

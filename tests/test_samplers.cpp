@@ -5,6 +5,7 @@
 #include <cstring>
 #include <functional>
 #include <numeric>
+#include <set>
 
 #include "core/error.h"
 #include "core/torus.h"
@@ -234,6 +235,37 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   // At the sizes renderers use the defocus projections stay nets (2^16 points).
   PointSet big = make("dofnet", 65536, 4, 1, 3, "randomize=owen");
   for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(big, 0, 16, 0, {a, b})) << a << b;
+}
+
+TEST(DofNet, SobolXyKeepsSobolsXyAndEveryOtherNetProperty) {
+  // xy=sobol: the XY projection is Sobol's own first 2^m points (the same multiset, exactly),
+  // and the rest of dofnet's contract holds, counted point by point, for every m to 12 and at
+  // 2^16.
+  for (int m = 1; m <= 12; ++m) {
+    const std::size_t n = std::size_t(1) << m;
+    PointSet ps = make("dofnet", n, 4, 1, 3, "xy=sobol,randomize=none");
+    PointSet sobol = make("sobol", n, 2, 1, 3, "randomize=none");
+    std::multiset<std::pair<double, double>> a, b;
+    for (std::size_t i = 0; i < n; ++i) {
+      a.insert({ps.at(0, i, 0), ps.at(0, i, 1)});
+      b.insert({sobol.at(0, i, 0), sobol.at(0, i, 1)});
+    }
+    EXPECT_EQ(a, b) << "m=" << m << ": XY is not Sobol's";
+    for (auto [x, y] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(ps, 0, m, 0, {x, y})) << m << x << y;
+    for (auto [x, y] : {std::pair{0, 3}, {1, 2}}) EXPECT_TRUE(isNet(ps, 0, m, std::min(m, 1), {x, y})) << m;
+    EXPECT_TRUE(isNet(ps, 0, m, std::min(m, 2), {0, 1, 2, 3})) << m;
+  }
+  PointSet big = make("dofnet", 65536, 4, 1, 3, "xy=sobol,randomize=owen");
+  for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(big, 0, 16, 0, {a, b})) << a << b;
+  // The fixed matrices are Sobol's pair at every size the sampler takes, by the rank criterion.
+  for (int m = 1; m <= 20; ++m) {
+    const GeneratorMatrices& rows = dofNetMatrices(m, 1, true);
+    EXPECT_EQ(rows[0], vanDerCorputRows(m));
+    EXPECT_EQ(rows[1], pascalRows(m));
+    for (const std::vector<int>& pair : {std::vector<int>{0, 1}, {2, 3}, {0, 2}, {1, 3}})
+      EXPECT_EQ(digitalNetTValue(rows, pair, m), 0) << "m=" << m;
+    EXPECT_LE(digitalNetTValue(rows, {0, 1, 2, 3}, m), 2) << "m=" << m;
+  }
 }
 
 TEST(DigitalNet, RankTValueAgreesWithCountingOnRandomMatrices) {

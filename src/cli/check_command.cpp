@@ -105,7 +105,7 @@ int checkGolden(const PointSet& points, const Args& a) {
     std::cerr << "check: " << points.describe() << " matches golden " << a.golden << " in all " << c.bins
               << " bins (rings, cones, cells; family-wise false-alarm rate " << c.alpha << "; smallest p "
               << c.worst.pValue << " in " << c.worst.projection << " " << c.worst.kind << " " << c.worst.name << ")\n";
-  return c.passed() ? 0 : 1;
+  return c.passed() ? kSuccessExitStatus : kCheckFailedExitStatus;
 }
 
 int checkTarget(const PointSet& points, const Args& a) {
@@ -141,7 +141,7 @@ int checkTarget(const PointSet& points, const Args& a) {
   if (failures.empty())
     std::cerr << "check: " << points.describe() << " matches target " << t.name << " (l2 " << rep.l2
               << ", zero-region mean " << rep.zeroMean << ")\n";
-  return failures.empty() ? 0 : 1;
+  return failures.empty() ? kSuccessExitStatus : kCheckFailedExitStatus;
 }
 
 }  // namespace

@@ -33,10 +33,10 @@ std::vector<std::size_t> parseCounts(const std::vector<std::string>& items) {
   for (const std::string& item : items) {
     int64_t v;
     if (!parseInt64(item, v) || v < 1 || v > (int64_t(1) << 31))
-      throw InputError("-n: '" + item + "' is not a point count");
+      throw OptionError("-n: '" + item + "' is not a point count");
     out.push_back(std::size_t(v));
   }
-  if (out.size() < 2) throw InputError("-n: give at least two point counts");
+  if (out.size() < 2) throw OptionError("-n: give at least two point counts");
   return out;
 }
 

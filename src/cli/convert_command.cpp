@@ -33,7 +33,7 @@ void addConvertCommand(CLI::App& app) {
     for (const auto& in : a->inputs) all.append(readPointSet(in, ro), in);
     if (a->prefix) all = all.prefix(a->prefix);
     if (!a->snapTo.empty()) {
-      if (all.dims() != 4) throw InputError("--snap-to snaps the XY and UV projections of 4D points, not " + all.describe());
+      if (all.dims() != 4) throw OptionError("--snap-to snaps the XY and UV projections of 4D points, not " + all.describe());
       const PointSet start = readPointSet(a->snapTo);
       snapProjections(all, start, {{0, 1}, {2, 3}});
     }

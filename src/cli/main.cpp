@@ -1,6 +1,6 @@
-// anisamp: one executable, one subcommand per job. Exit status: 0 success, 1 a check that ran
-// and failed (`check`), 2 bad input (any InputError or command-line error), 3 internal error,
-// 130 interrupted by SIGINT/SIGTERM after saving a checkpoint (`optimize`).
+// anisamp: one executable, one subcommand per job. Exit statuses: core/error.h, the one place
+// they are decided (0 success, 1 a check that failed, 2 bad input, 3 internal error, 130
+// interrupted after saving a checkpoint).
 #include <exception>
 #include <iostream>
 
@@ -28,18 +28,12 @@ int main(int argc, char** argv) {
   anisamp::addFarmCommand(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::ParseError& e) {  // --help and --version are "errors" of status 0
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : anisamp::kInputErrorExitStatus;
-  } catch (const anisamp::Interrupted& e) {
-    std::cerr << "anisamp: interrupted: " << e.what() << "\n";
-    return anisamp::kInterruptedExitStatus;
-  } catch (const anisamp::InputError& e) {
-    std::cerr << "anisamp: error: " << e.what() << "\n";
-    return anisamp::kInputErrorExitStatus;
+    return rc == 0 ? anisamp::kSuccessExitStatus : anisamp::kInputErrorExitStatus;
   } catch (const std::exception& e) {
-    std::cerr << "anisamp: internal error: " << e.what() << "\n";
-    return 3;
+    std::cerr << "anisamp: " << anisamp::errorLabelFor(e) << ": " << e.what() << "\n";
+    return anisamp::exitStatusFor(e);
   }
   return anisamp::checkExitStatus();
 }

@@ -78,9 +78,9 @@ constexpr const char* kRunsParent = "out/optimize";
 // missing or empty, or an earlier run's with --force (io/run_directory.h). Returns the run
 // directory, empty when the outputs are plain files.
 std::string resolveOutputs(Args& a, std::size_t n) {
-  if (!a.runDir.empty() && a.outputGiven) throw InputError("--run-dir holds the points as points.npy: give --run-dir or -o, not both");
+  if (!a.runDir.empty() && a.outputGiven) throw OptionError("--run-dir holds the points as points.npy: give --run-dir or -o, not both");
   if (a.force && a.runDir.empty() && a.outputGiven)
-    throw InputError("--force replaces an earlier run's --run-dir; -o files are replaced atomically without it");
+    throw OptionError("--force replaces an earlier run's --run-dir; -o files are replaced atomically without it");
   std::string dir;
   if (!a.runDir.empty()) {
     try {
@@ -90,7 +90,7 @@ std::string resolveOutputs(Args& a, std::size_t n) {
     }
     dir = a.runDir;
   } else if (!a.outputGiven) {
-    if (a.force) throw InputError("--force needs the --run-dir to replace (a fresh run directory is never another run's)");
+    if (a.force) throw OptionError("--force needs the --run-dir to replace (a fresh run directory is never another run's)");
     dir = claimFreshRunDirectory(kRunsParent, runDirectoryName(a.target, n, a.seed, std::time(nullptr)));
   }
   if (!dir.empty()) {
@@ -113,7 +113,7 @@ bool isPointFile(const std::string& init) {
 // is no better than the optimized one), and not for progressive (--nested) or --keep-strata
 // tables, whose prefixes and cells a global assignment would break.
 void resolveDesignDefaults(Args& a, int d) {
-  if (a.snapToStart && a.noSnapToStart) throw InputError("--snap-to-start and --no-snap-to-start: give one");
+  if (a.snapToStart && a.noSnapToStart) throw OptionError("--snap-to-start and --no-snap-to-start: give one");
   if (a.init.empty()) a.init = defaultInit(d);
   const bool samplerStart = !isPointFile(a.init);
   if (a.initBestOf == 0) a.initBestOf = d == 4 && samplerStart ? kDefaultBestOf : 1;
@@ -127,12 +127,12 @@ void resolveDesignDefaults(Args& a, int d) {
 PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
   const std::string& init = a.init;  // resolveDesignDefaults has filled it in
   if (isPointFile(init)) {
-    if (a.initBestOf > 1) throw InputError("--init-best-of chooses among a sampler's realizations, not a file's sets");
+    if (a.initBestOf > 1) throw OptionError("--init-best-of chooses among a sampler's realizations, not a file's sets");
     PointSet ps = readPointSet(init, ReadOptions{true});
-    if (int(ps.dims()) != d) throw InputError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
+    if (int(ps.dims()) != d) throw OptionError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
     if (!a.shard.active()) return ps;
     if (ps.sets() != a.sets)
-      throw InputError("--init " + init + ": a shard takes its sets from a file of all -m " + std::to_string(a.sets) +
+      throw OptionError("--init " + init + ": a shard takes its sets from a file of all -m " + std::to_string(a.sets) +
                        " sets; the file holds " + std::to_string(ps.sets()));
     PointSet part(range.count, ps.points(), ps.dims());
     for (std::size_t k = 0; k < range.count; ++k)
@@ -140,7 +140,7 @@ PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range)
     return part;
   }
   if (a.initBestOf > 1 && d != 4)
-    throw InputError("--init-best-of chooses 4D starts by their XY and UV low frequencies; the target is " +
+    throw OptionError("--init-best-of chooses 4D starts by their XY and UV low frequencies; the target is " +
                      std::to_string(d) + "D");
   return bestStarts(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed, a.initBestOf, {{0, 1}, {2, 3}});
 }
@@ -187,7 +187,7 @@ void run(Args& a) {
   }
   Target target = loadTarget(a.target);
   const int d = a.dims ? a.dims : target.dims;
-  if (d != target.dims) throw InputError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
+  if (d != target.dims) throw OptionError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
   if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
   resolveDesignDefaults(a, d);
   // One spelling per value in the settings ("2.0" and "2" are the same run for resume and merge).
@@ -260,7 +260,7 @@ void run(Args& a) {
   for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
   OptimizeOptions o;
   o.method = parseOptimizeMethod(a.method);
-  if (a.objective != "nufft" && a.objective != "direct") throw InputError("--objective: '" + a.objective + "' is not nufft or direct");
+  if (a.objective != "nufft" && a.objective != "direct") throw OptionError("--objective: '" + a.objective + "' is not nufft or direct");
   o.objective = a.objective == "direct" ? ObjectiveMethod::Direct : ObjectiveMethod::Nufft;
   o.iterations = a.iters;
   o.roundIterations = a.round;
@@ -270,7 +270,7 @@ void run(Args& a) {
   o.nufft.upsampling = upsampling;
   o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
   o.nestedLevels = a.nested;
-  if (a.snapToStart && d != 4) throw InputError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
+  if (a.snapToStart && d != 4) throw OptionError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
   if (a.keepStrata) {
     o.strataCells = int(std::lround(std::sqrt(double(n))));
     validateStrata(state.points, o.strataCells);
@@ -424,10 +424,10 @@ void addOptimizeCommand(CLI::App& app) {
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
   addShardFlags(*cmd, a->shard);
   cmd->callback([a, cmd] {
-    if (cmd->count("-n") && a->n == 0) throw InputError("-n 0: a set needs at least one point");
+    if (cmd->count("-n") && a->n == 0) throw OptionError("-n 0: a set needs at least one point");
     if (a->shard.active()) {
-      if (cmd->count("-o") == 0) throw InputError("--shard/--set-range: give each shard its own -o FILE.npy");
-      if (!a->resume.empty()) throw InputError("--resume: a shard resumes from its own checkpoint (-o FILE.ckpt) by itself");
+      if (cmd->count("-o") == 0) throw OptionError("--shard/--set-range: give each shard its own -o FILE.npy");
+      if (!a->resume.empty()) throw OptionError("--resume: a shard resumes from its own checkpoint (-o FILE.ckpt) by itself");
       checkShardOutput(a->shard, a->output);
     }
     a->outputGiven = cmd->count("-o") > 0;

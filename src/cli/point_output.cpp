@@ -60,7 +60,7 @@ SetRange resolveShard(const ShardFlags& f, std::size_t total) {
 void checkShardOutput(const ShardFlags& f, const std::string& path) {
   if (!f.active()) return;
   if (path.size() < 4 || path.compare(path.size() - 4, 4, ".npy") != 0)
-    throw InputError("-o " + (path.empty() ? std::string("(none)") : path) +
+    throw OptionError("-o " + (path.empty() ? std::string("(none)") : path) +
                      ": a shard is written as .npy (lossless doubles, checked against its manifest when merged); "
                      "merge writes any format");
 }

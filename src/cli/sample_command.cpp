@@ -42,7 +42,7 @@ void run(CLI::App& cmd, SampleArgs& a) {
   }
   // One shard of a farm: the sets at its global indices, and a manifest that merge checks.
   checkShardOutput(a.shard, a.out.path);
-  if (cmd.count("-n") == 0) throw InputError("-n (number of points) is required with a sampler");
+  if (cmd.count("-n") == 0) throw OptionError("-n (number of points) is required with a sampler");
   const SetRange range = resolveShard(a.shard, a.sampler.sets);
   const ParamSet params = samplerParams(cmd, a.sampler);
   auto sampler = makeSampler(samplerName(a.sampler), params);

@@ -49,14 +49,14 @@ ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
   for (const auto& kv : f.params) {
     std::size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError("--param expects KEY=VALUE, got '" + kv + "'");
+      throw OptionError("--param expects KEY=VALUE, got '" + kv + "'");
     params.set(kv.substr(0, eq), kv.substr(eq + 1));
   }
   return params;
 }
 
 PointSet generateFromFlags(const CLI::App& cmd, const SamplerFlags& f) {
-  if (cmd.count("-n") == 0) throw InputError("-n (number of points) is required with a sampler");
+  if (cmd.count("-n") == 0) throw OptionError("-n (number of points) is required with a sampler");
   auto sampler = makeSampler(samplerName(f), samplerParams(cmd, f));
   const int d = f.dims ? f.dims : sampler->defaultDimension();
   return generatePointSet(*sampler, f.n, d, f.sets, f.seed);

@@ -96,7 +96,7 @@ void addSceneCommand(CLI::App& app) {
       char tail = 0;
       if (std::sscanf(a->at.c_str(), "%d,%d%c", &px, &py, &tail) != 2 || px < 0 || py < 0 ||
           px >= s.camera().width || py >= s.camera().height)
-        throw InputError("--at: give a pixel X,Y inside the " + std::to_string(s.camera().width) + " x " +
+        throw OptionError("--at: give a pixel X,Y inside the " + std::to_string(s.camera().width) + " x " +
                          std::to_string(s.camera().height) + " image, got '" + a->at + "'");
       const PixelOracle p = oracleAt(s, px, py);
       const char* kinds[] = {"none", "line", "wedge"};
@@ -142,16 +142,16 @@ void addSceneCommand(CLI::App& app) {
     o.sampler = a->sampler;
     o.spp = a->reference && render->count("--spp") == 0 ? 4096 : a->spp;
     if (a->shear != "none" && a->shear != "oracle" && a->shear != "oracle-torus")
-      throw InputError("--shear: none, oracle or oracle-torus, got '" + a->shear + "'");
+      throw OptionError("--shear: none, oracle or oracle-torus, got '" + a->shear + "'");
     o.oracleShear = a->shear != "none";
     o.wrap = a->shear == "oracle-torus" ? ShearWrap::Torus : ShearWrap::Footprint;
-    if (a->slopeError != 0 && !o.oracleShear) throw InputError("--slope-error needs --shear oracle or oracle-torus");
+    if (a->slopeError != 0 && !o.oracleShear) throw OptionError("--slope-error needs --shear oracle or oracle-torus");
     o.slopeError = a->slopeError;
     if (a->randomize != "cp" && a->randomize != "sampler")
-      throw InputError("--randomize: cp or sampler, got '" + a->randomize + "'");
+      throw OptionError("--randomize: cp or sampler, got '" + a->randomize + "'");
     o.cranleyPatterson = a->randomize == "cp";
     o.trials = a->varianceDir.empty() ? 1 : a->trials;
-    if (!a->varianceDir.empty() && o.trials < 2) throw InputError("--trials must be at least 2 for a variance map");
+    if (!a->varianceDir.empty() && o.trials < 2) throw OptionError("--trials must be at least 2 for a variance map");
     o.seed = a->seed;
     GrayImage reference;
     if (!a->compare.empty()) {

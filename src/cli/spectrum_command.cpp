@@ -112,7 +112,7 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
   const bool measure = a.fftw == "measure" || (a.fftw == "auto" && !a.wisdom.empty());
   options.nufft.planning = measure ? FftPlanning::Measure : FftPlanning::Estimate;
   if (options.method != SpectrumMethod::Direct) validateNufftOptions(options.nufft);
-  if (a.radius < 0 || a.radius > 16384) throw InputError("--res: radius must be in 0..16384");
+  if (a.radius < 0 || a.radius > 16384) throw OptionError("--res: radius must be in 0..16384");
   if (!a.wisdom.empty()) importFftWisdom(a.wisdom);
   ProgressBar bar("spectrum", a.quiet);
   options.progress = [&](double f) { bar.update(f); };
@@ -133,14 +133,14 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
       const std::vector<double> c = gridInNumpyOrder(spec.power, k, spec.radius);
       writeFileAtomically(a.output, formatNpyArray(std::vector<std::size_t>(k, side), c.data()));
     } else {
-      throw InputError("-o " + a.output + ": spectra are written as .exr (2D) or .npy (any)");
+      throw OptionError("-o " + a.output + ": spectra are written as .exr (2D) or .npy (any)");
     }
     written.push_back(a.output);
   }
   if (!a.png.empty()) {
-    if (axes.size() != 2) throw InputError("--png " + a.png + ": a figure shows a 2D projection (use -o X.npy for k-D grids)");
+    if (axes.size() != 2) throw OptionError("--png " + a.png + ": a figure shows a 2D projection (use -o X.npy for k-D grids)");
     if (a.pngScale != "db" && a.pngScale != "linear")
-      throw InputError("--png-scale: '" + a.pngScale + "' is not db or linear");
+      throw OptionError("--png-scale: '" + a.pngScale + "' is not db or linear");
     SpectrumFigure fig;
     const std::string label = projectionLabel(axes, d);
     fig.xAxis = label.substr(0, 1);
@@ -173,7 +173,7 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
       written.push_back(a.profiles);
     }
   } else if (!a.profiles.empty()) {
-    throw InputError("--profiles needs --cones K");
+    throw OptionError("--profiles needs --cones K");
   }
   if (!a.sliceSpec.empty()) {
     auto parts = ParamSet::parse("p=" + a.sliceSpec.substr(0, a.sliceSpec.find(',')) + ",q=" +
@@ -186,11 +186,11 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
     const int steps = a.sliceLength >= 0 ? a.sliceLength : a.radius;
     // The slice's frequencies t (p, q) must stay exact integers: |p| t and |q| t below 2^30.
     if (double(std::max(std::abs(p), std::abs(q))) * double(steps) > double(1 << 30))
-      throw InputError("--slice " + a.sliceSpec + " --slice-len " + std::to_string(steps) +
+      throw OptionError("--slice " + a.sliceSpec + " --slice-len " + std::to_string(steps) +
                        ": frequencies up to " + std::to_string(double(std::max(std::abs(p), std::abs(q))) * steps) +
                        " exceed 2^30; shorten the slice or the direction");
     auto slice = exactSlice(points, axes, p, q, steps);
-    if (a.sliceOut.empty()) throw InputError("--slice needs --slice-out FILE");
+    if (a.sliceOut.empty()) throw OptionError("--slice needs --slice-out FILE");
     writeFileAtomically(a.sliceOut, sliceCsv(slice));
     written.push_back(a.sliceOut);
   }
@@ -207,7 +207,7 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
       os << power[i];
       csv += os.str() + "\n";
     }
-    if (a.freqsOut.empty()) throw InputError("--freqs needs --freqs-out FILE");
+    if (a.freqsOut.empty()) throw OptionError("--freqs needs --freqs-out FILE");
     writeFileAtomically(a.freqsOut, csv);
     written.push_back(a.freqsOut);
   }

@@ -70,7 +70,7 @@ Methods parseMethods(const std::string& text) {
     else if (item == "pairs") m.pairs = true;
     else if (item == "cones") m.cones = true;
     else if (item == "empirical") m.empirical = true;
-    else throw InputError("--method: '" + item + "' is not one of exact, cones, pairs, empirical, all");
+    else throw OptionError("--method: '" + item + "' is not one of exact, cones, pairs, empirical, all");
   }
   return m;
 }
@@ -144,9 +144,9 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
   if (sheared && !params.has("randomize"))
     params.set("randomize", rnd == VarianceRandomization::BaseCranleyPatterson ? "cp" : "none");
   if (rnd == VarianceRandomization::BaseCranleyPatterson && !sheared)
-    throw InputError("--randomize base-cp: only the sheared sampler has a base set to randomize");
+    throw OptionError("--randomize base-cp: only the sheared sampler has a base set to randomize");
   if (rnd == VarianceRandomization::BaseCranleyPatterson && params.getString("randomize", "cp") != "cp")
-    throw InputError("--randomize base-cp needs the sheared sampler's randomize=cp");
+    throw OptionError("--randomize base-cp needs the sheared sampler's randomize=cp");
   ParamSet forSampler = params;
   auto sampler = makeSampler(name, forSampler);
   const int d = flagsIn.dims ? flagsIn.dims : f->dims();
@@ -199,7 +199,7 @@ VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const V
   const Methods m = parseMethods(r.methods);
   const VarianceRandomization rnd = parseVarianceRandomization(r.randomize);
   if (rnd == VarianceRandomization::BaseCranleyPatterson)
-    throw InputError("--randomize base-cp needs --sampler sheared (files have no base set)");
+    throw OptionError("--randomize base-cp needs --sampler sheared (files have no base set)");
   PointSet sets;
   for (const auto& path : files) sets.append(readPointSet(path), path);
   auto f = makeIntegrand(r.integrand);

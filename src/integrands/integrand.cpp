@@ -21,7 +21,7 @@ double sincPi(double w) {
 }
 
 void Integrand::autocovariance(std::size_t, const double*, double*) const {
-  throw std::logic_error("integrand " + describe() + " has no closed-form autocovariance");
+  throw InternalError("integrand " + describe() + " has no closed-form autocovariance");
 }
 
 Complex unitIntervalTransform(double w) {

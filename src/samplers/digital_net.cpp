@@ -78,8 +78,29 @@ uint32_t digitalNetCoordinate(const GeneratorMatrices& rows, int j, uint32_t i) 
   return v;
 }
 
+std::vector<uint32_t> vanDerCorputRows(int m) {
+  std::vector<uint32_t> rows(static_cast<std::size_t>(m));
+  for (int r = 0; r < m; ++r) rows[std::size_t(r)] = 1u << r;
+  return rows;
+}
+
+std::vector<uint32_t> pascalRows(int m) {
+  // binomial(c, r) is odd iff r's bits are a subset of c's (Lucas).
+  std::vector<uint32_t> rows(static_cast<std::size_t>(m), 0u);
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < m; ++c)
+      if ((unsigned(c) & unsigned(r)) == unsigned(r)) rows[std::size_t(r)] |= 1u << c;
+  return rows;
+}
+
 GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uint64_t seed) {
   if (m < 1 || m > 32 || req.dims < 1) throw std::invalid_argument("searchDigitalNet: bad size");
+  std::vector<const std::vector<uint32_t>*> fixed(std::size_t(req.dims), nullptr);
+  for (const auto& [j, given] : req.fixedRows) {
+    if (j < 0 || j >= req.dims || int(given.size()) < m)
+      throw std::invalid_argument("searchDigitalNet: fixed rows of dimension " + std::to_string(j) + " do not fit");
+    fixed[std::size_t(j)] = &given;
+  }
   GeneratorMatrices rows(req.dims);
   std::vector<std::vector<int>> otherPairs;
   for (int a = 0; a < req.dims; ++a)
@@ -100,8 +121,13 @@ GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uin
   Rng rng(seed, uint64_t(m));
   const uint32_t mask = m == 32 ? ~0u : (1u << m) - 1u;
   // Row r of dimension j is drawn after rows 0..r of dimensions < j and rows 0..r-1 of the rest:
-  // it must pass every condition that uses it, given what exists. Up to kTriesPerEntry draws per
-  // entry; a row that fails kRowRestarts times from its first dimension backtracks one row.
+  // it must pass every condition that uses it, given what exists. Fixed dimensions exist whole
+  // from the start (so a searched row meets all of their rows at once, not a late row that no
+  // longer fits). Up to kTriesPerEntry draws per entry; a row that fails kRowRestarts times from
+  // its first dimension backtracks one row.
+  for (int j = 0; j < req.dims; ++j)
+    if (fixed[std::size_t(j)])
+      for (int q = 0; q < m; ++q) rows[j].push_back((*fixed[std::size_t(j)])[std::size_t(q)] & mask);
   constexpr int kTriesPerEntry = 256, kRowRestarts = 64;
   const long budget = 50000000;
   long attempts = 0;
@@ -111,7 +137,8 @@ GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uin
       const auto at = std::find(c.dims.begin(), c.dims.end(), j);
       if (at == c.dims.end()) continue;
       std::vector<int> available(c.dims.size());
-      for (std::size_t q = 0; q < c.dims.size(); ++q) available[q] = c.dims[q] <= j ? r + 1 : r;
+      for (std::size_t q = 0; q < c.dims.size(); ++q)
+        available[q] = fixed[std::size_t(c.dims[q])] ? m : c.dims[q] <= j ? r + 1 : r;
       if (!conditionHolds(rows, c.dims, m, c.t, available, int(at - c.dims.begin()))) return false;
     }
     return true;
@@ -120,6 +147,7 @@ GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uin
   while (r < m) {
     bool rowDone = true;
     for (int j = 0; j < req.dims && rowDone; ++j) {
+      if (fixed[std::size_t(j)]) continue;
       rows[j].push_back(0);
       bool found = false;
       for (int k = 0; k < kTriesPerEntry && !found; ++k) {
@@ -129,7 +157,8 @@ GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uin
         found = accepts(r, j);
       }
       if (!found) {
-        for (int q = 0; q <= j; ++q) rows[q].pop_back();
+        for (int q = 0; q <= j; ++q)
+          if (!fixed[std::size_t(q)]) rows[q].pop_back();
         rowDone = false;
       }
     }
@@ -142,7 +171,8 @@ GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uin
     // Row r cannot be completed on top of rows 0..r-1: drop row r - 1 and redraw it.
     if (r == 0) throw std::runtime_error("searchDigitalNet: no net found for m = " + std::to_string(m));
     --r;
-    for (auto& c : rows) c.pop_back();
+    for (int j = 0; j < req.dims; ++j)
+      if (!fixed[std::size_t(j)]) rows[j].pop_back();
   }
   return rows;
 }

@@ -8,12 +8,17 @@
 //
 // The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
 // a fixed seed (`matrices`, default 1), so a table is reproducible from its spec alone; the
-// realization seed only drives the randomization. N = 2^m gives the net; any other N takes the
+// realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
+// matrices (van der Corput and Pascal) and searches u and v only: the XY projection is then
+// Sobol's own (Owen-scrambled, the same distribution as Owen-scrambled Sobol's XY), so an
+// in-focus or XY-only integrand sees exactly what it sees with Sobol'; `xy=search` (default)
+// searches all four. N = 2^m gives the net; any other N takes the
 // first N points of the net of the next power of two (not a net: use powers of two).
 // randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
 // net is meant to be used), xor, cp or none. m <= 20 (N <= 1048576).
 #include <map>
 #include <mutex>
+#include <tuple>
 #include <string>
 
 #include "core/error.h"
@@ -36,7 +41,8 @@ int ceilLog2(std::size_t n) {
 
 class DofNetSampler final : public Sampler {
  public:
-  DofNetSampler(Randomization r, uint64_t matrixSeed) : randomization_(r), matrixSeed_(matrixSeed) {}
+  DofNetSampler(Randomization r, uint64_t matrixSeed, bool sobolXY)
+      : randomization_(r), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
   bool randomizedDigitally() const override {
     return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
            randomization_ == Randomization::DigitalShift;
@@ -50,7 +56,7 @@ class DofNetSampler final : public Sampler {
                        std::to_string(n) + ")");
   }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
-    const GeneratorMatrices& rows = dofNetMatrices(ceilLog2(n), matrixSeed_);
+    const GeneratorMatrices& rows = dofNetMatrices(ceilLog2(n), matrixSeed_, sobolXY_);
     writeDigitalPoints(n, d, seed, randomization_,
                        [&](std::size_t k, int j) { return digitalNetCoordinate(rows, j, uint32_t(k)); }, out);
   }
@@ -58,34 +64,39 @@ class DofNetSampler final : public Sampler {
  private:
   Randomization randomization_;
   uint64_t matrixSeed_;
+  bool sobolXY_;
 };
 
 }  // namespace
 
-const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed) {
+const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY) {
   static std::mutex mutex;
-  static std::map<std::pair<int, uint64_t>, GeneratorMatrices> cache;
+  static std::map<std::tuple<int, uint64_t, bool>, GeneratorMatrices> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find({m, matrixSeed});
+  const auto key = std::make_tuple(m, matrixSeed, sobolXY);
+  auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   DigitalNetRequirements req;
   req.dims = 4;
   req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
   req.pairT = 1;
   req.netT = 2;
+  if (sobolXY) req.fixedRows = {{0, vanDerCorputRows(m)}, {1, pascalRows(m)}};
   GeneratorMatrices rows;
   if (m == 0) {
     rows.assign(4, {});
   } else {
-    rows = searchDigitalNet(m, req, deriveSeed(matrixSeed, 0xd0f));
+    // The XY-fixed search draws from its own stream: its u, v are not the free search's.
+    rows = searchDigitalNet(m, req, deriveSeed(matrixSeed, sobolXY ? 0xd0f5 : 0xd0f));
   }
-  return cache.emplace(std::make_pair(m, matrixSeed), std::move(rows)).first->second;
+  return cache.emplace(key, std::move(rows)).first->second;
 }
 
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
   const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen"});
   const int64_t seed = p.getInt("matrices", 1, 0);
-  return std::make_unique<DofNetSampler>(r, uint64_t(seed));
+  const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
+  return std::make_unique<DofNetSampler>(r, uint64_t(seed), xy == "sobol");
 }
 
 }  // namespace anisamp

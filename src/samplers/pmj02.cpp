@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/error.h"
 #include "core/rng.h"
 #include "samplers/samplers.h"
 
@@ -124,7 +125,7 @@ class Pmj02Builder {
       ++count_;
       return;
     }
-    throw std::logic_error("pmj02: no free elementary interval in a quarter (a construction bug)");
+    throw InternalError("pmj02: no free elementary interval in a quarter (a construction bug)");
   }
   bool validCell(std::size_t c, std::size_t r) const {
     // Row-like shapes first: the finest rows are the most often taken, so most candidates fail

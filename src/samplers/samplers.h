@@ -41,8 +41,9 @@ constexpr int kSobolMaxDimensions = 1024;
 uint32_t sobolSample32(uint32_t index, int dim);
 
 // The generator matrices of dofnet's net of 2^m points (dofnet.cpp; digital_net.h): found once
-// per (m, matrix seed) and cached. m <= 20.
-const std::vector<std::vector<uint32_t>>& dofNetMatrices(int m, uint64_t matrixSeed);
+// per (m, matrix seed, XY choice) and cached. sobolXY: x and y are Sobol's first two matrices
+// (the XY projection is exactly Sobol's), only u and v searched. m <= 20.
+const std::vector<std::vector<uint32_t>>& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY = false);
 
 // Capacity-constrained Voronoi tessellation (ccvt.cpp), exposed for its property tests.
 struct CcvtOptions {

@@ -3,8 +3,7 @@
 
 #include <functional>
 
-#include <stdexcept>
-
+#include "core/error.h"
 #include "io/gnuplot.h"
 #include "scenes/render.h"
 
@@ -13,7 +12,7 @@ namespace anisamp {
 OracleMapSummary writeOracleMaps(const Scene& scene, const std::vector<PixelOracle>& oracle, StagedDirectory& out) {
   const int W = scene.camera().width, H = scene.camera().height;
   if (oracle.size() != std::size_t(W) * std::size_t(H))
-    throw std::logic_error("writeOracleMaps: " + std::to_string(oracle.size()) + " pixels for a " + std::to_string(W) +
+    throw InternalError("writeOracleMaps: " + std::to_string(oracle.size()) + " pixels for a " + std::to_string(W) +
                         " x " + std::to_string(H) + " scene");
   struct Map {
     const char* name;

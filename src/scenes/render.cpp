@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <memory>
-#include <stdexcept>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -75,7 +74,7 @@ namespace anisamp {
 
 GrayImage sceneImage(const std::vector<double>& values, int width, int height) {
   if (values.size() != std::size_t(width) * std::size_t(height))
-    throw std::logic_error("sceneImage: " + std::to_string(values.size()) + " values for " + std::to_string(width) +
+    throw InternalError("sceneImage: " + std::to_string(values.size()) + " values for " + std::to_string(width) +
                            " x " + std::to_string(height) + " pixels");
   GrayImage img;
   img.width = width;

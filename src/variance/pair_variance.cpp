@@ -126,7 +126,7 @@ PairVariance pairVariance(const PointSet& sets, const Integrand& f, const PairVa
 
 VarianceDifference exactMinusPairs(const std::vector<double>& exactPerSet, const PairVariance& pairs) {
   if (exactPerSet.size() != pairs.perSet.size() || exactPerSet.empty())
-    throw std::logic_error("exactMinusPairs: the two methods saw different sets");
+    throw InternalError("exactMinusPairs: the two methods saw different sets");
   const std::size_t m = exactPerSet.size();
   std::vector<double> d(m);
   CompensatedSum sum;
