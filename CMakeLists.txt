@@ -12,6 +12,9 @@ endif()
 # the numerics rely on IEEE rounding (compensated sums, exact mod-1 reductions).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Position-independent code everywhere: the static layers also link into the Python module (a
+# shared object). On x86-64 this costs nothing measurable (RIP-relative addressing).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Hardening builds (scripts/sanitize.sh, scripts/fuzz.sh): AddressSanitizer + UndefinedBehavior-
 # Sanitizer over everything; ANISAMP_FUZZ (clang only) adds libFuzzer's coverage instrumentation.
@@ -91,6 +94,17 @@ file(GLOB ANISAMP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(anisamp ${ANISAMP_CLI_SOURCES})
 target_link_libraries(anisamp PRIVATE anisamp_library CLI11::CLI11)
 set_target_properties(anisamp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} EXPORT_NAME cli)
+
+# The Python module `anisamp` (src/python; pybind11 from Debian's pybind11-dev), built for Debian's
+# python3 (which has numpy) into build/python/: PYTHONPATH=build/python python3 -c 'import anisamp'.
+option(ANISAMP_PYTHON "Build the Python module" ON)
+if(ANISAMP_PYTHON)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  pybind11_add_module(anisamp_python MODULE src/python/anisamp_module.cpp)
+  target_link_libraries(anisamp_python PRIVATE anisamp_library)
+  set_target_properties(anisamp_python PROPERTIES OUTPUT_NAME anisamp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+endif()
 
 include(cmake/install.cmake)  # `cmake --install`: libraries, headers, anisamp, package files
 

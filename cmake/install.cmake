@@ -48,3 +48,11 @@ endforeach()
 file(RELATIVE_PATH ANISAMP_PC_TO_PREFIX /root/${CMAKE_INSTALL_LIBDIR}/pkgconfig /root)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/anisamp.pc.in ${CMAKE_CURRENT_BINARY_DIR}/anisamp.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/anisamp.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The Python module, where Debian's python3 looks for packages under a prefix
+# (PREFIX/lib/python3/dist-packages: on sys.path for /usr and /usr/local installs; elsewhere put
+# it on PYTHONPATH).
+if(TARGET anisamp_python)
+  set(ANISAMP_PYTHON_DIR lib/python3/dist-packages CACHE STRING "where `cmake --install` puts the Python module")
+  install(TARGETS anisamp_python LIBRARY DESTINATION ${ANISAMP_PYTHON_DIR})
+endif()

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Fails when a source file includes a header of a layer above its own (the build's layer graph,
 CMakeLists.txt): core <- io <- samplers <- spectra <- integrands <- variance <- targets <-
-optimizers <- scenes <- evaluation <- cli. Files under tests/, bench/ and scripts/ are not
+optimizers <- scenes <- evaluation <- cli, python (src/python, the Python module: a second front end
+on the same library, listed last). Files under tests/, bench/ and scripts/ are not
 layers and may include anything. Prints every upward include as FILE:LINE and exits 1 if there is
 one; exits 0 otherwise.
 
@@ -10,7 +11,7 @@ Usage: scripts/check_layers.py [REPO_ROOT]
 import os, re, sys
 
 LAYERS = ["core", "io", "samplers", "spectra", "integrands", "variance", "targets", "optimizers", "scenes",
-          "evaluation", "cli"]
+          "evaluation", "cli", "python"]
 # Where each layer's files live, relative to the repository root.
 DIRS = {name: os.path.join("src", name) for name in LAYERS}
 DIRS["targets"] = "targets"

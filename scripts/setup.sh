@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libceres-dev libfftw3-dev libopenexr-dev libimath-dev libcli11-dev
   nlohmann-json3-dev libpng-dev libboost-dev libgtest-dev libbenchmark-dev
   libssl-dev liblemon-dev gnuplot-nox python3 python3-numpy parallel
+  python3-dev pybind11-dev python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

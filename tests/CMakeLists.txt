@@ -116,3 +116,24 @@ foreach(h ${ANISAMP_FUZZ_HARNESSES})
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+
+# The Python module (src/python): its tests against the CLI on the same seeds (tests/python,
+# pytest from Debian's python3-pytest) from the build tree, and the installed copy importing from
+# the package's site-packages folder.
+if(TARGET anisamp_python)
+  add_test(NAME Python.ModuleMatchesTheCliAndItsReferences
+           COMMAND ${DEBIAN_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.ModuleMatchesTheCliAndItsReferences PROPERTIES TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ANISAMP=$<TARGET_FILE:anisamp>;OMP_WAIT_POLICY=PASSIVE")
+  add_test(NAME Python.InstalledModuleImports
+           COMMAND ${DEBIAN_PYTHON3} -c "import anisamp, sys; p = anisamp.sample('sobol', 16, 2); sys.exit(0 if p.shape == (1, 16, 2) and anisamp.__file__.startswith('${ANISAMP_TEST_PREFIX}') else 1)")
+  set_tests_properties(Python.InstalledModuleImports PROPERTIES FIXTURES_REQUIRED installed_package
+    ENVIRONMENT "PYTHONPATH=${ANISAMP_TEST_PREFIX}/lib/python3/dist-packages")
+  # The notebook example (matplotlib from Debian) runs and writes its three figures.
+  add_test(NAME Python.NotebookFiguresExampleRuns
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   ${DEBIAN_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/notebook_figures.py ${CMAKE_CURRENT_BINARY_DIR}/tmp/notebook --quick)
+  set_tests_properties(Python.NotebookFiguresExampleRuns PROPERTIES
+    PASS_REGULAR_EXPRESSION "spectra.png, .*radial.png, .*convergence.png")
+endif()
+

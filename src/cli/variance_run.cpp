@@ -184,7 +184,7 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
     rep.identity = "empirical only";
   }
   if (m.empirical) {
-    rep.empirical = empiricalVariance(*sampler, n, d, *f, r.trials, deriveSeed(flagsIn.seed, 0xe11),
+    rep.empirical = empiricalVariance(*sampler, n, d, *f, r.trials, empiricalTrialSeed(flagsIn.seed),
                                       rnd == VarianceRandomization::CranleyPatterson
                                           ? VarianceRandomization::CranleyPatterson
                                           : VarianceRandomization::None);
@@ -214,7 +214,7 @@ VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const V
   rep.identity = "exact: CP identity over the file's sets";
   if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) spectral(rep, m, sets, *f, r, bar);
   if (m.empirical) {
-    rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, 0xe11, rnd);
+    rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, kFileTrialSeed, rnd);
     rep.hasEmpirical = true;
   }
   return rep;

@@ -532,6 +532,8 @@ double monteCarloEstimate(const Integrand& f, const double* pts, std::size_t n, 
 }
 
 
+uint64_t empiricalTrialSeed(uint64_t seed) { return deriveSeed(seed, 0xe11); }
+
 EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d,
                                     const Integrand& f, std::size_t trials, uint64_t seed,
                                     VarianceRandomization randomization) {

@@ -172,6 +172,13 @@ struct VarianceRatio {
 };
 VarianceRatio varianceRatio(const EmpiricalVariance& pattern, const EmpiricalVariance& other);
 
+// The trials' seed of a variance run seeded `seed` (`anisamp variance -s SEED`): a stream of its
+// own, apart from the realizations behind E[P_S] (which use `seed` itself), so the empirical
+// column never reuses the sets the exact one averages. Every front end (CLI, Python) uses it.
+uint64_t empiricalTrialSeed(uint64_t seed);
+// The trials' seed of `anisamp variance FILE` (a point file carries no seed of its own).
+constexpr uint64_t kFileTrialSeed = 0xe11;
+
 // T trials; trial t uses deriveSeed(seed, t) and, for `cp`, a fresh shift. Threads over trials;
 // deterministic on any thread count.
 EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d,
