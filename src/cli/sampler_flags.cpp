@@ -26,14 +26,11 @@ void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize, bool wi
   cmd.add_option("--param", f.params, "any sampler key as KEY=VALUE (repeatable)");
 }
 
-std::string samplerName(const SamplerFlags& f) { return f.name.substr(0, f.name.find(':')); }
+std::string samplerName(const SamplerFlags& f) { return parseComponentSpec(f.name, "sampler").name; }
 
 ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
   // A spec "NAME:KEY=V,..." carries its own keys; the flags add to them.
-  const std::size_t colon = f.name.find(':');
-  ParamSet params = colon == std::string::npos
-                        ? ParamSet("sampler " + f.name)
-                        : ParamSet::parse(f.name.substr(colon + 1), "sampler " + samplerName(f));
+  ParamSet params = parseComponentSpec(f.name, "sampler").params;
   auto flag = [&](const char* name, const std::string& key, const std::string& value) {
     if (cmd.count(name)) params.set(key, value);
   };

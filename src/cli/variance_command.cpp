@@ -12,36 +12,6 @@
 
 namespace anisamp {
 
-nlohmann::json toJson(const VarianceReport& r) {
-  nlohmann::json j = {{"source", r.source}, {"integrand", r.integrand}, {"points", r.points},
-                      {"dims", r.dims}, {"sets", r.sets}, {"randomization", r.randomization},
-                      {"integral", r.integral}, {"identity", r.identity}};
-  if (r.hasExact)
-    j["exact"] = {{"variance", r.exact.variance}, {"standard_error", r.exact.standardError},
-                  {"truncation_bound", r.exact.truncationBound}, {"radius", r.exact.radius},
-                  {"radii", {{"axis", r.exact.radii.axis}, {"plane", r.exact.radii.plane}, {"generic", r.exact.radii.generic}}},
-                  {"frequencies", r.exact.frequencies}, {"converged", r.exact.converged},
-                  {"warning", r.exact.warning},
-                  {"tail_energy", r.exact.tailEnergy}, {"spectrum_method", r.spectrumMethod}};
-  if (r.hasPairs)
-    j["pairs"] = {{"variance", r.pairs.variance}, {"standard_error", r.pairs.standardError},
-                  {"pairs_per_set", r.pairs.pairs}, {"autocovariance", r.pairs.autocovariance},
-                  {"resolution_error", r.pairs.resolutionError},
-                  {"warning", r.pairs.warning}};
-  else if (!r.pairsSkipped.empty())
-    j["pairs"] = {{"skipped", r.pairsSkipped}};
-  if (r.hasDifference)
-    j["exact_minus_pairs"] = {{"mean", r.exactMinusPairs.mean}, {"standard_error", r.exactMinusPairs.standardError}};
-  if (r.hasCones) {
-    j["cones"] = {{"variance", r.cones.variance}, {"cones", r.cones.cones}, {"shell_width", r.shellWidth}};
-    j["isotropic"] = {{"variance", r.isotropic.variance}, {"cones", 1}};
-  }
-  if (r.hasEmpirical)
-    j["empirical"] = {{"variance", r.empirical.variance}, {"ci95", {r.empirical.ciLow, r.empirical.ciHigh}},
-                      {"trials", r.empirical.trials}, {"mean_estimate", r.empirical.mean}};
-  return j;
-}
-
 void printReport(const VarianceReport& r, std::ostream& os) {
   os << "variance of " << r.source << " (N = " << r.points << ", " << r.dims << "D";
   if (r.sets) os << ", " << r.sets << " sets for E[P_S]";

@@ -1,10 +1,6 @@
 #include "cli/variance_run.h"
 
 #include "cli/commands.h"
-#include "core/rng.h"
-
-#include <sstream>
-
 #include "core/error.h"
 #include "io/point_io.h"
 
@@ -56,168 +52,41 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
 
 namespace {
 
-struct Methods {
-  bool exact = false, cones = false, empirical = false, pairs = false, pairsIfAvailable = false;
-};
-
-Methods parseMethods(const std::string& text) {
-  Methods m;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item == "all") m.exact = m.cones = m.empirical = m.pairsIfAvailable = true;
-    else if (item == "exact") m.exact = true;
-    else if (item == "pairs") m.pairs = true;
-    else if (item == "cones") m.cones = true;
-    else if (item == "empirical") m.empirical = true;
-    else throw OptionError("--method: '" + item + "' is not one of exact, cones, pairs, empirical, all");
-  }
-  return m;
-}
-
-SpectrumOptions spectrumOptions(const VarianceRequest& r, ProgressBar& bar, double from, double to) {
-  SpectrumOptions o;
-  o.method = parseSpectrumMethod(r.spectrumMethod);
-  o.nufft.eps = r.eps;
-  o.nufft.planning = FftPlanning::Estimate;
-  o.progress = [&bar, from, to](double f) { bar.update(from + (to - from) * f); };
-  return o;
-}
-
-void spectral(VarianceReport& rep, const Methods& m, const PointSet& sets, const Integrand& f,
-              const VarianceRequest& r, ProgressBar& bar) {
-  if (m.pairs || (m.pairsIfAvailable && f.hasAutocovariance())) {
-    PairVarianceOptions po;
-    po.grid.grid = r.pairsGrid;
-    rep.pairs = pairVariance(sets, f, po);
-    rep.hasPairs = true;
-  } else if (m.pairsIfAvailable) {
-    rep.pairsSkipped = "no closed-form autocovariance for " + f.describe() +
-                       " (--method pairs uses a grid table of it)";
-  }
-  if (!m.exact && !m.cones) return;
-  SpectralVarianceOptions so;
-  so.radius = r.radius;
-  so.caps = r.caps;
-  so.relativeRemainder = r.remainder;
-  so.timeBudget = r.timeBudget;
-  so.everyComponent = m.cones;
-  so.spectrum = spectrumOptions(r, bar, 0.0, m.empirical ? 0.5 : 1.0);
-  SpectralInputs in = convergedSpectralInputs(sets, f, so);
-  rep.spectrumMethod = in.method;
-  if (m.exact) {
-    rep.exact = exactVariance(in, r.remainder);
-    rep.hasExact = true;
-    if (rep.hasPairs) {
-      rep.exactMinusPairs = exactMinusPairs(exactVariancePerSet(in), rep.pairs);
-      rep.hasDifference = true;
-    }
-  }
-  if (m.cones) {
-    rep.cones = conesVariance(in, r.cones, r.shellWidth);
-    rep.isotropic = conesVariance(in, 1, r.shellWidth);
-    rep.shellWidth = r.shellWidth;
-    rep.hasCones = true;
-  }
+// The library names keys; on the command line they are flags (--randomize, --method).
+[[noreturn]] void asFlagError(const InputError& e) {
+  const std::string m = e.what();
+  for (const char* key : {"randomize", "method"})
+    if (m.rfind(key, 0) == 0) throw OptionError("--" + m);
+  throw;
 }
 
 }  // namespace
 
-VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& flagsIn, std::size_t n,
-                                    const VarianceRequest& r, ProgressBar& bar) {
-  if (n == 0) throw InputError("variance: -n (number of points) is required with --sampler");
-  const Methods m = parseMethods(r.methods);
-  const bool digital = r.randomize == "xor" || r.randomize == "owen";
-  const VarianceRandomization rnd =
-      digital ? VarianceRandomization::None : parseVarianceRandomization(r.randomize);
-  auto f = makeIntegrand(r.integrand);
-  const std::string name = samplerName(flagsIn);
-  ParamSet params = samplerParams(cmd, flagsIn);
-  const bool sheared = name == "sheared";
-  if (digital) {
-    // Digital scrambling belongs to the sequence, before any warp: the sampler's own key, or
-    // its base's for sheared.
-    params.set(sheared ? "base.randomize" : "randomize", r.randomize);
-    if (sheared) params.set("randomize", "none");
+VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& flags, std::size_t n,
+                                    const VarianceRequest& request, ProgressBar& bar) {
+  if (n == 0) throw OptionError("variance: -n (number of points) is required with --sampler");
+  try {
+    return runVarianceOnSampler(samplerName(flags), samplerParams(cmd, flags), n, flags.dims, flags.sets, flags.seed,
+                                request, [&bar](double f) { bar.update(f); });
+  } catch (const OptionError&) {
+    throw;
+  } catch (const InputError& e) {
+    asFlagError(e);
   }
-  // The sheared sampler randomizes its base itself; `cp` randomizes after the warp instead.
-  if (sheared && !params.has("randomize"))
-    params.set("randomize", rnd == VarianceRandomization::BaseCranleyPatterson ? "cp" : "none");
-  if (rnd == VarianceRandomization::BaseCranleyPatterson && !sheared)
-    throw OptionError("--randomize base-cp: only the sheared sampler has a base set to randomize");
-  if (rnd == VarianceRandomization::BaseCranleyPatterson && params.getString("randomize", "cp") != "cp")
-    throw OptionError("--randomize base-cp needs the sheared sampler's randomize=cp");
-  ParamSet forSampler = params;
-  auto sampler = makeSampler(name, forSampler);
-  const int d = flagsIn.dims ? flagsIn.dims : f->dims();
-  VarianceReport rep;
-  rep.source = "sampler " + flagsIn.name;
-  rep.integrand = f->describe();
-  rep.points = n;
-  rep.dims = d;
-  rep.integral = f->integral();
-  rep.randomization = digital ? r.randomize + (sheared ? " (base, before the shear)" : " (digital, in the sampler)")
-                              : toString(rnd);
-  const std::size_t sets = flagsIn.sets;
-  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) {
-    rep.sets = sets;
-    if (rnd == VarianceRandomization::BaseCranleyPatterson) {
-      // Randomize-then-warp: the base set's spectrum against h = f o shear.
-      const std::vector<double> slopes = params.getDoubles("shear", {0.0});
-      const double s = slopes[0], t = slopes.size() > 1 ? slopes[1] : slopes[0];
-      const std::string baseName = params.getString("base", "nrooks");
-      auto base = makeSampler(baseName, params.extractPrefixed("base", "sampler " + baseName));
-      PointSet baseSets = generatePointSet(*base, n, d, sets, flagsIn.seed);
-      auto h = pullBackThroughShear(*f, s, t, parseShearWrap(params.getString("wrap", "torus"), "sampler sheared"));
-      spectral(rep, m, baseSets, *h, r, bar);
-      rep.identity = "exact: base-set spectrum against the pulled-back integrand f o shear";
-    } else {
-      PointSet ps = generatePointSet(*sampler, n, d, sets, flagsIn.seed);
-      spectral(rep, m, ps, *f, r, bar);
-      rep.identity = rnd == VarianceRandomization::CranleyPatterson
-                         ? "exact: CP identity on the output set"
-                         : digital ? "exact: CP identity on the scrambled sets (the CP-rotated "
-                                     "variance of scrambled sets; trials are scrambled, not rotated)"
-                                   : "exact states the CP-rotated variance; the trials are not rotated";
-    }
-  } else {
-    rep.identity = "empirical only";
-  }
-  if (m.empirical) {
-    rep.empirical = empiricalVariance(*sampler, n, d, *f, r.trials, empiricalTrialSeed(flagsIn.seed),
-                                      rnd == VarianceRandomization::CranleyPatterson
-                                          ? VarianceRandomization::CranleyPatterson
-                                          : VarianceRandomization::None);
-    rep.hasEmpirical = true;
-  }
-  bar.update(1.0);
-  return rep;
 }
 
-VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const VarianceRequest& r,
+VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const VarianceRequest& request,
                                   ProgressBar& bar) {
-  const Methods m = parseMethods(r.methods);
-  const VarianceRandomization rnd = parseVarianceRandomization(r.randomize);
-  if (rnd == VarianceRandomization::BaseCranleyPatterson)
-    throw OptionError("--randomize base-cp needs --sampler sheared (files have no base set)");
   PointSet sets;
   for (const auto& path : files) sets.append(readPointSet(path), path);
-  auto f = makeIntegrand(r.integrand);
-  VarianceReport rep;
-  rep.source = files.size() == 1 ? files[0] : std::to_string(files.size()) + " files";
-  rep.integrand = f->describe();
-  rep.points = sets.points();
-  rep.dims = int(sets.dims());
-  rep.integral = f->integral();
-  rep.randomization = toString(rnd);
-  rep.sets = sets.sets();
-  rep.identity = "exact: CP identity over the file's sets";
-  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) spectral(rep, m, sets, *f, r, bar);
-  if (m.empirical) {
-    rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, kFileTrialSeed, rnd);
-    rep.hasEmpirical = true;
+  try {
+    return runVarianceOnSets(sets, files.size() == 1 ? files[0] : std::to_string(files.size()) + " files", request,
+                             [&bar](double f) { bar.update(f); });
+  } catch (const OptionError&) {
+    throw;
+  } catch (const InputError& e) {
+    asFlagError(e);
   }
-  return rep;
 }
 
 }  // namespace anisamp

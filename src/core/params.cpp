@@ -142,6 +142,13 @@ void ParamSet::checkAllUsed() const {
     throw InputError(context_ + ": unknown or inapplicable key(s) " + unused);
 }
 
+ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind) {
+  const std::size_t colon = spec.find(':');
+  ComponentSpec c{spec.substr(0, colon), ParamSet(kind + " " + spec.substr(0, colon))};
+  if (colon != std::string::npos) c.params = ParamSet::parse(spec.substr(colon + 1), kind + " " + c.name);
+  return c;
+}
+
 std::vector<std::string> splitSpecList(const std::string& list) {
   std::vector<std::string> out;
   std::string cur;

@@ -54,6 +54,15 @@ class ParamSet {
   mutable std::set<std::string> used_;
 };
 
+// A component spec "NAME[:KEY=V,...]" (a sampler, an integrand, a texture): its name and its
+// keys, the ParamSet's context "KIND NAME" (so errors say "sampler padded: ..."). The one
+// place that knows the spec's syntax.
+struct ComponentSpec {
+  std::string name;
+  ParamSet params;
+};
+ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind);
+
 // Splits a list of component specs "NAME[:KEY=V,...]" at the ',' or ';' that starts a new
 // item (one followed by a NAME with no '=' before the next separator), e.g.
 // "step:theta=30,c=0.4,disk:r=0.2" -> {"step:theta=30,c=0.4", "disk:r=0.2"}.

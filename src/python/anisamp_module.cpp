@@ -30,6 +30,7 @@
 #include "targets/metrics.h"
 #include "targets/target.h"
 #include "variance/variance.h"
+#include "variance/variance_run.h"
 
 namespace py = pybind11;
 
@@ -92,6 +93,19 @@ py::dict shellsDict(const std::vector<Shell>& shells) {
   d["anisotropy_db"] = py::array(py::cast(anisotropy));
   d["count"] = py::array(py::cast(count));
   return d;
+}
+
+py::object fromJson(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+VarianceRequest varianceRequest(const std::string& integrand, const std::string& methods, const std::string& randomize,
+                                std::size_t trials, int cones) {
+  VarianceRequest r;
+  r.integrand = integrand;
+  r.methods = methods;
+  r.randomize = randomize;
+  r.trials = trials;
+  r.cones = cones;
+  return r;
 }
 
 py::dict empiricalDict(const EmpiricalVariance& e) {
@@ -203,6 +217,36 @@ PYBIND11_MODULE(anisamp, m) {
     return out;
   }, py::arg("points"), py::arg("proj") = "xy", py::arg("radius") = 64, py::arg("cones") = 16,
      "Mean power against radius in each of K directional cones over the half circle.");
+
+  m.def("variance", [](const std::string& sampler, const std::string& integrand, std::size_t n, int d,
+                       std::size_t sets, uint64_t seed, const std::string& methods, const std::string& randomize,
+                       std::size_t trials, int cones) {
+    const ComponentSpec spec = parseComponentSpec(sampler, "sampler");
+    VarianceReport r;
+    {
+      py::gil_scoped_release release;
+      r = runVarianceOnSampler(spec.name, spec.params, n, d, sets, seed,
+                               varianceRequest(integrand, methods, randomize, trials, cones), {});
+    }
+    return fromJson(toJson(r));
+  }, py::arg("sampler"), py::arg("integrand"), py::arg("n"), py::arg("d") = 0, py::arg("sets") = 16,
+     py::arg("seed") = 1, py::arg("methods") = "all", py::arg("randomize") = "cp", py::arg("trials") = 1000,
+     py::arg("cones") = 16,
+     "Every variance method `anisamp variance --sampler` runs (exact identity with its remainder bound and "
+     "standard error, cone formula, pair sum, empirical with its interval), planned the same way "
+     "(randomize cp, base-cp, xor, owen or none), as the dict `--json` prints.");
+
+  m.def("variance_of_sets", [](const Array& points, const std::string& integrand, const std::string& methods,
+                               const std::string& randomize, std::size_t trials, int cones) {
+    const PointSet ps = toPointSet(points);
+    VarianceReport r;
+    {
+      py::gil_scoped_release release;
+      r = runVarianceOnSets(ps, "array", varianceRequest(integrand, methods, randomize, trials, cones), {});
+    }
+    return fromJson(toJson(r));
+  }, py::arg("points"), py::arg("integrand"), py::arg("methods") = "all", py::arg("randomize") = "cp",
+     py::arg("trials") = 1000, py::arg("cones") = 16, "The same on fixed sets (as `anisamp variance FILE`).");
 
   m.def("empirical_variance", [](const std::string& sampler, const std::string& integrand, std::size_t n, int d,
                                  std::size_t trials, uint64_t seed, const std::string& randomize) {

@@ -43,10 +43,8 @@ std::unique_ptr<Sampler> makeSampler(const std::string& name) {
 }
 
 std::unique_ptr<Sampler> makeSamplerFromSpec(const std::string& spec) {
-  const std::size_t colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
-  return makeSampler(name, colon == std::string::npos ? ParamSet("sampler " + name)
-                                                      : ParamSet::parse(spec.substr(colon + 1), "sampler " + name));
+  const ComponentSpec c = parseComponentSpec(spec, "sampler");
+  return makeSampler(c.name, c.params);
 }
 
 PointSet generatePointSet(const Sampler& sampler, std::size_t n, int d, std::size_t sets,

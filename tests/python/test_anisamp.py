@@ -165,3 +165,26 @@ def test_variance_of_a_file_equals_the_cli(tmp_path):
     assert rc == 0, err
     assert anisamp.empirical_variance_of_sets(p, "disk:r=0.3", trials=100)["variance"] == \
         json.loads(out)["empirical"]["variance"]
+
+
+def test_every_variance_method_equals_the_cli(tmp_path):
+    args = ["--integrand", "disk:r=0.3", "--method", "all", "--trials", 50, "-m", 4, "--json", "-q"]
+    rc, out, err = cli("variance", "--sampler", "sheared", "--base", "jitter", "--shear", "0.5", "-n", 64, "-d", 2,
+                       "--randomize", "base-cp", *args)
+    assert rc == 0, err
+    mine = anisamp.variance("sheared:base=jitter,shear=0.5", "disk:r=0.3", 64, 2, sets=4, methods="all",
+                            randomize="base-cp", trials=50)
+    from_cli = json.loads(out)
+    assert mine == from_cli
+    assert {"exact", "cones", "empirical"} <= set(mine)
+    p = anisamp.sample("jitter", 64, 2, sets=4, seed=2)
+    path = tmp_path / "j.npy"
+    anisamp.write_points(str(path), p)
+    rc, out, err = cli("variance", path, *args[:4], "--trials", 50, "--json", "-q")
+    assert rc == 0, err
+    from_file = json.loads(out)
+    mine = anisamp.variance_of_sets(p, "disk:r=0.3", trials=50)
+    from_file.pop("source"), mine.pop("source")
+    assert mine == from_file
+    with pytest.raises(ValueError, match="randomize"):
+        anisamp.variance("jitter", "disk:r=0.3", 64, randomize="base-cp")

@@ -1,0 +1,69 @@
+// A variance run: one integrand, the methods asked for (exact identity, cone formula, pair sum,
+// empirical trials), on realizations of a sampler or on fixed point sets, with the
+// randomization planned here (what `anisamp variance` and `converge` run, and what a caller of
+// the library gets the same way):
+//   cp       a Cranley-Patterson shift of the sampler's output (after any warp): the identity's
+//            own randomization;
+//   base-cp  the sheared sampler's base set shifted before the shear (randomize-then-warp): the
+//            identity then uses the base set's spectrum against the pulled-back integrand
+//            f o shear (pullBackThroughShear);
+//   xor, owen  digital scrambling given to the sampler (its `randomize` key, the base's for
+//            sheared): before any warp, trials scrambled rather than rotated;
+//   none     the sampler's output as it is.
+// Errors name keys ("randomize", "method"), not flags. JSON: toJson, the form `variance --json`
+// prints.
+#pragma once
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/params.h"
+#include "core/point_set.h"
+#include "variance/pair_variance.h"
+#include "variance/variance.h"
+
+namespace anisamp {
+
+struct VarianceRequest {
+  std::string integrand;
+  std::string methods = "all";  // exact, cones, pairs, empirical, all, or a comma list
+  int cones = 16;
+  double shellWidth = 1.0;
+  int radius = 0;
+  FrequencyRadii caps{0, 0, 0};  // 0: the library's caps
+  double remainder = 0.01, timeBudget = 120;
+  std::size_t trials = 1000;
+  std::string randomize = "cp";  // cp, base-cp, xor, owen, none
+  std::string spectrumMethod = "auto";
+  double eps = 1e-6;
+  int pairsGrid = 0;  // lags per axis of the pair sum's table for integrands without a closed form
+};
+
+struct VarianceReport {
+  std::string source, integrand, randomization, identity, spectrumMethod;
+  std::size_t points = 0, sets = 0;
+  int dims = 0;
+  double integral = 0, shellWidth = 1;
+  bool hasExact = false, hasCones = false, hasEmpirical = false, hasPairs = false;
+  SpectralVariance exact, cones, isotropic;
+  PairVariance pairs;
+  bool hasDifference = false;  // exact and pairs on the same sets
+  VarianceDifference exactMinusPairs;
+  std::string pairsSkipped;  // why `all` left the pair sum out
+  EmpiricalVariance empirical;
+};
+
+// The sampler `name` with its keys `params`: `sets` realizations (seed `seed`) for the spectral
+// methods and `request.trials` fresh ones (empiricalTrialSeed(seed)) for empirical; d = 0: the
+// integrand's dimension. `progress` (may be empty) gets the fraction done.
+VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, std::size_t n, int d,
+                                    std::size_t sets, uint64_t seed, const VarianceRequest& request,
+                                    const std::function<void(double)>& progress);
+// Fixed sets (files): their sets for E[P_S], trial t on set t mod M (kFileTrialSeed).
+VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source, const VarianceRequest& request,
+                                 const std::function<void(double)>& progress);
+
+nlohmann::json toJson(const VarianceReport& r);
+
+}  // namespace anisamp
