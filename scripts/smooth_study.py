@@ -11,7 +11,9 @@ each judged by the evaluation battery (`anisamp evaluate TABLE --target dof-wedg
   - the XU power in the bands |nu_u| <= 3 along the nu_x axis (where a pixel's box edges put
     their energy), snapped and not;
   - the mean power on the sheared planes' lowest modes (|nu_j| <= 3), designed table against
-    Owen-scrambled Sobol'.
+    Owen-scrambled Sobol';
+  - the N = 4096 table's variance when only x or only u is shifted, and under a shift followed by
+    the tent fold, against Owen-scrambled Sobol'.
 
 Usage: scripts/smooth_study.py [--reuse] [--out-dir DIR]   (repository root, after a build)
 """
@@ -164,6 +166,54 @@ def plane_low_modes(path):
     return float(np.mean(vals))
 
 
+ROTATION_INTEGRANDS = ["pixel:s=0.625,tex=gauss,tex.sigma=0.15", "pixel:s=0.0625,tex=gauss,tex.sigma=0.15",
+                       "lightfield:d=4,tex=disk,tex.r=0.3,s=1"]
+# How 200 copies of the N = 4096 table are randomized: a shift of every axis (the battery's
+# rotation), of x alone, of u alone (diagnostics: a partial shift leaves the estimate biased, the
+# variance is about the trials' own mean), and a shift followed by the tent (baker's) fold
+# t -> 1 - |2t - 1| of every axis (unbiased, and the folded integrand has no jump at the box's faces).
+ROTATIONS = [("every axis shifted (the battery's rotation)", [1, 1, 1, 1], False), ("x alone", [1, 0, 0, 0], False),
+             ("u alone", [0, 0, 1, 0], False), ("every axis shifted, then tent-folded", [1, 1, 1, 1], True)]
+
+
+def rotation_study(args):
+    """Variance of the default N = 4096 table under each randomization of ROTATIONS and of
+    Owen-scrambled Sobol' (fresh scrambles), on ROTATION_INTEGRANDS; 200 trials each."""
+    table = np.load(os.path.join(args.out_dir, "default-4096.npy"))
+    rng = np.random.default_rng(7)
+    out = {}
+    for k, (label, mask, fold) in enumerate(ROTATIONS):
+        path = os.path.join(args.out_dir, "rotation-%d.npy" % k)
+        if not (args.reuse and os.path.exists(path)):
+            copies = np.empty((200,) + table.shape)
+            for t in range(200):
+                r = (table + rng.random(4) * np.array(mask)) % 1.0
+                copies[t] = np.minimum(1 - np.abs(2 * r - 1), np.nextafter(1.0, 0.0)) if fold else r
+            np.save(path, copies)
+        out[label] = path
+    cache = os.path.join(args.out_dir, "rotation-variances.json")
+    values = {}
+    if args.reuse and os.path.exists(cache):
+        with open(cache) as f:
+            values = json.load(f)
+    for spec in ROTATION_INTEGRANDS:
+        for label, path in out.items():
+            key = label + "|" + spec
+            if key not in values:
+                r = subprocess.run([EXE, "variance", path, "--integrand", spec, "--method", "empirical", "--randomize",
+                                    "none", "--trials", "200", "--json", "-q"], check=True, capture_output=True, text=True)
+                values[key] = json.loads(r.stdout)["empirical"]["variance"]
+        key = "sobol|" + spec
+        if key not in values:
+            r = subprocess.run([EXE, "variance", "--sampler", "sobol", "-n", "4096", "-d", "4", "--integrand", spec,
+                                "--method", "empirical", "--randomize", "owen", "--trials", "200", "--json", "-q"],
+                               check=True, capture_output=True, text=True)
+            values[key] = json.loads(r.stdout)["empirical"]["variance"]
+    with open(cache, "w") as f:
+        json.dump(values, f)
+    return values
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--reuse", action="store_true", help="keep tables and reports already in --out-dir")
@@ -226,6 +276,18 @@ def main():
     for n in (4096, 16384):
         w("| %d | %.3g | %.3g |" % (n, plane_low_modes(os.path.join(args.out_dir, "default-%d.npy" % n)),
                                     plane_low_modes(sobol[n])))
+    w("")
+    values = rotation_study(args)
+    w("## Which axis's rotation costs, and a fold instead\n")
+    w("The N = 4096 table (the main job's defaults) in 200 copies, each randomized as the row says, judged by "
+      "`anisamp variance COPIES.npy --method empirical --randomize none --trials 200`; variance / Owen-scrambled "
+      "Sobol's (`variance --sampler sobol --randomize owen --trials 200`). Shifting one axis alone is a diagnostic "
+      "(biased: the variance is about the trials' mean); the fold t -> 1 - |2t - 1| after the shift is unbiased.\n")
+    w("| randomization | " + " | ".join("`%s`" % s for s in ROTATION_INTEGRANDS) + " |")
+    w("|---|" + "---|" * len(ROTATION_INTEGRANDS))
+    for label, _, _ in ROTATIONS:
+        w("| %s | %s |" % (label, " | ".join("%.2f" % (values[label + "|" + s] / values["sobol|" + s])
+                                             for s in ROTATION_INTEGRANDS)))
     w("")
     rates.write_generated_doc(args.o, out, "smooth-study-notes.md")
 

@@ -1,10 +1,16 @@
 // Hostile inputs, each found by a fuzzing and abuse round (issue: hardened inputs and runs), now
 // a clear error with exit status 2 naming the file and key, never a crash, a hang or a write
 // outside the requested path; and an interrupted run that unwinds, flushes its log and exits 130.
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <random>
+#include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -257,6 +263,61 @@ TEST(Hardening, InterruptedOptimizeFlushesItsLogAndExits130) {
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 7) << log;
   EXPECT_TRUE(test::fileExists(dir + "/ck"));
   EXPECT_FALSE(test::fileExists(dir + "/o.npy"));
+}
+
+// Killed at pseudo-random moments (SIGKILL: no chance to save; SIGTERM: saves and exits 130),
+// an optimize run leaves no partial output, and what it leaves resumes to the uninterrupted
+// run's points bit for bit: from its checkpoint when one was written, from scratch when none was.
+// Four kills, fixed seed; the moments span the run (0.02 to 0.7 s of a run of about 0.7 s), and
+// any of them may land before the first checkpoint or after the end, which the test accepts.
+TEST(Hardening, KilledAtRandomMomentsOptimizeResumesToTheUninterruptedResult) {
+  const std::string dir = test::freshTempDir();
+  const std::string common =
+      "optimize --target blue -d 2 -n 1024 -m 3 --init jitter --iters 300 --round 5 --no-report -q --checkpoint-every 0.01";
+  ASSERT_EQ(0, test::runAnisamp(common + " -o " + dir + "/ref.npy"));
+  const std::string reference = test::readFile(dir + "/ref.npy");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> moment(0.02, 0.7);
+  for (int k = 0; k < 4; ++k) {
+    const std::string sub = dir + "/kill-" + std::to_string(k);
+    std::filesystem::create_directories(sub);
+    std::vector<std::string> words;
+    std::istringstream split(common + " -o " + sub + "/o.npy --checkpoint " + sub + "/ck");
+    for (std::string w; split >> w;) words.push_back(w);
+    std::vector<char*> argv = {const_cast<char*>(ANISAMP_EXE)};
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t quiet;
+    posix_spawn_file_actions_init(&quiet);
+    posix_spawn_file_actions_addopen(&quiet, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&quiet, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    ASSERT_EQ(0, posix_spawn(&pid, ANISAMP_EXE, &quiet, nullptr, argv.data(), environ));
+    posix_spawn_file_actions_destroy(&quiet);
+    const double when = moment(rng);
+    const int signal = k % 2 ? SIGTERM : SIGKILL;
+    usleep(useconds_t(when * 1e6));
+    ::kill(pid, signal);
+    int status = 0;
+    ASSERT_EQ(pid, waitpid(pid, &status, 0));
+    const std::string what = "kill " + std::to_string(k) + " (signal " + std::to_string(signal) + " at " +
+                             std::to_string(when) + " s)";
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {  // it finished first
+      std::cout << what << ": had finished\n";
+      EXPECT_EQ(test::readFile(sub + "/o.npy"), reference) << what;
+      continue;
+    }
+    if (WIFEXITED(status)) EXPECT_EQ(WEXITSTATUS(status), 130) << what << ": SIGTERM saves and exits 130";
+    EXPECT_FALSE(test::fileExists(sub + "/o.npy")) << what << ": no partial output";
+    std::string out;
+    if (test::fileExists(sub + "/ck")) {
+      std::cout << what << ": resumed from its checkpoint\n";
+      ASSERT_EQ(0, test::runAnisamp("optimize --resume " + sub + "/ck -q", &out)) << what << "\n" << out;
+    } else {
+      ASSERT_EQ(0, test::runAnisamp(common + " -o " + sub + "/o.npy", &out)) << what << "\n" << out;
+    }
+    EXPECT_EQ(test::readFile(sub + "/o.npy"), reference) << what << ": the resumed run differs";
+  }
 }
 
 }  // namespace
