@@ -66,9 +66,9 @@ def main():
         with open(cache) as f:
             results = json.load(f)
     start = time.time()
+    jobs = {}
     try:
         with concurrent.futures.ThreadPoolExecutor(os.cpu_count() or 2) as ex:
-            jobs = {}
             for n in ns:
                 for s in samplers:
                     for _, spec in integrands:
@@ -78,10 +78,12 @@ def main():
             for key, job in jobs.items():
                 results[key] = job.result()
     finally:  # what was measured survives an interruption (--reuse continues from it)
+        # The measuring time of every run that added results, so a --reuse run reports it too.
+        results["_seconds"] = results.get("_seconds", 0.0) + (time.time() - start if jobs else 0.0)
         with open(cache + ".tmp", "w") as f:
             json.dump(results, f)
         os.replace(cache + ".tmp", cache)
-    seconds = time.time() - start
+    seconds = results["_seconds"]
 
     groups = []
     for g, _ in integrands:

@@ -1,17 +1,31 @@
 #!/usr/bin/env bash
-# Builds the whole project with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and
-# runs the suite under them. --fast runs what .ci/run runs: the fuzz corpus replays and the
-# quick tests (ctest -L is not needed: a name filter). Tests too slow under the sanitizers (about
-# 5-10x) and excluded from --fast: the optimizer acceptance and gradient tests, the variance
-# scale and rates tests, the renderer example, the evaluate command tests.
-# Usage: scripts/sanitize.sh [--fast]
+# Builds the project with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and runs
+# tests under them.
+#   (no flag)  everything, the whole suite (tests too slow for routine runs: about 5-10x)
+#   --fast     the fuzz corpus replays and the quick tests: hardening, farm, footprint warp,
+#              point files, scenes and targets (ctest -R, a name filter)
+#   --ci       what .ci/run runs (through scripts/test.sh): only the targets the replays and the
+#              hardening and point-file tests need (the library, the CLI, their test programs),
+#              then those tests: every input that ever crashed a parser, and the hostile-input
+#              cases, on every CI run
+# Usage: scripts/sanitize.sh [--fast | --ci]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISAMP_SANITIZE=ON -DANISAMP_BUILD_BENCH=OFF >/dev/null
-cmake --build build-asan -j"$(nproc)" >/dev/null
+mode="${1:-}"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISAMP_SANITIZE=ON -DANISAMP_BUILD_BENCH=OFF \
+  -DANISAMP_PYTHON=OFF >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+if [ "$mode" = "--ci" ]; then
+  targets=(anisamp test_hardening test_point_io)
+  for h in point_files target_json scene_json checkpoint specs; do targets+=("fuzz_replay_$h"); done
+  cmake --build build-asan -j"$(nproc)" --target "${targets[@]}" >/dev/null
+  cd build-asan
+  ctest -j"$(nproc)" --output-on-failure -R '^(Fuzz\.|Hardening\.|PointIO\.|Errors\.)'
+  exit 0
+fi
+cmake --build build-asan -j"$(nproc)" >/dev/null
 cd build-asan
-if [ "${1:-}" = "--fast" ]; then
+if [ "$mode" = "--fast" ]; then
   ctest -j"$(nproc)" --output-on-failure -R 'Fuzz\.|Hardening\.|Farm\.|FootprintWarp\.|PointIO\.|Scenes\.|Target(Shapes|Files)\.' \
     -E 'Optimizer(Acceptance|Gradient)|VarianceRates|RendererExample|EvaluateCommand'
 else
