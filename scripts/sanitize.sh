@@ -12,17 +12,21 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-}"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISAMP_SANITIZE=ON -DANISAMP_BUILD_BENCH=OFF \
-  -DANISAMP_PYTHON=OFF >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 if [ "$mode" = "--ci" ]; then
+  # Its own build folder at -O1 without debug information: half the compile time of the full
+  # mode's -O2 -g, and the sanitizers find the same faults (reports then name functions, not lines).
+  cmake -S . -B build-asan-ci -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O1 -DANISAMP_SANITIZE=ON \
+    -DANISAMP_BUILD_BENCH=OFF -DANISAMP_PYTHON=OFF >/dev/null
   targets=(anisamp test_hardening test_point_io)
   for h in point_files target_json scene_json checkpoint specs; do targets+=("fuzz_replay_$h"); done
-  cmake --build build-asan -j"$(nproc)" --target "${targets[@]}" >/dev/null
-  cd build-asan
+  cmake --build build-asan-ci -j"$(nproc)" --target "${targets[@]}" >/dev/null
+  cd build-asan-ci
   ctest -j"$(nproc)" --output-on-failure -R '^(Fuzz\.|Hardening\.|PointIO\.|Errors\.)'
   exit 0
 fi
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DANISAMP_SANITIZE=ON -DANISAMP_BUILD_BENCH=OFF \
+  -DANISAMP_PYTHON=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)" >/dev/null
 cd build-asan
 if [ "$mode" = "--fast" ]; then
