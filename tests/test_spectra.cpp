@@ -11,6 +11,7 @@
 #include "core/rng.h"
 #include "samplers/sampler.h"
 #include "spectra/direct.h"
+#include "spectra/frequency_list.h"
 #include "spectra/nufft.h"
 #include "spectra/spectrum.h"
 #include "test_util.h"
@@ -479,6 +480,28 @@ TEST(SpectrumEngine, DenseGridThatDoesNotFitIsAClearError) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace anisamp
+
+namespace anisamp {
+namespace {
+
+// Frequency lists: comments and blank lines skipped, vectors flattened in order; a wrong count or
+// a value past 2^30 names the file and the line (spectra/frequency_list.h).
+TEST(FrequencyList, ParsesVectorsAndNamesTheLineOfABadOne) {
+  const std::vector<int> f = parseFrequencyList("# nu_x nu_y\n1 2\n\n  -3\t0\n", "list.txt", 2);
+  EXPECT_EQ(f, (std::vector<int>{1, 2, -3, 0}));
+  try {
+    parseFrequencyList("1 2\n3\n", "list.txt", 2);
+    ADD_FAILURE() << "a one-component line in a 2D list was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("list.txt:2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseFrequencyList("1 2000000000\n", "list.txt", 2), InputError);
+  EXPECT_THROW(parseFrequencyList("# only a comment\n", "list.txt", 2), InputError);
+  EXPECT_EQ(frequencyPowerCsv({1, 2}, {0.5}, 2), "nu0,nu1,power\n1,2,0.5\n");
 }
 
 }  // namespace

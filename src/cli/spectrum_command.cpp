@@ -16,6 +16,7 @@
 #include "cli/sampler_flags.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "spectra/frequency_list.h"
 #include "spectra/profiles.h"
 
 namespace anisamp {
@@ -38,51 +39,6 @@ struct SpectrumArgs {
 
 bool endsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
-nlohmann::json shellsJson(const std::vector<Shell>& shells) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& s : shells)
-    a.push_back({{"radius", s.radius}, {"count", s.count}, {"mean_power", s.mean},
-                 {"variance", s.variance}, {"anisotropy_db", s.anisotropyDb}});
-  return a;
-}
-
-nlohmann::json conesJson(const std::vector<ConeProfile>& cones) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& c : cones)
-    a.push_back({{"cone", c.cone}, {"angle_deg", c.angle * 180.0 / M_PI}, {"shells", shellsJson(c.shells)}});
-  return a;
-}
-
-// Integer frequency vectors, one per line (white space separated), '#' comments.
-std::vector<int> readFrequencyList(const std::string& path, int d) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open for reading");
-  std::vector<int> out;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    std::istringstream ls(line);
-    std::string tok;
-    int count = 0;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
-      continue;
-    while (ls >> tok) {
-      int64_t v;
-      if (!parseInt64(tok, v) || v < -(1 << 30) || v > (1 << 30))
-        throw InputError(path + ":" + std::to_string(lineNo) + ": '" + tok +
-                         "' is not an integer frequency");
-      out.push_back(int(v));
-      ++count;
-    }
-    if (count != d)
-      throw InputError(path + ":" + std::to_string(lineNo) + ": " + std::to_string(count) +
-                       " components, expected " + std::to_string(d) + " (the point dimension)");
-  }
-  if (out.empty()) throw InputError(path + ": no frequencies");
-  return out;
 }
 
 void run(CLI::App& cmd, SpectrumArgs& a) {
@@ -152,12 +108,12 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
     written.push_back(a.png);
   }
   std::vector<Shell> radial = radialProfile(spec, a.shellWidth);
-  summary["radial"] = shellsJson(radial);
+  summary["radial"] = radialJson(radial);
   if (!a.radial.empty()) {
     if (endsWith(a.radial, ".png"))
       plotRadialProfiles(a.radial, "spectrum " + projectionLabel(axes, d), {{points.describe(), radial}});
     else
-      writeFileAtomically(a.radial, endsWith(a.radial, ".json") ? shellsJson(radial).dump(1) + "\n"
+      writeFileAtomically(a.radial, endsWith(a.radial, ".json") ? radialJson(radial).dump(1) + "\n"
                                                                 : radialCsv(radial));
     written.push_back(a.radial);
   }
@@ -197,18 +153,8 @@ void run(CLI::App& cmd, SpectrumArgs& a) {
   if (!a.freqs.empty()) {
     auto freqs = readFrequencyList(a.freqs, d);
     auto power = computeSpectrumAt(points, freqs);
-    std::string csv;
-    for (int j = 0; j < d; ++j) csv += "nu" + std::to_string(j) + ",";
-    csv += "power\n";
-    for (std::size_t i = 0; i < power.size(); ++i) {
-      for (int j = 0; j < d; ++j) csv += std::to_string(freqs[i * d + j]) + ",";
-      std::ostringstream os;
-      os.precision(17);
-      os << power[i];
-      csv += os.str() + "\n";
-    }
     if (a.freqsOut.empty()) throw OptionError("--freqs needs --freqs-out FILE");
-    writeFileAtomically(a.freqsOut, csv);
+    writeFileAtomically(a.freqsOut, frequencyPowerCsv(freqs, power, d));
     written.push_back(a.freqsOut);
   }
   summary["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -208,4 +208,19 @@ void plotConeProfiles(const std::string& pngPath, const std::string& title, cons
   plotLinePanels(pngPath, {panel});
 }
 
+nlohmann::json radialJson(const std::vector<Shell>& shells) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& s : shells)
+    a.push_back({{"radius", s.radius}, {"count", s.count}, {"mean_power", s.mean},
+                 {"variance", s.variance}, {"anisotropy_db", s.anisotropyDb}});
+  return a;
+}
+
+nlohmann::json conesJson(const std::vector<ConeProfile>& cones) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& c : cones)
+    a.push_back({{"cone", c.cone}, {"angle_deg", c.angle * 180.0 / M_PI}, {"shells", radialJson(c.shells)}});
+  return a;
+}
+
 }  // namespace anisamp

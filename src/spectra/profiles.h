@@ -10,6 +10,7 @@
 // [(c - 1/2) pi / K, (c + 1/2) pi / K) mod pi, because P(nu) = P(-nu); the cones of the
 // anisotropic variance formula.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ GrayImage spectrumImage(const DenseSpectrum& spec);
 // CSV (header row) and JSON renderings.
 std::string radialCsv(const std::vector<Shell>& shells);
 std::string conesCsv(const std::vector<ConeProfile>& cones);
+// The same as JSON arrays (what `spectrum --radial X.json`, `--profiles X.json` and `--json` write;
+// an undefined anisotropy is null).
+nlohmann::json radialJson(const std::vector<Shell>& shells);
+nlohmann::json conesJson(const std::vector<ConeProfile>& cones);
 std::string sliceCsv(const std::vector<SlicePoint>& slice);
 
 }  // namespace anisamp
