@@ -37,10 +37,8 @@ def battery_integrands():
 
 
 def variance(sampler, spec, n, trials, seed=1):
-    out = subprocess.run([EXE, "variance", "--sampler", sampler, "-n", str(n), "-d", "4", "--integrand", spec,
-                          "--method", "empirical", "--randomize", "owen", "--trials", str(trials), "-s", str(seed),
-                          "-q", "--json"], check=True, capture_output=True, text=True)
-    return json.loads(out.stdout)["empirical"]["variance"]
+    return rates.empirical_variance(EXE, ["--sampler", sampler, "-n", n, "-d", 4], spec, trials,
+                                    ["--randomize", "owen", "-s", seed])
 
 
 def geo(values):
@@ -61,10 +59,7 @@ def main():
     integrands = battery_integrands()
     samplers = ["sobol"] + [f"dofnet:matrices={k}" for k in range(1, a.seeds + 1)] + \
                [f"dofnet:matrices={k},xy=sobol" for k in range(1, a.seeds + 1)]
-    results = {}
-    if a.reuse and os.path.exists(cache):
-        with open(cache) as f:
-            results = json.load(f)
+    results = rates.load_json_cache(cache, a.reuse)
     start = time.time()
     jobs = {}
     try:
@@ -80,9 +75,7 @@ def main():
     finally:  # what was measured survives an interruption (--reuse continues from it)
         # The measuring time of every run that added results, so a --reuse run reports it too.
         results["_seconds"] = results.get("_seconds", 0.0) + (time.time() - start if jobs else 0.0)
-        with open(cache + ".tmp", "w") as f:
-            json.dump(results, f)
-        os.replace(cache + ".tmp", cache)
+        rates.save_json_cache(cache, results)
 
     groups = []
     for g, _ in integrands:
@@ -142,9 +135,7 @@ def main():
             results[key] = job.result()
     if checks:
         results["_seconds"] += time.time() - check_start
-    with open(cache + ".tmp", "w") as f:
-        json.dump(results, f)
-    os.replace(cache + ".tmp", cache)
+    rates.save_json_cache(cache, results)
     again = lambda n, s, spec: results[f"{n}|{s}|{spec}|seed2"] / results[f"{n}|sobol|{spec}|seed2"]
     lines += ["## The best net of each N, measured again", "",
               f"Each N's best net (rank 1 above) and the default, with {a.trials} other trials per integrand "

@@ -39,6 +39,31 @@ CASES = [
 ]
 
 
+def load_json_cache(path, reuse):
+    """A study's measurements kept between runs: the JSON at `path` when `reuse` and it exists,
+    else {} (a fresh run measures everything again)."""
+    if reuse and os.path.exists(path):
+        with open(path) as f:
+            return json.load(f)
+    return {}
+
+
+def save_json_cache(path, data):
+    """Writes a study's measurements atomically (temp file + rename)."""
+    with open(path + ".tmp", "w") as f:
+        json.dump(data, f)
+    os.replace(path + ".tmp", path)
+
+
+def empirical_variance(exe, source, integrand, trials, extra=()):
+    """`anisamp variance SOURCE --integrand I --method empirical --trials T EXTRA --json`: the
+    empirical variance (SOURCE: a point file, or ["--sampler", SPEC, "-n", N, "-d", D])."""
+    cmd = [exe, "variance", *map(str, source), "--integrand", integrand, "--method", "empirical",
+           "--trials", str(trials), *map(str, extra), "--json", "-q"]
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["empirical"]["variance"]
+
+
 def write_generated_doc(path, lines, notes_name=None):
     """Writes a generated docs page atomically: `lines`, then docs/NOTES_NAME (the hand-written
     reading of the numbers) if it exists."""

@@ -192,25 +192,15 @@ def rotation_study(args):
             np.save(path, copies)
         out[label] = path
     cache = os.path.join(args.out_dir, "rotation-variances.json")
-    values = {}
-    if args.reuse and os.path.exists(cache):
-        with open(cache) as f:
-            values = json.load(f)
+    values = rates.load_json_cache(cache, args.reuse)
     for spec in ROTATION_INTEGRANDS:
         for label, path in out.items():
-            key = label + "|" + spec
-            if key not in values:
-                r = subprocess.run([EXE, "variance", path, "--integrand", spec, "--method", "empirical", "--randomize",
-                                    "none", "--trials", "200", "--json", "-q"], check=True, capture_output=True, text=True)
-                values[key] = json.loads(r.stdout)["empirical"]["variance"]
-        key = "sobol|" + spec
-        if key not in values:
-            r = subprocess.run([EXE, "variance", "--sampler", "sobol", "-n", "4096", "-d", "4", "--integrand", spec,
-                                "--method", "empirical", "--randomize", "owen", "--trials", "200", "--json", "-q"],
-                               check=True, capture_output=True, text=True)
-            values[key] = json.loads(r.stdout)["empirical"]["variance"]
-    with open(cache, "w") as f:
-        json.dump(values, f)
+            if label + "|" + spec not in values:
+                values[label + "|" + spec] = rates.empirical_variance(EXE, [path], spec, 200, ["--randomize", "none"])
+        if "sobol|" + spec not in values:
+            values["sobol|" + spec] = rates.empirical_variance(
+                EXE, ["--sampler", "sobol", "-n", 4096, "-d", 4], spec, 200, ["--randomize", "owen"])
+    rates.save_json_cache(cache, values)
     return values
 
 

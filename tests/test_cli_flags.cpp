@@ -21,20 +21,27 @@ struct Option {
   std::string description;
 };
 
+// The lines of the help text's section that starts with the line `heading` ("Options:",
+// "Subcommands:"): up to the next line that is not indented.
+std::vector<std::string> sectionLines(const std::string& help, const std::string& heading) {
+  std::vector<std::string> lines;
+  std::istringstream in(help);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind(heading, 0) == 0) inside = true;
+    else if (inside && !line.empty() && line[0] != ' ') inside = false;
+    else if (inside) lines.push_back(line);
+  }
+  return lines;
+}
+
 // Subcommand names listed under "Subcommands:" in a help text.
 std::vector<std::string> subcommandsIn(const std::string& help) {
   std::vector<std::string> names;
-  std::istringstream in(help);
-  std::string line;
-  bool inList = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("Subcommands:", 0) == 0) {
-      inList = true;
-      continue;
-    }
+  for (const std::string& line : sectionLines(help, "Subcommands:")) {
     std::smatch m;
-    if (inList && std::regex_match(line, m, std::regex(R"(  ([a-z][a-z-]*)\s+.*)"))) names.push_back(m[1]);
-    else if (inList && !line.empty() && line[0] != ' ') inList = false;
+    if (std::regex_match(line, m, std::regex(R"(  ([a-z][a-z-]*)\s+.*)"))) names.push_back(m[1]);
   }
   return names;
 }
@@ -43,19 +50,7 @@ std::vector<std::string> subcommandsIn(const std::string& help) {
 // continuation lines (indented further, no leading dash).
 std::vector<Option> optionsIn(const std::string& help) {
   std::vector<Option> options;
-  std::istringstream in(help);
-  std::string line;
-  bool inOptions = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("Options:", 0) == 0) {
-      inOptions = true;
-      continue;
-    }
-    if (!inOptions) continue;
-    if (!line.empty() && line[0] != ' ') {
-      inOptions = false;
-      continue;
-    }
+  for (const std::string& line : sectionLines(help, "Options:")) {
     std::smatch m;
     if (std::regex_match(line, m, std::regex(R"(  (-[^ ]+)(.*))"))) {
       Option o;

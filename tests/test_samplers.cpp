@@ -260,8 +260,17 @@ TEST(DofNet, SobolXyKeepsSobolsXyAndEveryOtherNetProperty) {
   // The fixed matrices are Sobol's pair at every size the sampler takes, by the rank criterion.
   for (int m = 1; m <= 20; ++m) {
     const GeneratorMatrices& rows = dofNetMatrices(m, 1, true);
-    EXPECT_EQ(rows[0], vanDerCorputRows(m));
-    EXPECT_EQ(rows[1], pascalRows(m));
+    EXPECT_EQ(rows[0], sobolGeneratorRows(0, m));
+    EXPECT_EQ(rows[1], sobolGeneratorRows(1, m));
+    // Closed forms: van der Corput (row r picks index bit r) and Pascal mod 2 (row r, column c:
+    // binomial(c, r) odd iff r's bits are a subset of c's, Lucas).
+    for (int r = 0; r < m; ++r) {
+      uint32_t pascal = 0;
+      for (int c = 0; c < m; ++c)
+        if ((unsigned(c) & unsigned(r)) == unsigned(r)) pascal |= 1u << c;
+      EXPECT_EQ(rows[0][std::size_t(r)], 1u << r) << "m=" << m << " row " << r;
+      EXPECT_EQ(rows[1][std::size_t(r)], pascal) << "m=" << m << " row " << r;
+    }
     for (const std::vector<int>& pair : {std::vector<int>{0, 1}, {2, 3}, {0, 2}, {1, 3}})
       EXPECT_EQ(digitalNetTValue(rows, pair, m), 0) << "m=" << m;
     EXPECT_LE(digitalNetTValue(rows, {0, 1, 2, 3}, m), 2) << "m=" << m;

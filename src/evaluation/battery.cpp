@@ -238,12 +238,10 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
             (!best || r.empirical[i].variance < best->empirical[i].variance))
           best = &r;
       if (!best) continue;
-      const double vp = judged.empirical[i].variance, vb = best->empirical[i].variance;
       // Both exact (zero variance: a net integrating an aligned texture exactly) is a tie at 1.
-      const double ratio = vb > 0 ? vp / vb : (vp > 0 ? std::numeric_limits<double>::infinity() : 1.0);
+      const VarianceRatio interval = varianceRatio(judged.empirical[i], best->empirical[i]);
       j.verdicts.push_back({result.descriptions[i], integrands[i].group, best->label,
-                            compareByIntervals(judged.empirical[i], best->empirical[i]), ratio,
-                            varianceRatio(judged.empirical[i], best->empirical[i])});
+                            compareByIntervals(judged.empirical[i], best->empirical[i]), interval.ratio, interval});
     }
     for (const auto& g : batteryGroups(d)) {
       BatteryGroupSummary s;

@@ -108,14 +108,6 @@ VarianceRequest varianceRequest(const std::string& integrand, const std::string&
   return r;
 }
 
-py::dict empiricalDict(const EmpiricalVariance& e) {
-  py::dict d;
-  d["variance"] = e.variance;
-  d["ci95"] = py::make_tuple(e.ciLow, e.ciHigh);
-  d["mean_estimate"] = e.mean;
-  d["trials"] = e.trials;
-  return d;
-}
 
 }  // namespace
 }  // namespace anisamp
@@ -250,20 +242,19 @@ PYBIND11_MODULE(anisamp, m) {
 
   m.def("empirical_variance", [](const std::string& sampler, const std::string& integrand, std::size_t n, int d,
                                  std::size_t trials, uint64_t seed, const std::string& randomize) {
-    auto s = makeSamplerFromSpec(sampler);
-    auto f = makeIntegrand(integrand);
-    const int dims = d > 0 ? d : f->dims();
-    EmpiricalVariance e;
+    const ComponentSpec spec = parseComponentSpec(sampler, "sampler");
+    VarianceReport r;
     {
       py::gil_scoped_release release;
-      e = empiricalVariance(*s, n, dims, *f, trials, empiricalTrialSeed(seed), parseVarianceRandomization(randomize));
+      r = runVarianceOnSampler(spec.name, spec.params, n, d, 1, seed,
+                               varianceRequest(integrand, "empirical", randomize, trials, 1), {});
     }
-    return empiricalDict(e);
+    return fromJson(toJson(r)["empirical"]);
   }, py::arg("sampler"), py::arg("integrand"), py::arg("n"), py::arg("d") = 0, py::arg("trials") = 1000,
      py::arg("seed") = 1, py::arg("randomize") = "cp",
-     "Variance of the Monte Carlo estimate over fresh realizations (seeded as `anisamp variance -s SEED`), "
-     "with its chi-square 95 % interval; randomize cp or none (a sampler's own scrambling goes in its "
-     "spec, e.g. sobol:randomize=owen with randomize='none', as `anisamp variance --randomize owen` does).");
+     "The empirical method of `variance` alone: the variance of the Monte Carlo estimate over fresh "
+     "realizations (seeded as `anisamp variance -s SEED`), its chi-square 95 % interval (ci95), the mean "
+     "estimate and the trials; randomize cp, xor, owen or none, as `anisamp variance --randomize`.");
 
   m.def("empirical_variance_of_sets", [](const Array& points, const std::string& integrand, std::size_t trials,
                                          uint64_t seed, const std::string& randomize) {
@@ -274,7 +265,8 @@ PYBIND11_MODULE(anisamp, m) {
       py::gil_scoped_release release;
       e = empiricalVarianceOfSets(ps, *f, trials, seed, parseVarianceRandomization(randomize));
     }
-    return empiricalDict(e);
+    return py::dict(py::arg("variance") = e.variance, py::arg("ci95") = py::make_tuple(e.ciLow, e.ciHigh),
+                    py::arg("trials") = e.trials, py::arg("mean_estimate") = e.mean);
   }, py::arg("points"), py::arg("integrand"), py::arg("trials") = 1000, py::arg("seed") = kFileTrialSeed,
      py::arg("randomize") = "cp",
      "The same for fixed sets: trial t uses set t mod M with a fresh CP shift (the default seed is "

@@ -78,21 +78,6 @@ uint32_t digitalNetCoordinate(const GeneratorMatrices& rows, int j, uint32_t i) 
   return v;
 }
 
-std::vector<uint32_t> vanDerCorputRows(int m) {
-  std::vector<uint32_t> rows(static_cast<std::size_t>(m));
-  for (int r = 0; r < m; ++r) rows[std::size_t(r)] = 1u << r;
-  return rows;
-}
-
-std::vector<uint32_t> pascalRows(int m) {
-  // binomial(c, r) is odd iff r's bits are a subset of c's (Lucas).
-  std::vector<uint32_t> rows(static_cast<std::size_t>(m), 0u);
-  for (int r = 0; r < m; ++r)
-    for (int c = 0; c < m; ++c)
-      if ((unsigned(c) & unsigned(r)) == unsigned(r)) rows[std::size_t(r)] |= 1u << c;
-  return rows;
-}
-
 GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uint64_t seed) {
   if (m < 1 || m > 32 || req.dims < 1) throw std::invalid_argument("searchDigitalNet: bad size");
   std::vector<const std::vector<uint32_t>*> fixed(std::size_t(req.dims), nullptr);

@@ -43,11 +43,6 @@ struct DigitalNetRequirements {
   std::vector<std::pair<int, std::vector<uint32_t>>> fixedRows;
 };
 
-// The first two matrices of Sobol' (and of every common Sobol' implementation, Joe-Kuo's
-// included), m rows: van der Corput (row r picks index bit r) and the Pascal matrix mod 2
-// (row r, column c: binomial(c, r) mod 2). Together a (0,m,2)-net for every m.
-std::vector<uint32_t> vanDerCorputRows(int m);
-std::vector<uint32_t> pascalRows(int m);
 
 // Throws std::runtime_error when the search's attempt budget runs out (not seen for the
 // toolkit's requirements, m <= 20; tests/test_samplers.cpp runs every m the sampler uses).

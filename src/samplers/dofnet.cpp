@@ -81,7 +81,7 @@ const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY
   req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
   req.pairT = 1;
   req.netT = 2;
-  if (sobolXY) req.fixedRows = {{0, vanDerCorputRows(m)}, {1, pascalRows(m)}};
+  if (sobolXY) req.fixedRows = {{0, sobolGeneratorRows(0, m)}, {1, sobolGeneratorRows(1, m)}};
   GeneratorMatrices rows;
   if (m == 0) {
     rows.assign(4, {});

@@ -39,6 +39,11 @@ uint32_t nthPrime(int d);
 // dimension `dim` (0-based), as a 32-bit binary fraction (sobol.cpp).
 constexpr int kSobolMaxDimensions = 1024;
 uint32_t sobolSample32(uint32_t index, int dim);
+// Sobol's generator matrix of dimension `dim` for 2^m points, m <= 32, as digital_net.h's rows
+// (row r: the index bits whose direction numbers set digit r): the net sobolSample32 gives for
+// the first 2^m indices (Gray-code order visits the same set). Dimensions 0 and 1 are van der
+// Corput and the Pascal matrix mod 2.
+std::vector<uint32_t> sobolGeneratorRows(int dim, int m);
 
 // The generator matrices of dofnet's net of 2^m points (dofnet.cpp; digital_net.h): found once
 // per (m, matrix seed, XY choice) and cached. sobolXY: x and y are Sobol's first two matrices

@@ -73,6 +73,15 @@ uint32_t sobolSample32(uint32_t index, int dim) {
   return x;
 }
 
+std::vector<uint32_t> sobolGeneratorRows(int dim, int m) {
+  const auto& v = directionNumbers()[std::size_t(dim)];
+  std::vector<uint32_t> rows(static_cast<std::size_t>(m), 0u);
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < m; ++c)
+      if ((v[std::size_t(c)] >> (kBits - 1 - r)) & 1u) rows[std::size_t(r)] |= 1u << c;
+  return rows;
+}
+
 std::unique_ptr<Sampler> createSobolSampler(const ParamSet& p) {
   return std::make_unique<SobolSampler>(
       readRandomization(p, "none", {"none", "cp", "xor", "owen"}));
