@@ -1,4 +1,4 @@
-// Dispatch of joint shapes by "type" (one file per variant).
+// Dispatch of joint shapes by "type" through the shape registry (one file per variant).
 #include "targets/joint_shape.h"
 
 #include "targets/shapes.h"
@@ -9,11 +9,9 @@ std::unique_ptr<JointShape> parseJointShape(const nlohmann::json& j, const std::
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw InputError(where + ": a shape needs a string key \"type\"");
   const std::string type = j["type"].get<std::string>();
-  ShapeKeys k(j, where);
-  if (type == "sheared_planes") return makeShearedPlanesShape(k, axes);
-  if (type == "blue") return makeJointBlueShape(k, axes);
-  throw InputError(where + ".\"type\": unknown shape '" + type + "' for " + std::to_string(axes) +
-                   " axes (sheared_planes, blue; the 2D shapes need a two-axis projection)");
+  const ShapeEntry& e = findShapeEntry(type, true, where, axes);
+  JsonKeys k(j, where, &e.keys);
+  return e.makeJoint(k, ShapeContext{type, "", 0, axes});
 }
 
 }  // namespace anisamp

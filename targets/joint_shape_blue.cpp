@@ -35,8 +35,8 @@ class JointBlue final : public JointShape {
 };
 }  // namespace
 
-std::unique_ptr<JointShape> makeJointBlueShape(ShapeKeys& k, int axes) {
-  auto s = std::make_unique<JointBlue>(axes, k.number("rho", 0.5, 0, 10),
+std::unique_ptr<JointShape> makeJointBlueShape(JsonKeys& k, const ShapeContext& c) {
+  auto s = std::make_unique<JointBlue>(c.axes, k.number("rho", 0.5, 0, 10),
                                        int(k.number("radius_max", kJointDefaultMaxRadius, 1, 64)),
                                        k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));
   k.done();

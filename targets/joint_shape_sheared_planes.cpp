@@ -61,8 +61,8 @@ class ShearedPlanes final : public JointShape {
 };
 }  // namespace
 
-std::unique_ptr<JointShape> makeShearedPlanesShape(ShapeKeys& k, int axes) {
-  if (axes != 4) throw InputError(k.where() + ": sheared_planes needs four axes (x, y, u, v), not " + std::to_string(axes));
+std::unique_ptr<JointShape> makeShearedPlanesShape(JsonKeys& k, const ShapeContext& c) {
+  if (c.axes != 4) throw InputError(k.where() + ": sheared_planes needs four axes (x, y, u, v), not " + std::to_string(c.axes));
   const SlopeRange s = readSlopeRange(k);
   auto shape = std::make_unique<ShearedPlanes>(s, k.number("rho", 0.6, 0, 10), k.number("radius_exponent", 0.25, 0.0, 1.0),
                                                int(k.number("radius_max", kJointDefaultMaxRadius, 1, 64)),

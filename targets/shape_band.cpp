@@ -35,7 +35,7 @@ class Band final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeBandShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeBandShape(JsonKeys& k, const ShapeContext&) {
   auto s = std::make_unique<Band>(k.number("angle", 0, -360, 360), k.number("width", 0.05, 0, 10),
                                   k.number("width_freq", 0.5, 0, 1e6), k.number("rho", 1, 0, 10),
                                   k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));

@@ -31,7 +31,7 @@ class Blue final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeBlueShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeBlueShape(JsonKeys& k, const ShapeContext&) {
   auto s = std::make_unique<Blue>(k.number("rho", 0.7, 0, 10), k.number("peak", 0, 0, 100),
                                   k.number("peak_width", 0.1, 1e-3, 10), k.number("inside", 1, 0, 1e12),
                                   k.number("outside", 0, 0, 1e12));

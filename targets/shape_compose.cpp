@@ -65,13 +65,14 @@ class Composed final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeComposedShape(ShapeKeys& k, const std::string& op, const std::string& baseDir, int depth) {
+std::unique_ptr<Shape> makeComposedShape(JsonKeys& k, const ShapeContext& c) {
+  const std::string op = c.type == "union" ? "min" : c.type;
   const nlohmann::json& list = k.raw("shapes");
   if (!list.is_array() || list.empty())
     throw InputError(k.where() + ".\"shapes\": must be a non-empty array of shapes");
   std::vector<std::unique_ptr<Shape>> children;
   for (std::size_t i = 0; i < list.size(); ++i)
-    children.push_back(parseShape(list[i], k.where() + ".shapes[" + std::to_string(i) + "]", baseDir, depth + 1));
+    children.push_back(parseShape(list[i], k.where() + ".shapes[" + std::to_string(i) + "]", c.baseDir, c.depth + 1));
   std::vector<double> weights(children.size(), 1.0);
   if (op == "sum" && k.has("weights")) {
     const nlohmann::json& w = k.raw("weights");
@@ -95,18 +96,9 @@ std::unique_ptr<Shape> parseShape(const nlohmann::json& j, const std::string& wh
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
     throw InputError(where + ": a shape needs a string key \"type\"");
   const std::string type = j["type"].get<std::string>();
-  ShapeKeys k(j, where);
-  if (type == "blue") return makeBlueShape(k);
-  if (type == "jitter") return makeJitterShape(k);
-  if (type == "hairline") return makeHairlineShape(k);
-  if (type == "cross") return makeCrossShape(k);
-  if (type == "band") return makeBandShape(k);
-  if (type == "wedge") return makeWedgeShape(k);
-  if (type == "image") return makeImageShape(k, baseDir);
-  if (type == "min" || type == "union" || type == "max" || type == "sum")
-    return makeComposedShape(k, type == "union" ? "min" : type, baseDir, depth);
-  throw InputError(where + ".\"type\": unknown shape '" + type +
-                   "' (blue, jitter, hairline, cross, band, wedge, image, min, union, max, sum)");
+  const ShapeEntry& e = findShapeEntry(type, false, where, 2);
+  JsonKeys k(j, where, &e.keys);
+  return e.make(k, ShapeContext{type, baseDir, depth, 2});
 }
 
 }  // namespace anisamp

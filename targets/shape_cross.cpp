@@ -34,7 +34,7 @@ class Cross final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeCrossShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeCrossShape(JsonKeys& k, const ShapeContext&) {
   auto s = std::make_unique<Cross>(k.number("kappa", 0.0625, 0, 1), k.number("rho", 1, 0, 10),
                                    k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));
   k.done();

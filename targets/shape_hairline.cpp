@@ -27,7 +27,7 @@ class Hairline final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeHairlineShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeHairlineShape(JsonKeys& k, const ShapeContext&) {
   auto s = std::make_unique<Hairline>(k.number("rho", 1, 0, 10), k.number("weight", 1, 0, 1e12));
   k.done();
   return s;

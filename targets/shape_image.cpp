@@ -29,8 +29,8 @@ class ImageShape final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeImageShape(ShapeKeys& k, const std::string& baseDir) {
-  auto resolve = [&](const std::string& p) { return p.empty() || p[0] == '/' ? p : baseDir + "/" + p; };
+std::unique_ptr<Shape> makeImageShape(JsonKeys& k, const ShapeContext& c) {
+  auto resolve = [&](const std::string& p) { return p.empty() || p[0] == '/' ? p : c.baseDir + "/" + p; };
   const std::string powerPath = resolve(k.text("power", ""));
   if (powerPath.empty()) throw InputError(k.where() + ": key \"power\" (an EXR path) is required");
   GrayImage power = readExr(powerPath);

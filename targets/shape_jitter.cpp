@@ -21,7 +21,7 @@ class JitterShape final : public Shape {
 };
 }  // namespace
 
-std::unique_ptr<Shape> makeJitterShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeJitterShape(JsonKeys& k, const ShapeContext&) {
   auto s = std::make_unique<JitterShape>(k.number("rho", 1, 0, 10), k.number("weight", 1, 0, 1e12));
   k.done();
   return s;

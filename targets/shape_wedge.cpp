@@ -41,7 +41,7 @@ class Wedge final : public Shape {
 };
 }  // namespace
 
-SlopeRange readSlopeRange(ShapeKeys& k) {
+SlopeRange readSlopeRange(JsonKeys& k) {
   SlopeRange r;
   const bool slopes = k.has("smin") || k.has("smax");
   const bool depths = k.has("dmin") || k.has("dmax");
@@ -62,7 +62,7 @@ SlopeRange readSlopeRange(ShapeKeys& k) {
   return r;
 }
 
-std::unique_ptr<Shape> makeWedgeShape(ShapeKeys& k) {
+std::unique_ptr<Shape> makeWedgeShape(JsonKeys& k, const ShapeContext&) {
   const SlopeRange r = readSlopeRange(k);
   auto s = std::make_unique<Wedge>(r.min, r.max, k.number("rho", 1.0, 0, 10), k.number("width_freq", 0.5, 0, 1e6),
                                    k.number("inside", 1, 0, 1e12), k.number("outside", 0, 0, 1e12));

@@ -254,7 +254,7 @@ TEST(Scenes, BadSceneFilesNameTheJsonPathAndWriteNothing) {
       {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": -3, "texture": {"type": "checker"}}]})", "cards[0].depth"},
       {R"({"camera": {"focus": 2, "aperture": -1}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "checker"}}]})", "camera.aperture"},
       {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": 1}]})", "cards[0].texture: is required"},
-      {R"({"camera": {"focus": 2, "width": "wide"}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "checker"}}]})", "camera.width"},
+      {R"({"camera": {"focus": 2, "width": "wide"}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "checker"}}]})", "camera.\"width\": must be an integer"},
       {R"({"camera": {"focus": 2}, "effects": ["pixel"], "cards": [{"depth": 1, "texture": {"type": "marble"}}]})", "cards[0].texture.type"},
       {R"({"camera": {"focus": 2}, "effects": "pixel", "cards": []})", "effects"},
   };

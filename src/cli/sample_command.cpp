@@ -24,7 +24,7 @@ void printList() {
   for (const auto& e : samplerRegistry()) {
     std::cout << std::setw(9) << e.name << std::setw(12) << e.dims << std::setw(32) << e.validN
               << e.summary;
-    if (!e.options.empty()) std::cout << " [" << e.options << "]";
+    if (!e.keys.empty()) std::cout << " [" << describeParams(e.keys) << "]";
     std::cout << "\n";
   }
 }

@@ -12,17 +12,25 @@ void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize, bool wi
   cmd.add_option("-m,--sets", f.sets, "number of realizations")->capture_default_str()
       ->check(CLI::Range(1ul, 1ul << 24));
   cmd.add_option("-s,--seed", f.seed, "random seed")->capture_default_str();
-  f.ownsRandomize = withRandomize;
-  if (withRandomize)
-    cmd.add_option("--randomize", f.randomize, "randomization (halton, sobol, sheared)");
-  cmd.add_option("--radius", f.radius, "poisson: minimum distance relative to max packing");
-  cmd.add_option("--capacity", f.capacity, "ccvt: density points per site");
-  cmd.add_option("--iterations", f.iterations, "ccvt: maximum rounds");
-  cmd.add_option("--pairs", f.pairs, "padded: 2D sampler(s) per pair, e.g. jitter or jitter,mj");
-  cmd.add_option("--xu", f.xu, "xuyv: 2D sampler of the XU projection");
-  cmd.add_option("--yv", f.yv, "xuyv: 2D sampler of the YV projection");
-  cmd.add_option("--base", f.base, "sheared: base sampler");
-  cmd.add_option("--shear", f.shear, "sheared: slopes s[,t]");
+  // One flag per flagged key of any sampler, its help naming the samplers that read it (and the
+  // values, where they all take the same).
+  struct Flag {
+    const ParamDecl* decl = nullptr;
+    std::string users;
+    bool sameValues = true;
+  };
+  std::map<std::string, Flag> flagged;
+  for (const auto& e : samplerRegistry())
+    for (const auto& k : e.keys)
+      if (k.flag && (withRandomize || k.key != "randomize")) {
+        Flag& g = flagged[k.key];
+        if (g.decl && g.decl->values != k.values) g.sameValues = false;
+        if (!g.decl) g.decl = &k;
+        g.users += (g.users.empty() ? "" : ", ") + e.name;
+      }
+  for (const auto& [key, g] : flagged)
+    cmd.add_option("--" + key, f.keyFlags[key],
+                   g.users + ": " + g.decl->help + (g.sameValues ? " (" + g.decl->values + ")" : ""));
   cmd.add_option("--param", f.params, "any sampler key as KEY=VALUE (repeatable)");
 }
 
@@ -31,18 +39,8 @@ std::string samplerName(const SamplerFlags& f) { return parseComponentSpec(f.nam
 ParamSet samplerParams(const CLI::App& cmd, const SamplerFlags& f) {
   // A spec "NAME:KEY=V,..." carries its own keys; the flags add to them.
   ParamSet params = parseComponentSpec(f.name, "sampler").params;
-  auto flag = [&](const char* name, const std::string& key, const std::string& value) {
-    if (cmd.count(name)) params.set(key, value);
-  };
-  if (f.ownsRandomize) flag("--randomize", "randomize", f.randomize);
-  flag("--pairs", "pairs", f.pairs);
-  flag("--xu", "xu", f.xu);
-  flag("--yv", "yv", f.yv);
-  flag("--base", "base", f.base);
-  flag("--shear", "shear", f.shear);
-  flag("--radius", "radius", std::to_string(f.radius));
-  flag("--capacity", "capacity", std::to_string(f.capacity));
-  flag("--iterations", "iterations", std::to_string(f.iterations));
+  for (const auto& [key, value] : f.keyFlags)
+    if (cmd.count("--" + key)) params.set(key, value);
   for (const auto& kv : f.params) {
     std::size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)

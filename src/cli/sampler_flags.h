@@ -3,6 +3,7 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,15 +17,14 @@ struct SamplerFlags {
   std::size_t n = 0, sets = 1;
   int dims = 0;  // 0: the sampler's default
   uint64_t seed = 1;
-  std::string randomize, pairs, xu, yv, base, shear;
-  double radius = 0;
-  int64_t capacity = 0, iterations = 0;
+  // The sampler keys declared with `flag` (ParamDecl), as given by --KEY VALUE: made from the
+  // sampler registry by addSamplerFlags, so a new sampler key becomes a flag by declaring it.
+  std::map<std::string, std::string> keyFlags;
   std::vector<std::string> params;  // KEY=VALUE
-  bool ownsRandomize = true;        // --randomize is the sampler's (set by addSamplerFlags)
 };
 
-// Adds -n -d -m -s and the sampler option flags (not the sampler name itself). Commands that
-// own the meaning of --randomize (variance) pass withRandomize = false.
+// Adds -n -d -m -s, --param and one flag --KEY per flagged sampler key (not the sampler name
+// itself). Commands that own the meaning of --randomize (variance) pass withRandomize = false.
 // `withPoints` false leaves -n to the command (converge: -n is its list of point counts).
 void addSamplerFlags(CLI::App& cmd, SamplerFlags& f, bool withRandomize = true, bool withPoints = true);
 // The sampler's name without the keys of a spec.

@@ -44,6 +44,12 @@ void addSceneCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scene", "defocus scenes: oracle, renders, variance maps, targets");
   cmd->add_option("file", a->file, "scene JSON")->required();
   cmd->require_subcommand(1);
+  // The texture and mask kinds of a card, from their declarations (scenes/scene.h).
+  std::string kinds = "Card textures (\"texture\": {\"type\": KIND, KEY: VALUE, ...}):";
+  for (const auto& k : sceneTextureKinds()) kinds += "\n  " + k.type + ": " + k.summary + " [" + describeParams(k.keys) + "]";
+  kinds += "\nCard masks (\"mask\": {...}):";
+  for (const auto& k : sceneMaskKinds()) kinds += "\n  " + k.type + ": " + k.summary + " [" + describeParams(k.keys) + "]";
+  cmd->footer(kinds);
   CLI::App* info = cmd->add_subcommand("info", "the scene's effects, dimensions and cards");
   CLI::App* oracle = cmd->add_subcommand("oracle", "per-pixel depth range, slopes and class maps (EXR, PNG)");
   oracle->add_option("-o,--output", a->dir, "output directory")->capture_default_str();

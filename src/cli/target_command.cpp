@@ -1,4 +1,4 @@
-// anisamp target PRESET|FILE [-n N] [--res R] [-o DIR] [--list]: each projection's T and W as
+// anisamp target PRESET|FILE [-n N] [--res R] [-o DIR] [--list] [--list-shapes]: each projection's T and W as
 // data and figures (targets/target_files.h), with the realizability warnings on standard error.
 #include <iostream>
 
@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "targets/target.h"
+#include "targets/shapes.h"
 #include "targets/target_files.h"
 
 namespace anisamp {
@@ -15,7 +16,7 @@ void addTargetCommand(CLI::App& app) {
     std::string target, dir = ".";
     std::size_t n = 4096;
     int radius = 0;
-    bool list = false;
+    bool list = false, listShapes = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("target", "render a target spectrum (T and W per projection)");
@@ -27,7 +28,14 @@ void addTargetCommand(CLI::App& app) {
       ->check(CLI::Range(1, 4096));
   cmd->add_option("-o,--output", a->dir, "output directory")->capture_default_str();
   cmd->add_flag("--list", a->list, "list the preset targets");
+  cmd->add_flag("--list-shapes", a->listShapes, "list the shape types of a target file's projections, with their keys");
   cmd->callback([a] {
+    if (a->listShapes) {
+      for (const auto& e : shapeRegistry())
+        std::cout << e.type << (e.makeJoint ? " (joint)" : "") << ": " << e.summary << " [" << describeParams(e.keys)
+                  << "]\n";
+      return;
+    }
     if (a->list) {
       for (const auto& name : presetNames()) {
         Target t = loadTarget(name);

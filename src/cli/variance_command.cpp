@@ -1,6 +1,7 @@
 // anisamp variance FILE... | --sampler S -n N [-d D] [-m M] --integrand SPEC
 //   [--method exact|cones|empirical|all] [--cones K] [--shell-width W] [--radius K]
 //   [--trials T] [--randomize cp|base-cp|none] [--json] [--quiet]
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -9,8 +10,18 @@
 #include "cli/sampler_flags.h"
 #include "cli/variance_run.h"
 #include "core/error.h"
+#include "integrands/integrand.h"
 
 namespace anisamp {
+
+void printIntegrandList(std::ostream& os) {
+  os << std::left << std::setw(12) << "name" << std::setw(9) << "dims" << "description [keys]\n";
+  for (const auto& e : integrandRegistry()) {
+    os << std::setw(12) << e.name << std::setw(9) << e.dims << e.summary;
+    if (!e.keys.empty()) os << " [" << describeParams(e.keys) << "]";
+    os << "\n";
+  }
+}
 
 void printReport(const VarianceReport& r, std::ostream& os) {
   os << "variance of " << r.source << " (N = " << r.points << ", " << r.dims << "D";
@@ -50,7 +61,7 @@ void addVarianceCommand(CLI::App& app) {
     std::vector<std::string> inputs;
     SamplerFlags sampler;
     VarianceRequest request;
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, listIntegrands = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("variance", "predict and measure Monte Carlo variance");
@@ -61,7 +72,12 @@ void addVarianceCommand(CLI::App& app) {
   addVarianceRequestFlags(*cmd, a->request);
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
+  cmd->add_flag("--list-integrands", a->listIntegrands, "list the integrands: name, dimensions, description, keys");
   cmd->callback([cmd, a] {
+    if (a->listIntegrands) {
+      printIntegrandList(std::cout);
+      return;
+    }
     if (a->request.integrand.empty()) throw InputError("variance: --integrand SPEC is required");
     ProgressBar bar("variance", a->quiet || a->json);
     VarianceReport r = !a->inputs.empty()

@@ -24,6 +24,46 @@ bool parseInt64(const std::string& text, int64_t& out) {
   return ec == std::errc() && ptr == end && begin != end;
 }
 
+std::string describeParams(const ParamDecls& decls) {
+  std::string out;
+  for (const auto& d : decls) {
+    out += (out.empty() ? "" : ", ") + d.key + "=" + d.values;
+    if (!d.fallback.empty()) out += " (" + d.fallback + ")";
+  }
+  return out;
+}
+
+const ParamDecl* findParamDecl(const ParamDecls& decls, const std::string& key) {
+  for (const auto& d : decls) {
+    if (d.key == key) return &d;
+    const std::size_t n = d.key.size();
+    if (n >= 2 && d.key.compare(n - 2, 2, ".*") == 0 && key.compare(0, n - 1, d.key, 0, n - 1) == 0) return &d;
+  }
+  return nullptr;
+}
+
+void checkDeclaredRead(const ParamDecls* decls, const std::string& context, const std::string& key,
+                       const std::string& fallback, bool numeric) {
+  if (!decls) return;
+  const ParamDecl* d = findParamDecl(*decls, key);
+  if (!d) throw InternalError(context + ": reads key '" + key + "', which it does not declare");
+  // A declared numeric default must be the getter's (one that names another key, e.g. "s" for
+  // t, is not comparable); so must a declared word default of a text key.
+  double a, b;
+  const bool mismatch = numeric ? parseDouble(d->fallback, a) && parseDouble(fallback, b) && a != b
+                                : !d->fallback.empty() && !fallback.empty() && d->fallback != fallback;
+  if (mismatch)
+    throw InternalError(context + ": key '" + key + "' declares default " + d->fallback + ", reads " + fallback);
+}
+
+void checkDeclaredChoices(const ParamDecls* decls, const std::string& context, const std::string& key,
+                          const std::string& joined) {
+  if (!decls) return;
+  const ParamDecl* d = findParamDecl(*decls, key);
+  if (d && d->values != joined)
+    throw InternalError(context + ": key '" + key + "' declares " + d->values + ", reads " + joined);
+}
+
 ParamSet ParamSet::parse(const std::string& text, const std::string& context) {
   ParamSet p(context);
   std::size_t start = 0;
@@ -49,13 +89,22 @@ void ParamSet::set(const std::string& key, const std::string& value) {
 }
 
 std::string ParamSet::getString(const std::string& key, const std::string& fallback) const {
+  checkDeclared(key, fallback, false);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
   return it->second;
 }
 
+std::string exactNumberText(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 double ParamSet::getDouble(const std::string& key, double fallback, double lo, double hi) const {
+  checkDeclared(key, exactNumberText(fallback), true);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
@@ -73,6 +122,7 @@ double ParamSet::getDouble(const std::string& key, double fallback, double lo, d
 }
 
 int64_t ParamSet::getInt(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) const {
+  checkDeclared(key, std::to_string(fallback), true);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
@@ -86,6 +136,7 @@ int64_t ParamSet::getInt(const std::string& key, int64_t fallback, int64_t lo, i
 }
 
 bool ParamSet::getBool(const std::string& key, bool fallback) const {
+  checkDeclared(key, "", false);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
@@ -97,6 +148,7 @@ bool ParamSet::getBool(const std::string& key, bool fallback) const {
 
 std::vector<double> ParamSet::getDoubles(const std::string& key,
                                          const std::vector<double>& fallback) const {
+  checkDeclared(key, "", false);
   auto it = values_.find(key);
   if (it == values_.end()) return fallback;
   used_.insert(key);
@@ -115,6 +167,9 @@ std::vector<double> ParamSet::getDoubles(const std::string& key,
 
 std::string ParamSet::getChoice(const std::string& key, const std::string& fallback,
                                 const std::vector<std::string>& allowed) const {
+  std::string joined;
+  for (const auto& a : allowed) joined += (joined.empty() ? "" : "|") + a;
+  checkDeclaredChoices(decls_, context_, key, joined);
   std::string v = getString(key, fallback);
   for (const auto& a : allowed)
     if (a == v) return v;
@@ -124,6 +179,8 @@ std::string ParamSet::getChoice(const std::string& key, const std::string& fallb
 }
 
 ParamSet ParamSet::extractPrefixed(const std::string& prefix, const std::string& context) const {
+  if (decls_ && !findParamDecl(*decls_, prefix + ".*"))
+    throw InternalError(context_ + ": reads keys '" + prefix + ".*', which it does not declare");
   ParamSet out(context);
   const std::string p = prefix + ".";
   for (const auto& [k, v] : values_)
@@ -138,14 +195,22 @@ void ParamSet::checkAllUsed() const {
   std::string unused;
   for (const auto& [k, v] : values_)
     if (!used_.count(k)) unused += (unused.empty() ? "'" : ", '") + k + "'";
-  if (!unused.empty())
-    throw InputError(context_ + ": unknown or inapplicable key(s) " + unused);
+  if (unused.empty()) return;
+  std::string known;
+  if (decls_)
+    for (const auto& d : *decls_) known += (known.empty() ? "" : ", ") + d.key;
+  throw InputError(context_ + ": unknown or inapplicable key(s) " + unused +
+                   (decls_ ? " (it takes: " + (known.empty() ? std::string("no keys") : known) + ")" : ""));
 }
 
-ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind) {
+ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind, const std::string& positionalKey) {
   const std::size_t colon = spec.find(':');
   ComponentSpec c{spec.substr(0, colon), ParamSet(kind + " " + spec.substr(0, colon))};
-  if (colon != std::string::npos) c.params = ParamSet::parse(spec.substr(colon + 1), kind + " " + c.name);
+  if (colon == std::string::npos) return c;
+  std::string keys = spec.substr(colon + 1);
+  const std::string first = keys.substr(0, keys.find(','));
+  if (!positionalKey.empty() && !first.empty() && first.find('=') == std::string::npos) keys = positionalKey + "=" + keys;
+  c.params = ParamSet::parse(keys, kind + " " + c.name);
   return c;
 }
 

@@ -11,6 +11,32 @@
 
 namespace anisamp {
 
+// One key a component (sampler, integrand, target shape) accepts: the declaration is what
+// `--list` prints, what the sampler flags are made from, and what a ParamSet checks its reads
+// against, so the documentation of a key cannot drift from the code that reads it.
+struct ParamDecl {
+  std::string key;       // "radius"; "base.*" declares every key under the prefix "base."
+  std::string values;    // what it takes: "(0,1]", "none|cp|owen" (a choice), "SAMPLER", "s[,t]"
+  std::string fallback;  // the default as text ("" when required, or when it has none)
+  std::string help;      // one phrase: what it means
+  bool flag = false;     // commands that take a sampler also accept it as --KEY
+};
+using ParamDecls = std::vector<ParamDecl>;
+
+// "radius=(0,1] (0.75), capacity=1..100000 (64)": the keys with their values and defaults.
+std::string describeParams(const ParamDecls& decls);
+// The declaration of `key` (a "PREFIX.*" declaration covers "PREFIX.anything"), or nullptr.
+const ParamDecl* findParamDecl(const ParamDecls& decls, const std::string& key);
+
+// The checks a reader of declared keys makes (ParamSet and io/json_keys.h JsonKeys): InternalError
+// unless `key` is declared, and, for a declared plain-number default (numeric) or a word default,
+// unless the reader's fallback is the declared one. Nothing when `decls` is null.
+void checkDeclaredRead(const ParamDecls* decls, const std::string& context, const std::string& key,
+                       const std::string& fallback, bool numeric);
+// InternalError unless a declared choice key's values are `joined` ("a|b|c").
+void checkDeclaredChoices(const ParamDecls* decls, const std::string& context, const std::string& key,
+                          const std::string& joined);
+
 class ParamSet {
  public:
   ParamSet() = default;
@@ -24,6 +50,11 @@ class ParamSet {
   bool has(const std::string& key) const { return values_.count(key) != 0; }
   const std::string& context() const { return context_; }
   void setContext(std::string c) { context_ = std::move(c); }
+
+  // Binds the component's declarations (which must outlive the set): from then on a getter of an
+  // undeclared key, or one whose fallback or choices contradict the declaration, is a program
+  // error (InternalError), and checkAllUsed names the declared keys beside an unknown one.
+  void declare(const ParamDecls& decls) { decls_ = &decls; }
 
   // Typed getters: the default when absent; InputError naming the key when malformed or out of
   // [lo, hi]. Each marks the key as used.
@@ -52,16 +83,22 @@ class ParamSet {
   std::string context_;
   std::map<std::string, std::string> values_;
   mutable std::set<std::string> used_;
+  const ParamDecls* decls_ = nullptr;
+  void checkDeclared(const std::string& key, const std::string& fallback, bool numeric) const {
+    checkDeclaredRead(decls_, context_, key, fallback, numeric);
+  }
 };
 
 // A component spec "NAME[:KEY=V,...]" (a sampler, an integrand, a texture): its name and its
 // keys, the ParamSet's context "KIND NAME" (so errors say "sampler padded: ..."). The one
-// place that knows the spec's syntax.
+// place that knows the spec's syntax. With `positionalKey`, a first item without '=' is that
+// key's value ("scene:FILE,px=3" with positionalKey "file").
 struct ComponentSpec {
   std::string name;
   ParamSet params;
 };
-ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind);
+ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind,
+                                 const std::string& positionalKey = "");
 
 // Splits a list of component specs "NAME[:KEY=V,...]" at the ',' or ';' that starts a new
 // item (one followed by a NAME with no '=' before the next separator), e.g.
@@ -72,5 +109,7 @@ std::vector<std::string> splitSpecList(const std::string& list);
 // one finite number. Return false otherwise.
 bool parseDouble(const std::string& text, double& out);
 bool parseInt64(const std::string& text, int64_t& out);
+// `v` as text that parses back to exactly v (17 significant digits where needed).
+std::string exactNumberText(double v);
 
 }  // namespace anisamp

@@ -36,6 +36,7 @@ std::unique_ptr<Integrand> makeIntegrand(const std::string& name, const ParamSet
     if (e.name == name) {
       ParamSet p = params;
       p.setContext("integrand " + name);
+      p.declare(e.keys);
       auto f = e.create(p);
       p.checkAllUsed();
       return f;
@@ -46,7 +47,11 @@ std::unique_ptr<Integrand> makeIntegrand(const std::string& name, const ParamSet
 }
 
 std::unique_ptr<Integrand> makeIntegrand(const std::string& spec) {
-  if (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0) {
+  // A .json file, unless it is the file of a registered kind's spec ("scene:cards.json").
+  const std::string head = spec.substr(0, spec.find(':'));
+  bool namesAKind = false;
+  for (const auto& e : integrandRegistry()) namesAKind = namesAKind || (head != spec && e.name == head);
+  if (!namesAKind && spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".json") == 0) {
     const std::string text = readWholeFile(spec);
     nlohmann::json j;
     try {
@@ -69,14 +74,9 @@ std::unique_ptr<Integrand> makeIntegrand(const std::string& spec) {
       throw InputError(spec + ": " + e.what());
     }
   }
-  const std::size_t colon = spec.find(':');
-  const std::string name = spec.substr(0, colon);
-  std::string keys = colon == std::string::npos ? "" : spec.substr(colon + 1);
   // A bare first item is the value of key "file" ("scene:FILE,px=3,py=4").
-  const std::size_t firstComma = keys.find(',');
-  if (!keys.empty() && keys.substr(0, firstComma).find('=') == std::string::npos) keys = "file=" + keys;
-  ParamSet p = ParamSet::parse(keys, "integrand " + name);
-  return makeIntegrand(name, p);
+  const ComponentSpec c = parseComponentSpec(spec, "integrand", "file");
+  return makeIntegrand(c.name, c.params);
 }
 
 }  // namespace anisamp

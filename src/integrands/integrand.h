@@ -71,7 +71,8 @@ class Integrand {
 };
 
 struct IntegrandEntry {
-  std::string name, dims, summary, keys;
+  std::string name, dims, summary;
+  ParamDecls keys;  // the keys it reads (describeParams prints them for `variance --list-integrands`)
   std::unique_ptr<Integrand> (*create)(const ParamSet&);
 };
 // Every registered integrand: this layer's, then those that higher layers registered. Register

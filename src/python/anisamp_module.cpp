@@ -131,7 +131,7 @@ PYBIND11_MODULE(anisamp, m) {
     py::list out;
     for (const auto& s : samplerRegistry())
       out.append(py::dict(py::arg("name") = s.name, py::arg("dims") = s.dims, py::arg("points") = s.validN,
-                          py::arg("description") = s.summary, py::arg("options") = s.options));
+                          py::arg("description") = s.summary, py::arg("options") = describeParams(s.keys)));
     return out;
   }, "The registered samplers: name, dimensions, valid N, description and keys of each (`anisamp sample --list`).");
 

@@ -28,6 +28,7 @@ std::unique_ptr<Sampler> makeSampler(const std::string& name, const ParamSet& pa
     if (e.name == name) {
       ParamSet p = params;
       p.setContext("sampler " + name);
+      p.declare(e.keys);
       auto s = e.create(p);
       p.checkAllUsed();
       return s;

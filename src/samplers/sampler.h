@@ -51,14 +51,15 @@ struct SamplerEntry {
   std::string dims;     // supported dimensions, for `sample --list`
   std::string validN;   // which N are valid
   std::string summary;  // one line
-  std::string options;  // its keys with defaults, e.g. "randomize=none|cp|owen (none)"
+  ParamDecls keys;      // the keys it reads (describeParams prints them for `sample --list`)
   SamplerFactory create;
 };
 
 // Every sampler, in listing order.
 const std::vector<SamplerEntry>& samplerRegistry();
 
-// Creates a sampler by name; InputError for an unknown name or for keys it does not use.
+// Creates a sampler by name; InputError for an unknown name or for keys it does not use (the
+// message lists the keys it declares); a factory that reads an undeclared key is InternalError.
 std::unique_ptr<Sampler> makeSampler(const std::string& name, const ParamSet& params);
 std::unique_ptr<Sampler> makeSampler(const std::string& name);
 // A spec "NAME[:KEY=VALUE,...]" (the form every command accepts), e.g. "padded:pairs=mj".

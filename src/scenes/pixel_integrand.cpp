@@ -61,12 +61,23 @@ std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene
 void registerSceneIntegrands() {
   static std::once_flag once;
   std::call_once(once, [] {
+    const ParamDecl grid{"grid", "0..4096", "0", "coefficient table size (0: automatic)"},
+        super{"super", "0..64", "0", "supersampling of the table (0: automatic)"};
     registerIntegrand({"scene", "2, 4, 5", "pixel (px, py) of a scene file, over its declared effects",
-                       "FILE px py grid super", createSceneIntegrand});
+                       {{"file", "FILE", "", "the scene (JSON; also the first item without '=')"},
+                        {"px", "0..", "0", "pixel column"}, {"py", "0..", "0", "pixel row"}, grid, super},
+                       createSceneIntegrand});
     registerIntegrand({"pixel", "2, 4",
                        "a defocus pixel without a scene file: pixel box x lens (square or disk), no wrapping",
-                       "s=0.5 lens=square tex=checker tex.KEY | mask=step mask.KEY s1=1 front=constant front.KEY | d=4 "
-                       "grid super",
+                       {{"d", "2|4", "4", "2: pixel only; 4: pixel and lens"},
+                        {"s", "slope", "0.5 (d=4), 0 (d=2)", "slope of the textured card"},
+                        {"lens", "square|disk", "square", "aperture (d=4)"},
+                        {"tex", "TEXTURE", "checker", "the card's texture"}, {"tex.*", "number", "", "a key of the texture"},
+                        {"mask", "TEXTURE", "", "a masked front card's mask (makes an occluder)"},
+                        {"mask.*", "number", "", "a key of the mask"},
+                        {"s1", "slope", "1", "the front card's slope (with mask)"},
+                        {"front", "TEXTURE", "constant", "the front card's texture (with mask)"},
+                        {"front.*", "number", "", "a key of the front texture"}, grid, super},
                        createPixelSpecIntegrand});
   });
 }

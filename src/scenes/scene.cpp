@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "io/atomic_file.h"
+#include "io/json_keys.h"
 
 namespace anisamp {
 
@@ -17,100 +18,118 @@ std::atomic<std::size_t> gMotionEvaluations{0};
 
 using json = nlohmann::json;
 
-double number(const json& j, const std::string& key, double fallback, const std::string& where, double lo = -1e300,
-              double hi = 1e300) {
-  if (!j.contains(key)) return fallback;
-  if (!j[key].is_number()) throw InputError(where + "." + key + ": must be a number");
-  const double v = j[key].get<double>();
-  if (!(v >= lo && v <= hi))
-    throw InputError(where + "." + key + ": " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
-  return v;
+// The texture and mask kinds a card takes, with their keys (declared once: `scene --list-textures`
+// prints them, and the parsers' reads are checked against them).
+const ParamDecl kLow{"low", "value", "0", "value where the pattern is off"}, kHigh{"high", "value", "1", "value where it is on"};
+const ParamDecl kAngle{"angle", "degrees", "0", "direction"}, kOffset{"offset", "C", "0.5", "offset along the normal"};
+const ParamDecl kCx{"cx", "X", "0.5", "centre x"}, kCy{"cy", "Y", "0.5", "centre y"};
+
+}  // namespace
+
+const std::vector<SceneComponentEntry>& sceneTextureKinds() {
+  static const std::vector<SceneComponentEntry> kinds = {
+      {"step", "half-plane step", {kAngle, kOffset, kLow, kHigh}},
+      {"checker", "checkerboard", {{"scale", "(0,1e9]", "8", "squares per unit"}, kLow, kHigh}},
+      {"stripes", "stripes",
+       {kAngle, {"period", "(0,1e9]", "0.1", "stripe period"}, {"duty", "[0,1]", "0.5", "fraction on"}, kLow, kHigh}},
+      {"disk", "a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}, kLow, kHigh}},
+      {"gauss", "a smooth Gaussian blob", {kCx, kCy, {"sigma", "(0,1e9]", "0.15", "width"}, kLow, kHigh}},
+      {"noise", "smooth value noise", {{"scale", "(0,1e9]", "16", "cells per unit"}, {"seed", "0..1e15", "1", "noise seed"}, kLow, kHigh}},
+      {"constant", "one value", {{"value", "value", "1", "the value"}}},
+  };
+  return kinds;
 }
 
-void onlyKeys(const json& j, const std::vector<std::string>& keys, const std::string& where) {
-  if (!j.is_object()) throw InputError(where + ": must be an object");
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
-      throw InputError(where + ": unknown key \"" + it.key() + "\"");
+const std::vector<SceneComponentEntry>& sceneMaskKinds() {
+  static const std::vector<SceneComponentEntry> kinds = {
+      {"disk", "opaque inside a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}}},
+      {"box", "opaque inside a rectangle",
+       {{"x0", "X", "0.25", "left"}, {"y0", "Y", "0.25", "bottom"}, {"x1", "X", "0.75", "right"}, {"y1", "Y", "0.75", "top"}}},
+      {"step", "opaque on one side of a line", {kAngle, kOffset}},
+  };
+  return kinds;
+}
+
+namespace {
+
+const SceneComponentEntry& findKind(const std::vector<SceneComponentEntry>& kinds, const json& j, const std::string& what,
+                                    const std::string& where) {
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    throw InputError(where + ": a " + what + " needs a string \"type\"");
+  const std::string type = j["type"].get<std::string>();
+  std::string names;
+  for (const auto& k : kinds) {
+    if (k.type == type) return k;
+    names += (names.empty() ? "" : ", ") + k.type;
+  }
+  throw InputError(where + ".type: unknown " + what + " '" + type + "' (" + names + ")");
 }
 
 Texture parseTexture(const json& j, const std::string& where) {
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    throw InputError(where + ": a texture needs a string \"type\"");
+  const SceneComponentEntry& kind = findKind(sceneTextureKinds(), j, "texture", where);
+  JsonKeys k(j, where, &kind.keys);
   Texture t;
-  const std::string type = j["type"].get<std::string>();
-  t.low = number(j, "low", 0.0, where);
-  t.high = number(j, "high", 1.0, where);
+  const std::string& type = kind.type;
+  if (type != "constant") {
+    t.low = k.number("low", 0.0);
+    t.high = k.number("high", 1.0);
+  }
   if (type == "step") {
     t.kind = TextureKind::Step;
-    onlyKeys(j, {"type", "angle", "offset", "low", "high"}, where);
-    t.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
-    t.b = number(j, "offset", 0.5, where);
+    t.a = k.number("angle", 0.0) * M_PI / 180.0;
+    t.b = k.number("offset", 0.5);
   } else if (type == "checker") {
     t.kind = TextureKind::Checker;
-    onlyKeys(j, {"type", "scale", "low", "high"}, where);
-    t.a = number(j, "scale", 8.0, where, 1e-9, 1e9);
+    t.a = k.number("scale", 8.0, 1e-9, 1e9);
   } else if (type == "stripes") {
     t.kind = TextureKind::Stripes;
-    onlyKeys(j, {"type", "angle", "period", "duty", "low", "high"}, where);
-    t.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
-    t.b = number(j, "period", 0.1, where, 1e-9, 1e9);
-    t.c = number(j, "duty", 0.5, where, 0.0, 1.0);
+    t.a = k.number("angle", 0.0) * M_PI / 180.0;
+    t.b = k.number("period", 0.1, 1e-9, 1e9);
+    t.c = k.number("duty", 0.5, 0.0, 1.0);
   } else if (type == "disk") {
     t.kind = TextureKind::Disk;
-    onlyKeys(j, {"type", "cx", "cy", "r", "low", "high"}, where);
-    t.a = number(j, "cx", 0.5, where);
-    t.b = number(j, "cy", 0.5, where);
-    t.c = number(j, "r", 0.2, where, 0.0, 1e9);
+    t.a = k.number("cx", 0.5);
+    t.b = k.number("cy", 0.5);
+    t.c = k.number("r", 0.2, 0.0, 1e9);
   } else if (type == "gauss") {
     t.kind = TextureKind::Gauss;
-    onlyKeys(j, {"type", "cx", "cy", "sigma", "low", "high"}, where);
-    t.a = number(j, "cx", 0.5, where);
-    t.b = number(j, "cy", 0.5, where);
-    t.c = number(j, "sigma", 0.15, where, 1e-9, 1e9);
+    t.a = k.number("cx", 0.5);
+    t.b = k.number("cy", 0.5);
+    t.c = k.number("sigma", 0.15, 1e-9, 1e9);
   } else if (type == "noise") {
     t.kind = TextureKind::Noise;
-    onlyKeys(j, {"type", "scale", "seed", "low", "high"}, where);
-    t.a = number(j, "scale", 16.0, where, 1e-9, 1e9);
-    t.seed = uint64_t(number(j, "seed", 1.0, where, 0, 1e15));
-  } else if (type == "constant") {
-    t.kind = TextureKind::Constant;
-    onlyKeys(j, {"type", "value"}, where);
-    t.low = t.high = number(j, "value", 1.0, where);
+    t.a = k.number("scale", 16.0, 1e-9, 1e9);
+    t.seed = uint64_t(k.number("seed", 1.0, 0, 1e15));
   } else {
-    throw InputError(where + ".type: unknown texture '" + type + "' (step, checker, stripes, disk, gauss, noise, constant)");
+    t.kind = TextureKind::Constant;
+    t.low = t.high = k.number("value", 1.0);
   }
+  k.done();
   t.prepare();
   return t;
 }
 
 Mask parseMask(const json& j, const std::string& where) {
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    throw InputError(where + ": a mask needs a string \"type\"");
+  const SceneComponentEntry& kind = findKind(sceneMaskKinds(), j, "mask", where);
+  JsonKeys k(j, where, &kind.keys);
   Mask m;
-  const std::string type = j["type"].get<std::string>();
-  if (type == "disk") {
+  if (kind.type == "disk") {
     m.kind = MaskKind::Disk;
-    onlyKeys(j, {"type", "cx", "cy", "r"}, where);
-    m.a = number(j, "cx", 0.5, where);
-    m.b = number(j, "cy", 0.5, where);
-    m.c = number(j, "r", 0.2, where, 0.0, 1e9);
-  } else if (type == "box") {
+    m.a = k.number("cx", 0.5);
+    m.b = k.number("cy", 0.5);
+    m.c = k.number("r", 0.2, 0.0, 1e9);
+  } else if (kind.type == "box") {
     m.kind = MaskKind::Box;
-    onlyKeys(j, {"type", "x0", "y0", "x1", "y1"}, where);
-    m.a = number(j, "x0", 0.25, where);
-    m.b = number(j, "y0", 0.25, where);
-    m.c = number(j, "x1", 0.75, where);
-    m.d = number(j, "y1", 0.75, where);
-  } else if (type == "step") {
-    m.kind = MaskKind::Step;
-    onlyKeys(j, {"type", "angle", "offset"}, where);
-    m.a = number(j, "angle", 0.0, where) * M_PI / 180.0;
-    m.b = number(j, "offset", 0.5, where);
+    m.a = k.number("x0", 0.25);
+    m.b = k.number("y0", 0.25);
+    m.c = k.number("x1", 0.75);
+    m.d = k.number("y1", 0.75);
   } else {
-    throw InputError(where + ".type: unknown mask '" + type + "' (disk, box, step)");
+    m.kind = MaskKind::Step;
+    m.a = k.number("angle", 0.0) * M_PI / 180.0;
+    m.b = k.number("offset", 0.5);
   }
+  k.done();
   m.prepare();
   return m;
 }
@@ -216,35 +235,43 @@ Scene Scene::parse(const std::string& text, const std::string& source) {
   }
   Scene s;
   s.source_ = source;
-  onlyKeys(j, {"camera", "effects", "cards", "background"}, source);
-  if (!j.contains("camera")) throw InputError(source + ": key \"camera\" is required");
-  const json& cam = j["camera"];
+  static const ParamDecls sceneKeys = {{"camera", "{...}", "", "the camera, required"},
+                                       {"effects", "[pixel, defocus, motion]", "", "the effects simulated"},
+                                       {"cards", "[{...}]", "", "the textured cards"},
+                                       {"background", "value", "0", "radiance where no card is"}};
+  static const ParamDecls cameraKeys = {{"width", "1..16384", "64", "pixels across"},
+                                        {"height", "1..16384", "48", "pixels down"},
+                                        {"focus", "depth", "", "focus distance, required"},
+                                        {"aperture", ">= 0", "0", "lens size (0: a pinhole)"},
+                                        {"lens", "square|disk", "square", "aperture shape"},
+                                        {"shutter", "[open, close]", "", "shutter interval (motion)"}};
+  static const ParamDecls cardKeys = {{"name", "text", "", "the card's name"},
+                                      {"depth", "> 0", "", "its depth, required"},
+                                      {"texture", "{type, ...}", "", "its texture, required"},
+                                      {"mask", "{type, ...}", "", "where it is opaque (all of it without one)"},
+                                      {"velocity", "[vx, vy]", "", "motion per unit time"}};
+  JsonKeys top(j, source, &sceneKeys);
+  const json& cam = top.raw("camera");
   const std::string cw = source + ": camera";
-  onlyKeys(cam, {"width", "height", "focus", "aperture", "lens", "shutter"}, cw);
-  s.camera_.width = int(number(cam, "width", 64, cw, 1, 16384));
-  s.camera_.height = int(number(cam, "height", 48, cw, 1, 16384));
-  if (cam.contains("width") && !cam["width"].is_number_integer()) throw InputError(cw + ".width: must be an integer");
-  if (cam.contains("height") && !cam["height"].is_number_integer()) throw InputError(cw + ".height: must be an integer");
+  JsonKeys camera(cam, cw, &cameraKeys);
+  s.camera_.width = int(camera.integer("width", 64, 1, 16384));
+  s.camera_.height = int(camera.integer("height", 48, 1, 16384));
   if (!cam.contains("focus")) throw InputError(cw + ".focus: is required");
-  s.camera_.focus = number(cam, "focus", 1, cw, 1e-12, 1e12);
+  s.camera_.focus = camera.number("focus", 1, 1e-12, 1e12);
   if (cam["focus"].get<double>() <= 0) throw InputError(cw + ".focus: must be > 0");
-  s.camera_.aperture = number(cam, "aperture", 0, cw);
+  s.camera_.aperture = camera.number("aperture", 0);
   if (s.camera_.aperture < 0) throw InputError(cw + ".aperture: must be >= 0 (0 is a pinhole)");
-  if (cam.contains("lens")) {
-    const json& lens = cam["lens"];
-    if (!lens.is_string() || (lens != "square" && lens != "disk"))
-      throw InputError(cw + ".lens: must be \"square\" or \"disk\"");
-    s.camera_.lens = lens == "disk" ? LensShape::Disk : LensShape::Square;
-  }
-  if (cam.contains("shutter")) {
-    const json& sh = cam["shutter"];
+  s.camera_.lens = camera.choice("lens", "square", {"square", "disk"}) == "disk" ? LensShape::Disk : LensShape::Square;
+  if (camera.has("shutter")) {
+    const json& sh = camera.raw("shutter");
     if (!sh.is_array() || sh.size() != 2 || !sh[0].is_number() || !sh[1].is_number() || sh[1].get<double>() < sh[0].get<double>())
       throw InputError(cw + ".shutter: must be [open, close] with close >= open");
     s.camera_.shutterOpen = sh[0].get<double>();
     s.camera_.shutterClose = sh[1].get<double>();
   }
-  s.background_ = number(j, "background", 0.0, source);
-  if (!j.contains("effects") || !j["effects"].is_array() || j["effects"].empty())
+  camera.done();
+  s.background_ = top.number("background", 0.0);
+  if (!j.contains("effects") || !top.raw("effects").is_array() || j["effects"].empty())
     throw InputError(source + ": effects: must be a non-empty array of \"pixel\", \"defocus\", \"motion\"");
   for (std::size_t i = 0; i < j["effects"].size(); ++i) {
     const json& e = j["effects"][i];
@@ -276,30 +303,33 @@ Scene Scene::parse(const std::string& text, const std::string& source) {
     s.axisT_ = int(s.axes_.size());
     s.axes_.push_back("t");
   }
-  if (!j.contains("cards") || !j["cards"].is_array() || j["cards"].empty())
+  if (!j.contains("cards") || !top.raw("cards").is_array() || j["cards"].empty())
     throw InputError(source + ": cards: must be a non-empty array");
   for (std::size_t i = 0; i < j["cards"].size(); ++i) {
     const json& c = j["cards"][i];
     const std::string where = source + ": cards[" + std::to_string(i) + "]";
-    onlyKeys(c, {"name", "depth", "texture", "mask", "velocity"}, where);
+    JsonKeys keys(c, where, &cardKeys);
     Card card;
-    card.name = c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "card" + std::to_string(i);
+    card.name = keys.text("name", "card" + std::to_string(i));
     if (!c.contains("depth")) throw InputError(where + ".depth: is required");
     if (!c["depth"].is_number()) throw InputError(where + ".depth: must be a number");
     card.depth = c["depth"].get<double>();
     if (!(card.depth > 0)) throw InputError(where + ".depth: must be > 0");
+    keys.number("depth", 0);  // read above with its own messages
     if (!c.contains("texture")) throw InputError(where + ".texture: is required");
-    card.texture = parseTexture(c["texture"], where + ".texture");
-    if (c.contains("mask") && !c["mask"].is_null()) card.mask = parseMask(c["mask"], where + ".mask");
-    if (c.contains("velocity")) {
-      const json& v = c["velocity"];
+    card.texture = parseTexture(keys.raw("texture"), where + ".texture");
+    if (c.contains("mask") && !keys.raw("mask").is_null()) card.mask = parseMask(c["mask"], where + ".mask");
+    if (keys.has("velocity")) {
+      const json& v = keys.raw("velocity");
       if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
         throw InputError(where + ".velocity: must be [vx, vy]");
       card.vx = v[0].get<double>();
       card.vy = v[1].get<double>();
     }
+    keys.done();
     s.cards_.push_back(card);
   }
+  top.done();
   std::stable_sort(s.cards_.begin(), s.cards_.end(), [](const Card& a, const Card& b) { return a.depth < b.depth; });
   return s;
 }

@@ -33,6 +33,7 @@
 // bilinear value noise), constant (value). Lens: "square" (default) or "disk". Masks: disk (cx, cy, r), box (x0, y0, x1, y1), step
 // (angle, offset). Errors name the file and the JSON path of the bad key.
 #pragma once
+#include "core/params.h"
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +41,14 @@
 namespace anisamp {
 
 enum class Effect { Pixel, Defocus, Motion };
+
+// A kind of texture or mask a card takes, with its declared keys (`scene --list-textures`).
+struct SceneComponentEntry {
+  std::string type, summary;
+  ParamDecls keys;
+};
+const std::vector<SceneComponentEntry>& sceneTextureKinds();
+const std::vector<SceneComponentEntry>& sceneMaskKinds();
 
 enum class TextureKind { Constant, Step, Checker, Stripes, Disk, Gauss, Noise };
 enum class MaskKind { None, Disk, Box, Step };
