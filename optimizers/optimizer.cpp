@@ -22,7 +22,7 @@ OptimizeMethod parseOptimizeMethod(const std::string& s) {
   if (s == "lbfgs") return OptimizeMethod::Lbfgs;
   if (s == "gd") return OptimizeMethod::GradientDescent;
   if (s == "pairing") return OptimizeMethod::Pairing;
-  throw InputError("--method: '" + s + "' is not one of lbfgs, gd, pairing");
+  throw InputError("method: '" + s + "' is not one of lbfgs, gd, pairing", "method");
 }
 
 std::string toString(OptimizeMethod m) {
@@ -134,8 +134,8 @@ double maxAbs(const std::vector<double>& v) {
 void validateStrata(const PointSet& sets, int cells) {
   const std::size_t n = sets.points(), d = sets.dims();
   if (cells < 1 || std::size_t(cells) * std::size_t(cells) != n)
-    throw InputError("--keep-strata: N = " + std::to_string(n) + " is not a square K x K (the strata are K x K cells)");
-  if (d != 2 && d != 4) throw InputError("--keep-strata: the strata are XY (2D) and XY, UV (4D) cells");
+    throw InputError("keep-strata: N = " + std::to_string(n) + " is not a square K x K (the strata are K x K cells)", "keep-strata");
+  if (d != 2 && d != 4) throw InputError("keep-strata: the strata are XY (2D) and XY, UV (4D) cells", "keep-strata");
   for (std::size_t s = 0; s < sets.sets(); ++s)
     for (std::size_t pair = 0; pair < d / 2; ++pair) {
       std::vector<char> seen(n, 0);
@@ -144,24 +144,24 @@ void validateStrata(const PointSet& sets, int cells) {
         const std::size_t i = std::min<std::size_t>(cells - 1, std::size_t(p[0] * cells));
         const std::size_t j = std::min<std::size_t>(cells - 1, std::size_t(p[1] * cells));
         if (seen[i * cells + j]++)
-          throw InputError(std::string("--keep-strata: set ") + std::to_string(s) + " has two points in one " +
+          throw InputError(std::string("keep-strata: set ") + std::to_string(s) + " has two points in one " +
                            (pair ? "UV" : "XY") + " cell of the " + std::to_string(cells) + " x " +
                            std::to_string(cells) + " grid; start from a set with one point per cell (--init dofnet, "
-                           "or jitter)");
+                           "or jitter)", "keep-strata");
       }
     }
 }
 
 Optimizer::Optimizer(const Target& target, std::size_t n, const OptimizeOptions& options)
     : options_(options), objective_(target, n, options.nufft, options.objective) {
-  if (options_.iterations < 0) throw InputError("--iters must be >= 0");
-  if (options_.nestedLevels < 0 || options_.nestedLevels > 30) throw InputError("--nested must be in 0..30");
+  if (options_.iterations < 0) throw InputError("iters must be >= 0", "iters");
+  if (options_.nestedLevels < 0 || options_.nestedLevels > 30) throw InputError("nested must be in 0..30", "nested");
   for (int j = 1; j <= options_.nestedLevels && (n >> j) >= 16; ++j) objective_.addPrefixTerm(target, n >> j);
   if (options_.roundIterations < 1) throw InputError("round iterations must be >= 1");
   if (options_.method == OptimizeMethod::Pairing) {
-    if (target.dims != 4) throw InputError("--method pairing pairs (x, y) with (u, v): the target must be 4D");
-    if (options_.strataCells > 0) throw InputError("--method pairing moves no point: --keep-strata does not apply");
-    if (options_.nestedLevels > 0) throw InputError("--method pairing has no prefix terms: --nested does not apply");
+    if (target.dims != 4) throw InputError("method pairing pairs (x, y) with (u, v): the target must be 4D", "method");
+    if (options_.strataCells > 0) throw InputError("method pairing moves no point: keep-strata does not apply", "method");
+    if (options_.nestedLevels > 0) throw InputError("method pairing has no prefix terms: nested does not apply", "method");
   }
 }
 

@@ -15,6 +15,7 @@
 #include "scenes/scene.h"
 #include "targets/shapes.h"
 #include "targets/target.h"
+#include "variance/variance.h"
 #include "test_util.h"
 
 using namespace anisamp;
@@ -217,4 +218,23 @@ TEST(DeclaredKeys, ListingsAndSamplerFlagsComeFromTheDeclarations) {
   EXPECT_EQ(a, b);
   EXPECT_EQ(2, test::runAnisamp("sample poisson -n 64 --radius 2", &out)) << out;
   EXPECT_NE(out.find("key 'radius'"), std::string::npos) << out;
+}
+
+// Library errors name the key (InputError::key) and never a flag; the CLI prints the key as
+// the flag of the same name.
+TEST(DeclaredKeys, LibraryErrorsNameKeysAndTheCliPrintsThemAsFlags) {
+  try {
+    parseVarianceRandomization("sideways");
+    FAIL() << "a bad randomization passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "randomize");
+    EXPECT_EQ(std::string(e.what()).rfind("randomize: 'sideways'", 0), 0u) << e.what();
+  }
+  std::string out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler random -n 16 --integrand disk --randomize sideways", &out));
+  EXPECT_NE(out.find("error: --randomize: 'sideways'"), std::string::npos) << out;
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample random -n 16 -o " + dir + "/p.txt", &out)) << out;
+  EXPECT_EQ(2, test::runAnisamp("spectrum " + dir + "/p.txt --proj zz -o " + dir + "/s.exr", &out));
+  EXPECT_NE(out.find("error: --proj: 'zz'"), std::string::npos) << out;
 }

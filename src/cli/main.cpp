@@ -32,7 +32,11 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? anisamp::kSuccessExitStatus : anisamp::kInputErrorExitStatus;
   } catch (const std::exception& e) {
-    std::cerr << "anisamp: " << anisamp::errorLabelFor(e) << ": " << e.what() << "\n";
+    // The library names the key of a request that is wrong; on the command line that key is the
+    // flag of the same name (the subcommands spell their flags as the library's keys).
+    const auto* input = dynamic_cast<const anisamp::InputError*>(&e);
+    const bool keyed = input && !input->key().empty() && !dynamic_cast<const anisamp::OptionError*>(&e);
+    std::cerr << "anisamp: " << anisamp::errorLabelFor(e) << ": " << (keyed ? "--" : "") << e.what() << "\n";
     return anisamp::exitStatusFor(e);
   }
   return anisamp::checkExitStatus();

@@ -50,43 +50,19 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--eps", r.eps, "nufft tolerance for E[P_S]")->capture_default_str();
 }
 
-namespace {
-
-// The library names keys; on the command line they are flags (--randomize, --method).
-[[noreturn]] void asFlagError(const InputError& e) {
-  const std::string m = e.what();
-  for (const char* key : {"randomize", "method"})
-    if (m.rfind(key, 0) == 0) throw OptionError("--" + m);
-  throw;
-}
-
-}  // namespace
-
 VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& flags, std::size_t n,
                                     const VarianceRequest& request, ProgressBar& bar) {
   if (n == 0) throw OptionError("variance: -n (number of points) is required with --sampler");
-  try {
-    return runVarianceOnSampler(samplerName(flags), samplerParams(cmd, flags), n, flags.dims, flags.sets, flags.seed,
-                                request, [&bar](double f) { bar.update(f); });
-  } catch (const OptionError&) {
-    throw;
-  } catch (const InputError& e) {
-    asFlagError(e);
-  }
+  return runVarianceOnSampler(samplerName(flags), samplerParams(cmd, flags), n, flags.dims, flags.sets, flags.seed,
+                              request, [&bar](double f) { bar.update(f); });
 }
 
 VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const VarianceRequest& request,
                                   ProgressBar& bar) {
   PointSet sets;
   for (const auto& path : files) sets.append(readPointSet(path), path);
-  try {
-    return runVarianceOnSets(sets, files.size() == 1 ? files[0] : std::to_string(files.size()) + " files", request,
-                             [&bar](double f) { bar.update(f); });
-  } catch (const OptionError&) {
-    throw;
-  } catch (const InputError& e) {
-    asFlagError(e);
-  }
+  return runVarianceOnSets(sets, files.size() == 1 ? files[0] : std::to_string(files.size()) + " files", request,
+                           [&bar](double f) { bar.update(f); });
 }
 
 }  // namespace anisamp

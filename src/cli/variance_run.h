@@ -13,8 +13,8 @@ namespace anisamp {
 
 void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r);
 
-// The sampler given by the flags (-m sets for the spectral methods, default 16); bad keys and
-// values come back naming the flag where there is one.
+// The sampler given by the flags (-m sets for the spectral methods, default 16). The library's
+// errors name the request's keys (InputError::key); main() prints them as the flags.
 VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& flags, std::size_t n,
                                     const VarianceRequest& request, ProgressBar& bar);
 VarianceReport runVarianceOnFiles(const std::vector<std::string>& files,

@@ -5,7 +5,8 @@
 //   1    a check that ran and found a mismatch (`check`, the spectrum regression test)
 //   2    InputError: bad input a user can fix -- a file (named with its line, offset or JSON
 //        key), a spec key, a value out of range; OptionError, its command-line kind, names the
-//        flag (library code throws InputError naming keys; only the CLI names flags)
+//        flag (library code throws InputError naming keys, with the key in InputError::key;
+//        main() prints a keyed message as the flag of that name; only the CLI names flags)
 //   3    InternalError, or any other exception: a bug (a broken contract inside the toolkit)
 //   130  Interrupted: SIGINT or SIGTERM stopped a run after it saved its state (128 + SIGINT,
 //        the shell's convention); it unwinds like any error, so every stream is flushed
@@ -40,6 +41,13 @@ class Error : public std::runtime_error {
 class InputError : public Error {
  public:
   explicit InputError(const std::string& message) : Error(message, kInputErrorExitStatus) {}
+  // `key`: the request key the message is about ("randomize", "method"), so that a front end can
+  // say which of its flags or arguments that is without reading the message.
+  InputError(const std::string& message, std::string key) : Error(message, kInputErrorExitStatus), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
 };
 
 // Bad input on the command line: the message names the flag.

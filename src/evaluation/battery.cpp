@@ -145,7 +145,7 @@ std::vector<BatteryEntrant> rendererBaselines(std::size_t n, int d, const PointS
 
 BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const std::vector<BatteryEntrant>& entrants,
                          std::size_t n, int d, const BatteryOptions& o) {
-  if (o.trials < 2) throw InputError("evaluation battery: --trials must be at least 2");
+  if (o.trials < 2) throw InputError("battery-trials: the evaluation battery needs at least 2 trials", "battery-trials");
   registerSceneIntegrands();
   BatteryResult result;
   result.points = n;

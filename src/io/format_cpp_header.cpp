@@ -28,11 +28,11 @@ bool isIdentifier(const std::string& s, bool allowScopes) {
 
 std::string formatCppHeader(const PointSet& points, const HeaderOptions& o) {
   if (o.valueType != "float" && o.valueType != "double" && o.valueType != "uint32")
-    throw InputError("--header-type: '" + o.valueType + "' is not float, double or uint32");
+    throw InputError("header-type: '" + o.valueType + "' is not float, double or uint32", "header-type");
   if (!isIdentifier(o.nameSpace, true))
-    throw InputError("--header-namespace: '" + o.nameSpace + "' is not a C++ namespace name");
+    throw InputError("header-namespace: '" + o.nameSpace + "' is not a C++ namespace name", "header-namespace");
   if (!isIdentifier(o.arrayName, false))
-    throw InputError("--header-array: '" + o.arrayName + "' is not a C++ identifier");
+    throw InputError("header-array: '" + o.arrayName + "' is not a C++ identifier", "header-array");
   const bool isFloat = o.valueType == "float", isFixed = o.valueType == "uint32";
   // uint32: pbrt-v4's fixed point, value = floor(x 2^32), decoded as value * 0x1p-32 (exact in
   // double; in float round toward zero, e.g. min(value * 0x1p-32f, 0x1.fffffep-1f), to stay < 1).

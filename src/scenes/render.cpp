@@ -14,13 +14,13 @@ namespace anisamp {
 
 RenderResult renderScene(const Scene& scene, const RenderOptions& o) {
   const int W = scene.camera().width, H = scene.camera().height, d = scene.dims();
-  if (o.spp < 1) throw InputError("--spp must be at least 1");
+  if (o.spp < 1) throw InputError("spp must be at least 1", "spp");
   if (o.oracleShear && !scene.has(Effect::Defocus))
-    throw InputError("--shear oracle: the scene declares no defocus, there is nothing to shear");
+    throw InputError("shear oracle: the scene declares no defocus, there is nothing to shear", "shear");
   if (o.oracleShear && !scene.has(Effect::Pixel))
-    throw InputError("--shear oracle: the scene declares no pixel effect, there is no footprint to shear onto");
+    throw InputError("shear oracle: the scene declares no pixel effect, there is no footprint to shear onto", "shear");
   if (!(o.slopeError > -1 && o.slopeError < 1e6))
-    throw InputError("--slope-error must be a finite relative error above -1, got " + std::to_string(o.slopeError));
+    throw InputError("slope-error must be a finite relative error above -1, got " + std::to_string(o.slopeError), "slope-error");
   auto sampler = makeSamplerFromSpec(o.sampler);
   sampler->validate(o.spp, d);
   std::vector<PixelOracle> oracle;

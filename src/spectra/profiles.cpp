@@ -52,7 +52,7 @@ void forEachFrequency(const DenseSpectrum& spec, F&& f) {
 }  // namespace
 
 std::vector<Shell> radialProfile(const DenseSpectrum& spec, double w) {
-  if (!(w > 0)) throw InputError("--shell-width must be positive");
+  if (!(w > 0)) throw InputError("shell-width must be positive", "shell-width");
   const int shells = int(std::floor(spec.radius / w + 0.5));
   std::vector<Accumulator> acc(shells + 1);
   forEachFrequency(spec, [&](const std::vector<int>&, double r, double p) {
@@ -67,9 +67,9 @@ std::vector<Shell> radialProfile(const DenseSpectrum& spec, double w) {
 }
 
 std::vector<ConeProfile> coneProfiles(const DenseSpectrum& spec, int cones, double w) {
-  if (spec.axes.size() != 2) throw InputError("--cones: directional profiles need a 2D projection");
-  if (cones < 1) throw InputError("--cones must be at least 1");
-  if (!(w > 0)) throw InputError("--shell-width must be positive");
+  if (spec.axes.size() != 2) throw InputError("cones: directional profiles need a 2D projection", "cones");
+  if (cones < 1) throw InputError("cones must be at least 1", "cones");
+  if (!(w > 0)) throw InputError("shell-width must be positive", "shell-width");
   const int shells = int(std::floor(spec.radius / w + 0.5));
   std::vector<std::vector<Accumulator>> acc(cones, std::vector<Accumulator>(shells + 1));
   const double width = M_PI / cones;
@@ -93,9 +93,9 @@ std::vector<ConeProfile> coneProfiles(const DenseSpectrum& spec, int cones, doub
 
 std::vector<SlicePoint> exactSlice(const PointSet& points, const std::vector<int>& axes, int p,
                                    int q, int length) {
-  if (axes.size() != 2) throw InputError("--slice: needs a 2D projection");
-  if (p == 0 && q == 0) throw InputError("--slice: direction (0, 0) has no slope");
-  if (length < 0) throw InputError("--slice-len must be >= 0");
+  if (axes.size() != 2) throw InputError("slice: needs a 2D projection", "slice");
+  if (p == 0 && q == 0) throw InputError("slice: direction (0, 0) has no slope", "slice");
+  if (length < 0) throw InputError("slice-len must be >= 0", "slice-len");
   const int g = std::gcd(std::abs(p), std::abs(q));
   p /= g;
   q /= g;

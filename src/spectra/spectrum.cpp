@@ -24,7 +24,7 @@ SpectrumMethod parseSpectrumMethod(const std::string& s) {
   if (s == "auto") return SpectrumMethod::Auto;
   if (s == "direct") return SpectrumMethod::Direct;
   if (s == "nufft") return SpectrumMethod::Nufft;
-  throw InputError("--method: '" + s + "' is not one of auto, direct, nufft");
+  throw InputError("method: '" + s + "' is not one of auto, direct, nufft", "method");
 }
 
 std::size_t DenseSpectrum::index(const int* nu) const {
@@ -61,15 +61,15 @@ std::vector<int> parseProjection(const std::string& proj, int d) {
   }
   static const std::string names = "xyuvt";
   if (proj.size() < 2 || proj.size() > names.size())
-    throw InputError("--proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)");
+    throw InputError("proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)", "proj");
   std::vector<int> a;
   for (char c : proj) {
     const std::size_t j = names.find(c);
     if (j == std::string::npos || std::find(a.begin(), a.end(), int(j)) != a.end())
-      throw InputError("--proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)");
+      throw InputError("proj: '" + proj + "' is not a projection (xy, uv, xu, yv, xyuv, ... or all)", "proj");
     if (int(j) >= d)
-      throw InputError("--proj " + proj + ": axis '" + names[j] + "' (dim " + std::to_string(j) +
-                       ") does not exist in " + std::to_string(d) + "D points");
+      throw InputError("proj " + proj + ": axis '" + names[j] + "' (dim " + std::to_string(j) +
+                       ") does not exist in " + std::to_string(d) + "D points", "proj");
     a.push_back(int(j));
   }
   return a;
@@ -96,13 +96,13 @@ std::vector<int> parseAxes(const std::string& text, int d) {
   while (std::getline(ss, item, ',')) {
     int64_t v;
     if (!parseInt64(item, v) || v < 0 || v >= d)
-      throw InputError("--axes: '" + item + "' is not an axis of " + std::to_string(d) +
-                       "D points (0.." + std::to_string(d - 1) + ")");
+      throw InputError("axes: '" + item + "' is not an axis of " + std::to_string(d) +
+                       "D points (0.." + std::to_string(d - 1) + ")", "axes");
     for (int b : a)
-      if (b == v) throw InputError("--axes: axis " + item + " is repeated");
+      if (b == v) throw InputError("axes: axis " + item + " is repeated", "axes");
     a.push_back(int(v));
   }
-  if (a.empty()) throw InputError("--axes: no axes given");
+  if (a.empty()) throw InputError("axes: no axes given", "axes");
   return a;
 }
 
@@ -139,7 +139,7 @@ void fourierSumsDense(const double* coords, std::size_t n, int k, int radius,
 DenseSpectrum computeDenseSpectrum(const PointSet& points, const std::vector<int>& axes,
                                    int radius, const SpectrumOptions& options) {
   if (points.empty()) throw InputError("spectrum: no points");
-  if (radius < 0) throw InputError("--res: the frequency radius must be >= 0");
+  if (radius < 0) throw InputError("res: the frequency radius must be >= 0", "res");
   const int k = int(axes.size());
   DenseSpectrum spec;
   spec.axes = axes;
@@ -148,14 +148,13 @@ DenseSpectrum computeDenseSpectrum(const PointSet& points, const std::vector<int
   spec.points = points.points();
   std::size_t total = 1;
   for (int j = 0; j < k; ++j) {
-    if (double(total) * spec.side() > 1e15) throw InputError("--res: grid is far too large");
+    if (double(total) * spec.side() > 1e15) throw InputError("res: grid is far too large", "res");
     total *= std::size_t(spec.side());
   }
   SpectrumMethod method = options.method;
   if (method == SpectrumMethod::Auto) method = chooseMethod(points.points(), k, total, options.nufft.eps);
   if (method == SpectrumMethod::Nufft && k > 4)
-    throw InputError("spectrum: nufft supports 1 to 4 axes; use --method direct for " +
-                     std::to_string(k));
+    throw InputError("method: nufft supports 1 to 4 axes; method direct computes " + std::to_string(k), "method");
   NufftOptions nufft = options.nufft;
   if (nufft.pointsHint == 0) nufft.pointsHint = points.points();
   // Working memory: power (8 B) + one complex sum (16 B) per mode, plus nufft's upsampled grid.

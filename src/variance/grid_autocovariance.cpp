@@ -23,7 +23,7 @@ GridAutocovariance::GridAutocovariance(const Integrand& f, const GridAutocovaria
                      " is " + std::to_string(d) + "D); use --method exact or empirical");
   grid_ = o.grid ? o.grid : defaultGrid(d);
   super_ = o.supersample ? o.supersample : defaultSupersample(d);
-  if (grid_ < 8 || grid_ % 2) throw InputError("pairs: --pairs-grid must be even and >= 8");
+  if (grid_ < 8 || grid_ % 2) throw InputError("pairs-grid: the pairs table needs an even number of lags >= 8", "pairs-grid");
   if (super_ < 1) throw InputError("pairs: supersampling must be >= 1");
   std::size_t cells = 1, subs = 1;
   for (int j = 0; j < d; ++j) {

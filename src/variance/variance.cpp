@@ -39,7 +39,7 @@ VarianceRandomization parseVarianceRandomization(const std::string& s) {
   if (s == "cp") return VarianceRandomization::CranleyPatterson;
   if (s == "base-cp") return VarianceRandomization::BaseCranleyPatterson;
   if (s == "none") return VarianceRandomization::None;
-  throw InputError("--randomize: '" + s + "' is not one of cp, base-cp, none");
+  throw InputError("randomize: '" + s + "' is not one of cp, base-cp, none", "randomize");
 }
 
 double compensatedSum(const std::vector<double>& v) {
@@ -415,8 +415,8 @@ SpectralInputs convergedSpectralInputs(const PointSet& sets, const Integrand& f,
 }
 
 SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shellWidth) {
-  if (cones < 1) throw InputError("--cones must be at least 1");
-  if (!(shellWidth > 0)) throw InputError("--shell-width must be positive");
+  if (cones < 1) throw InputError("cones must be at least 1", "cones");
+  if (!(shellWidth > 0)) throw InputError("shell-width must be positive", "shell-width");
   const int d = in.dims;
   std::size_t coneCount = 1;
   if (d == 2) coneCount = cones;
@@ -537,7 +537,7 @@ uint64_t empiricalTrialSeed(uint64_t seed) { return deriveSeed(seed, 0xe11); }
 EmpiricalVariance empiricalVariance(const Sampler& sampler, std::size_t n, int d,
                                     const Integrand& f, std::size_t trials, uint64_t seed,
                                     VarianceRandomization randomization) {
-  if (trials < 2) throw InputError("--trials must be at least 2");
+  if (trials < 2) throw InputError("trials must be at least 2", "trials");
   if (f.dims() != d)
     throw InputError("variance: the sampler makes " + std::to_string(d) + "D points but " +
                      f.describe() + " is " + std::to_string(f.dims()) + "D");
@@ -590,7 +590,7 @@ const char* toString(Verdict v) { return v == Verdict::Win ? "win" : v == Verdic
 EmpiricalVariance empiricalVarianceOfSets(const PointSet& sets, const Integrand& f,
                                           std::size_t trials, uint64_t seed,
                                           VarianceRandomization randomization) {
-  if (trials < 2) throw InputError("--trials must be at least 2");
+  if (trials < 2) throw InputError("trials must be at least 2", "trials");
   const int d = int(sets.dims());
   const std::size_t n = sets.points();
   std::vector<double> estimates(trials);

@@ -26,7 +26,7 @@ Methods parseMethods(const std::string& text) {
     else if (item == "pairs") m.pairs = true;
     else if (item == "cones") m.cones = true;
     else if (item == "empirical") m.empirical = true;
-    else throw InputError("method: '" + item + "' is not one of exact, cones, pairs, empirical, all");
+    else throw InputError("method: '" + item + "' is not one of exact, cones, pairs, empirical, all", "method");
   }
   return m;
 }
@@ -100,9 +100,9 @@ VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, st
   if (sheared && !params.has("randomize"))
     params.set("randomize", rnd == VarianceRandomization::BaseCranleyPatterson ? "cp" : "none");
   if (rnd == VarianceRandomization::BaseCranleyPatterson && !sheared)
-    throw InputError("randomize base-cp: only the sheared sampler has a base set to randomize");
+    throw InputError("randomize base-cp: only the sheared sampler has a base set to randomize", "randomize");
   if (rnd == VarianceRandomization::BaseCranleyPatterson && params.getString("randomize", "cp") != "cp")
-    throw InputError("randomize base-cp needs the sheared sampler's randomize=cp");
+    throw InputError("randomize base-cp needs the sheared sampler's randomize=cp", "randomize");
   ParamSet forSampler = params;
   auto sampler = makeSampler(name, forSampler);
   const int d = dims ? dims : f->dims();
@@ -154,7 +154,7 @@ VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source
   const Methods m = parseMethods(r.methods);
   const VarianceRandomization rnd = parseVarianceRandomization(r.randomize);
   if (rnd == VarianceRandomization::BaseCranleyPatterson)
-    throw InputError("randomize base-cp needs the sheared sampler (fixed sets have no base set)");
+    throw InputError("randomize base-cp needs the sheared sampler (fixed sets have no base set)", "randomize");
   auto f = makeIntegrand(r.integrand);
   VarianceReport rep;
   rep.source = source;
