@@ -7,7 +7,10 @@
 // comparison, Sobol's first four dimensions are (0,m,2) in XY only and a 4D net of t = 3.
 //
 // The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
-// a fixed seed (`matrices`, default 1), so a table is reproducible from its spec alone; the
+// a fixed seed (`matrices`, default 3: of the seeds measured against Owen-scrambled Sobol' on the
+// evaluation battery, the one that was better than the old default 1 at every N from 256 to
+// 16384 on trials no choice saw, docs/net-validation.md), so a table is reproducible from its
+// spec alone; the
 // realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
 // matrices (van der Corput and Pascal) and searches u and v only: the XY projection is then
 // Sobol's own (Owen-scrambled, the same distribution as Owen-scrambled Sobol's XY), so an
@@ -94,7 +97,7 @@ const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY
 
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
   const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen"});
-  const int64_t seed = p.getInt("matrices", 1, 0);
+  const int64_t seed = p.getInt("matrices", kDefaultMatrixSeed, 0);
   const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
   return std::make_unique<DofNetSampler>(r, uint64_t(seed), xy == "sobol");
 }

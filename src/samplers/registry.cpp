@@ -35,7 +35,7 @@ const std::vector<SamplerEntry>& samplerRegistry() {
       {"dofnet", "4", "any (2^m are nets, m <= 20)",
        "digital net with XY, UV, XU, YV all (0,m,2)-nets, 4D t <= 2 (generator-matrix search)",
        {randomize("none|cp|xor|owen", "owen"),
-        {"matrices", "0..", "1", "seed of the generator-matrix search", false},
+        {"matrices", "0..", std::to_string(kDefaultMatrixSeed), "seed of the generator-matrix search", false},
         {"xy", "search|sobol", "search", "search: all four matrices searched; sobol: XY is Sobol's", false}},
        createDofNetSampler},
       {"padded", "2k", "as the pair samplers", "Cook's padding: independent 2D pairs, permuted",

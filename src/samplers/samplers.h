@@ -49,6 +49,8 @@ std::vector<uint32_t> sobolGeneratorRows(int dim, int m);
 // per (m, matrix seed, XY choice) and cached. sobolXY: x and y are Sobol's first two matrices
 // (the XY projection is exactly Sobol's), only u and v searched. m <= 20.
 const std::vector<std::vector<uint32_t>>& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY = false);
+// dofnet's `matrices` when none is given (docs/net-validation.md says why 3).
+constexpr int kDefaultMatrixSeed = 3;
 
 // Capacity-constrained Voronoi tessellation (ccvt.cpp), exposed for its property tests.
 struct CcvtOptions {
