@@ -2,7 +2,6 @@
 //   render --sampler S --spp N [--shear none|oracle|oracle-torus] [--slope-error E]
 //   [--randomize cp|sampler] [-o image.exr] [--png image.png] [--plot image-map.png]
 //   [--reference] [--compare reference.exr] [--variance-map DIR --trials T] [--json]
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,7 +16,7 @@
 #include "scenes/oracle.h"
 #include "scenes/oracle_maps.h"
 #include "scenes/render.h"
-#include "targets/target.h"
+#include "scenes/scene_target.h"
 
 namespace anisamp {
 
@@ -124,22 +123,9 @@ void addSceneCommand(CLI::App& app) {
               << "}.{exr,png} (PNG: heat maps with a colour bar; class: 0 none, 1 line, 2 wedge)\n";
   });
   target->callback([a] {
-    Scene s = Scene::load(a->file);
-    if (!s.has(Effect::Defocus) || !s.has(Effect::Pixel))
-      throw InputError(a->file + ": a scene target needs the pixel and defocus effects (4D x, y, u, v)");
-    double lo = 1e300, hi = -1e300;
-    for (const auto& c : s.cards()) {
-      lo = std::min(lo, s.pixelSlope(c.depth));
-      hi = std::max(hi, s.pixelSlope(c.depth));
-    }
-    std::string stem = a->file.substr(a->file.rfind('/') == std::string::npos ? 0 : a->file.rfind('/') + 1);
-    stem = stem.substr(0, stem.rfind('.'));
-    for (char& c : stem)  // the target's name goes into file names: letters, digits, '.', '_', '-'
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '-';
-    writeFileAtomically(a->targetOut,
-                        defocusTargetJson(lo, hi, "scene-" + stem,
-                                          "The dof-wedge design with XU/YV wedges spanning the pixel slopes of the scene's depths"));
-    std::cerr << "anisamp: wrote " << a->targetOut << " (wedge slopes " << lo << " .. " << hi
+    const SceneTarget t = sceneDefocusTarget(Scene::load(a->file), a->file);
+    writeFileAtomically(a->targetOut, t.json);
+    std::cerr << "anisamp: wrote " << a->targetOut << " (wedge slopes " << t.slopeMin << " .. " << t.slopeMax
               << "); use it with anisamp optimize --target " << a->targetOut << "\n";
   });
   render->callback([a, render] {
