@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 
 #include "core/error.h"
 #include "core/torus.h"
@@ -183,6 +185,40 @@ void EsKernelPolynomial::taps(double f, double* out) const {
   }
 }
 
+// Calls f(std::integral_constant<int, w>()) for the kernel width w (2..kMaxKernelWidth): the
+// spreader and interpolator are compiled once per width, and a plan picks its width here.
+template <int K = 2, typename F>
+void withKernelWidth(int w, F&& f) {
+  if constexpr (K > kMaxKernelWidth) {
+    throw InternalError("nufft: kernel width " + std::to_string(w) + " is outside 2.." + std::to_string(kMaxKernelWidth));
+  } else {
+    if (w == K) f(std::integral_constant<int, K>());
+    else withKernelWidth<K + 1>(w, std::forward<F>(f));
+  }
+}
+
+// EsKernelPolynomial::taps with the width fixed at compile time (the same operations in the same
+// order, so the same values).
+template <int W>
+void kernelTaps(const EsKernelPolynomial& p, double f, double* out) {
+  if (p.exact) {
+    p.taps(f, out);
+    return;
+  }
+  const double s = 2.0 * f - 1.0;
+  const double* c = p.coefficients.data();
+  for (int t = 0; t < W; ++t) out[t] = c[t];
+  for (int d = 1; d <= p.degree; ++d) {
+    const double* row = c + std::size_t(d) * W;
+    for (int t = 0; t < W; ++t) out[t] = out[t] * s + row[t];
+  }
+}
+
+// Points whose weights the spreader gathers at once (through the sort permutation), and how many
+// points ahead the interpolator prefetches the output it writes through it.
+constexpr std::size_t kGatherChunk = 256;
+constexpr std::size_t kPrefetchAhead = 16;
+
 // Enough slabs to keep 2 x 8 threads busy in each parity pass.
 constexpr int kNufftSlabs = 32;
 
@@ -211,9 +247,12 @@ struct NufftPlan::Impl {
   std::vector<double> wrapped;
   std::vector<std::size_t> key, offsets;
 
-  void cachedFootprint(std::size_t i, int (*idx)[kMaxKernelWidth], double (*ker)[kMaxKernelWidth]) const {
+  // The kernel width is a template parameter from here on (dispatched once per call by
+  // withKernelWidth): every tap loop has a fixed trip count the compiler unrolls and vectorizes.
+  template <int W>
+  void cachedFootprint(std::size_t i, int (*idx)[W], double (*ker)[W]) const {
     if (kerCache.empty()) {
-      footprint(&sorted[i * D], idx, ker);
+      footprint<W>(&sorted[i * D], idx, ker);
       return;
     }
     const std::size_t base = i * std::size_t(D) * W;
@@ -225,13 +264,13 @@ struct NufftPlan::Impl {
   }
 
   // Kernel weights and wrapped grid indices of one point along each axis.
-  void footprint(const double* x, int (*idx)[kMaxKernelWidth],
-                 double (*ker)[kMaxKernelWidth]) const {
+  template <int W>
+  void footprint(const double* x, int (*idx)[W], double (*ker)[W]) const {
     for (int j = 0; j < D; ++j) {
       const double u = x[j] * fine[j];
       const int l0 = int(std::ceil(u - halfWidth));
       // The first tap sits f cells past u - w/2: f in [0, 1).
-      polynomial.taps(std::clamp(double(l0) - (u - halfWidth), 0.0, std::nextafter(1.0, 0.0)), ker[j]);
+      kernelTaps<W>(polynomial, std::clamp(double(l0) - (u - halfWidth), 0.0, std::nextafter(1.0, 0.0)), ker[j]);
       // u is in [0, fine): l0 >= -w/2 and l0 + w - 1 < fine + w/2, one wrap at most.
       for (int t = 0; t < W; ++t) {
         int l = l0 + t;
@@ -242,13 +281,21 @@ struct NufftPlan::Impl {
     }
   }
 
-  template <typename V>
+  template <int W, typename V>
   void spreadRange(std::size_t begin, std::size_t end, const V* weights, V* grid) const {
-    int idx[4][kMaxKernelWidth];
-    double ker[4][kMaxKernelWidth];
+    int idx[4][W];
+    double ker[4][W];
+    // The weights are read in sorted order through the permutation: a cache miss per point
+    // that the long spreading loop cannot overlap (half the 2D spreading time for 1e6 random
+    // points), so each chunk of points gathers its weights first in a tight loop that can.
+    V chunk[kGatherChunk];
     for (std::size_t i = begin; i < end; ++i) {
-      cachedFootprint(i, idx, ker);
-      const V v = weights ? weights[original[i]] : V(1.0);
+      if (weights && (i - begin) % kGatherChunk == 0) {
+        const std::size_t last = std::min(end, i + kGatherChunk);
+        for (std::size_t k = i; k < last; ++k) chunk[k - i] = weights[original[k]];
+      }
+      cachedFootprint<W>(i, idx, ker);
+      const V v = weights ? chunk[(i - begin) % kGatherChunk] : V(1.0);
       // The innermost axis' taps are contiguous unless they wrap: then the inner loop is a
       // unit-stride run the compiler vectorizes (same operations, same order: bit-identical).
       const int first = idx[D - 1][0];
@@ -298,21 +345,25 @@ struct NufftPlan::Impl {
   // Race-free parallel spreading: even slabs, then odd slabs (see nufft.h).
   template <typename V>
   void spread(const V* weights, V* grid) const {
-    const int S = int(slabStart.size()) - 1;
-    if (S == 1) {
-      spreadRange(0, count, weights, grid);
-      return;
-    }
-    for (int parity = 0; parity < 2; ++parity) {
+    withKernelWidth(W, [&](auto width) {
+      constexpr int K = decltype(width)::value;
+      const int S = int(slabStart.size()) - 1;
+      if (S == 1) {
+        spreadRange<K>(0, count, weights, grid);
+        return;
+      }
+      for (int parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1)
-      for (int s = parity; s < S; s += 2) spreadRange(slabStart[s], slabStart[s + 1], weights, grid);
-    }
+        for (int s = parity; s < S; s += 2) spreadRange<K>(slabStart[s], slabStart[s + 1], weights, grid);
+      }
+    });
   }
 
+  template <int W>
   Complex interpolate(const double* x, const Complex* grid) const {
-    int idx[4][kMaxKernelWidth];
-    double ker[4][kMaxKernelWidth];
-    footprint(x, idx, ker);
+    int idx[4][W] = {};  // (D >= 1 always; initialized so the compiler need not prove it)
+    double ker[4][W];
+    footprint<W>(x, idx, ker);
     // As in spreading: a unit-stride inner run unless the innermost taps wrap.
     const int first = idx[D - 1][0];
     const bool run = idx[D - 1][W - 1] == first + W - 1;
@@ -361,6 +412,39 @@ struct NufftPlan::Impl {
           }
     }
     return sum;
+  }
+
+  // Every sorted point's interpolated value, written to its original position.
+  void interpolateAll(const Complex* grid, Complex* out) const {
+    withKernelWidth(W, [&](auto width) {
+      constexpr int K = decltype(width)::value;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < count; ++i) {
+        // As in spreading: the writes go through the permutation, so fetch their lines ahead.
+        if (i + kPrefetchAhead < count) __builtin_prefetch(&out[original[i + kPrefetchAhead]], 1);
+        out[original[i]] = interpolate<K>(&sorted[i * D], grid);
+      }
+    });
+  }
+
+  // The footprints setPoints keeps with NufftOptions::reuseFootprints.
+  void cacheFootprints() {
+    withKernelWidth(W, [&](auto width) {
+      constexpr int K = decltype(width)::value;
+      const std::size_t per = std::size_t(D) * K;
+      kerCache.resize(count * per);
+      idxCache.resize(count * per);
+      int idx[4][K];
+      double ker[4][K];
+      for (std::size_t i = 0; i < count; ++i) {
+        footprint<K>(&sorted[i * D], idx, ker);
+        for (int j = 0; j < D; ++j)
+          for (int t = 0; t < K; ++t) {
+            kerCache[i * per + std::size_t(j) * K + t] = ker[j][t];
+            idxCache[i * per + std::size_t(j) * K + t] = idx[j][t];
+          }
+      }
+    });
   }
 
   // Visits every mode m (first axis fastest) with its fine-grid index, its mirror's fine index
@@ -498,21 +582,7 @@ void NufftPlan::setPoints(const double* points, std::size_t n) {
   }
   im.kerCache.clear();
   im.idxCache.clear();
-  if (options_.reuseFootprints) {
-    const std::size_t per = std::size_t(D) * im.W;
-    im.kerCache.resize(n * per);
-    im.idxCache.resize(n * per);
-    int idx[4][kMaxKernelWidth];
-    double ker[4][kMaxKernelWidth];
-    for (std::size_t i = 0; i < n; ++i) {
-      im.footprint(&im.sorted[i * D], idx, ker);
-      for (int j = 0; j < D; ++j)
-        for (int t = 0; t < im.W; ++t) {
-          im.kerCache[i * per + std::size_t(j) * im.W + t] = ker[j][t];
-          im.idxCache[i * per + std::size_t(j) * im.W + t] = idx[j][t];
-        }
-    }
-  }
+  if (options_.reuseFootprints) im.cacheFootprints();
 }
 
 void NufftPlan::type1(const double* realWeights, Complex* out) {
@@ -553,9 +623,7 @@ void NufftPlan::type2(const Complex* modes, Complex* out) {
   if (im.fftOut.size() < fineCount_) im.fftOut = FftBuffer<Complex>(fineCount_);
   fftBackwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
   const Complex* grid = im.fftOut.data();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < im.count; ++i)
-    out[im.original[i]] = im.interpolate(&im.sorted[i * dims_], grid);
+  im.interpolateAll(grid, out);
 }
 
 }  // namespace anisamp
