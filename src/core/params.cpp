@@ -33,6 +33,13 @@ std::string describeParams(const ParamDecls& decls) {
   return out;
 }
 
+std::string declaredKeysHint(const ParamDecls* decls) {
+  if (!decls) return "";
+  std::string known;
+  for (const auto& d : *decls) known += (known.empty() ? "" : ", ") + d.key;
+  return " (it takes: " + (known.empty() ? std::string("no keys") : known) + ")";
+}
+
 const ParamDecl* findParamDecl(const ParamDecls& decls, const std::string& key) {
   for (const auto& d : decls) {
     if (d.key == key) return &d;
@@ -195,12 +202,7 @@ void ParamSet::checkAllUsed() const {
   std::string unused;
   for (const auto& [k, v] : values_)
     if (!used_.count(k)) unused += (unused.empty() ? "'" : ", '") + k + "'";
-  if (unused.empty()) return;
-  std::string known;
-  if (decls_)
-    for (const auto& d : *decls_) known += (known.empty() ? "" : ", ") + d.key;
-  throw InputError(context_ + ": unknown or inapplicable key(s) " + unused +
-                   (decls_ ? " (it takes: " + (known.empty() ? std::string("no keys") : known) + ")" : ""));
+  if (!unused.empty()) throw InputError(context_ + ": unknown or inapplicable key(s) " + unused + declaredKeysHint(decls_));
 }
 
 ComponentSpec parseComponentSpec(const std::string& spec, const std::string& kind, const std::string& positionalKey) {

@@ -25,6 +25,8 @@ using ParamDecls = std::vector<ParamDecl>;
 
 // "radius=(0,1] (0.75), capacity=1..100000 (64)": the keys with their values and defaults.
 std::string describeParams(const ParamDecls& decls);
+// " (it takes: a, b, c)" for an unknown-key message ("" without declarations).
+std::string declaredKeysHint(const ParamDecls* decls);
 // The declaration of `key` (a "PREFIX.*" declaration covers "PREFIX.anything"), or nullptr.
 const ParamDecl* findParamDecl(const ParamDecls& decls, const std::string& key);
 

@@ -65,13 +65,8 @@ const nlohmann::json& JsonKeys::raw(const std::string& key) {
 
 void JsonKeys::done() const {
   for (auto it = j_.begin(); it != j_.end(); ++it)
-    if (!used_.count(it.key()) && it.key() != "type") {
-      std::string known;
-      if (decls_)
-        for (const auto& d : *decls_) known += (known.empty() ? "" : ", ") + d.key;
-      throw InputError(where_ + ": unknown key \"" + it.key() + "\"" +
-                       (decls_ ? " (it takes: " + (known.empty() ? std::string("no keys") : known) + ")" : ""));
-    }
+    if (!used_.count(it.key()) && it.key() != "type")
+      throw InputError(where_ + ": unknown key \"" + it.key() + "\"" + declaredKeysHint(decls_));
 }
 
 }  // namespace anisamp
