@@ -28,6 +28,7 @@
 #include "spectra/profiles.h"
 #include "spectra/spectrum.h"
 #include "targets/metrics.h"
+#include "targets/shapes.h"
 #include "targets/target.h"
 #include "variance/variance.h"
 #include "variance/variance_run.h"
@@ -134,6 +135,23 @@ PYBIND11_MODULE(anisamp, m) {
                           py::arg("description") = s.summary, py::arg("options") = describeParams(s.keys)));
     return out;
   }, "The registered samplers: name, dimensions, valid N, description and keys of each (`anisamp sample --list`).");
+
+  m.def("integrands", [] {
+    registerSceneIntegrands();
+    py::list out;
+    for (const auto& e : integrandRegistry())
+      out.append(py::dict(py::arg("name") = e.name, py::arg("dims") = e.dims, py::arg("description") = e.summary,
+                          py::arg("keys") = describeParams(e.keys)));
+    return out;
+  }, "The registered integrands: name, dimensions, description and keys of each (`anisamp variance --list-integrands`).");
+
+  m.def("shapes", [] {
+    py::list out;
+    for (const auto& e : shapeRegistry())
+      out.append(py::dict(py::arg("type") = e.type, py::arg("joint") = e.makeJoint != nullptr,
+                          py::arg("description") = e.summary, py::arg("keys") = describeParams(e.keys)));
+    return out;
+  }, "The target shape types: type, whether joint, description and keys of each (`anisamp target --list-shapes`).");
 
   m.def("sample", [](const std::string& spec, std::size_t n, int d, std::size_t sets, uint64_t seed) {
     auto sampler = makeSamplerFromSpec(spec);

@@ -188,3 +188,13 @@ def test_every_variance_method_equals_the_cli(tmp_path):
     assert mine == from_file
     with pytest.raises(ValueError, match="randomize"):
         anisamp.variance("jitter", "disk:r=0.3", 64, randomize="base-cp")
+
+
+def test_listings_are_the_clis():
+    """samplers(), integrands() and shapes() hold what the CLI lists (one set of declarations)."""
+    listed = lambda *args: [line.split()[0] for line in cli(*args)[1].splitlines()[1:] if line.strip()]
+    assert [s["name"] for s in anisamp.samplers()] == listed("sample", "--list")
+    assert [e["name"] for e in anisamp.integrands()] == listed("variance", "--list-integrands")
+    shapes = cli("target", "--list-shapes")[1].splitlines()
+    assert [s["type"] for s in anisamp.shapes()] == [line.split()[0].rstrip(":") for line in shapes]
+    assert all(("[" + s["keys"] + "]") in line for s, line in zip(anisamp.shapes(), shapes))
