@@ -110,7 +110,7 @@ GoldenSpectrum readGolden(const std::string& path) {
     return v.get<long>();
   };
   if (!j.is_object() || !j.contains("format") || j["format"] != "anisamp-golden")
-    throw InputError("golden " + path + ": key format must be \"anisamp-golden\" (write one with check --write-golden)");
+    throw InputError("golden " + path + ": key format must be \"anisamp-golden\" (golden files are written by the check command)");
   GoldenSpectrum g;
   g.formatVersion = int(integer(j, "version", "", 1, 1));
   const nlohmann::json& version = key(j, "anisamp", "");

@@ -226,7 +226,7 @@ MergedTable mergeShards(const std::vector<std::string>& paths) {
   std::vector<Shard> shards;
   for (const auto& p : paths) {
     const std::string mp = p.size() > 14 && p.compare(p.size() - 14, 14, ".manifest.json") == 0 ? p : manifestPathFor(p);
-    if (!exists(mp)) throw InputError(p + ": no shard manifest " + mp + " (shards are written by --shard or --set-range)");
+    if (!exists(mp)) throw InputError(p + ": no shard manifest " + mp + " (a shard run writes one beside its points)");
     shards.push_back({mp, readShardManifest(mp)});
   }
   const ShardManifest& ref = shards[0].m;

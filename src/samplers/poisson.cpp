@@ -70,7 +70,7 @@ class PoissonSampler final : public Sampler {
            << radius_ << " (minimum distance " << dmin << ") after " << attempts << " throws";
         if (attempts > maxAttempts) os << ", all that are allowed";
         else os << ", too few for the rest in the " << maxAttempts << " allowed at the current rate";
-        os << "; dart throwing cannot reach this radius, use a smaller --radius (default 0.75)";
+        os << "; dart throwing cannot reach this radius, use a smaller radius (key radius, default 0.75)";
         throw InputError(os.str());
       }
       for (int j = 0; j < d; ++j) {
