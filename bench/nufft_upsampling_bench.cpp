@@ -1,6 +1,7 @@
 // What the NUFFT's upsampling costs and buys: for the shapes anisamp runs (the optimizer's 2D
 // projections and 4D joint term, the spectrum command's large 2D and 3D grids), the type-1 and
-// type-2 times on a reused plan with sigma = 2 and sigma = 1.25, the kernel width each needs,
+// type-2 times on a reused plan with sigma = 2 and sigma = 1.25 (type 1 with unit weights, as a
+// point set's spectrum, and with random weights, as the optimizer's gradients), the kernel width each needs,
 // the measured accuracy against exact direct sums on a few hundred modes, and which one the
 // plan's cost model picks for `upsampling = auto` (nufft.h, chooseUpsampling).
 //
@@ -75,8 +76,8 @@ int main(int argc, char** argv) {
   if (quick) shapes = {shapes[0], shapes[2], shapes[3]};
   std::ostringstream md;
   md << "Machine: " << bench::machineLine() << ", " << omp_get_max_threads() << " threads\n\n";
-  md << "| shape | d | N | R | eps | sigma | w | fine grid | type 1 s | type 2 s | rel_l2 | auto picks |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| shape | d | N | R | eps | sigma | w | fine grid | type 1 s | type 1 weighted s | type 2 s | rel_l2 | auto picks |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::cout << md.str();
   std::cout.flush();
   std::string rows;
@@ -101,13 +102,19 @@ int main(int argc, char** argv) {
       plan.type1(static_cast<const double*>(nullptr), F.data());  // first touch of the grids
       const int repeats = s.n >= 1000000 ? 3 : 5;
       const double t1 = bench::medianSeconds(repeats, [&] { plan.type1(static_cast<const double*>(nullptr), F.data()); });
+      // Weighted, as the optimizer's gradient transforms are (the weights are read through the
+      // plan's sort permutation); unit weights above skip that read.
+      std::vector<double> weights(s.n);
+      for (auto& v : weights) v = rng.uniform();
+      std::vector<Complex> G(plan.modeCount());
+      const double t1w = bench::medianSeconds(repeats, [&] { plan.type1(weights.data(), G.data()); });
       const double t2 = bench::medianSeconds(repeats, [&] { plan.type2(F.data(), atPoints.data()); });
       Rng checkRng(7);
       const double err = sampledError(pts, s.dims, s.radius, F, checkRng);
       std::ostringstream row, grid;
       for (int j = 0; j < s.dims; ++j) grid << (j ? "x" : "") << plan.fineShape()[j];
       row << "| " << s.what << " | " << s.dims << " | " << s.n << " | " << s.radius << " | " << s.eps << " | "
-          << sigma << " | " << plan.kernel().width << " | " << grid.str() << " | " << t1 << " | " << t2 << " | "
+          << sigma << " | " << plan.kernel().width << " | " << grid.str() << " | " << t1 << " | " << t1w << " | " << t2 << " | "
           << err << " | " << (picked == sigma ? "yes" : "") << " |\n";
       std::cout << row.str();
       std::cout.flush();

@@ -185,23 +185,33 @@ void EsKernelPolynomial::taps(double f, double* out) const {
   }
 }
 
-// Calls f(std::integral_constant<int, w>()) for the kernel width w (2..kMaxKernelWidth): the
-// spreader and interpolator are compiled once per width, and a plan picks its width here.
+// Kernel widths up to this one are compiled in (2..8: sigma 2 up to eps 1e-7, sigma 1.25 up to
+// about 1e-4, the optimizer's and most spectra's); a wider kernel runs the same code with the
+// width read at run time (measured: compiling width 10 in made 3D spreading 1.3x slower).
+constexpr int kMaxCompiledKernelWidth = 8;
+
+// Calls f(std::integral_constant<int, w>()) for a compiled-in kernel width w, and
+// f(std::integral_constant<int, 0>()) (the width read from the plan) for the others: the
+// spreader and interpolator pick their width once per call here.
 template <int K = 2, typename F>
 void withKernelWidth(int w, F&& f) {
-  if constexpr (K > kMaxKernelWidth) {
-    throw InternalError("nufft: kernel width " + std::to_string(w) + " is outside 2.." + std::to_string(kMaxKernelWidth));
+  if constexpr (K > kMaxCompiledKernelWidth) {
+    f(std::integral_constant<int, 0>());
   } else {
     if (w == K) f(std::integral_constant<int, K>());
     else withKernelWidth<K + 1>(w, std::forward<F>(f));
   }
 }
 
+// Tap arrays of a width-KW function (KW = 0: any width).
+template <int KW>
+constexpr int kTaps = KW > 0 ? KW : kMaxKernelWidth;
+
 // EsKernelPolynomial::taps with the width fixed at compile time (the same operations in the same
-// order, so the same values).
+// order, so the same values); W = 0: the plan's width, by EsKernelPolynomial::taps itself.
 template <int W>
 void kernelTaps(const EsKernelPolynomial& p, double f, double* out) {
-  if (p.exact) {
+  if (W == 0 || p.exact) {
     p.taps(f, out);
     return;
   }
@@ -249,30 +259,32 @@ struct NufftPlan::Impl {
 
   // The kernel width is a template parameter from here on (dispatched once per call by
   // withKernelWidth): every tap loop has a fixed trip count the compiler unrolls and vectorizes.
-  template <int W>
-  void cachedFootprint(std::size_t i, int (*idx)[W], double (*ker)[W]) const {
+  template <int KW>
+  void cachedFootprint(std::size_t i, int (*idx)[kTaps<KW>], double (*ker)[kTaps<KW>]) const {
+    const int w = KW > 0 ? KW : W;
     if (kerCache.empty()) {
-      footprint<W>(&sorted[i * D], idx, ker);
+      footprint<KW>(&sorted[i * D], idx, ker);
       return;
     }
-    const std::size_t base = i * std::size_t(D) * W;
+    const std::size_t base = i * std::size_t(D) * w;
     for (int j = 0; j < D; ++j)
-      for (int t = 0; t < W; ++t) {
-        ker[j][t] = kerCache[base + std::size_t(j) * W + t];
-        idx[j][t] = idxCache[base + std::size_t(j) * W + t];
+      for (int t = 0; t < w; ++t) {
+        ker[j][t] = kerCache[base + std::size_t(j) * w + t];
+        idx[j][t] = idxCache[base + std::size_t(j) * w + t];
       }
   }
 
   // Kernel weights and wrapped grid indices of one point along each axis.
-  template <int W>
-  void footprint(const double* x, int (*idx)[W], double (*ker)[W]) const {
+  template <int KW>
+  void footprint(const double* x, int (*idx)[kTaps<KW>], double (*ker)[kTaps<KW>]) const {
+    const int w = KW > 0 ? KW : W;
     for (int j = 0; j < D; ++j) {
       const double u = x[j] * fine[j];
       const int l0 = int(std::ceil(u - halfWidth));
       // The first tap sits f cells past u - w/2: f in [0, 1).
-      kernelTaps<W>(polynomial, std::clamp(double(l0) - (u - halfWidth), 0.0, std::nextafter(1.0, 0.0)), ker[j]);
+      kernelTaps<KW>(polynomial, std::clamp(double(l0) - (u - halfWidth), 0.0, std::nextafter(1.0, 0.0)), ker[j]);
       // u is in [0, fine): l0 >= -w/2 and l0 + w - 1 < fine + w/2, one wrap at most.
-      for (int t = 0; t < W; ++t) {
+      for (int t = 0; t < w; ++t) {
         int l = l0 + t;
         if (l < 0) l += fine[j];
         else if (l >= fine[j]) l -= fine[j];
@@ -281,10 +293,11 @@ struct NufftPlan::Impl {
     }
   }
 
-  template <int W, typename V>
+  template <int KW, typename V>
   void spreadRange(std::size_t begin, std::size_t end, const V* weights, V* grid) const {
-    int idx[4][W];
-    double ker[4][W];
+    const int w = KW > 0 ? KW : W;
+    int idx[4][kTaps<KW>];
+    double ker[4][kTaps<KW>];
     // The weights are read in sorted order through the permutation: a cache miss per point
     // that the long spreading loop cannot overlap (half the 2D spreading time for 1e6 random
     // points), so each chunk of points gathers its weights first in a tight loop that can.
@@ -294,48 +307,48 @@ struct NufftPlan::Impl {
         const std::size_t last = std::min(end, i + kGatherChunk);
         for (std::size_t k = i; k < last; ++k) chunk[k - i] = weights[original[k]];
       }
-      cachedFootprint<W>(i, idx, ker);
+      cachedFootprint<KW>(i, idx, ker);
       const V v = weights ? chunk[(i - begin) % kGatherChunk] : V(1.0);
       // The innermost axis' taps are contiguous unless they wrap: then the inner loop is a
       // unit-stride run the compiler vectorizes (same operations, same order: bit-identical).
       const int first = idx[D - 1][0];
-      const bool run = idx[D - 1][W - 1] == first + W - 1;
+      const bool run = idx[D - 1][w - 1] == first + w - 1;
       if (D == 1) {
-        for (int a = 0; a < W; ++a) grid[idx[0][a]] += v * ker[0][a];
+        for (int a = 0; a < w; ++a) grid[idx[0][a]] += v * ker[0][a];
       } else if (D == 2) {
-        for (int a = 0; a < W; ++a) {
+        for (int a = 0; a < w; ++a) {
           V* row = grid + idx[0][a] * stride[0];
           const V va = v * ker[0][a];
           if (run) {
             V* p = row + first;
-            for (int b = 0; b < W; ++b) p[b] += va * ker[1][b];
+            for (int b = 0; b < w; ++b) p[b] += va * ker[1][b];
           } else {
-            for (int b = 0; b < W; ++b) row[idx[1][b]] += va * ker[1][b];
+            for (int b = 0; b < w; ++b) row[idx[1][b]] += va * ker[1][b];
           }
         }
       } else if (D == 3) {
-        for (int a = 0; a < W; ++a)
-          for (int b = 0; b < W; ++b) {
+        for (int a = 0; a < w; ++a)
+          for (int b = 0; b < w; ++b) {
             V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
             const V vb = v * (ker[0][a] * ker[1][b]);
             if (run) {
               V* p = row + first;
-              for (int c = 0; c < W; ++c) p[c] += vb * ker[2][c];
+              for (int c = 0; c < w; ++c) p[c] += vb * ker[2][c];
             } else {
-              for (int c = 0; c < W; ++c) row[idx[2][c]] += vb * ker[2][c];
+              for (int c = 0; c < w; ++c) row[idx[2][c]] += vb * ker[2][c];
             }
           }
       } else {
-        for (int a = 0; a < W; ++a)
-          for (int b = 0; b < W; ++b)
-            for (int c = 0; c < W; ++c) {
+        for (int a = 0; a < w; ++a)
+          for (int b = 0; b < w; ++b)
+            for (int c = 0; c < w; ++c) {
               V* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
               const V vc = v * (ker[0][a] * ker[1][b] * ker[2][c]);
               if (run) {
                 V* p = row + first;
-                for (int e = 0; e < W; ++e) p[e] += vc * ker[3][e];
+                for (int e = 0; e < w; ++e) p[e] += vc * ker[3][e];
               } else {
-                for (int e = 0; e < W; ++e) row[idx[3][e]] += vc * ker[3][e];
+                for (int e = 0; e < w; ++e) row[idx[3][e]] += vc * ker[3][e];
               }
             }
       }
@@ -359,54 +372,55 @@ struct NufftPlan::Impl {
     });
   }
 
-  template <int W>
+  template <int KW>
   Complex interpolate(const double* x, const Complex* grid) const {
-    int idx[4][W] = {};  // (D >= 1 always; initialized so the compiler need not prove it)
-    double ker[4][W];
-    footprint<W>(x, idx, ker);
+    const int w = KW > 0 ? KW : W;
+    int idx[4][kTaps<KW>] = {};  // (D >= 1 always; initialized so the compiler need not prove it)
+    double ker[4][kTaps<KW>];
+    footprint<KW>(x, idx, ker);
     // As in spreading: a unit-stride inner run unless the innermost taps wrap.
     const int first = idx[D - 1][0];
-    const bool run = idx[D - 1][W - 1] == first + W - 1;
+    const bool run = idx[D - 1][w - 1] == first + w - 1;
     Complex sum = 0.0;
     if (D == 1) {
-      for (int a = 0; a < W; ++a) sum += grid[idx[0][a]] * ker[0][a];
+      for (int a = 0; a < w; ++a) sum += grid[idx[0][a]] * ker[0][a];
     } else if (D == 2) {
-      for (int a = 0; a < W; ++a) {
+      for (int a = 0; a < w; ++a) {
         const Complex* row = grid + idx[0][a] * stride[0];
         Complex s = 0.0;
         if (run) {
           const Complex* p = row + first;
-          for (int b = 0; b < W; ++b) s += p[b] * ker[1][b];
+          for (int b = 0; b < w; ++b) s += p[b] * ker[1][b];
         } else {
-          for (int b = 0; b < W; ++b) s += row[idx[1][b]] * ker[1][b];
+          for (int b = 0; b < w; ++b) s += row[idx[1][b]] * ker[1][b];
         }
         sum += s * ker[0][a];
       }
     } else if (D == 3) {
-      for (int a = 0; a < W; ++a)
-        for (int b = 0; b < W; ++b) {
+      for (int a = 0; a < w; ++a)
+        for (int b = 0; b < w; ++b) {
           const Complex* row = grid + idx[0][a] * stride[0] + idx[1][b] * stride[1];
           Complex s = 0.0;
           if (run) {
             const Complex* p = row + first;
-            for (int c = 0; c < W; ++c) s += p[c] * ker[2][c];
+            for (int c = 0; c < w; ++c) s += p[c] * ker[2][c];
           } else {
-            for (int c = 0; c < W; ++c) s += row[idx[2][c]] * ker[2][c];
+            for (int c = 0; c < w; ++c) s += row[idx[2][c]] * ker[2][c];
           }
           sum += s * (ker[0][a] * ker[1][b]);
         }
     } else {
-      for (int a = 0; a < W; ++a)
-        for (int b = 0; b < W; ++b)
-          for (int c = 0; c < W; ++c) {
+      for (int a = 0; a < w; ++a)
+        for (int b = 0; b < w; ++b)
+          for (int c = 0; c < w; ++c) {
             const Complex* row =
                 grid + idx[0][a] * stride[0] + idx[1][b] * stride[1] + idx[2][c] * stride[2];
             Complex s = 0.0;
             if (run) {
               const Complex* p = row + first;
-              for (int e = 0; e < W; ++e) s += p[e] * ker[3][e];
+              for (int e = 0; e < w; ++e) s += p[e] * ker[3][e];
             } else {
-              for (int e = 0; e < W; ++e) s += row[idx[3][e]] * ker[3][e];
+              for (int e = 0; e < w; ++e) s += row[idx[3][e]] * ker[3][e];
             }
             sum += s * (ker[0][a] * ker[1][b] * ker[2][c]);
           }
@@ -431,17 +445,18 @@ struct NufftPlan::Impl {
   void cacheFootprints() {
     withKernelWidth(W, [&](auto width) {
       constexpr int K = decltype(width)::value;
-      const std::size_t per = std::size_t(D) * K;
+      const int w = K > 0 ? K : W;
+      const std::size_t per = std::size_t(D) * w;
       kerCache.resize(count * per);
       idxCache.resize(count * per);
-      int idx[4][K];
-      double ker[4][K];
+      int idx[4][kTaps<K>];
+      double ker[4][kTaps<K>];
       for (std::size_t i = 0; i < count; ++i) {
         footprint<K>(&sorted[i * D], idx, ker);
         for (int j = 0; j < D; ++j)
-          for (int t = 0; t < K; ++t) {
-            kerCache[i * per + std::size_t(j) * K + t] = ker[j][t];
-            idxCache[i * per + std::size_t(j) * K + t] = idx[j][t];
+          for (int t = 0; t < w; ++t) {
+            kerCache[i * per + std::size_t(j) * w + t] = ker[j][t];
+            idxCache[i * per + std::size_t(j) * w + t] = idx[j][t];
           }
       }
     });
