@@ -12,6 +12,7 @@
 #include "core/rng.h"
 #include "core/torus.h"
 #include "io/point_io.h"
+#include "optimizers/design.h"
 #include "optimizers/optimizer.h"
 #include "samplers/sampler.h"
 #include "test_util.h"
@@ -494,6 +495,32 @@ TEST(OptimizerAcceptance, DofWedgeBeatsOwenSobolAndPmj02OnInWedgeLightfieldsAtSm
           << b.value << " +- " << b.se;
     }
   }
+}
+
+// optimizers/design.h is the main job's design as a library call: the same tables as `anisamp
+// optimize` with its defaults (best of 16 dofnet starts, optimized, XY and UV snapped back), and
+// the same resolution of defaults.
+TEST(Design, LibraryTablesEqualTheMainJobsBitForBit) {
+  const std::string dir = test::freshTempDir();
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("optimize -n 256 -m 2 -s 5 --iters 10 --no-report -q -o " + dir + "/t.npy", &out)) << out;
+  DesignRequest r;
+  r.points = 256;
+  r.sets = 2;
+  r.seed = 5;
+  r.iterations = 10;
+  const PointSet cli = readPointSet(dir + "/t.npy"), lib = designTables(r);
+  ASSERT_EQ(cli.data().size(), lib.data().size());
+  EXPECT_TRUE(cli.data() == lib.data());
+  const DesignStart s = resolveDesignStart(4, "", 0, -1, OptimizeMethod::Lbfgs, 0, false);
+  EXPECT_EQ(s.init, "dofnet");
+  EXPECT_EQ(s.bestOf, kDesignBestOf);
+  EXPECT_TRUE(s.snapToStart);
+  // A random start is not a net: nothing to snap back to.
+  EXPECT_FALSE(resolveDesignStart(4, "random", 0, -1, OptimizeMethod::Lbfgs, 0, false).snapToStart);
+  EXPECT_FALSE(resolveDesignStart(4, "", 0, -1, OptimizeMethod::Lbfgs, 3, false).snapToStart);  // nested
+  EXPECT_EQ(resolveDesignStart(4, "start.npy", 0, -1, OptimizeMethod::Lbfgs, 0, false).bestOf, 1);
+  EXPECT_EQ(resolveDesignStart(2, "", 0, -1, OptimizeMethod::Lbfgs, 0, false).init, "cmj");
 }
 
 }  // namespace

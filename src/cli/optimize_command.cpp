@@ -22,6 +22,7 @@
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "io/run_directory.h"
+#include "optimizers/design.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/projection_snap.h"
 #include "optimizers/start_selection.h"
@@ -59,13 +60,8 @@ struct Args {
   bool outputGiven = false, reportGiven = false, checkpointGiven = false;
 };
 
-// The main job's size: chosen so that the default run takes one to two minutes on 2 cores, and
-// a power of two, so that the default 4D start (dofnet) is a net.
-constexpr std::size_t kMainJobPoints = 16384;
-// Realizations the default 4D start is chosen from (optimizers/start_selection.h).
-constexpr int kDefaultBestOf = 16;
-
-std::string defaultInit(int d) { return d == 2 ? "cmj" : d == 4 ? "dofnet" : "sobol:randomize=owen"; }
+// The main job is optimizers/design.h's design: kDesignPoints points, kDesignBestOf starts.
+constexpr std::size_t kMainJobPoints = kDesignPoints;
 
 // Where runs without -o, --report or --run-dir go: one directory each, and `latest`.
 constexpr const char* kRunsParent = "out/optimize";
@@ -102,24 +98,17 @@ std::string resolveOutputs(Args& a, std::size_t n) {
   return dir;
 }
 
-bool isPointFile(const std::string& init) {
-  return init.find('.') != std::string::npos && init.find(':') == std::string::npos;
-}
+bool isPointFile(const std::string& init) { return isPointFileStart(init); }
 
-// The defaults that make `anisamp optimize` the design of docs/optimizer.md in 4D: start from
-// dofnet (XY, UV, XU and YV all (0,m,2)-nets), the best of 16 realizations, and after
-// optimizing snap XY and UV back to the start's nets. Snapping is on by default only where it
-// keeps something: a start that is a digitally randomized net or sequence (a random start's XY
-// is no better than the optimized one), and not for progressive (--nested) or --keep-strata
-// tables, whose prefixes and cells a global assignment would break.
+// The defaults that make `anisamp optimize` the design of docs/optimizer.md (optimizers/design.h
+// resolveDesignStart: the start, its best-of count and whether XY and UV are snapped back).
 void resolveDesignDefaults(Args& a, int d) {
   if (a.snapToStart && a.noSnapToStart) throw OptionError("--snap-to-start and --no-snap-to-start: give one");
-  if (a.init.empty()) a.init = defaultInit(d);
-  const bool samplerStart = !isPointFile(a.init);
-  if (a.initBestOf == 0) a.initBestOf = d == 4 && samplerStart ? kDefaultBestOf : 1;
-  if (!a.snapToStart && !a.noSnapToStart)
-    a.snapToStart = d == 4 && samplerStart && a.method != "pairing" && a.nested == 0 && !a.keepStrata &&
-                    makeSamplerFromSpec(a.init)->randomizedDigitally();
+  const DesignStart s = resolveDesignStart(d, a.init, a.initBestOf, a.snapToStart ? 1 : a.noSnapToStart ? 0 : -1,
+                                           parseOptimizeMethod(a.method), a.nested, a.keepStrata);
+  a.init = s.init;
+  a.initBestOf = s.bestOf;
+  a.snapToStart = s.snapToStart;
 }
 
 // The initial sets at global indices range.first ..: realizations of the init sampler, or those

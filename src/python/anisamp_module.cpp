@@ -21,6 +21,7 @@
 #include "evaluation/report.h"
 #include "integrands/integrand.h"
 #include "io/point_io.h"
+#include "optimizers/design.h"
 #include "optimizers/optimizer.h"
 #include "samplers/sampler.h"
 #include "scenes/pixel_integrand.h"
@@ -405,6 +406,40 @@ PYBIND11_MODULE(anisamp, m) {
      "Optimizes start points (sets, n, d) toward a target; progress(dict) is called after every iteration "
      "(set, iteration, loss, zero_mean, elapsed). Ctrl-C stops at the next round boundary with "
      "KeyboardInterrupt.");
+
+  m.def("design", [](std::size_t n, std::size_t sets, uint64_t seed, const std::string& target, int iterations,
+                     const std::function<void(py::dict)>& progress) {
+    DesignRequest r;
+    r.points = n;
+    r.sets = sets;
+    r.seed = seed;
+    r.target = target;
+    r.iterations = iterations;
+    PointSet tables;
+    {
+      py::gil_scoped_release release;
+      tables = designTables(
+          r,
+          [&](const ProgressInfo& p) {
+            if (!progress) return;
+            py::gil_scoped_acquire acquire;
+            progress(py::dict(py::arg("set") = p.set, py::arg("sets") = p.sets, py::arg("iteration") = p.iteration,
+                              py::arg("iterations") = p.iterations, py::arg("loss") = p.loss,
+                              py::arg("zero_mean") = p.zeroMean, py::arg("elapsed") = p.elapsed));
+          },
+          [] {
+            py::gil_scoped_acquire acquire;  // Ctrl-C: Python's flag, asked at round boundaries
+            if (PyErr_CheckSignals() == 0) return false;
+            PyErr_Clear();
+            return true;
+          });
+    }
+    return toArray(std::move(tables));
+  }, py::arg("n") = kDesignPoints, py::arg("sets") = 1, py::arg("seed") = 1, py::arg("target") = "dof-wedge-joint",
+     py::arg("iterations") = 200, py::arg("progress") = nullptr,
+     "The main job's design tables (optimizers/design.h): in 4D each set the best of 16 dofnet starts, optimized "
+     "toward the target, XY and UV snapped back to the start's nets; the points `anisamp optimize -n N -m SETS "
+     "-s SEED` writes, bit for bit.");
 
   m.def("evaluate", [](const Array& points, const std::string& target, const std::string& dir, std::size_t trials,
                        std::size_t batteryTrials, uint64_t seed, std::size_t baselineSets) {

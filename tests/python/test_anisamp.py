@@ -198,3 +198,12 @@ def test_listings_are_the_clis():
     shapes = cli("target", "--list-shapes")[1].splitlines()
     assert [s["type"] for s in anisamp.shapes()] == [line.split()[0].rstrip(":") for line in shapes]
     assert all(("[" + s["keys"] + "]") in line for s, line in zip(anisamp.shapes(), shapes))
+
+
+def test_design_equals_the_main_jobs_tables(tmp_path):
+    """design() is what `anisamp optimize` makes with its defaults (start choice, optimization, snap)."""
+    out = tmp_path / "t.npy"
+    rc, _, err = cli("optimize", "-n", 256, "-m", 2, "-s", 3, "--iters", 20, "--no-report", "-q", "-o", out)
+    assert rc == 0, err
+    mine = anisamp.design(256, sets=2, seed=3, iterations=20)
+    assert np.array_equal(mine, anisamp.read_points(str(out)))
