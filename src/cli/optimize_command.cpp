@@ -98,8 +98,6 @@ std::string resolveOutputs(Args& a, std::size_t n) {
   return dir;
 }
 
-bool isPointFile(const std::string& init) { return isPointFileStart(init); }
-
 // The defaults that make `anisamp optimize` the design of docs/optimizer.md (optimizers/design.h
 // resolveDesignStart: the start, its best-of count and whether XY and UV are snapped back).
 void resolveDesignDefaults(Args& a, int d) {
@@ -115,7 +113,7 @@ void resolveDesignDefaults(Args& a, int d) {
 // sets of an init file (which then holds every set of the table, or just these when not sharded).
 PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
   const std::string& init = a.init;  // resolveDesignDefaults has filled it in
-  if (isPointFile(init)) {
+  if (isPointFileStart(init)) {
     if (a.initBestOf > 1) throw OptionError("--init-best-of chooses among a sampler's realizations, not a file's sets");
     PointSet ps = readPointSet(init, ReadOptions{true});
     if (int(ps.dims()) != d) throw OptionError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
