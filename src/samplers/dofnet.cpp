@@ -9,7 +9,7 @@
 // The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
 // a fixed seed (`matrices`, default 3: of the seeds measured against Owen-scrambled Sobol' on the
 // evaluation battery, the one that was better than the old default 1 at every N from 256 to
-// 16384 on trials no choice saw, docs/net-validation.md), so a table is reproducible from its
+// 65536 on trials no choice saw, docs/net-validation.md), so a table is reproducible from its
 // spec alone; the
 // realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
 // matrices (van der Corput and Pascal) and searches u and v only: the XY projection is then
