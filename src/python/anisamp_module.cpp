@@ -97,6 +97,31 @@ py::dict shellsDict(const std::vector<Shell>& shells) {
   return d;
 }
 
+// The optimizer's progress as a Python callback (called with the GIL; nothing when none given).
+std::function<void(const ProgressInfo&)> progressToPython(const std::function<void(py::dict)>& progress) {
+  return [progress](const ProgressInfo& p) {
+    if (!progress) return;
+    py::gil_scoped_acquire acquire;
+    progress(py::dict(py::arg("set") = p.set, py::arg("sets") = p.sets, py::arg("iteration") = p.iteration,
+                      py::arg("iterations") = p.iterations, py::arg("loss") = p.loss,
+                      py::arg("zero_mean") = p.zeroMean, py::arg("elapsed") = p.elapsed));
+  };
+}
+
+// Ctrl-C in a notebook or shell: Python's handler sets a flag that only Python code sees; the
+// optimizer asks for it here, at its round boundaries (once seen, it stays stopped).
+std::function<bool()> pythonInterrupted() {
+  auto stop = std::make_shared<std::atomic<bool>>(false);
+  return [stop] {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) {
+      PyErr_Clear();
+      *stop = true;
+    }
+    return stop->load();
+  };
+}
+
 py::object fromJson(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
 VarianceRequest varianceRequest(const std::string& integrand, const std::string& methods, const std::string& randomize,
@@ -373,30 +398,13 @@ PYBIND11_MODULE(anisamp, m) {
     state.points = std::move(ps);
     state.iterationsDone.assign(state.points.sets(), 0);
     state.results.resize(state.points.sets());
-    std::atomic<bool> stop{false};
+    // Made (and later destroyed) while this thread holds the GIL: they hold the Python callback.
+    const auto report = progressToPython(progress);
+    const auto interrupted = pythonInterrupted();
     bool finished = false;
     {
       py::gil_scoped_release release;
-      finished = opt.run(
-          state,
-          [&](const ProgressInfo& p) {
-            if (!progress) return;
-            py::gil_scoped_acquire acquire;
-            progress(py::dict(py::arg("set") = p.set, py::arg("sets") = p.sets, py::arg("iteration") = p.iteration,
-                              py::arg("iterations") = p.iterations, py::arg("loss") = p.loss,
-                              py::arg("zero_mean") = p.zeroMean, py::arg("elapsed") = p.elapsed));
-          },
-          [](const OptimizeState&) {},
-          [&] {
-            // Ctrl-C in a notebook or shell: Python's handler sets a flag that only Python code
-            // sees; ask for it here, at the optimizer's round boundaries.
-            py::gil_scoped_acquire acquire;
-            if (PyErr_CheckSignals() != 0) {
-              PyErr_Clear();
-              stop = true;
-            }
-            return stop.load();
-          });
+      finished = opt.run(state, report, [](const OptimizeState&) {}, interrupted);
     }
     if (!finished) throw Interrupted("optimize: interrupted at a round boundary; the points so far are lost "
                                      "(use the CLI's --checkpoint for long runs)");
@@ -415,24 +423,12 @@ PYBIND11_MODULE(anisamp, m) {
     r.seed = seed;
     r.target = target;
     r.iterations = iterations;
+    const auto report = progressToPython(progress);  // with the GIL, as in optimize
+    const auto interrupted = pythonInterrupted();
     PointSet tables;
     {
       py::gil_scoped_release release;
-      tables = designTables(
-          r,
-          [&](const ProgressInfo& p) {
-            if (!progress) return;
-            py::gil_scoped_acquire acquire;
-            progress(py::dict(py::arg("set") = p.set, py::arg("sets") = p.sets, py::arg("iteration") = p.iteration,
-                              py::arg("iterations") = p.iterations, py::arg("loss") = p.loss,
-                              py::arg("zero_mean") = p.zeroMean, py::arg("elapsed") = p.elapsed));
-          },
-          [] {
-            py::gil_scoped_acquire acquire;  // Ctrl-C: Python's flag, asked at round boundaries
-            if (PyErr_CheckSignals() == 0) return false;
-            PyErr_Clear();
-            return true;
-          });
+      tables = designTables(r, report, interrupted);
     }
     return toArray(std::move(tables));
   }, py::arg("n") = kDesignPoints, py::arg("sets") = 1, py::arg("seed") = 1, py::arg("target") = "dof-wedge-joint",
