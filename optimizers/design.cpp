@@ -1,17 +1,10 @@
 #include "optimizers/design.h"
 
 #include "core/error.h"
-#include "optimizers/projection_snap.h"
-#include "optimizers/start_selection.h"
+#include "optimizers/optimize_job.h"
 #include "samplers/sampler.h"
-#include "targets/target.h"
 
 namespace anisamp {
-
-namespace {
-// The axis pairs a 4D start is chosen by and snapped back on: XY (the pixel) and UV (the lens).
-const std::vector<std::vector<int>> kPixelAndLens = {{0, 1}, {2, 3}};
-}  // namespace
 
 std::string defaultDesignStart(int d) { return d == 2 ? "cmj" : d == 4 ? "dofnet" : "sobol:randomize=owen"; }
 
@@ -33,31 +26,24 @@ DesignStart resolveDesignStart(int d, const std::string& init, int bestOf, int s
 
 PointSet designTables(const DesignRequest& r, const std::function<void(const ProgressInfo&)>& progress,
                       const std::function<bool()>& shouldStop) {
-  const Target target = loadTarget(r.target);
-  const int d = target.dims;
-  const DesignStart start = resolveDesignStart(d, r.init, r.bestOf, r.snap, OptimizeMethod::Lbfgs, 0, false);
-  if (isPointFileStart(start.init))
-    throw InputError("design: init '" + start.init + "' is a file; a design starts from a sampler", "init");
-  if (start.snapToStart && d != 4) throw InputError("design: snap needs a 4D target (XY and UV)", "snap");
-  if (start.bestOf > 1 && d != 4)
-    throw InputError("design: bestOf chooses 4D starts by their XY and UV low frequencies", "bestOf");
-  const PointSet initial =
-      bestStarts(*makeSamplerFromSpec(start.init), r.points, d, 0, r.sets, r.seed, start.bestOf, kPixelAndLens);
-  // The options `anisamp optimize` runs with by default (so that the tables are its tables).
-  OptimizeOptions o;
-  o.iterations = r.iterations;
-  o.nufft.eps = r.eps;
-  o.nufft.upsampling = kNufftAutoUpsampling;
-  o.nufft.planning = FftPlanning::Estimate;
-  Optimizer optimizer(target, r.points, o);
-  OptimizeState state;
-  state.points = initial;
-  const bool finished = optimizer.run(
-      state, progress ? progress : [](const ProgressInfo&) {}, [](const OptimizeState&) {},
-      shouldStop ? shouldStop : [] { return false; });
-  if (!finished) throw Interrupted("design: stopped at a round boundary; no tables were made");
-  if (start.snapToStart) snapProjections(state.points, initial, kPixelAndLens);
-  return state.points;
+  // The settings `anisamp optimize` runs with by default, so that the tables are its tables.
+  OptimizeSettings s;
+  s.target = r.target;
+  s.points = r.points;
+  s.sets = r.sets;
+  s.seed = r.seed;
+  s.iterations = r.iterations;
+  s.eps = r.eps;
+  s.init = r.init;
+  s.initBestOf = r.bestOf;
+  s.snapToStart = r.snap;
+  s = resolveOptimizeSettings(s);
+  if (isPointFileStart(s.init))
+    throw InputError("init '" + s.init + "' is a file; a design starts from a sampler", "init");
+  OptimizeJob job(s, OptimizeOutputs{});
+  if (!job.run(progress, shouldStop)) throw Interrupted("design: stopped at a round boundary; no tables were made");
+  job.finish();
+  return job.points();
 }
 
 }  // namespace anisamp

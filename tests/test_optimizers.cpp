@@ -13,6 +13,7 @@
 #include "core/torus.h"
 #include "io/point_io.h"
 #include "optimizers/design.h"
+#include "optimizers/optimize_job.h"
 #include "optimizers/optimizer.h"
 #include "samplers/sampler.h"
 #include "test_util.h"
@@ -521,6 +522,118 @@ TEST(Design, LibraryTablesEqualTheMainJobsBitForBit) {
   EXPECT_FALSE(resolveDesignStart(4, "", 0, -1, OptimizeMethod::Lbfgs, 3, false).snapToStart);  // nested
   EXPECT_EQ(resolveDesignStart(4, "start.npy", 0, -1, OptimizeMethod::Lbfgs, 0, false).bestOf, 1);
   EXPECT_EQ(resolveDesignStart(2, "", 0, -1, OptimizeMethod::Lbfgs, 0, false).init, "cmj");
+}
+
+// optimizers/optimize_job.h is the run every front end makes: interrupted in the library, its
+// checkpoint resumes (as `optimize --resume` does) to the uninterrupted job's points and files,
+// its settings survive the checkpoint's JSON, and a job never leaves a file it was not asked for.
+TEST(OptimizeJob, InterruptedJobResumesToTheUninterruptedPointsAndCheckpoint) {
+  const std::string dir = test::freshTempDir();
+  OptimizeSettings s;
+  s.points = 128;
+  s.sets = 2;
+  s.seed = 4;
+  s.iterations = 30;
+  s.round = 10;
+  OptimizeOutputs whole;
+  whole.points = dir + "/whole.npy";
+  whole.checkpoint = dir + "/whole.ckpt";
+  OptimizeJob uninterrupted(s, whole);
+  ASSERT_TRUE(uninterrupted.run({}, {}));
+  uninterrupted.finish();
+
+  OptimizeOutputs part;
+  part.points = dir + "/part.npy";
+  int iterations = 0;
+  std::string resumedFrom;
+  {
+    OptimizeJob first(s, part);
+    EXPECT_FALSE(first.run([&](const ProgressInfo&) { ++iterations; }, [&] { return iterations >= 45; }));
+    resumedFrom = first.interruptionCheckpoint();
+  }
+  EXPECT_EQ(resumedFrom, part.points + ".ckpt") << "the default place of an interrupted run's state";
+  EXPECT_FALSE(std::ifstream(part.points)) << "an interrupted job wrote its points";
+  ResumeRequest r;
+  r.checkpoint = resumedFrom;
+  std::vector<std::string> notices;
+  OptimizeJob resumed(r, [&](const std::string& m) { notices.push_back(m); });
+  ASSERT_FALSE(notices.empty());
+  EXPECT_NE(notices[0].find("resuming"), std::string::npos) << notices[0];
+  EXPECT_EQ(resumed.outputs().points, part.points) << "a resumed job writes where the interrupted one would have";
+  EXPECT_EQ(toJson(resumed.settings()), toJson(uninterrupted.settings()));
+  ASSERT_TRUE(resumed.run({}, {}));
+  resumed.finish();
+  EXPECT_TRUE(readPointSet(part.points).data() == readPointSet(whole.points).data())
+      << "the resumed job's points differ from the uninterrupted job's";
+  // The start the report shows is the start, regenerated from the settings, not the resumed state.
+  EXPECT_TRUE(resumed.startSets().data() == OptimizeJob(s, OptimizeOutputs{}).points().data());
+}
+
+TEST(OptimizeJob, SettingsSurviveTheirCheckpointJsonAndOldCheckpointsKeepTheirMeaning) {
+  OptimizeSettings s;
+  s.target = "blue";
+  s.dims = 2;
+  s.method = "gd";
+  s.upsampling = "2.0";
+  s.iterations = 7;
+  s.round = 3;
+  s.nested = 2;
+  s.eps = 1e-4;
+  s.stopZeroMean = 0.01;
+  s.seed = 99;
+  const OptimizeSettings resolved = resolveOptimizeSettings(s);
+  EXPECT_EQ(resolved.init, "cmj");
+  EXPECT_EQ(resolved.upsampling, "2") << "one spelling per value";
+  EXPECT_EQ(resolved.snapToStart, 0);
+  EXPECT_EQ(resolved.initBestOf, 1);
+  const nlohmann::json j = toJson(resolved);
+  EXPECT_EQ(toJson(optimizeSettingsFromJson(j, "ck")), j);
+  // A checkpoint from before upsampling, snapping, best-of and nesting existed ran without them.
+  nlohmann::json old = j;
+  for (const char* key : {"upsampling", "snap_to_start", "init_best_of", "nested", "keep_strata"}) old.erase(key);
+  const OptimizeSettings o = optimizeSettingsFromJson(old, "ck");
+  EXPECT_EQ(o.upsampling, "2");
+  EXPECT_EQ(o.snapToStart, 0);
+  EXPECT_EQ(o.initBestOf, 1);
+  EXPECT_EQ(o.nested, 0);
+  nlohmann::json broken = j;
+  broken["round"] = "ten";
+  try {
+    optimizeSettingsFromJson(broken, "ck.ckpt");
+    ADD_FAILURE() << "a mistyped key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ck.ckpt"), std::string::npos) << e.what();
+  }
+  OptimizeSettings wrong = s;
+  wrong.dims = 4;
+  EXPECT_THROW(resolveOptimizeSettings(wrong), InputError) << "a 4D run of a 2D target";
+  wrong = s;
+  wrong.snapToStart = 1;
+  EXPECT_THROW(resolveOptimizeSettings(wrong), InputError) << "snapping a 2D run";
+}
+
+TEST(OptimizeJob, InMemoryJobWritesNothingAndMatchesTheOptimizer) {
+  const std::string dir = test::freshTempDir();
+  PointSet init = start("random", 64, 2, 3, "");
+  OptimizeSettings s;
+  s.target = "blue";
+  s.iterations = 10;
+  OptimizeJob job(s, init);
+  EXPECT_EQ(job.interruptionCheckpoint(), "");
+  ASSERT_TRUE(job.run({}, {}));
+  job.finish();
+  OptimizeOptions o;
+  o.iterations = 10;
+  o.nufft.eps = s.eps;
+  o.nufft.upsampling = kNufftAutoUpsampling;
+  o.nufft.planning = FftPlanning::Estimate;
+  Optimizer direct(loadTarget("blue"), 64, o);
+  OptimizeState st;
+  st.points = init;
+  ASSERT_TRUE(direct.run(st, {}, {}, {}));
+  EXPECT_TRUE(job.points().data() == st.points.data());
+  EXPECT_TRUE(job.startSets().data() == init.data());
+  EXPECT_THROW(OptimizeJob(s, start("random", 64, 4, 3, "")), InputError) << "a 4D start for a 2D target";
 }
 
 }  // namespace

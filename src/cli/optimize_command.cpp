@@ -4,29 +4,21 @@
 // With no arguments: the main job, 16384 4D points toward dof-wedge-joint from the best of 16
 // dofnet starts, snapped back to the start's XY and UV, written with their spectra before and
 // after and the evaluation report into a fresh out/optimize/<run>/ (out/optimize/latest).
-#include <cmath>
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "cli/commands.h"
-#include "evaluation/report.h"
+#include "evaluation/optimize_report.h"
 #include "io/progress.h"
-#include "core/error.h"
-#include "io/atomic_file.h"
-#include "io/checksum.h"
 #include "io/run_directory.h"
 #include "optimizers/design.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/projection_snap.h"
-#include "optimizers/start_selection.h"
-#include "samplers/sampler.h"
+#include "optimizers/optimize_job.h"
+#include "core/error.h"
 
 namespace anisamp {
 
@@ -57,7 +49,7 @@ struct Args {
   int initBestOf = 0;  // 0: resolveDesignDefaults decides
   int nested = 0;
   // Which outputs the command line names (the others come from a resumed checkpoint).
-  bool outputGiven = false, reportGiven = false, checkpointGiven = false;
+  bool outputGiven = false, reportGiven = false, checkpointGiven = false, itersGiven = false;
 };
 
 // The main job is optimizers/design.h's design: kDesignPoints points, kDesignBestOf starts.
@@ -98,179 +90,68 @@ std::string resolveOutputs(Args& a, std::size_t n) {
   return dir;
 }
 
-// The defaults that make `anisamp optimize` the design of docs/optimizer.md (optimizers/design.h
-// resolveDesignStart: the start, its best-of count and whether XY and UV are snapped back).
-void resolveDesignDefaults(Args& a, int d) {
+// The job's settings from the flags (zeros and empty strings: optimizers/optimize_job.h decides).
+OptimizeSettings settingsFromArgs(const Args& a) {
   if (a.snapToStart && a.noSnapToStart) throw OptionError("--snap-to-start and --no-snap-to-start: give one");
-  const DesignStart s = resolveDesignStart(d, a.init, a.initBestOf, a.snapToStart ? 1 : a.noSnapToStart ? 0 : -1,
-                                           parseOptimizeMethod(a.method), a.nested, a.keepStrata);
-  a.init = s.init;
-  a.initBestOf = s.bestOf;
-  a.snapToStart = s.snapToStart;
+  OptimizeSettings s;
+  s.target = a.target;
+  s.init = a.init;
+  s.method = a.method;
+  s.objective = a.objective;
+  s.upsampling = a.upsampling;
+  s.points = a.n;
+  s.sets = a.sets;
+  s.dims = a.dims;
+  s.iterations = a.iters;
+  s.round = a.round;
+  s.nested = a.nested;
+  s.initBestOf = a.initBestOf;
+  s.snapToStart = a.snapToStart ? 1 : a.noSnapToStart ? 0 : -1;
+  s.keepStrata = a.keepStrata;
+  s.eps = a.eps;
+  s.stopZeroMean = a.stopZeroMean;
+  s.timeLimit = a.timeLimit;
+  s.seed = a.seed;
+  return s;
 }
 
-// The initial sets at global indices range.first ..: realizations of the init sampler, or those
-// sets of an init file (which then holds every set of the table, or just these when not sharded).
-PointSet initialSets(const Args& a, int d, std::size_t n, const SetRange& range) {
-  const std::string& init = a.init;  // resolveDesignDefaults has filled it in
-  if (isPointFileStart(init)) {
-    if (a.initBestOf > 1) throw OptionError("--init-best-of chooses among a sampler's realizations, not a file's sets");
-    PointSet ps = readPointSet(init, ReadOptions{true});
-    if (int(ps.dims()) != d) throw OptionError("--init " + init + ": points are " + std::to_string(ps.dims()) + "D, the target is " + std::to_string(d) + "D");
-    if (!a.shard.active()) return ps;
-    if (ps.sets() != a.sets)
-      throw OptionError("--init " + init + ": a shard takes its sets from a file of all -m " + std::to_string(a.sets) +
-                       " sets; the file holds " + std::to_string(ps.sets()));
-    PointSet part(range.count, ps.points(), ps.dims());
-    for (std::size_t k = 0; k < range.count; ++k)
-      std::copy(ps.set(range.first + k), ps.set(range.first + k) + ps.points() * ps.dims(), part.set(k));
-    return part;
+std::unique_ptr<OptimizeJob> startJob(Args& a, const OptimizeJob::Notice& notice) {
+  if (!a.resume.empty()) {
+    ResumeRequest r;
+    r.checkpoint = a.resume;
+    r.iterations = a.itersGiven ? a.iters : 0;
+    r.dims = a.dims;
+    if (a.outputGiven) r.points = a.output;
+    if (a.reportGiven) r.report = a.noReport ? std::string() : a.report;
+    if (a.checkpointGiven) r.checkpointOutput = a.checkpoint;
+    r.write = a.write;
+    return std::make_unique<OptimizeJob>(r, notice);
   }
-  if (a.initBestOf > 1 && d != 4)
-    throw OptionError("--init-best-of chooses 4D starts by their XY and UV low frequencies; the target is " +
-                     std::to_string(d) + "D");
-  return bestStarts(*makeSamplerFromSpec(init), n, d, range.first, range.count, a.seed, a.initBestOf, {{0, 1}, {2, 3}});
+  // Checked before a run directory is claimed for it.
+  const OptimizeSettings settings = resolveOptimizeSettings(settingsFromArgs(a));
+  OptimizeOutputs outputs;
+  outputs.runDir = resolveOutputs(a, a.n ? a.n : kMainJobPoints);
+  outputs.points = a.output;
+  outputs.report = a.noReport ? std::string() : a.report;
+  outputs.checkpoint = a.checkpoint;
+  outputs.write = a.write;
+  std::optional<SetRange> shard;
+  if (a.shard.active()) shard = resolveShard(a.shard, a.sets);
+  return std::make_unique<OptimizeJob>(settings, outputs, shard, notice);
 }
 
 void run(Args& a) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  OptimizeState state;
-  nlohmann::json settings;
-  if (!a.resume.empty()) {
-    std::string text;
-    state = loadCheckpoint(a.resume, &text);
-    try {
-      settings = nlohmann::json::parse(text);
-      a.target = settings.at("target");
-      a.method = settings.at("method");
-      a.objective = settings.at("objective");
-      a.round = settings.at("round");
-      a.eps = settings.at("eps");
-      a.upsampling = settings.value("upsampling", std::string("2"));
-      a.stopZeroMean = settings.at("stop_zero_mean");
-      if (a.iters == 200 && settings.contains("iters")) a.iters = settings.at("iters");
-      a.keepStrata = settings.value("keep_strata", false);
-      // Checkpoints written before these keys existed ran without them.
-      a.snapToStart = settings.value("snap_to_start", false);
-      a.noSnapToStart = !a.snapToStart;
-      a.initBestOf = settings.value("init_best_of", 1);
-      a.init = settings.value("init", a.init);  // the start, for --snap-to-start
-      a.seed = settings.value("seed", a.seed);
-      a.nested = settings.value("nested", 0);
-      // The interrupted run's outputs: a resumed run writes where it would have and keeps
-      // checkpointing (to its checkpoint, or the file resumed from), unless told otherwise.
-      const nlohmann::json outputs = settings.value("outputs", nlohmann::json::object());
-      if (!a.outputGiven && outputs.contains("points")) a.output = outputs.at("points").get<std::string>();
-      if (!a.reportGiven && outputs.contains("report")) a.report = outputs.at("report").get<std::string>();
-      if (!a.checkpointGiven) a.checkpoint = outputs.value("checkpoint", a.resume);
-      a.runDir = outputs.value("run_dir", std::string());
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(a.resume + ": the checkpoint's settings have a missing or mistyped key (" + e.what() + ")");
-    }
-    if (!(a.round >= 1 && a.round <= 100000 && a.iters >= 1 && a.iters <= (1 << 30) && a.eps > 0 && a.eps <= 0.1))
-      throw InputError(a.resume + ": the checkpoint's settings 'round', 'iters' or 'eps' are out of range");
-    std::cerr << "anisamp: resuming " << state.points.describe() << " from " << a.resume << "\n";
-  }
-  Target target = loadTarget(a.target);
-  const int d = a.dims ? a.dims : target.dims;
-  if (d != target.dims) throw OptionError("-d " + std::to_string(d) + ": target " + target.name + " is " + std::to_string(target.dims) + "D");
-  if (!a.resume.empty()) checkResumable(state, d, a.iters, a.resume);
-  resolveDesignDefaults(a, d);
-  // One spelling per value in the settings ("2.0" and "2" are the same run for resume and merge).
-  const double upsampling = parseNufftUpsampling(a.upsampling, "--upsampling");
-  a.upsampling = nufftUpsamplingName(upsampling);
-  // A resumed run writes where the interrupted one would have (its checkpoint's outputs).
-  const std::string runDir = a.resume.empty() ? resolveOutputs(a, a.n ? a.n : kMainJobPoints) : a.runDir;
-  const SetRange range = resolveShard(a.shard, a.sets);
-  const std::string checkpointPath = !a.checkpoint.empty() ? a.checkpoint : a.output + ".ckpt";
-  // The run's settings, stored in its checkpoint; a farm shard adds what else decides set i's
-  // content, which merge compares.
-  const nlohmann::json runSettings = {{"target", a.target}, {"method", a.method}, {"objective", a.objective},
-                                      {"round", a.round}, {"eps", a.eps}, {"upsampling", a.upsampling}, {"iters", a.iters},
-                                      {"stop_zero_mean", a.stopZeroMean}, {"keep_strata", a.keepStrata}, {"nested", a.nested},
-                                      {"snap_to_start", a.snapToStart}, {"init_best_of", a.initBestOf},
-                                      {"init", a.init}, {"seed", a.seed}};
-  nlohmann::json shardSettings;
-  if (a.shard.active()) {
-    std::ifstream targetFile(a.target);
-    shardSettings = runSettings;
-    shardSettings.update({{"time_limit", a.timeLimit}, {"points", a.n ? a.n : kMainJobPoints}, {"dims", d},
-                          {"sets_total", a.sets},
-                          {"target_sha256", targetFile ? sha256OfFile(a.target) : std::string("preset")}});
-    if (shardIsComplete(manifestPathFor(a.output), "optimize", shardSettings)) {
-      std::cerr << "anisamp: " << a.output << " already holds this shard (sets " << range.first << ".."
-                << range.first + range.count - 1 << ", checksum verified); nothing to do\n";
-      return;
-    }
-    bool alive = false;
-    const std::string running = shardRunState(a.output, &alive);
-    if (alive)
-      throw InputError(a.output + ": this shard is " + running + "; two runs of one shard would race (remove " +
-                       a.output + ".running if that process is gone)");
-    std::ifstream previous(checkpointPath);
-    if (previous && a.resume.empty()) {
-      std::string text;
-      state = loadCheckpoint(checkpointPath, &text);
-      checkResumable(state, d, a.iters, checkpointPath);
-      nlohmann::json saved;
-      try {
-        saved = nlohmann::json::parse(text);
-      } catch (const nlohmann::json::exception& e) {
-        throw InputError(checkpointPath + ": the checkpoint's settings are not JSON (" + e.what() + ")");
-      }
-      const nlohmann::json savedShard = saved.value("shard", nlohmann::json());
-      if (savedShard != shardSettings || state.firstSet != range.first || state.points.sets() != range.count)
-        throw InputError(checkpointPath + ": a checkpoint of another run (its setting '" +
-                         firstDifferentKey(savedShard, shardSettings) + "' or its sets differ); remove it or give "
-                         "this shard another -o");
-      std::cerr << "anisamp: resuming shard sets " << range.first << ".." << range.first + range.count - 1
-                << " from " << checkpointPath << "\n";
-    } else {
-      state.points = initialSets(a, d, a.n ? a.n : kMainJobPoints, range);
-      state.firstSet = range.first;
-    }
-  } else if (a.resume.empty()) {
-    const std::size_t n = a.n ? a.n : kMainJobPoints;
-    state.points = initialSets(a, d, n, range);
-  }
-  std::unique_ptr<ShardRunMark> runMark;
-  if (a.shard.active()) runMark = std::make_unique<ShardRunMark>(a.output);
-  const std::size_t n = state.points.points();
-  PointSet initial = state.points;
-  settings = runSettings;
-  if (a.shard.active()) settings["shard"] = shardSettings;
-  // Not part of runSettings (shards of one farm differ in them, and merge compares settings).
-  settings["outputs"] = {{"points", a.output}, {"report", a.noReport ? std::string() : a.report},
-                         {"checkpoint", a.checkpoint.empty() ? checkpointPath : a.checkpoint}, {"run_dir", runDir}};
-  RenderedTarget rendered = renderTarget(target, n, 0);
-  for (const auto& w : realizabilityWarnings(target, rendered, n)) std::cerr << "anisamp: warning: " << w << "\n";
-  OptimizeOptions o;
-  o.method = parseOptimizeMethod(a.method);
-  if (a.objective != "nufft" && a.objective != "direct") throw OptionError("--objective: '" + a.objective + "' is not nufft or direct");
-  o.objective = a.objective == "direct" ? ObjectiveMethod::Direct : ObjectiveMethod::Nufft;
-  o.iterations = a.iters;
-  o.roundIterations = a.round;
-  o.timeLimit = a.timeLimit;
-  o.stopZeroMean = a.stopZeroMean;
-  o.nufft.eps = a.eps;
-  o.nufft.upsampling = upsampling;
-  o.nufft.planning = FftPlanning::Estimate;  // the same plan in every run: resumable bit for bit
-  o.nestedLevels = a.nested;
-  if (a.snapToStart && d != 4) throw OptionError("--snap-to-start snaps the XY and UV projections: the target must be 4D");
-  if (a.keepStrata) {
-    o.strataCells = int(std::lround(std::sqrt(double(n))));
-    validateStrata(state.points, o.strataCells);
-  }
-  Optimizer optimizer(target, n, o);
+  const auto notice = [](const std::string& message) { std::cerr << "anisamp: " << message << "\n"; };
+  const std::unique_ptr<OptimizeJob> job = startJob(a, notice);
+  if (job->alreadyComplete()) return;
   ProgressBar bar("optimize", a.quiet);
   std::ofstream log;
   if (!a.log.empty()) {
     log.open(a.log, std::ios::app);
     if (!log) throw InputError(a.log + ": cannot open the log");
   }
-  if (a.shard.active() && a.checkpoint.empty()) a.checkpoint = checkpointPath;  // shards always checkpoint
-  auto lastCheckpoint = std::chrono::steady_clock::now();
   int totalIterations = 0;
   auto progress = [&](const ProgressInfo& p) {
     ++totalIterations;
@@ -281,71 +162,25 @@ void run(Args& a) {
     if (log) log << nlohmann::json({{"set", p.set}, {"iteration", p.iteration}, {"loss", p.loss}, {"seconds", p.elapsed}}).dump() << "\n";
     if (a.interruptAfter >= 0 && totalIterations >= a.interruptAfter) std::raise(SIGINT);
   };
-  auto checkpoint = [&](const OptimizeState& s) {
-    if (a.checkpoint.empty()) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - lastCheckpoint).count() < a.checkpointEvery) return;
-    saveCheckpoint(a.checkpoint, s, settings.dump());
-    lastCheckpoint = now;
-  };
-  const bool finished = optimizer.run(state, progress, checkpoint, [] { return gInterrupted.load(); });
+  const bool finished = job->run(progress, [] { return gInterrupted.load(); }, a.checkpointEvery);
   bar.finish();
-  if (!finished) {
-    saveCheckpoint(checkpointPath, state, settings.dump());
-    throw Interrupted("state at the last round boundary saved to " + checkpointPath + " (continue with " +
-                      (a.shard.active() ? "the same command" : "--resume " + checkpointPath) + "); " + a.output +
-                      " was not written");
-  }
-  if (!a.checkpoint.empty()) saveCheckpoint(a.checkpoint, state, settings.dump());
-  if (a.snapToStart) {
-    // The start again (a resumed run regenerates it from the settings), then the optimized
-    // table's XY and UV replaced by the start's (optimizers/projection_snap.h).
-    const PointSet start = initialSets(a, d, n, SetRange{state.firstSet, state.points.sets()});
-    for (const SnapResult& r : snapProjections(state.points, start, {{0, 1}, {2, 3}}))
-      std::cerr << "anisamp: set " << r.set << ": " << (r.axes[0] == 0 ? "XY" : "UV")
-                << " snapped to the start's (mean move " << r.meanDisplacement << ", largest " << r.maxDisplacement
-                << " point spacings)\n";
-  }
-  const std::size_t slash = a.output.rfind('/');
-  if (slash != std::string::npos) ensureDirectory(a.output.substr(0, slash));
-  if (a.shard.active()) {
-    writeShard("optimize", shardSettings, a.sets, range, state.points, a.seed, a.output);
-    std::remove(checkpointPath.c_str());  // the manifest now says the shard is done
-    std::cerr << "anisamp: wrote shard sets " << range.first << ".." << range.first + range.count - 1 << " of " << a.sets
-              << " to " << a.output << " and " << manifestPathFor(a.output) << "\n";
-    return;
-  }
-  writePointSet(a.output, state.points, a.write);
-  for (std::size_t s = 0; s < state.results.size(); ++s) {
-    const auto& r = state.results[s];
+  if (!finished)
+    throw Interrupted("state at the last round boundary saved to " + job->interruptionCheckpoint() + " (continue with " +
+                      (job->isShard() ? "the same command" : "--resume " + job->interruptionCheckpoint()) + "); " +
+                      job->outputs().points + " was not written");
+  job->finish();
+  if (job->isShard()) return;
+  for (std::size_t s = 0; s < job->results().size(); ++s) {
+    const SetResult& r = job->results()[s];
     std::cerr << "anisamp: set " << s << ": loss " << r.initialLoss << " -> " << r.finalLoss << " after " << r.iterations
               << " iterations (" << r.stopReason << ")\n";
     for (const auto& e : r.events) std::cerr << "anisamp:   " << e << "\n";
   }
-  std::cerr << "anisamp: wrote " << state.points.describe() << " to " << a.output << "\n";
-  if (!a.noReport && !a.report.empty() && (d == 2 || d == 4)) {
-    EvaluationOptions eo;
-    eo.target = a.target;
-    eo.dir = a.report;
-    eo.label = "optimized";
-    eo.quiet = a.quiet;
-    eo.seed = a.seed;
-    eo.batteryTrials = a.batteryTrials;
-    // The main job's report at half evaluate's defaults (8 realizations per baseline, 200
-    // trials), so that the whole job stays near two minutes on 2 cores.
-    eo.baselineSets = 8;
-    eo.trials = 200;
-    eo.extraSpectra.push_back({"initial (" + settings.at("init").get<std::string>() + ")", initial});
-    std::ostringstream made;
-    made << "Made by `anisamp optimize`: target " << a.target << ", start " << a.init;
-    if (a.initBestOf > 1) made << " (each set the best of " << a.initBestOf << " realizations)";
-    made << ", " << a.method << ", " << a.iters << " iterations, seed " << a.seed
-         << (a.snapToStart ? ", XY and UV snapped back to the start's" : ", not snapped") << ".";
-    eo.provenance = made.str();
+  if (hasOptimizeReport(*job))
     std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
-              << writeEvaluationReport(state.points, eo) << "\n";
-  }
+              << writeOptimizeReport(*job, a.batteryTrials, a.quiet) << "\n";
   // The main job's runs: out/optimize/latest is the newest finished one.
+  const std::string& runDir = job->outputs().runDir;
   if (!runDir.empty() && std::filesystem::path(runDir).parent_path() == kRunsParent) {
     try {
       pointLatestAt(kRunsParent, runDir);
@@ -420,6 +255,7 @@ void addOptimizeCommand(CLI::App& app) {
     a->outputGiven = cmd->count("-o") > 0;
     a->reportGiven = cmd->count("--report") > 0 || a->noReport;
     a->checkpointGiven = cmd->count("--checkpoint") > 0;
+    a->itersGiven = cmd->count("--iters") > 0;
     run(*a);
   });
 }

@@ -22,7 +22,7 @@
 #include "integrands/integrand.h"
 #include "io/point_io.h"
 #include "optimizers/design.h"
-#include "optimizers/optimizer.h"
+#include "optimizers/optimize_job.h"
 #include "samplers/sampler.h"
 #include "scenes/pixel_integrand.h"
 #include "scenes/render.h"
@@ -384,34 +384,29 @@ PYBIND11_MODULE(anisamp, m) {
 
   m.def("optimize", [](const Array& start, const std::string& target, int iterations, double eps,
                        const std::string& method, const std::function<void(py::dict)>& progress) {
-    PointSet ps = toPointSet(start);
-    const Target t = loadTarget(target);
-    if (int(ps.dims()) != t.dims)
-      throw InputError("optimize: the start is " + std::to_string(ps.dims()) + "D, target " + t.name + " is " +
-                       std::to_string(t.dims) + "D");
-    OptimizeOptions o;
-    o.iterations = iterations;
-    o.nufft.eps = eps;
-    o.method = parseOptimizeMethod(method);
-    Optimizer opt(t, ps.points(), o);
-    OptimizeState state;
-    state.points = std::move(ps);
-    state.iterationsDone.assign(state.points.sets(), 0);
-    state.results.resize(state.points.sets());
+    OptimizeSettings settings;
+    settings.target = target;
+    settings.iterations = iterations;
+    settings.eps = eps;
+    settings.method = method;
+    OptimizeJob job(settings, toPointSet(start));
     // Made (and later destroyed) while this thread holds the GIL: they hold the Python callback.
     const auto report = progressToPython(progress);
     const auto interrupted = pythonInterrupted();
     bool finished = false;
     {
       py::gil_scoped_release release;
-      finished = opt.run(state, report, [](const OptimizeState&) {}, interrupted);
+      finished = job.run(report, interrupted);
     }
     if (!finished) throw Interrupted("optimize: interrupted at a round boundary; the points so far are lost "
                                      "(use the CLI's --checkpoint for long runs)");
-    return toArray(std::move(state.points));
+    job.finish();
+    PointSet optimized = job.points();
+    return toArray(std::move(optimized));
   }, py::arg("start"), py::arg("target"), py::arg("iterations") = 200, py::arg("eps") = 1e-3,
      py::arg("method") = "lbfgs", py::arg("progress") = nullptr,
-     "Optimizes start points (sets, n, d) toward a target; progress(dict) is called after every iteration "
+     "Optimizes start points (sets, n, d) toward a target, as `anisamp optimize --init FILE` does (the same "
+     "points bit for bit; nothing snapped); progress(dict) is called after every iteration "
      "(set, iteration, loss, zero_mean, elapsed). Ctrl-C stops at the next round boundary with "
      "KeyboardInterrupt.");
 

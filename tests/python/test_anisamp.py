@@ -126,6 +126,18 @@ def test_optimize_lowers_the_loss_and_reports_progress():
     assert anisamp.check(out, "blue")["l2"] < anisamp.check(start, "blue")["l2"]
 
 
+def test_optimize_equals_the_cli_from_a_file_start(tmp_path):
+    """optimize() is `anisamp optimize --init FILE` (optimizers/optimize_job.h), bit for bit."""
+    start = anisamp.sample("random", 128, 2, sets=2, seed=8)
+    anisamp.write_points(str(tmp_path / "start.npy"), start)
+    out = tmp_path / "o.npy"
+    rc, _, err = cli("optimize", "--target", "blue", "--init", tmp_path / "start.npy", "-m", 2, "--iters", 15,
+                     "--no-report", "-q", "-o", out)
+    assert rc == 0, err
+    mine = anisamp.optimize(start, "blue", iterations=15)
+    assert np.array_equal(mine, anisamp.read_points(str(out)))
+
+
 def test_optimize_stops_on_ctrl_c_with_keyboard_interrupt():
     start = anisamp.sample("random", 128, 2, sets=1, seed=5)
     calls = []
