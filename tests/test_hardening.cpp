@@ -6,16 +6,19 @@
 #include <fcntl.h>
 #include <random>
 #include <sstream>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <limits>
 #include <iostream>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/point_set.h"
 #include "io/atomic_file.h"
 #include "optimizers/optimizer.h"
@@ -159,6 +162,101 @@ TEST(Hardening, MultiFileOutputsAppearTogetherOrNotAtAll) {
   EXPECT_EQ(test::readFile(dir + "/ev/notes.txt"), "mine");
 }
 
+// An existing output directory is swapped for the staged one in one step (RENAME_EXCHANGE): the
+// directory is a new inode, the user's files in it are the same files (hard links, not copies),
+// symbolic links stay links, its mode stays. Where a swap would lose something (a subdirectory,
+// the output path is a symbolic link to a directory) the files move one by one instead, and a
+// fresh directory gets the umask's mode, not mkdtemp's 0700.
+TEST(Hardening, ExistingOutputDirectoryIsSwappedWholeKeepingTheUsersFiles) {
+  const std::string dir = test::freshTempDir();
+  auto inode = [](const std::string& path) {
+    struct stat st {};
+    EXPECT_EQ(0, ::lstat(path.c_str(), &st)) << path;
+    return st;
+  };
+  auto commit = [&](const std::string& out, const std::vector<std::pair<std::string, std::string>>& files) {
+    StagedDirectory staged(out);
+    for (const auto& [name, content] : files) writeFileAtomically(staged.path(name), content);
+    staged.commit();
+  };
+  const mode_t mask = ::umask(022);
+  commit(dir + "/r", {{"a.txt", "one"}, {"b.txt", "two"}});
+  EXPECT_EQ(inode(dir + "/r").st_mode & 07777, 0755u) << "a fresh output directory has the umask's mode";
+  test::writeRaw(dir + "/r/keep.txt", "mine");
+  ASSERT_EQ(0, ::symlink("keep.txt", (dir + "/r/link").c_str()));
+  ASSERT_EQ(0, ::chmod((dir + "/r").c_str(), 0750));
+  const struct stat before = inode(dir + "/r"), keepBefore = inode(dir + "/r/keep.txt");
+  commit(dir + "/r", {{"a.txt", "new"}});
+  const struct stat after = inode(dir + "/r"), keepAfter = inode(dir + "/r/keep.txt");
+  EXPECT_NE(before.st_ino, after.st_ino) << "the directory was not swapped in one step";
+  EXPECT_EQ(after.st_mode & 07777, 0750u) << "the swapped-in directory lost the old one's mode";
+  EXPECT_EQ(keepBefore.st_ino, keepAfter.st_ino) << "the user's file is a copy, not the same file";
+  EXPECT_EQ(test::readFile(dir + "/r/keep.txt"), "mine");
+  EXPECT_TRUE(S_ISLNK(inode(dir + "/r/link").st_mode)) << "a symbolic link became a file";
+  EXPECT_EQ(test::readFile(dir + "/r/a.txt"), "new");
+  EXPECT_FALSE(test::fileExists(dir + "/r/b.txt")) << "the last commit's file it did not write again stayed";
+  // A subdirectory cannot be linked: file by file, the directory itself stays, and so does it.
+  std::filesystem::create_directory(dir + "/r/sub");
+  test::writeRaw(dir + "/r/sub/x.txt", "deep");
+  const struct stat withSub = inode(dir + "/r");
+  commit(dir + "/r", {{"a.txt", "third"}});
+  EXPECT_EQ(withSub.st_ino, inode(dir + "/r").st_ino);
+  EXPECT_EQ(test::readFile(dir + "/r/a.txt"), "third");
+  EXPECT_EQ(test::readFile(dir + "/r/sub/x.txt"), "deep");
+  EXPECT_EQ(test::readFile(dir + "/r/keep.txt"), "mine");
+  // An output path that is a symbolic link to a directory stays a link; the files land in its target.
+  std::filesystem::create_directory(dir + "/real");
+  ASSERT_EQ(0, ::symlink("real", (dir + "/via").c_str()));
+  commit(dir + "/via", {{"c.txt", "linked"}});
+  EXPECT_TRUE(S_ISLNK(inode(dir + "/via").st_mode)) << "the output link was replaced by a directory";
+  EXPECT_EQ(test::readFile(dir + "/real/c.txt"), "linked");
+  ::umask(mask);
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"r", "real", "via"})) << "a temporary directory was left behind";
+}
+
+// A full disk: with a file-size limit (RLIMIT_FSIZE, which any process may lower; a write past it
+// fails with EFBIG as one fails with ENOSPC on a full file system) and, where this process may
+// mount one (as root), on a real 256 KiB tmpfs. Each output kind -- a point file over an old one,
+// an EXR spectrum, a multi-file target -- ends in exit 2 naming the file, with no partial output,
+// the old file intact and no temporary left.
+TEST(Hardening, FullDiskLeavesNoPartialOutputAndTheOldFilesIntact) {
+  auto outputsSurvive = [](const std::string& dir, const std::string& limit, const std::string& where) {
+    SCOPED_TRACE(where);
+    auto run = [&](const std::string& args, std::string* out) {
+      const std::string log = dir + "/../full-disk.log";
+      const std::string cmd = limit.empty() ? std::string(ANISAMP_EXE) + " " + args
+                                            : "sh -c 'trap \"\" XFSZ; ulimit -f " + limit + "; exec " + ANISAMP_EXE +
+                                                  " " + args + "'";
+      const int rc = std::system((cmd + " > " + log + " 2>&1").c_str());
+      *out = test::readFile(log);
+      return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    };
+    std::string out;
+    test::writeRaw(dir + "/p.npy", "old");
+    EXPECT_EQ(2, run("sample random -n 100000 -d 4 -o " + dir + "/p.npy", &out)) << out;
+    EXPECT_NE(out.find(dir + "/p.npy"), std::string::npos) << "the error does not name the file: " << out;
+    EXPECT_EQ(test::readFile(dir + "/p.npy"), "old") << "the old file was damaged";
+    EXPECT_EQ(2, run("spectrum --sampler random -n 64 --res 256 -q -o " + dir + "/s.exr", &out)) << out;
+    EXPECT_EQ(2, run("target dof-wedge-joint -n 4096 -o " + dir + "/t", &out)) << out;
+    std::vector<std::string> left;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"p.npy"}) << "a partial output or a temporary was left behind";
+  };
+  const std::string base = test::freshTempDir();
+  std::filesystem::create_directory(base + "/limited");
+  outputsSurvive(base + "/limited", "64", "RLIMIT_FSIZE of 64 KiB");
+  std::filesystem::create_directory(base + "/tmpfs");
+  if (std::system(("mount -t tmpfs -o size=256k anisamp-test " + base + "/tmpfs 2>/dev/null").c_str()) == 0) {
+    outputsSurvive(base + "/tmpfs", "", "a full 256 KiB tmpfs");
+    EXPECT_EQ(0, std::system(("umount " + base + "/tmpfs").c_str()));
+  } else {
+    std::cout << "[ note ] tmpfs not mountable here (needs root); the file-size limit stood in for it\n";
+  }
+}
+
 // Numeric options that were silently accepted.
 TEST(Hardening, NumericOptionsOutOfRangeAreRefused) {
   std::string out;
@@ -193,6 +291,42 @@ TEST(Hardening, HugeSizesAreRefusedBeforeAllocating) {
   EXPECT_NE(out.find("2^30"), std::string::npos) << out;
   EXPECT_FALSE(test::fileExists(dir + "/p.npy"));
   EXPECT_FALSE(test::fileExists(dir + "/slice.csv"));
+  // What a dense grid, a frequency set or a battery of baselines would need, against the limit this
+  // process may use (here set to 1 GiB), before anything is allocated: exit 2 naming need and limit.
+  const std::string limit = "ANISAMP_MEMORY_LIMIT_MB=1024";
+  for (const std::string& c : std::vector<std::string>{
+           "spectrum --sampler random -n 64 --res 3000 --method nufft -q -o " + dir + "/s.exr",
+        "spectrum --sampler random -n 64 -d 4 --proj xyuv --res 400 -q -o " + dir + "/s.npy",
+        "variance --sampler random -n 100000000 -m 100000 --method exact --integrand gauss",
+        "variance --sampler random -n 64 -d 4 --integrand gauss --method exact --kmax 2000000",
+        "evaluate --sampler random -n 16777216 -d 4 --baseline-sets 4096 -q -o " + dir + "/ev"}) {
+    EXPECT_EQ(2, test::runAnisamp(c, &out, limit, 60)) << c << "\n" << out;
+    EXPECT_NE(out.find("GiB"), std::string::npos) << c << ": the error does not say what it needs\n" << out;
+  }
+  EXPECT_FALSE(test::fileExists(dir + "/s.exr"));
+  EXPECT_FALSE(test::fileExists(dir + "/ev"));
+}
+
+// The memory limit is what this process may use: the environment's when set, else the smallest of
+// physical memory, the address-space and data limits and the cgroup's memory.max; the sources are
+// read as the kernel reports them.
+TEST(Hardening, MemoryLimitIsTheSmallestOfWhatThisProcessMayUse) {
+  MemoryLimitSources s;
+  s.physical = std::size_t(24) << 30;
+  s.addressSpace = std::size_t(4) << 30;
+  s.cgroup = std::size_t(8) << 30;
+  EXPECT_EQ(memoryLimitFrom(s), std::size_t(4) << 30);
+  s.dataSegment = std::size_t(1) << 30;
+  EXPECT_EQ(memoryLimitFrom(s), std::size_t(1) << 30);
+  s.environment = std::size_t(16) << 30;
+  EXPECT_EQ(memoryLimitFrom(s), std::size_t(16) << 30) << "ANISAMP_MEMORY_LIMIT_MB overrides the others";
+  EXPECT_EQ(memoryLimitFrom(MemoryLimitSources{}), std::numeric_limits<std::size_t>::max());
+  const MemoryLimitSources here = readMemoryLimitSources();
+  EXPECT_EQ(here.physical, std::size_t(::sysconf(_SC_PHYS_PAGES)) * std::size_t(::sysconf(_SC_PAGE_SIZE)));
+  struct rlimit as {};
+  ASSERT_EQ(0, ::getrlimit(RLIMIT_AS, &as));
+  EXPECT_EQ(here.addressSpace, as.rlim_cur == RLIM_INFINITY ? 0 : std::size_t(as.rlim_cur));
+  EXPECT_LE(memoryLimitBytes(), here.physical);
 }
 
 // Every numeric flag of the commands below, given 0, -1, nan, inf, 1e308 and 2^64 - 1: the run

@@ -1,6 +1,8 @@
 #include "io/atomic_file.h"
 
 #include <fcntl.h>
+#include <stdio.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -68,6 +70,36 @@ void ensureDirectory(const std::string& dir) {
     throw InputError(dir + ": cannot create the directory" + (ec ? " (" + ec.message() + ")" : ""));
 }
 
+namespace {
+
+// The process's file-creation mask, without changing it for longer than the call.
+mode_t currentUmask() {
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return mask;
+}
+
+// An exclusive lock on a directory (flock), held while it lives: two anisamp commits into children
+// of one parent never interleave their scans, links and swaps.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~DirectoryLock() {
+    if (fd_ >= 0) ::close(fd_);  // closing releases the lock
+  }
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+bool sameFile(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
+
+}  // namespace
+
 StagedDirectory::StagedDirectory(const std::string& dir) : dir_(dir.empty() ? "." : dir) {
   while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
   const std::size_t slash = dir_.rfind('/');
@@ -82,6 +114,60 @@ StagedDirectory::~StagedDirectory() {
   if (!committed_) std::filesystem::remove_all(staging_, ec);
 }
 
+// The existing directory swapped for the staged one in one step. The staging directory first gets
+// a hard link of every entry of dir_ that stays (not written again, not a stale output), so that
+// after renameat2(RENAME_EXCHANGE) the new dir_ holds them beside the new files; then whatever
+// appeared or was replaced in dir_ between the links and the swap (by another program) is moved
+// over from the old directory, so nothing written there is lost. Only where every entry can be
+// linked: regular files and symbolic links, in a directory this user owns (the swapped-in one gets
+// its mode), named by its own path (not a symbolic link to it). False, with dir_ untouched, where
+// that is not so (a subdirectory, a special file, a link that fails, a file system without
+// RENAME_EXCHANGE): the caller then moves file by file.
+bool StagedDirectory::exchangeInto(const std::vector<std::string>& written, const std::vector<std::string>& stale) {
+  // Not through a symbolic link (the link itself would be swapped away), not "." or "..".
+  const std::string base = std::filesystem::path(dir_).filename().string();
+  struct stat dirStat {};
+  if (base == "." || base == ".." || ::lstat(dir_.c_str(), &dirStat) != 0 || !S_ISDIR(dirStat.st_mode) ||
+      dirStat.st_uid != ::geteuid())
+    return false;
+  auto listed = [](const std::vector<std::string>& sorted, const std::string& name) {
+    return std::binary_search(sorted.begin(), sorted.end(), name);
+  };
+  std::vector<std::string> linked;
+  auto undo = [&] {
+    for (const auto& name : linked) ::unlink((staging_ + "/" + name).c_str());
+    return false;
+  };
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (listed(written, name) || listed(stale, name) || name == kOutputListName) continue;
+    struct stat st {};
+    if (::lstat(entry.path().c_str(), &st) != 0 || !(S_ISREG(st.st_mode) || S_ISLNK(st.st_mode))) return undo();
+    // linkat without AT_SYMLINK_FOLLOW links a symbolic link itself, not its target.
+    if (::linkat(AT_FDCWD, entry.path().c_str(), AT_FDCWD, (staging_ + "/" + name).c_str(), 0) != 0) return undo();
+    linked.push_back(name);
+  }
+  if (ec) return undo();
+  std::sort(linked.begin(), linked.end());
+  ::chmod(staging_.c_str(), dirStat.st_mode & 07777);
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0) {
+    ::chmod(staging_.c_str(), 0700);
+    return undo();
+  }
+  // staging_ now names the old directory. Its entries that the new one lacks, or holds as another
+  // file, appeared after the links were made: they move over (ours always win).
+  for (const auto& entry : std::filesystem::directory_iterator(staging_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (listed(written, name) || listed(stale, name) || name == kOutputListName) continue;
+    struct stat before {}, now {};
+    if (::lstat(entry.path().c_str(), &before) != 0) continue;
+    if (::lstat((dir_ + "/" + name).c_str(), &now) == 0 && sameFile(before, now)) continue;
+    ::rename(entry.path().c_str(), (dir_ + "/" + name).c_str());
+  }
+  return true;
+}
+
 void StagedDirectory::commit() {
   std::error_code ec;
   // The list of what this commit writes, staged with the files.
@@ -91,21 +177,39 @@ void StagedDirectory::commit() {
   std::string list;
   for (const auto& n : names) list += n + "\n";
   writeFileAtomically(staging_ + "/" + kOutputListName, list);
+  const std::size_t slash = dir_.rfind('/');
+  const DirectoryLock lock(slash == std::string::npos ? "." : slash == 0 ? "/" : dir_.substr(0, slash));
   if (!std::filesystem::exists(dir_, ec)) {
+    // mkdtemp made the staging directory 0700; the output is an ordinary directory.
+    ::chmod(staging_.c_str(), 0777 & ~currentUmask());
     if (std::rename(staging_.c_str(), dir_.c_str()) == 0) {
       committed_ = true;
       return;
     }
+    ::chmod(staging_.c_str(), 0700);
   }
   ensureDirectory(dir_);
   // The previous commit's files that this one does not write again: removed, so that the
   // directory never mixes two runs (only names from the list, never the user's files).
-  std::ifstream previous(dir_ + "/" + kOutputListName);
-  std::string old;
-  while (std::getline(previous, old))
-    if (!old.empty() && old.find('/') == std::string::npos && old != ".." && old != "." &&
-        !std::binary_search(names.begin(), names.end(), old))
-      std::filesystem::remove(dir_ + "/" + old, ec);
+  std::vector<std::string> stale;
+  {
+    std::ifstream previous(dir_ + "/" + kOutputListName);
+    std::string old;
+    while (std::getline(previous, old))
+      if (!old.empty() && old.find('/') == std::string::npos && old != ".." && old != "." &&
+          !std::binary_search(names.begin(), names.end(), old))
+        stale.push_back(old);
+    std::sort(stale.begin(), stale.end());
+  }
+  names.push_back(kOutputListName);
+  std::sort(names.begin(), names.end());
+  if (exchangeInto(names, stale)) {
+    std::filesystem::remove_all(staging_, ec);  // the old directory: links and stale files only
+    committed_ = true;
+    return;
+  }
+  // File by file: each file atomically, the directory as a whole not.
+  for (const auto& old : stale) std::filesystem::remove(dir_ + "/" + old, ec);
   for (const auto& entry : std::filesystem::directory_iterator(staging_)) {
     const std::string target = dir_ + "/" + entry.path().filename().string();
     if (std::rename(entry.path().c_str(), target.c_str()) != 0)

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace anisamp {
 
@@ -35,8 +36,14 @@ void writeFileAtomically(const std::string& path, const std::string& content);
 // Multi-file outputs (a report, a target's images, maps): every file is written into a fresh
 // temporary directory beside `dir` (mkdtemp: exclusive, unpredictable) and moved into `dir` by
 // commit() only, so an error part-way leaves `dir` as it was. When `dir` does not exist yet, the
-// temporary directory is renamed to it in one step; otherwise each file is renamed into it (each
-// file atomically). Without commit() the destructor removes the temporary directory.
+// temporary directory is renamed to it in one step. An existing `dir` is swapped for the staged
+// one in one step too (renameat2 RENAME_EXCHANGE, after hard-linking into it the files of `dir`
+// that stay; anything another program adds to `dir` meanwhile is carried over), so readers see
+// the old outputs or the new ones, never a mix. Where that cannot be done (`dir` holds a
+// subdirectory or a special file, belongs to another user, or its file system cannot exchange)
+// each file is renamed into it instead (each file atomically). Commits into children of one
+// parent directory are serialized by a lock on the parent. Without commit() the destructor
+// removes the temporary directory.
 // Two runs never mix: `dir` holds a list of the files the last commit wrote (kOutputListName),
 // and a commit removes the files of that list that it does not write again (a 2D report after a
 // 4D one leaves no stale XU image behind). Files the list does not name (the user's, or the
@@ -56,6 +63,7 @@ class StagedDirectory {
   void commit();
 
  private:
+  bool exchangeInto(const std::vector<std::string>& written, const std::vector<std::string>& stale);
   std::string dir_, staging_;
   bool committed_ = false;
 };

@@ -1,5 +1,7 @@
 #include "spectra/spectrum.h"
 
+#include "core/memory_budget.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -161,13 +163,15 @@ DenseSpectrum computeDenseSpectrum(const PointSet& points, const std::vector<int
   double bytes = double(total) * 24.0;
   if (method == SpectrumMethod::Nufft)
     bytes += double(total) * std::pow(chooseUpsampling(k, std::vector<int>(k, spec.side()), nufft), k) * 16.0 * 2.0;
-  if (bytes > double(options.memoryLimit)) {
+  const std::size_t memoryLimit = options.memoryLimit ? options.memoryLimit : memoryLimitBytes();
+  if (bytes > double(memoryLimit)) {
     std::ostringstream os;
-    os << "spectrum: a dense " << k << "D grid of side " << spec.side() << " (" << total
+    os << "res " << radius << ": a dense " << k << "D spectrum grid of side " << spec.side() << " (" << total
        << " frequencies) needs about " << bytes / double(1 << 30) << " GiB, more than the "
-       << double(options.memoryLimit) / double(1 << 30)
-       << " GiB limit; use a smaller --res, a 2D --proj, or a frequency list";
-    throw InputError(os.str());
+       << double(memoryLimit) / double(1 << 30)
+       << " GiB this process may use (ANISAMP_MEMORY_LIMIT_MB sets it); use a smaller res, a 2D projection, or a "
+          "frequency list";
+    throw InputError(os.str(), "res");
   }
   spec.method = method;
   spec.power.assign(total, 0.0);

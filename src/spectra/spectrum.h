@@ -25,8 +25,9 @@ SpectrumMethod parseSpectrumMethod(const std::string& s);  // InputError naming 
 struct SpectrumOptions {
   SpectrumMethod method = SpectrumMethod::Auto;
   NufftOptions nufft;  // eps also decides `auto`
-  // Largest dense grid, in bytes of working memory, before an InputError says it does not fit.
-  std::size_t memoryLimit = std::size_t(8) << 30;
+  // Largest dense grid, in bytes of working memory, before an InputError says it does not fit;
+  // 0: what this process may use (core/memory_budget.h memoryLimitBytes).
+  std::size_t memoryLimit = 0;
   std::function<void(double)> progress;  // fraction done, may be empty
 };
 

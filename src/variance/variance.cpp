@@ -1,5 +1,7 @@
 #include "variance/variance.h"
 
+#include "core/memory_budget.h"
+
 #include "samplers/shear.h"
 
 #include <omp.h>
@@ -171,10 +173,11 @@ std::vector<SpectralInputs> prepareSpectralInputs(const PointSet& sets,
   const std::vector<FrequencyComponent> components = frequencyComponents(d, radii);
   std::size_t budget = 0;
   for (const auto& c : components) budget += c.gridSize() * sizeof(double) * (2 + integrands.size());
-  if (budget > spectrum.memoryLimit)
+  const std::size_t memoryLimit = spectrum.memoryLimit ? spectrum.memoryLimit : memoryLimitBytes();
+  if (budget > memoryLimit)
     throw InputError("variance: the frequency set (" + describe(radii, d) + ") needs " +
-                     std::to_string(budget >> 20) + " MiB, over the limit of " +
-                     std::to_string(spectrum.memoryLimit >> 20) + " MiB");
+                     std::to_string(budget >> 20) + " MiB, over the " + std::to_string(memoryLimit >> 20) +
+                     " MiB this process may use (ANISAMP_MEMORY_LIMIT_MB sets it)");
   std::vector<SpectralInputs> all(integrands.size());
   std::vector<char> needed(components.size(), 0);
   for (std::size_t i = 0; i < integrands.size(); ++i) {
