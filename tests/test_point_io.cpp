@@ -174,6 +174,12 @@ TEST(PointIO, RejectsBadUtkBinaries) {
   expectInputError(path, "byte 44: coordinate is NaN");
   writeRaw(path, good + "xx");
   expectInputError(path, "trailing bytes");
+  for (int at = 5; at < 8; ++at) {  // the header's reserved bytes
+    std::string reserved = good;
+    reserved[at] = 1;
+    writeRaw(path, reserved);
+    expectInputError(path, "byte " + std::to_string(at) + ": must be 0");
+  }
 }
 
 TEST(PointIO, RejectsBadNpyFiles) {
@@ -194,6 +200,15 @@ TEST(PointIO, RejectsBadNpyFiles) {
   shape.replace(shape.find("(2, 4, 3)"), 9, "(9999999999999, 99999999, 3)");
   writeRaw(path, shape.substr(0, 10) + shape.substr(10));
   expectInputError(path, "overflow");
+  // A repeated key: numpy keeps the last, a first-match reader the first; neither is trusted. The
+  // header keeps its length (the padding spaces give way to the second key).
+  std::string twice = good;
+  const std::string extra = "'shape': (4, 2, 3), ";
+  const std::size_t close = twice.find('}');
+  twice.replace(close, 1, extra + "}");
+  twice.erase(twice.find('\n') - extra.size(), extra.size());
+  writeRaw(path, twice);
+  expectInputError(path, "'shape' more than once");
   std::string outside = good;
   double v = 1.5;
   std::memcpy(&outside[outside.size() - 8], &v, 8);

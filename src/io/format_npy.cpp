@@ -19,6 +19,9 @@ const char kNpyMagic[] = "\x93NUMPY";
 std::string dictValue(const std::string& header, const std::string& key, const std::string& path) {
   std::size_t k = header.find("'" + key + "'");
   if (k == std::string::npos) throw InputError(path + ": npy header has no '" + key + "' key");
+  // Python keeps the last of a repeated key, a first-match reader the first: refuse the ambiguity.
+  if (header.find("'" + key + "'", k + key.size() + 2) != std::string::npos)
+    throw InputError(path + ": npy header has the key '" + key + "' more than once");
   std::size_t colon = header.find(':', k);
   if (colon == std::string::npos) throw InputError(path + ": npy header: malformed '" + key + "'");
   std::size_t start = header.find_first_not_of(' ', colon + 1);

@@ -30,6 +30,9 @@ PointSet parseUtkBinary(const std::string& content, const std::string& path,
   if (type != kUtkFloat32 && type != kUtkFloat64)
     throw InputError(path + ": byte 4: data type code " + std::to_string(type) +
                      " is not floating point (4 = float32, 5 = float64)");
+  for (std::size_t at = 5; at < 8; ++at)
+    if (content[at] != 0)
+      throw InputError(path + ": byte " + std::to_string(at) + ": must be 0 (bytes 5-7 of a UTK binary header are zero)");
   const uint64_t m = readU32(content, 8), n = readU32(content, 12), d = readU32(content, 16);
   if (m == 0 || n == 0 || d == 0)
     throw InputError(path + ": byte 8: sets, points and dims must be positive (got " +
