@@ -125,7 +125,10 @@ std::unique_ptr<OptimizeJob> startJob(Args& a, const OptimizeJob::Notice& notice
     if (a.reportGiven) r.report = a.noReport ? std::string() : a.report;
     if (a.checkpointGiven) r.checkpointOutput = a.checkpoint;
     r.write = a.write;
-    return std::make_unique<OptimizeJob>(r, notice);
+    auto job = std::make_unique<OptimizeJob>(r, notice);
+    if (job->outputs().points.empty())
+      throw OptionError("--resume " + a.resume + ": the checkpoint names no output file; give -o FILE");
+    return job;
   }
   // Checked before a run directory is claimed for it.
   const OptimizeSettings settings = resolveOptimizeSettings(settingsFromArgs(a));
