@@ -14,10 +14,14 @@ the others (the search is only worth shipping if it does).
 A last section measures the candidate defaults once more over the whole range renderers use
 (--validate-n, default 256..65536) with trials that no selection saw (--validate-seed), against
 Owen-scrambled Sobol' under the same trials: a default must be no worse than the old one at every N.
+With --select-n, a seed per m: seeds 1..--select-seeds compared at those sizes on one set of
+trials, the choice measured again on another (--confirm-n, --confirm-seed); dofnet's per-m
+defaults (src/samplers/dofnet.cpp) come from that section.
 
 Usage: scripts/net_study.py [--n 1024,4096,16384] [--seeds 8] [--trials 200] [--reuse]
        [--validate-n 256,1024,4096,16384,65536] [--validate-nets dofnet:matrices=1,dofnet:matrices=3]
        [--validate-seed 3] [--only-validate]
+       [--select-n 512,2048,8192 --select-seeds 8 --select-seed 1 --confirm-n 512,2048,8192,32768 --confirm-seed 4]
        (repository root, after a build; ANISAMP=/path/to/anisamp to use another binary, e.g. a
        copy, so that rebuilding during the ~20 minutes does not pull the binary away)
 """
@@ -89,6 +93,75 @@ def measure_validation(a, integrands, results, cache):
     return ns, nets, results
 
 
+def measure_nets(a, integrands, results, cache, ns, nets, trial_seed):
+    """Measures nets and Owen-Sobol' at every N of ns with trial seed `trial_seed` (cached under
+    validation keys; an interrupted run keeps what it measured)."""
+    start = time.time()
+    jobs = {}
+    try:
+        with concurrent.futures.ThreadPoolExecutor(a.workers) as ex:
+            for n in ns:
+                for s in ["sobol"] + nets:
+                    for _, spec in integrands:
+                        key = validation_key(n, s, spec, trial_seed)
+                        if key not in results:
+                            jobs[key] = ex.submit(variance, s, spec, n, a.trials, trial_seed)
+            for i, (key, job) in enumerate(jobs.items()):
+                results[key] = job.result()
+                if i % 28 == 27:
+                    rates.save_json_cache(cache, results)
+    finally:
+        results["_select_seconds"] = results.get("_select_seconds", 0.0) + (time.time() - start if jobs else 0.0)
+        rates.save_json_cache(cache, results)
+
+
+def select_per_m(a, integrands, results, cache):
+    """dofnet's seed per m where the validation found the global default weak: seeds 1..S measured
+    at --select-n on trial seed --select-seed (the choice), then the chosen seed, 1 and 3 measured
+    again at --confirm-n on trial seed --confirm-seed (what the choice is worth on fresh trials).
+    Returns the page's lines and {N: chosen seed}."""
+    sel_n = [int(x) for x in a.select_n.split(",") if x]
+    conf_n = [int(x) for x in a.confirm_n.split(",") if x]
+    if not sel_n and not conf_n:
+        return [], {}
+    seeds = list(range(1, a.select_seeds + 1))
+    measure_nets(a, integrands, results, cache, sel_n, [f"dofnet:matrices={k}" for k in seeds], a.select_seed)
+    overall = lambda n, net, ts: geo([results[validation_key(n, net, spec, ts)] /
+                                      results[validation_key(n, "sobol", spec, ts)] for _, spec in integrands])
+    chosen = {}
+    lines = ["## A seed per m", "",
+             f"Every seed 1..{a.select_seeds} at N = {a.select_n} on trials with seed {a.select_seed} (the choice: "
+             "the lowest overall geometric mean against Owen-scrambled Sobol'):", "",
+             "| N | " + " | ".join(f"`matrices={k}`" for k in seeds) + " | chosen |", "|---|" + "---|" * (len(seeds) + 1)]
+    for n in sel_n:
+        vals = {k: overall(n, f"dofnet:matrices={k}", a.select_seed) for k in seeds}
+        chosen[n] = min(vals, key=vals.get)
+        lines.append(f"| {n} | " + " | ".join(f"{vals[k]:.3g}" for k in seeds) + f" | {chosen[n]} |")
+    # Sizes confirmed without a search of their own choose between the two validated candidates
+    # on the validation's trials.
+    for n in conf_n:
+        if n not in chosen:
+            vals = {k: overall(n, f"dofnet:matrices={k}", a.validate_seed) for k in (1, 3)}
+            chosen[n] = min(vals, key=vals.get)
+    nets = sorted({f"dofnet:matrices={k}" for k in [1, 3] + [chosen[n] for n in conf_n]})
+    measure_nets(a, integrands, results, cache, conf_n, nets, a.confirm_seed)
+    lines += ["", f"The choice measured again on trials with seed {a.confirm_seed}, which neither choice saw "
+              f"(sizes not in --select-n chose between seeds 1 and 3 on the validation's seed-{a.validate_seed} "
+              "trials above); overall geometric mean against Owen-scrambled Sobol' and, in brackets, the "
+              "in-wedge groups':", "",
+              "| N | chosen | `matrices=1` | `matrices=3` | chosen seed |", "|---|---|---|---|---|"]
+    inWedge = {"wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"}
+    def cell(n, k):
+        net = f"dofnet:matrices={k}"
+        wedge = geo([results[validation_key(n, net, spec, a.confirm_seed)] /
+                     results[validation_key(n, "sobol", spec, a.confirm_seed)] for g, spec in integrands if g in inWedge])
+        return f"{overall(n, net, a.confirm_seed):.3g} ({wedge:.3g})"
+    for n in conf_n:
+        lines.append(f"| {n} | {cell(n, chosen[n])} | {cell(n, 1)} | {cell(n, 3)} | {chosen[n]} |")
+    lines.append("")
+    return lines, chosen
+
+
 def validation_page(a, integrands, groups, validation):
     ns, nets, results = validation
     ratio = lambda n, s, spec: results[validation_key(n, s, spec, a.validate_seed)] / \
@@ -124,6 +197,11 @@ def main():
     ap.add_argument("--validate-seed", type=int, default=3)
     ap.add_argument("--only-validate", action="store_true",
                     help="measure the validation only (a later --reuse run writes the page)")
+    ap.add_argument("--select-n", default="", help="sizes at which seeds 1..--select-seeds are compared")
+    ap.add_argument("--select-seeds", type=int, default=8)
+    ap.add_argument("--select-seed", type=int, default=1, help="trial seed of the per-m choice")
+    ap.add_argument("--confirm-n", default="", help="sizes at which the per-m choice is measured again")
+    ap.add_argument("--confirm-seed", type=int, default=4, help="trial seed of the confirmation")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 2)
     a = ap.parse_args()
     ns = [int(x) for x in a.n.split(",")]
@@ -135,8 +213,16 @@ def main():
     results = rates.load_json_cache(cache, a.reuse or a.only_validate)
     validation = measure_validation(a, integrands, results, cache)
     groups = list(dict.fromkeys(g for g, _ in integrands))
-    rates.write_generated_doc(os.path.join(ROOT, "docs", "net-validation.md"),
-                              validation_page(a, integrands, groups, validation), "net-validation-notes.md")
+    per_m, chosen = select_per_m(a, integrands, results, cache)
+    page = validation_page(a, integrands, groups, validation)
+    if per_m:
+        page[2] = page[2].replace("--validate-seed", f"--select-n {a.select_n} --select-seeds {a.select_seeds} "
+                                  f"--select-seed {a.select_seed} --confirm-n {a.confirm_n} "
+                                  f"--confirm-seed {a.confirm_seed} --validate-seed", 1)
+        page[2] = page[2].replace(" s of measurements", f" s of measurements (and {results['_select_seconds']:.0f} s "
+                                  "for the per-m choice)", 1)
+        print("chosen seeds per N: " + json.dumps(chosen), file=sys.stderr)
+    rates.write_generated_doc(os.path.join(ROOT, "docs", "net-validation.md"), page + per_m, "net-validation-notes.md")
     if a.only_validate:
         return
     start = time.time()

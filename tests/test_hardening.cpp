@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <limits>
 #include <iostream>
 #include <filesystem>
@@ -65,8 +67,13 @@ TEST(Hardening, CheckpointThatDisagreesWithItsTargetIsRefused) {
 // 20000 nested unions once overflowed the stack in the shape parser.
 TEST(Hardening, DeeplyNestedTargetShapesAreRefused) {
   const std::string dir = test::freshTempDir();
-  std::string shape = R"({"type": "blue"})";
-  for (int i = 0; i < 20000; ++i) shape = R"({"type": "union", "shapes": [)" + shape + "]}";
+  // Built in linear time (wrapping the string 20000 times copies gigabytes: minutes under ASan).
+  std::string open, close;
+  for (int i = 0; i < 20000; ++i) {
+    open += R"({"type": "union", "shapes": [)";
+    close += "]}";
+  }
+  const std::string shape = open + R"({"type": "blue"})" + close;
   test::writeRaw(dir + "/deep.json", R"({"name": "deep", "dims": 2, "projections": [{"axes": "xy", "shape": )" + shape + "}]}");
   std::string out;
   EXPECT_EQ(2, test::runAnisamp("target " + dir + "/deep.json -n 256 -o " + dir + "/t", &out)) << out.substr(0, 400);
@@ -420,14 +427,33 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
   ASSERT_EQ(0, test::runAnisamp("spectrum " + dir + "/p.npy --res 8 -o " + dir + "/g.exr", &out)) << out;
   ASSERT_EQ(0, test::runAnisamp("farm init " + dir + "/farm-run --shards 2 -- sample random -n 16 -m 4", &out)) << out;
   const std::string p = dir + "/p.npy", scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
-  const std::vector<std::string> commands = numericFlagSweep(dir, p, scene);
-  for (const std::string& c : commands)
+  std::vector<std::string> runs;
+  for (const std::string& c : numericFlagSweep(dir, p, scene))
     for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
       std::string cmd = c;
       cmd.replace(cmd.find("VAL"), 3, v);
-      const int rc = test::runAnisamp(cmd, &out, "", kSecondsMax);
-      EXPECT_TRUE(rc == 0 || rc == 1 || rc == 2) << "exit " << rc << ": anisamp " << cmd << "\n" << out.substr(0, 300);
+      runs.push_back(cmd);
     }
+  // Two commands at a time, each with its own log (534 processes: minutes under the sanitizers,
+  // where this test is the last to finish); every result is checked below, in order.
+  std::vector<int> status(runs.size());
+  std::vector<std::string> logs(runs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&](int w) {
+    const std::string log = dir + "/sweep-" + std::to_string(w) + ".log";
+    for (std::size_t i; (i = next++) < runs.size();) {
+      const std::string cmd = "timeout " + std::to_string(kSecondsMax) + " " + ANISAMP_EXE + " " + runs[i] + " > " + log + " 2>&1";
+      const int rc = std::system(cmd.c_str());
+      status[i] = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+      logs[i] = test::readFile(log).substr(0, 300);
+    }
+  };
+  std::thread second(worker, 1);
+  worker(0);
+  second.join();
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    EXPECT_TRUE(status[i] == 0 || status[i] == 1 || status[i] == 2)
+        << "exit " << status[i] << ": anisamp " << runs[i] << "\n" << logs[i];
 }
 
 // The sweep is every numeric flag: each option whose help shows a number type (INT, UINT, FLOAT),
