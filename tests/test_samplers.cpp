@@ -237,6 +237,27 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(big, 0, 16, 0, {a, b})) << a << b;
 }
 
+// matrices=auto (the default) is the seed chosen for each m: the same points as naming that seed,
+// a different net where the choice is not the fallback seed, and any other text is refused by key.
+TEST(DofNet, AutoMatricesIsTheSeedChosenForEachM) {
+  for (int m : {8, 9, 11, 13, 14}) {
+    const std::size_t n = std::size_t(1) << m;
+    const PointSet chosen = make("dofnet", n, 4, 2, 5, "matrices=" + std::to_string(defaultMatrixSeed(m)));
+    EXPECT_TRUE(make("dofnet", n, 4, 2, 5).data() == chosen.data()) << "m=" << m;
+    EXPECT_TRUE(make("dofnet", n, 4, 2, 5, "matrices=auto").data() == chosen.data()) << "m=" << m;
+    if (defaultMatrixSeed(m) != kFallbackMatrixSeed)
+      EXPECT_FALSE(make("dofnet", n, 4, 2, 5, "matrices=" + std::to_string(kFallbackMatrixSeed)).data() == chosen.data())
+          << "m=" << m << ": the chosen seed's net equals the fallback's";
+  }
+  EXPECT_EQ(defaultMatrixSeed(14), kFallbackMatrixSeed) << "the main job's size keeps the validated seed";
+  try {
+    makeSamplerFromSpec("dofnet:matrices=three");
+    ADD_FAILURE() << "matrices=three was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "matrices") << e.what();
+  }
+}
+
 TEST(DofNet, SobolXyKeepsSobolsXyAndEveryOtherNetProperty) {
   // xy=sobol: the XY projection is Sobol's own first 2^m points (the same multiset, exactly),
   // and the rest of dofnet's contract holds, counted point by point, for every m to 12 and at

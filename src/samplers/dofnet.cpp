@@ -7,10 +7,11 @@
 // comparison, Sobol's first four dimensions are (0,m,2) in XY only and a 4D net of t = 3.
 //
 // The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
-// a fixed seed (`matrices`, default 3: of the seeds measured against Owen-scrambled Sobol' on the
-// evaluation battery, the one that was better than the old default 1 at every N from 256 to
-// 65536 on trials no choice saw, docs/net-validation.md), so a table is reproducible from its
-// spec alone; the
+// a fixed seed (`matrices`), so a table is reproducible from its spec alone. A seed is an
+// independent search at each m, so the default (`auto`) is chosen per m where that was measured
+// against Owen-scrambled Sobol' on the evaluation battery (defaultMatrixSeed below; seed 3, better
+// than the old default 1 at m = 8, 10, 12, 14, 16 on trials no choice saw, was weak at the odd m
+// in between, docs/net-validation.md); the
 // realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
 // matrices (van der Corput and Pascal) and searches u and v only: the XY projection is then
 // Sobol's own (Owen-scrambled, the same distribution as Owen-scrambled Sobol's XY), so an
@@ -34,6 +35,9 @@ namespace anisamp {
 
 namespace {
 
+// `matrices=auto`: the seed is defaultMatrixSeed(m) of the size generated.
+constexpr int64_t kAutoMatrixSeed = -1;
+
 constexpr int kMaxLog2 = 20;
 
 int ceilLog2(std::size_t n) {
@@ -44,7 +48,7 @@ int ceilLog2(std::size_t n) {
 
 class DofNetSampler final : public Sampler {
  public:
-  DofNetSampler(Randomization r, uint64_t matrixSeed, bool sobolXY)
+  DofNetSampler(Randomization r, int64_t matrixSeed, bool sobolXY)
       : randomization_(r), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
   bool randomizedDigitally() const override {
     return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
@@ -59,14 +63,16 @@ class DofNetSampler final : public Sampler {
                        std::to_string(n) + ")");
   }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
-    const GeneratorMatrices& rows = dofNetMatrices(ceilLog2(n), matrixSeed_, sobolXY_);
+    const int m = ceilLog2(n);
+    const GeneratorMatrices& rows =
+        dofNetMatrices(m, matrixSeed_ == kAutoMatrixSeed ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
     writeDigitalPoints(n, d, seed, randomization_,
                        [&](std::size_t k, int j) { return digitalNetCoordinate(rows, j, uint32_t(k)); }, out);
   }
 
  private:
   Randomization randomization_;
-  uint64_t matrixSeed_;
+  int64_t matrixSeed_;  // kAutoMatrixSeed: defaultMatrixSeed of each size's m
   bool sobolXY_;
 };
 
@@ -95,11 +101,25 @@ const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY
   return cache.emplace(key, std::move(rows)).first->second;
 }
 
+int defaultMatrixSeed(int m) {
+  // Chosen among seeds 1..8 on one set of trials and kept where trials no choice saw confirmed it
+  // beats seed 3 (docs/net-validation.md, "A seed per m").
+  switch (m) {
+    case 9: return 8;
+    case 11: return 7;
+    case 13: return 7;
+    default: return kFallbackMatrixSeed;
+  }
+}
+
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
   const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen"});
-  const int64_t seed = p.getInt("matrices", kDefaultMatrixSeed, 0);
+  const std::string matrices = p.getString("matrices", "auto");
+  int64_t seed = kAutoMatrixSeed;
+  if (matrices != "auto" && (!parseInt64(matrices, seed) || seed < 0))
+    throw InputError("matrices '" + matrices + "': expected auto or a whole number >= 0", "matrices");
   const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
-  return std::make_unique<DofNetSampler>(r, uint64_t(seed), xy == "sobol");
+  return std::make_unique<DofNetSampler>(r, seed, xy == "sobol");
 }
 
 }  // namespace anisamp
