@@ -568,11 +568,26 @@ TEST(FootprintWarp, FootprintShearedEstimatorIsUnbiasedAndAligned) {
   EXPECT_GT(varRandom, 10 * var);
 }
 
+// At the usual sizes, and at the hard cases of the background grid: a few points (two or three
+// cells per axis, where a neighbouring cell was once skipped) and a tiny radius (a grid capped by
+// the point count rather than by the radius).
 TEST(Poisson, MinimumToroidalDistanceHolds) {
-  for (int d : {1, 2, 3, 4}) {
-    const std::size_t n = d == 1 ? 50 : 300;
-    PointSet ps = make("poisson", n, d, 1, 13, "radius=0.7");
-    const double dmin = 0.7 * poissonMaxMinDistance(n, d);
+  struct Case {
+    int d;
+    std::size_t n;
+    double radius;
+  };
+  std::vector<Case> cases;
+  for (int d : {1, 2, 3, 4}) cases.push_back({d, std::size_t(d == 1 ? 50 : 300), 0.7});
+  for (int d : {2, 3, 4})
+    for (std::size_t n : {3u, 4u, 6u, 9u, 16u}) cases.push_back({d, n, 0.6});
+  for (int d : {2, 4}) cases.push_back({d, 16, 0.014});
+  for (const Case& c : cases) {
+    const int d = c.d;
+    const std::size_t n = c.n;
+    for (uint64_t seed = 1; seed <= (n < 20 ? 40u : 1u); ++seed) {
+    PointSet ps = make("poisson", n, d, 1, 12 + seed, "radius=" + std::to_string(c.radius));
+    const double dmin = c.radius * poissonMaxMinDistance(n, d);
     double closest = 1e9;
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = a + 1; b < n; ++b) {
@@ -583,7 +598,8 @@ TEST(Poisson, MinimumToroidalDistanceHolds) {
         }
         closest = std::min(closest, std::sqrt(s));
       }
-    EXPECT_GE(closest, dmin) << "d=" << d;
+    EXPECT_GE(closest, dmin) << "d=" << d << " n=" << n << " radius=" << c.radius << " seed=" << 12 + seed;
+    }
   }
 }
 

@@ -41,14 +41,20 @@ class PoissonSampler final : public Sampler {
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
     const double dmin = radius_ * poissonMaxMinDistance(n, d);
     const double dmin2 = dmin * dmin;
-    // Cells per axis: side >= dmin, so every conflicting point is in a neighbouring cell.
+    // Cells per axis: side >= dmin, so every conflicting point is in a neighbouring cell; no more
+    // cells than about two per point (a small radius with few points once allocated 2^24 cells:
+    // 400 MB and seconds for 16 points), since larger cells only hold more points each. The
+    // points placed do not depend on the grid: every conflict is found, whatever the cell size.
     std::size_t g = std::max<std::size_t>(1, std::size_t(std::floor(1.0 / dmin)));
-    std::size_t maxCells = std::size_t(1) << 24;
-    while (std::pow(double(g), d) > double(maxCells)) --g;
+    const double maxCells = std::min(double(std::size_t(1) << 24), std::max(2.0 * double(n), 1.0));
+    while (g > 1 && std::pow(double(g), d) > maxCells) --g;
     std::size_t cells = 1;
     for (int j = 0; j < d; ++j) cells *= g;
     std::vector<std::vector<uint32_t>> grid(cells);
-    const int reach = g >= 3 ? 1 : 0;  // with fewer than 3 cells per axis, one cell is the torus
+    // The neighbours of a cell, on the torus; with one cell per axis that cell is all of it. (Two
+    // cells per axis need the neighbour too: it was skipped, and points closer than dmin in
+    // adjacent cells were accepted.)
+    const int reach = g >= 2 ? 1 : 0;
     Rng rng(seed);
     std::size_t placed = 0;
     const uint64_t maxAttempts = 2000ull * n + 1000000ull;
