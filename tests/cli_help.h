@@ -1,6 +1,6 @@
 // The CLI's help texts, read as data: every subcommand's options with their names, shown defaults
 // and descriptions (tests that audit the command line as a whole: test_cli_flags.cpp, and the
-// numeric-flag sweep's coverage in test_hardening.cpp).
+// numeric-flag sweep's coverage, CliFlags.NumericFlagSweepCoversEveryNumericFlag).
 #pragma once
 #include <gtest/gtest.h>
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_help.h"
+#include "numeric_flag_sweep.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -84,6 +85,35 @@ TEST(CliFlags, HelpDefaultsAreNotContradictedByTheirDescriptions) {
       }
     }
   EXPECT_GE(shownDefaults, 50) << "the parser found too few defaults: the help format changed?";
+}
+
+// The sweep is every numeric flag: each option whose help shows a number type (INT, UINT, FLOAT),
+// in every subcommand the help lists, has a command in the hardening sweep (numeric_flag_sweep.h)
+// that puts VAL in it.
+TEST(CliFlags, NumericFlagSweepCoversEveryNumericFlag) {
+  const std::string scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
+  const std::vector<std::string> sweep = test::numericFlagSweep("D", "P", scene);
+  const auto helps = test::everyHelp();
+  ASSERT_GE(helps.size(), 15u) << "too few subcommands found: the help format changed?";
+  int numeric = 0;
+  for (const auto& [command, help] : helps) {
+    // "scene render" is run as "scene FILE render".
+    const std::string prefix =
+        command.rfind("scene", 0) == 0 ? "scene " + scene + command.substr(5) + " " : command + " ";
+    for (const test::Option& option : test::optionsIn(help)) {
+      if (!std::regex_search(option.description, std::regex(R"(^\s*(INT|UINT|FLOAT)\b)"))) continue;
+      ++numeric;
+      bool swept = false;
+      for (const std::string& c : sweep) {
+        if (c.rfind(prefix, 0) != 0) continue;
+        for (const std::string& name : option.names)
+          swept = swept || std::regex_search(c, std::regex("(^| )" + name + " [^ ]*VAL"));
+      }
+      EXPECT_TRUE(swept) << "anisamp " << command << " " << option.names.back()
+                         << ": a numeric flag the sweep does not try";
+    }
+  }
+  EXPECT_GE(numeric, 60) << "too few numeric flags found: the help format changed?";
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -25,7 +24,7 @@
 #include "core/point_set.h"
 #include "io/atomic_file.h"
 #include "optimizers/optimizer.h"
-#include "cli_help.h"
+#include "numeric_flag_sweep.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -342,82 +341,6 @@ TEST(Hardening, MemoryLimitIsTheSmallestOfWhatThisProcessMayUse) {
 // ends in success (0), a check's failure (1) or a command-line error (2), within kSecondsMax;
 // never an internal error (3: once `variance --trials -1`), an abort (once `scene render --trials
 // -1`, a length_error thrown inside an OpenMP region) or a hang (once `variance --remainder -1`).
-// Every numeric flag of every subcommand, each command with VAL where the swept value goes (the
-// coverage test below checks against the help texts that none is missing).
-std::vector<std::string> numericFlagSweep(const std::string& dir, const std::string& p, const std::string& scene) {
-  const std::string o = " -o " + dir + "/o.npy";
-  return {
-      "sample random -d 2 -n VAL" + o, "sample random -n 16 -d VAL" + o, "sample random -n 16 -m VAL" + o,
-      "sample poisson -n 64 --radius VAL" + o, "sample ccvt -n 64 --capacity VAL" + o, "sample sheared -n 64 --shear VAL" + o,
-      "spectrum " + p + " --res VAL -o " + dir + "/s.exr", "spectrum " + p + " --res 8 --eps VAL --method nufft -o " + dir + "/s.exr",
-      "spectrum " + p + " --res 8 --shell-width VAL --radial " + dir + "/r.csv", "spectrum " + p + " --res 8 --cones VAL --profiles " + dir + "/c.csv",
-      "variance " + p + " --integrand gauss --trials VAL --method empirical", "variance " + p + " --integrand gauss --shell-width VAL --method cones",
-      "variance " + p + " --integrand gauss --remainder VAL", "variance " + p + " --integrand gauss --time-budget VAL",
-      "variance " + p + " --integrand gauss --kmax VAL --method exact", "variance " + p + " --integrand gauss --pairs-grid VAL --method pairs",
-      "variance " + p + " --integrand disk:r=VAL", "converge --sampler random --integrand gauss -n 16,VAL --trials 10",
-      "target blue --res 8 -n VAL -o " + dir + "/t", "target blue --res VAL -o " + dir + "/t", "check " + p + " --target blue --tol VAL",
-      "check " + p + " --target blue --eps VAL", "check " + p + " --golden " + dir + "/g.exr --alpha VAL",
-      "optimize --target blue -d 2 -n 64 --iters VAL -q --no-report" + o, "optimize --target blue -d 2 -n 64 --iters 2 --eps VAL -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 --iters 2 --round VAL -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 --iters 2 --time-limit VAL -q --no-report" + o,
-      "scene " + scene + " render --spp VAL -q", "scene " + scene + " render --spp 4 --trials VAL --variance-map " + dir + "/vm -q",
-      "scene " + scene + " render --spp 4 --shear oracle --slope-error VAL -q",
-      "evaluate " + p + " --trials 10 --battery-trials VAL --baseline-sets 2 -q -o " + dir + "/ev",
-      "evaluate " + p + " --trials VAL --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
-      "evaluate " + p + " --trials 10 --battery-trials 4 --baseline-sets VAL -q -o " + dir + "/ev",
-      "evaluate --sampler random -d 2 -n VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
-      "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials VAL -q -o " + dir + "/o.npy --report " + dir + "/rep",
-      "optimize --target blue -d 2 -n 64 --iters 2 --nested VAL -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 --iters 2 --checkpoint-every VAL -q --no-report" + o,
-      "variance " + p + " --integrand gauss --kmax-axis VAL", "variance " + p + " --integrand gauss --kmax-plane VAL",
-      "variance " + p + " --integrand gauss --kmax-rest VAL",
-      "spectrum " + p + " --slice 1,1 --slice-len VAL -o " + dir + "/sl.csv",
-      "sample random -n 16 -m 8 --shard VAL/4 -o " + dir + "/sh.npy", "sample random -n 16 -m 8 --set-range 0:VAL -o " + dir + "/sh.npy",
-      "farm init " + dir + "/farm --shards VAL -- sample random -n 16 -m 8",
-      "convert " + p + " --prefix VAL -o " + dir + "/pp.npy", "scene " + scene + " oracle --at VAL,3",
-      "optimize --target dof-wedge -n 64 --iters 1 --init dofnet --init-best-of VAL -q --no-report" + o,
-      "optimize --target dof-wedge -n 64 --iters VAL --init dofnet --method pairing -q --no-report" + o,
-      "check " + p + " --write-golden " + dir + "/wg.json --res VAL", "check " + p + " --write-golden " + dir +
-      "/wg.json --joint-res VAL",
-      // Sampler flags on the commands that generate points, seeds, and the rest of every numeric flag.
-      "sample random -n 16 -s VAL" + o, "spectrum --sampler random -n VAL --res 4 -o " + dir + "/s.exr",
-      "spectrum --sampler random -n 16 -d VAL --res 4 -o " + dir + "/s.exr",
-      "spectrum --sampler random -n 16 -m VAL --res 4 -o " + dir + "/s.exr",
-      "spectrum --sampler random -n 16 -s VAL --res 4 -o " + dir + "/s.exr",
-      "spectrum " + p + " --res 8 --png-max VAL --png-scale linear --png " + dir + "/s.png",
-      "variance --sampler random -n VAL --integrand gauss --method exact",
-      "variance --sampler random -n 16 -d VAL --integrand gauss --method exact",
-      "variance --sampler random -n 16 -m VAL --integrand gauss --method exact",
-      "variance --sampler random -n 16 -s VAL --integrand gauss --method exact",
-      "variance " + p + " --integrand gauss --cones VAL --method cones",
-      "variance " + p + " --integrand gauss --eps VAL --method exact",
-      "converge --sampler random --integrand gauss -n 16,32 --trials 10 -d VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --trials 10 -m VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --trials 10 -s VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --trials VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method cones --cones VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method cones --shell-width VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --kmax VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --kmax-axis VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --kmax-plane VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --kmax-rest VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --remainder VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --time-budget VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method pairs --pairs-grid VAL",
-      "converge --sampler random --integrand gauss -n 16,32 --method exact --eps VAL",
-      "converge --sampler random --integrand gauss -n 16,32,64 --method exact --fit-from VAL",
-      "check " + p + " --target blue --tol-l2 VAL", "check " + p + " --target blue --res VAL",
-      "optimize --target blue -n 64 -d VAL --iters 2 -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 -m VAL --iters 2 -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 -s VAL --iters 2 -q --no-report" + o,
-      "optimize --target blue -d 2 -n VAL --iters 2 -q --no-report" + o,
-      "optimize --target blue -d 2 -n 64 --iters 2 --stop-zero-mean VAL -q --no-report" + o,
-      "evaluate --sampler random -n 64 -d VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
-      "evaluate " + p + " -s VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
-      "farm run " + dir + "/farm-run --shard VAL", "farm slurm " + dir + "/farm-run --cpus-per-task VAL -o " + dir + "/s.sh",
-      "scene " + scene + " render --spp 4 -s VAL -q"
-  };
-}
 
 TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
   constexpr int kSecondsMax = 60;
@@ -428,7 +351,7 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
   ASSERT_EQ(0, test::runAnisamp("farm init " + dir + "/farm-run --shards 2 -- sample random -n 16 -m 4", &out)) << out;
   const std::string p = dir + "/p.npy", scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
   std::vector<std::string> runs;
-  for (const std::string& c : numericFlagSweep(dir, p, scene))
+  for (const std::string& c : test::numericFlagSweep(dir, p, scene))
     for (const char* v : {"0", "-1", "nan", "inf", "1e308", "18446744073709551615"}) {
       std::string cmd = c;
       cmd.replace(cmd.find("VAL"), 3, v);
@@ -456,33 +379,6 @@ TEST(Hardening, NumericFlagSweepEndsInSuccessOrAClearError) {
         << "exit " << status[i] << ": anisamp " << runs[i] << "\n" << logs[i];
 }
 
-// The sweep is every numeric flag: each option whose help shows a number type (INT, UINT, FLOAT),
-// in every subcommand the help lists, has a command above that puts VAL in it.
-TEST(Hardening, NumericFlagSweepCoversEveryNumericFlag) {
-  const std::string scene = std::string(ANISAMP_SOURCE_DIR) + "/scenes/dof-occluder.json";
-  const std::vector<std::string> sweep = numericFlagSweep("D", "P", scene);
-  const auto helps = test::everyHelp();
-  ASSERT_GE(helps.size(), 15u) << "too few subcommands found: the help format changed?";
-  int numeric = 0;
-  for (const auto& [command, help] : helps) {
-    // "scene render" is run as "scene FILE render".
-    const std::string prefix =
-        command.rfind("scene", 0) == 0 ? "scene " + scene + command.substr(5) + " " : command + " ";
-    for (const test::Option& option : test::optionsIn(help)) {
-      if (!std::regex_search(option.description, std::regex(R"(^\s*(INT|UINT|FLOAT)\b)"))) continue;
-      ++numeric;
-      bool swept = false;
-      for (const std::string& c : sweep) {
-        if (c.rfind(prefix, 0) != 0) continue;
-        for (const std::string& name : option.names)
-          swept = swept || std::regex_search(c, std::regex("(^| )" + name + " [^ ]*VAL"));
-      }
-      EXPECT_TRUE(swept) << "anisamp " << command << " " << option.names.back()
-                         << ": a numeric flag the sweep does not try";
-    }
-  }
-  EXPECT_GE(numeric, 60) << "too few numeric flags found: the help format changed?";
-}
 
 // SIGINT during optimize: the checkpoint is written, the stack unwinds (the --log stream is
 // flushed: one line per iteration done), and the exit status is the documented 130.
