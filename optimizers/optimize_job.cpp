@@ -24,9 +24,10 @@ const std::vector<std::vector<int>> kPixelAndLens = {{0, 1}, {2, 3}};
 
 std::size_t pointsOf(const OptimizeSettings& s) { return s.points ? s.points : kDesignPoints; }
 
-// The start sets at global indices range.first ..: realizations of the init sampler, or those
+// The start sets (settings resolved) at global indices range.first ..: realizations of the init sampler, or those
 // sets of an init file (which then holds every set of the table, or just these when not a shard).
-PointSet makeStartSets(const OptimizeSettings& s, int d, std::size_t n, const SetRange& range, bool shard) {
+PointSet makeStartSets(const OptimizeSettings& s, std::size_t n, const SetRange& range, bool shard) {
+  const int d = s.dims;  // resolved: the target's
   if (isPointFileStart(s.init)) {
     if (s.initBestOf > 1)
       throw InputError("init-best-of chooses among a sampler's realizations, not a file's sets", "init-best-of");
@@ -131,7 +132,7 @@ OptimizeJob::OptimizeJob(const OptimizeSettings& settings, const OptimizeOutputs
     startShard();
     if (alreadyComplete_) return;
   } else {
-    start_ = makeStartSets(settings_, dims_, pointsOf(settings_), range_, false);
+    start_ = makeStartSets(settings_, pointsOf(settings_), range_, false);
     state_.points = *start_;
   }
   if (shard_) runMark_ = std::make_unique<ShardRunMark>(outputs_.points);
@@ -166,7 +167,7 @@ OptimizeJob::OptimizeJob(const ResumeRequest& request, Notice notice) : notice_(
   notify("resuming " + state_.points.describe() + " from " + request.checkpoint);
   target_ = loadTarget(settings_.target);
   resolve(request.dims);
-  checkResumable(state_, dims_, settings_.iterations, request.checkpoint);
+  checkResumable(state_, settings_.dims, settings_.iterations, request.checkpoint);
   range_ = SetRange{state_.firstSet, state_.points.sets()};
 }
 
@@ -196,7 +197,6 @@ void OptimizeJob::notify(const std::string& message) const {
 
 void OptimizeJob::resolve(int requestedDims) {
   settings_ = resolveOptimizeSettings(settings_, target_, requestedDims);
-  dims_ = target_.dims;
   if (!outputs_.checkpoint.empty())
     interruptionCheckpoint_ = outputs_.checkpoint;
   else if (!outputs_.points.empty())
@@ -207,7 +207,7 @@ void OptimizeJob::resolve(int requestedDims) {
 void OptimizeJob::startShard() {
   std::ifstream targetFile(settings_.target);
   shardSettings_ = toJson(settings_);
-  shardSettings_.update({{"time_limit", settings_.timeLimit}, {"points", pointsOf(settings_)}, {"dims", dims_},
+  shardSettings_.update({{"time_limit", settings_.timeLimit}, {"points", pointsOf(settings_)}, {"dims", settings_.dims},
                          {"sets_total", settings_.sets},
                          {"target_sha256", targetFile ? sha256OfFile(settings_.target) : std::string("preset")}});
   const std::string sets = "sets " + std::to_string(range_.first) + ".." + std::to_string(range_.first + range_.count - 1);
@@ -223,14 +223,14 @@ void OptimizeJob::startShard() {
                      outputs_.points + ".running if that process is gone)");
   const std::string& checkpoint = interruptionCheckpoint_;
   if (!std::ifstream(checkpoint)) {
-    start_ = makeStartSets(settings_, dims_, pointsOf(settings_), range_, true);
+    start_ = makeStartSets(settings_, pointsOf(settings_), range_, true);
     state_.points = *start_;
     state_.firstSet = range_.first;
     return;
   }
   std::string text;
   state_ = loadCheckpoint(checkpoint, &text);
-  checkResumable(state_, dims_, settings_.iterations, checkpoint);
+  checkResumable(state_, settings_.dims, settings_.iterations, checkpoint);
   nlohmann::json saved;
   try {
     saved = nlohmann::json::parse(text);
@@ -259,7 +259,7 @@ nlohmann::json OptimizeJob::checkpointSettings() const {
 
 PointSet OptimizeJob::startSets() const {
   if (start_) return *start_;
-  return makeStartSets(settings_, dims_, state_.points.points(), range_, shard_.has_value());
+  return makeStartSets(settings_, state_.points.points(), range_, shard_.has_value());
 }
 
 bool OptimizeJob::run(const std::function<void(const ProgressInfo&)>& progress,

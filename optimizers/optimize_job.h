@@ -140,7 +140,6 @@ class OptimizeJob {
   OptimizeOutputs outputs_;
   Notice notice_;
   Target target_;
-  int dims_ = 0;
   std::optional<SetRange> shard_;
   SetRange range_;
   nlohmann::json shardSettings_;  // what a farm's merge compares, for a shard

@@ -73,29 +73,14 @@ def measure_validation(a, integrands, results, cache):
         else:
             merged.append(x)
     nets = merged
-    start = time.time()
-    jobs = {}
-    try:
-        with concurrent.futures.ThreadPoolExecutor(a.workers) as ex:
-            for n in ns:
-                for s in ["sobol"] + nets:
-                    for _, spec in integrands:
-                        key = validation_key(n, s, spec, a.validate_seed)
-                        if key not in results:
-                            jobs[key] = ex.submit(variance, s, spec, n, a.trials, a.validate_seed)
-            for i, (key, job) in enumerate(jobs.items()):
-                results[key] = job.result()
-                if i % 28 == 27:
-                    rates.save_json_cache(cache, results)
-    finally:
-        results["_validate_seconds"] = results.get("_validate_seconds", 0.0) + (time.time() - start if jobs else 0.0)
-        rates.save_json_cache(cache, results)
+    measure_nets(a, integrands, results, cache, ns, nets, a.validate_seed, "_validate_seconds")
     return ns, nets, results
 
 
-def measure_nets(a, integrands, results, cache, ns, nets, trial_seed):
+def measure_nets(a, integrands, results, cache, ns, nets, trial_seed, seconds_key="_select_seconds"):
     """Measures nets and Owen-Sobol' at every N of ns with trial seed `trial_seed` (cached under
-    validation keys; an interrupted run keeps what it measured)."""
+    validation keys, the measuring time added to results[seconds_key]; an interrupted run keeps
+    what it measured)."""
     start = time.time()
     jobs = {}
     try:
@@ -111,7 +96,7 @@ def measure_nets(a, integrands, results, cache, ns, nets, trial_seed):
                 if i % 28 == 27:
                     rates.save_json_cache(cache, results)
     finally:
-        results["_select_seconds"] = results.get("_select_seconds", 0.0) + (time.time() - start if jobs else 0.0)
+        results[seconds_key] = results.get(seconds_key, 0.0) + (time.time() - start if jobs else 0.0)
         rates.save_json_cache(cache, results)
 
 
