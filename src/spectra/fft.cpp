@@ -37,12 +37,25 @@ enum class Kind { R2C, C2CForward, C2CBackward };
 struct PlanKey {
   Kind kind;
   std::vector<int> shape;
+  int storage;  // cells per line of the last axis (>= shape.back())
   int threads;
   FftPlanning planning;
   bool operator<(const PlanKey& o) const {
-    return std::tie(kind, shape, threads, planning) < std::tie(o.kind, o.shape, o.threads, o.planning);
+    return std::tie(kind, shape, storage, threads, planning) < std::tie(o.kind, o.shape, o.storage, o.threads, o.planning);
   }
 };
+
+// FFTW's guru dimensions of a C-order grid whose last axis lines occupy `storage` cells.
+std::vector<fftw_iodim64> gridDims(const std::vector<int>& shape, std::ptrdiff_t storage) {
+  std::vector<fftw_iodim64> dims(shape.size());
+  std::ptrdiff_t stride = 1;
+  for (int j = int(shape.size()) - 1; j >= 0; --j) {
+    dims[j].n = shape[j];
+    dims[j].is = dims[j].os = stride;
+    stride *= j + 1 == int(shape.size()) ? storage : shape[j];
+  }
+  return dims;
+}
 
 // Owns every plan made in the process; destroyed at exit.
 class PlanCache {
@@ -50,15 +63,17 @@ class PlanCache {
   ~PlanCache() {
     for (auto& [k, p] : plans_) fftw_destroy_plan(p);
   }
-  fftw_plan get(Kind kind, const std::vector<int>& shape, FftPlanning planning) {
+  fftw_plan get(Kind kind, const std::vector<int>& shape, int storage, FftPlanning planning) {
     std::lock_guard<std::mutex> lock(plannerMutex());
     ensureFftwThreads();
     const int threads = omp_get_max_threads();
-    PlanKey key{kind, shape, threads, planning};
+    if (storage == 0) storage = shape.back();
+    if (storage < shape.back()) throw std::logic_error("fft: a line's storage is shorter than the line");
+    PlanKey key{kind, shape, storage, threads, planning};
     auto it = plans_.find(key);
     if (it != plans_.end()) return it->second;
-    std::size_t total = 1;
-    for (int s : shape) total *= std::size_t(s);
+    std::vector<fftw_iodim64> dims = gridDims(shape, storage);
+    std::size_t total = std::size_t(dims[0].is) * std::size_t(shape[0]);
     std::vector<int> half = shape;
     half.back() = shape.back() / 2 + 1;
     std::size_t halfTotal = 1;
@@ -69,16 +84,19 @@ class PlanCache {
     fftw_plan plan = nullptr;
     const int rank = int(shape.size());
     if (kind == Kind::R2C) {
+      // The input may be padded; the half-layout output is not.
+      const std::vector<fftw_iodim64> halfDims = gridDims(half, half.back());
+      for (int j = 0; j < rank; ++j) dims[j].os = halfDims[j].os;
       double* in = fftw_alloc_real(total);
       fftw_complex* out = fftw_alloc_complex(halfTotal);
-      plan = fftw_plan_dft_r2c(rank, shape.data(), in, out, flags);
+      plan = fftw_plan_guru64_dft_r2c(rank, dims.data(), 0, nullptr, in, out, flags);
       fftw_free(in);
       fftw_free(out);
     } else {
       fftw_complex* in = fftw_alloc_complex(total);
       fftw_complex* out = fftw_alloc_complex(total);
-      plan = fftw_plan_dft(rank, shape.data(), in, out,
-                           kind == Kind::C2CForward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
+      plan = fftw_plan_guru64_dft(rank, dims.data(), 0, nullptr, in, out,
+                                  kind == Kind::C2CForward ? FFTW_FORWARD : FFTW_BACKWARD, flags);
       fftw_free(in);
       fftw_free(out);
     }
@@ -130,20 +148,20 @@ template class FftBuffer<double>;
 template class FftBuffer<Complex>;
 
 void fftForwardRealToComplex(const std::vector<int>& shape, double* in, Complex* out,
-                             FftPlanning planning) {
-  fftw_plan p = planCache().get(Kind::R2C, shape, planning);
+                             FftPlanning planning, int lastAxisStorage) {
+  fftw_plan p = planCache().get(Kind::R2C, shape, lastAxisStorage, planning);
   fftw_execute_dft_r2c(p, in, reinterpret_cast<fftw_complex*>(out));
 }
 
 void fftForwardComplex(const std::vector<int>& shape, Complex* in, Complex* out,
-                       FftPlanning planning) {
-  fftw_plan p = planCache().get(Kind::C2CForward, shape, planning);
+                       FftPlanning planning, int lastAxisStorage) {
+  fftw_plan p = planCache().get(Kind::C2CForward, shape, lastAxisStorage, planning);
   fftw_execute_dft(p, reinterpret_cast<fftw_complex*>(in), reinterpret_cast<fftw_complex*>(out));
 }
 
 void fftBackwardComplex(const std::vector<int>& shape, Complex* in, Complex* out,
-                        FftPlanning planning) {
-  fftw_plan p = planCache().get(Kind::C2CBackward, shape, planning);
+                        FftPlanning planning, int lastAxisStorage) {
+  fftw_plan p = planCache().get(Kind::C2CBackward, shape, lastAxisStorage, planning);
   fftw_execute_dft(p, reinterpret_cast<fftw_complex*>(in), reinterpret_cast<fftw_complex*>(out));
 }
 

@@ -46,12 +46,21 @@ class FftBuffer {
 //   forwardComplex:       same sign, complex in and out (full shape).
 //   backwardComplex:      exp(+2 pi i k.l / n), complex in and out.
 // `in` may be overwritten by the real-to-complex transform.
+//
+// lastAxisStorage: the cells each line of the last axis occupies in `in` (and in `out` of the
+// complex transforms), >= shape.back(); the cells past shape.back() are padding, never read or
+// written. 0: unpadded. Why pad: FFTW_ESTIMATE (the toolkit's deterministic planning) plans
+// complex transforms that walk slow axes at strides holding large powers of two, which thrash
+// the cache: the same transform one cell wider per line is 3-12x faster at sides 512, 1024, 80,
+// 160, 24, 40 and costs at most 18 % elsewhere (2 threads, 2026-12-22, bench/fft_padding_bench,
+// docs/performance.md). Real-to-complex plans are hardly affected; the half layout of their
+// output is never padded.
 void fftForwardRealToComplex(const std::vector<int>& shape, double* in, Complex* out,
-                             FftPlanning planning);
+                             FftPlanning planning, int lastAxisStorage = 0);
 void fftForwardComplex(const std::vector<int>& shape, Complex* in, Complex* out,
-                       FftPlanning planning);
+                       FftPlanning planning, int lastAxisStorage = 0);
 void fftBackwardComplex(const std::vector<int>& shape, Complex* in, Complex* out,
-                        FftPlanning planning);
+                        FftPlanning planning, int lastAxisStorage = 0);
 
 // FFTW wisdom: import before planning (missing file: ignored) and export after (atomically).
 void importFftWisdom(const std::string& path);

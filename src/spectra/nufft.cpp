@@ -696,8 +696,13 @@ NufftPlan::NufftPlan(int dims, std::vector<int> modes, const NufftOptions& optio
     modeCount_ *= std::size_t(modes_[j]);
   }
   im.fine = fine_;
+  // In 2D and up each line of the last axis is stored one cell longer (an odd length, the fine
+  // sides being even): FFTW_ESTIMATE's complex plans thrash the cache at power-of-two strides
+  // (fft.h). The padding cell is zeroed with the grid and never spread into or read.
+  storage_ = dims_ >= 2 ? fine_.back() + 1 : fine_.back();
   im.stride.assign(dims_, 1);
-  for (int j = dims_ - 2; j >= 0; --j) im.stride[j] = im.stride[j + 1] * std::size_t(fine_[j + 1]);
+  for (int j = dims_ - 2; j >= 0; --j)
+    im.stride[j] = im.stride[j + 1] * std::size_t(j + 1 == dims_ - 1 ? storage_ : fine_[j + 1]);
   fineCount_ = im.stride[0] * std::size_t(fine_[0]);
   // Deconvolution factors: phihat(nu) = alpha int_{-1}^{1} phi(z) cos(2 pi nu alpha z) dz with
   // alpha = (w/2) / n the kernel's half-width on the torus.
@@ -802,7 +807,7 @@ void NufftPlan::type1(const double* realWeights, Complex* out) {
   im.spread(realWeights, im.realGrid.data());
   phases_.points = secondsSince(mark);
   if (im.fftOut.size() < halfCount_) im.fftOut = FftBuffer<Complex>(halfCount_);
-  fftForwardRealToComplex(fine_, im.realGrid.data(), im.fftOut.data(), options_.planning);
+  fftForwardRealToComplex(fine_, im.realGrid.data(), im.fftOut.data(), options_.planning, storage_);
   phases_.fft = secondsSince(mark);
   // r2c keeps the last axis' non-negative half; F(-nu) = conj(F(nu)) for real weights.
   const Complex* f = im.fftOut.data();
@@ -820,7 +825,7 @@ void NufftPlan::type1(const Complex* weights, Complex* out) {
   im.spread(weights, im.complexGrid.data());
   phases_.points = secondsSince(mark);
   if (im.fftOut.size() < fineCount_) im.fftOut = FftBuffer<Complex>(fineCount_);
-  fftForwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
+  fftForwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning, storage_);
   phases_.fft = secondsSince(mark);
   const Complex* f = im.fftOut.data();
   im.forEachMode(im.fullOffsets, [&](std::size_t m, std::size_t idx, std::size_t, int, double c) { out[m] = f[idx] * c; });
@@ -836,7 +841,7 @@ void NufftPlan::type2(const Complex* modes, Complex* out) {
   im.forEachMode(im.fullOffsets, [&](std::size_t m, std::size_t idx, std::size_t, int, double c) { g[idx] = modes[m] * c; });
   phases_.modes = secondsSince(mark);
   if (im.fftOut.size() < fineCount_) im.fftOut = FftBuffer<Complex>(fineCount_);
-  fftBackwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning);
+  fftBackwardComplex(fine_, im.complexGrid.data(), im.fftOut.data(), options_.planning, storage_);
   phases_.fft = secondsSince(mark);
   const Complex* grid = im.fftOut.data();
   im.interpolateAll(grid, out);

@@ -147,7 +147,8 @@ class NufftPlan {
  private:
   int dims_;
   std::vector<int> modes_, fine_;
-  std::size_t modeCount_ = 0, fineCount_ = 0, halfCount_ = 0;
+  std::size_t modeCount_ = 0, fineCount_ = 0, halfCount_ = 0;  // fineCount_: cells stored, padding included
+  int storage_ = 0;  // cells per stored line of the last axis (fine_.back(), + 1 in 2D and up)
   NufftOptions options_;
   EsKernel kernel_;
   NufftPhaseSeconds phases_;
