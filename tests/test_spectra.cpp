@@ -13,6 +13,7 @@
 #include "core/rng.h"
 #include "samplers/sampler.h"
 #include "spectra/direct.h"
+#include "spectra/fft.h"
 #include "spectra/frequency_list.h"
 #include "spectra/nufft.h"
 #include "spectra/spectrum.h"
@@ -334,29 +335,115 @@ TEST(Nufft, BaselineAndAvx2LoopsAreBitIdentical) {
   unsetenv("ANISAMP_NUFFT_ISA");
 }
 
+// Type 2 against direct sums in every dimension at both upsamplings (the fine grid's padded
+// lines included), for general modes and for Hermitian ones (whose sum is real: its imaginary
+// part must stay at the transform's error) and anti-Hermitian ones (purely imaginary).
 TEST(Nufft, Type2MatchesDirectSum) {
-  auto pts = randomPoints(300, 2, 41);
-  const int radius = 10, side = 21;
-  NufftOptions o;
-  o.eps = 1e-9;
-  o.planning = FftPlanning::Estimate;
-  NufftPlan plan(2, {side, side}, o);
-  plan.setPoints(pts.data(), 300);
-  Rng rng(8);
-  std::vector<Complex> f(side * side), out(300);
-  for (auto& v : f) v = Complex(rng.uniform() - 0.5, rng.uniform() - 0.5);
-  plan.type2(f.data(), out.data());
-  double num = 0, den = 0;
-  for (int k = 0; k < 300; ++k) {
-    Complex ref = 0;
-    for (int m = 0; m < side * side; ++m) {
-      int nu[2] = {m % side - radius, m / side - radius};
-      ref += f[m] * std::exp(Complex(0, 2 * M_PI * reducedPhase(nu, &pts[2 * k], 2)));
+  constexpr std::size_t kPoints = 300;
+  for (int d = 1; d <= 4; ++d)
+    for (double sigma : {2.0, 1.25})
+      for (const char* kind : {"general", "hermitian", "anti-hermitian"}) {
+        const int radius = d == 1 ? 40 : (d == 2 ? 10 : (d == 3 ? 4 : 2)), side = 2 * radius + 1;
+        auto pts = randomPoints(kPoints, d, 41 + d);
+        NufftOptions o;
+        o.eps = 1e-9;
+        o.upsampling = sigma;
+        o.planning = FftPlanning::Estimate;
+        NufftPlan plan(d, std::vector<int>(d, side), o);
+        plan.setPoints(pts.data(), kPoints);
+        Rng rng(8 + d);
+        const std::size_t modes = plan.modeCount();
+        std::vector<Complex> f(modes), out(kPoints);
+        for (auto& v : f) v = Complex(rng.uniform() - 0.5, rng.uniform() - 0.5);
+        // Mode -nu is modes - 1 - m (every axis' index nu + R reflects to R - nu).
+        if (std::string(kind) != "general")
+          for (std::size_t m = 0; m < modes; ++m) {
+            const Complex g = std::conj(f[modes - 1 - m]);
+            if (m <= modes - 1 - m) {
+              f[m] = std::string(kind) == "hermitian" ? 0.5 * (f[m] + g) : 0.5 * (f[m] - g);
+              f[modes - 1 - m] = std::string(kind) == "hermitian" ? std::conj(f[m]) : -std::conj(f[m]);
+            }
+          }
+        plan.type2(f.data(), out.data());
+        double num = 0, den = 0, imagOfHermitian = 0;
+        for (std::size_t k = 0; k < kPoints; ++k) {
+          Complex ref = 0;
+          for (std::size_t m = 0; m < modes; ++m) {
+            int nu[4];
+            std::size_t rest = m;
+            for (int j = 0; j < d; ++j) {
+              nu[j] = int(rest % side) - radius;
+              rest /= side;
+            }
+            ref += f[m] * std::exp(Complex(0, 2 * M_PI * reducedPhase(nu, &pts[d * k], d)));
+          }
+          num += std::norm(out[k] - ref);
+          den += std::norm(ref);
+          if (std::string(kind) == "hermitian") imagOfHermitian = std::max(imagOfHermitian, std::abs(out[k].imag()));
+        }
+        const std::string where = "d " + std::to_string(d) + " sigma " + std::to_string(sigma) + " " + kind;
+        EXPECT_LT(std::sqrt(num / den), kNufftClearance * 1e-9) << where;
+        // A Hermitian input's sum is real: its imaginary part is only the transform's error.
+        EXPECT_LT(imagOfHermitian, kNufftClearance * 1e-9 * std::sqrt(den / kPoints)) << where;
+      }
+}
+
+// Padded last-axis lines (lastAxisStorage, used by every NUFFT plan of 2D and up) give the
+// same transform as the unpadded layout, and the padding cells of the output are never
+// written: checked against the unpadded transform on the sides where FFTW's plans differ most
+// (a power of two and an odd product), every kind, 2D to 4D.
+TEST(Fft, PaddedLinesGiveTheUnpaddedTransform) {
+  const double kTolerance = 1e-12;  // relative to the largest output; FFTW's plans differ in rounding only
+  for (const std::vector<int>& shape : std::vector<std::vector<int>>{{16, 32}, {6, 10, 12}, {4, 8, 6, 16}}) {
+    const int n = shape.back(), storage = n + 1;
+    std::size_t lines = 1;
+    for (std::size_t j = 0; j + 1 < shape.size(); ++j) lines *= std::size_t(shape[j]);
+    Rng rng(11);
+    FftBuffer<Complex> in(lines * n), inPadded(lines * storage), out(lines * n), outPadded(lines * storage);
+    FftBuffer<double> real(lines * n), realPadded(lines * storage);
+    FftBuffer<Complex> half(lines * (n / 2 + 1)), halfPadded(lines * (n / 2 + 1));
+    const Complex sentinel(-7.0, 3.0);
+    for (std::size_t l = 0; l < lines; ++l) {
+      for (int c = 0; c < n; ++c) {
+        in[l * n + c] = inPadded[l * storage + c] = Complex(rng.uniform(), rng.uniform());
+        real[l * n + c] = realPadded[l * storage + c] = rng.uniform();
+      }
+      inPadded[l * storage + n] = sentinel;
+      realPadded[l * storage + n] = sentinel.real();
+      outPadded[l * storage + n] = sentinel;
     }
-    num += std::norm(out[k] - ref);
-    den += std::norm(ref);
+    const std::string where = "shape " + std::to_string(shape.size()) + "D, last side " + std::to_string(n);
+    for (int kind = 0; kind < 3; ++kind) {
+      double largest = 0, worst = 0;
+      if (kind == 2) {
+        fftForwardRealToComplex(shape, real.data(), half.data(), FftPlanning::Estimate);
+        fftForwardRealToComplex(shape, realPadded.data(), halfPadded.data(), FftPlanning::Estimate, storage);
+        for (std::size_t i = 0; i < half.size(); ++i) {
+          largest = std::max(largest, std::abs(half[i]));
+          worst = std::max(worst, std::abs(half[i] - halfPadded[i]));
+        }
+      } else {
+        FftBuffer<Complex> a(lines * n), b(lines * storage);
+        for (std::size_t i = 0; i < a.size(); ++i) a[i] = in[i];
+        for (std::size_t i = 0; i < b.size(); ++i) b[i] = inPadded[i];
+        if (kind == 0) {
+          fftForwardComplex(shape, a.data(), out.data(), FftPlanning::Estimate);
+          fftForwardComplex(shape, b.data(), outPadded.data(), FftPlanning::Estimate, storage);
+        } else {
+          fftBackwardComplex(shape, a.data(), out.data(), FftPlanning::Estimate);
+          fftBackwardComplex(shape, b.data(), outPadded.data(), FftPlanning::Estimate, storage);
+        }
+        for (std::size_t l = 0; l < lines; ++l) {
+          EXPECT_EQ(outPadded[l * storage + n], sentinel) << where << ": padding cell of line " << l << " written";
+          for (int c = 0; c < n; ++c) {
+            largest = std::max(largest, std::abs(out[l * n + c]));
+            worst = std::max(worst, std::abs(out[l * n + c] - outPadded[l * storage + c]));
+          }
+        }
+      }
+      EXPECT_LT(worst, kTolerance * largest) << where << ", kind " << kind << " (0 forward, 1 backward, 2 r2c)";
+    }
   }
-  EXPECT_LT(std::sqrt(num / den), kNufftClearance * 1e-9);
 }
 
 PointSet toPointSet(const std::vector<double>& pts, int d, std::size_t sets = 1) {
