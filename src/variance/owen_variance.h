@@ -1,0 +1,120 @@
+// The variance of a point set under nested uniform (Owen) scrambling in base 2, exactly: no
+// trials, so that designs of base-2 nets (generator matrices, docs/net-validation.md) can be
+// compared without Monte Carlo noise.
+//
+// Owen (1997), base 2. Write k = (k_1..k_d) with k_j >= 0 for the Haar multiresolution levels
+// of each axis: k_j = 0 the axis' constant part, k_j >= 1 the detail between resolutions
+// 2^-(k_j-1) and 2^-k_j (constant on the halves of a dyadic interval of length 2^-(k_j-1)).
+// Every square-integrable f splits into orthogonal parts f_k, sigma2_k = ||f_k||^2 their
+// energies (sum over k != 0 = Var f). For N points x_i scrambled by one nested uniform scramble,
+//   Var( (1/N) sum_i f(x_i) ) = (1/N) sum_{k != 0} Gamma_k sigma2_k,
+//   Gamma_k = (1/N) sum_{i,i'} prod_j w_{k_j}(c_j(x_i, x_i')),
+// c_j the number of leading binary digits coordinate j of the two points share, w_0 = 1 and,
+// for k >= 1, w_k(c) = 1 if c >= k, -1 if c = k - 1, 0 otherwise: after one scramble, two
+// points that share digit k share the half of their level-(k-1) interval, so the level-k
+// detail (+-1 on the halves) is the same at both; points that share the interval but not the
+// half still differ in that digit and see opposite signs; points in different intervals get
+// independent permutations, so their detail parts are uncorrelated. Gamma_k = 1 for every k for N independent uniform points; a
+// (t,m,d)-net has Gamma_k = 0 whenever k_1 + ... + k_d <= m - t (Owen 1997, in these 1-based
+// levels), which is where nets get their rates.
+//
+// The gains depend on the point set only through the histogram of (c_1..c_d) over pairs, which
+// SharedDigitHistogram holds. For a base-2 digital net (a set closed under XOR of its binary
+// digits, as the unrandomized Sobol' and dofnet sets are) the pair (x_i, x_i') shares what
+// x_i XOR x_i' shares with 0, and x_i XOR x_i' runs over the set N times: the histogram is one
+// pass over the points (leading zero digits of each coordinate), O(N d). Any other set takes
+// the pair sum, O(N^2 d).
+//
+// Digits: coordinates are read as 32-bit binary fractions (floor(x 2^32)); two coordinates equal
+// in all 32 digits count as sharing every digit (c = kAllDigits). The scrambler of this toolkit
+// scrambles 32 digits and fills below them with independent uniform digits
+// (samplers/randomization.h), so the formula is exact to detail energies below 2^-32.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/point_set.h"
+
+namespace anisamp {
+
+class SharedDigitHistogram {
+ public:
+  static constexpr int kAllDigits = 32;
+  static constexpr std::size_t kMaxPairSumPoints = 16384;  // 2.7e8 pairs: about a second
+
+  // Both: d in 1..5 (the histogram has 33^d cells), InputError otherwise.
+
+  // Set 0 of `points`, which must be a base-2 digital net: distinct points closed under XOR of
+  // their 32-bit digits (checked: a clear error names what fails). O(N d).
+  static SharedDigitHistogram ofDigitalNet(const PointSet& points);
+  // Any set (set 0 of `points`), by the pair sum; O(N^2 d), N <= kMaxPairSumPoints.
+  static SharedDigitHistogram ofPairs(const PointSet& points);
+
+  int dims() const { return dims_; }
+  std::size_t points() const { return points_; }
+  // The number of ordered pairs (i, i'), i = i' included, whose coordinates share exactly c_j
+  // leading digits on every axis j, c_j in 0..kAllDigits.
+  int64_t pairs(const std::vector<int>& c) const { return counts_[cell(c)]; }
+  // Gamma_k, k_j in 0..kAllDigits + 1: an exact count over N.
+  double gain(const std::vector<int>& k) const;
+  // N Gamma_k for every k in {0..levels}^d (axis 0 slowest), exact integers.
+  std::vector<int64_t> scaledGains(int levels) const;
+  // The most digits coordinate j of two distinct points share (m - 1 for a net of 2^m points
+  // whose generator matrix j is nonsingular; kAllDigits when two points repeat a coordinate):
+  // levels above it + 1 have Gamma = 1.
+  int deepestSharedDigits(int axis) const { return deepest_[axis]; }
+
+ private:
+  int dims_ = 0;
+  std::size_t points_ = 0;
+  std::vector<int64_t> counts_;  // (kAllDigits + 1)^d cells, axis 0 slowest
+  std::vector<int> deepest_;
+  std::size_t cell(const std::vector<int>& c) const;
+  void count(const uint32_t* a, const uint32_t* b, bool samePoint);
+};
+
+// A projection's gains by total level: what a net's t-value promises and what it leaves.
+struct GainProfile {
+  std::vector<int> axes;  // the projection (ascending)
+  // Every Gamma_k supported on exactly these axes (k_j >= 1 on them, 0 elsewhere) with
+  // k_1 + ... + k_d <= zeroThrough vanishes (m - t for a projection that is a (t,m)-net;
+  // |axes| - 1 when even the coarsest gain is nonzero).
+  int zeroThrough = 0;
+  std::vector<double> maxGain;   // [s]: the largest such Gamma_k with level sum s (0 below |axes|)
+  std::vector<double> meanGain;  // [s]: their mean: the variance factor for energy spread evenly over them
+};
+// One profile per non-empty projection (ordered by size, then axes), level sums to maxLevelSum.
+std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum);
+
+// One coordinate's factor g of a product integrand f(x) = prod_j g_j(x_j): its values and the
+// points where it (or a derivative) jumps, so that quadrature can split there.
+struct AxisFactor {
+  std::function<double(double)> value;
+  std::vector<double> breakpoints;  // in (0,1)
+};
+
+// The Haar energies of one factor: mean, detail[k] = ||P_k g - P_(k-1) g||^2 for k = 1..levels
+// (P_k: the average over dyadic intervals of length 2^-k), and residual = sum of the details
+// above `levels` (= ||g - P_levels g||^2), each computed without cancellation: box integrals by
+// 16-point Gauss-Legendre on every piece between breakpoints of the 2^levels finest intervals,
+// the residual from (g - g(box centre)) so that a smooth g keeps its digits at fine levels.
+// Exact to rounding for piecewise polynomials of degree <= 15 between breakpoints.
+struct HaarEnergies {
+  double mean = 0;
+  std::vector<double> detail;  // index 0 unused
+  double residual = 0;
+  double projectedSquaredNorm() const;  // mean^2 + sum of details = ||P_levels g||^2 (+ residual: ||g||^2)
+};
+HaarEnergies haarEnergies(const AxisFactor& factor, int levels);
+
+// Var((1/N) sum f(x_i)) under Owen scrambling of the set `h` describes, for the product
+// f = prod_j g_j with `energies[j]` of g_j (all computed to the same `levels`, at least one
+// above every deepestSharedDigits, or the call throws): sum over k in {0..levels}^d, k != 0, of
+// Gamma_k prod_j detail_j(k_j) (detail_j(0) = mean_j^2), plus the part above `levels` with
+// Gamma = 1. Every term is >= 0 (gains and energies are), so nothing cancels: the result has
+// the energies' relative accuracy, also for variances 1e-12 of Var f.
+double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies);
+
+}  // namespace anisamp

@@ -1,0 +1,260 @@
+// Owen-scrambled variance without trials (variance/owen_variance.h): the digital-net shortcut
+// against the pair sum, Owen's zero gains of nets against t-values counted box by box, Haar
+// energies against closed forms at fine levels, stratified sampling's closed form, and the
+// formula against the spread of scrambled realizations.
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "samplers/sampler.h"
+#include "test_util.h"
+#include "variance/owen_variance.h"
+
+namespace anisamp {
+namespace {
+
+PointSet points(const std::string& spec, std::size_t n, int d, std::size_t sets = 1, uint64_t seed = 1) {
+  return generatePointSet(*makeSamplerFromSpec(spec), n, d, sets, seed);
+}
+
+// Every k in {0..levels}^d, axis 0 slowest, as scaledGains orders them.
+std::vector<int> levelsAt(std::size_t at, int d, int levels) {
+  std::vector<int> k(d);
+  for (int j = d - 1; j >= 0; --j) {
+    k[j] = int(at % std::size_t(levels + 1));
+    at /= std::size_t(levels + 1);
+  }
+  return k;
+}
+
+// The t-value of the projection on `axes` by counting points in every elementary box.
+int countedTValue(const PointSet& ps, const std::vector<int>& axes, int m) {
+  for (int t = 0; t <= m; ++t) {
+    bool holds = true;
+    std::function<void(std::size_t, int, std::vector<long>&)> shapes = [&](std::size_t at, int left, std::vector<long>& cells) {
+      if (!holds) return;
+      if (at + 1 == axes.size()) {
+        cells[at] = 1L << left;
+        for (int c : test::cellCounts(ps, 0, axes, cells)) holds = holds && c == (1 << t);
+        return;
+      }
+      for (int k = 0; k <= left; ++k) {
+        cells[at] = 1L << k;
+        shapes(at + 1, left - k, cells);
+      }
+    };
+    std::vector<long> cells(axes.size());
+    shapes(0, m - t, cells);
+    if (holds) return t;
+  }
+  return m;
+}
+
+TEST(OwenGains, DigitalNetShortcutEqualsThePairSum) {
+  for (const char* spec : {"sobol:randomize=none", "dofnet:randomize=none"}) {
+    const PointSet ps = points(spec, 256, 4);
+    const SharedDigitHistogram net = SharedDigitHistogram::ofDigitalNet(ps);
+    const SharedDigitHistogram pairs = SharedDigitHistogram::ofPairs(ps);
+    const int levels = 10;
+    const std::vector<int64_t> a = net.scaledGains(levels), b = pairs.scaledGains(levels);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t at = 0; at < a.size(); ++at) {
+      ASSERT_EQ(a[at], b[at]) << spec << " at level vector index " << at;
+      ASSERT_GE(a[at], 0) << spec << ": a gain is a variance ratio, never negative";
+    }
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(net.deepestSharedDigits(j), pairs.deepestSharedDigits(j)) << spec;
+    // One gain by the direct sum over the histogram agrees with the transform.
+    const std::vector<int> k{2, 0, 3, 1};
+    EXPECT_EQ(net.gain(k) * 256.0, double(a[((2 * 11 + 0) * 11 + 3) * 11 + 1])) << spec;
+  }
+}
+
+TEST(OwenGains, NetProjectionsHaveZeroGainUpToMMinusT) {
+  const int m = 10, levels = m + 1;
+  for (const char* spec : {"sobol:randomize=none", "dofnet:randomize=none"}) {
+    const PointSet ps = points(spec, std::size_t(1) << m, 4);
+    const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(ps);
+    const std::vector<int64_t> gains = h.scaledGains(levels);
+    // Every projection: gains of levels on its axes only vanish when their sum is <= m - t.
+    for (int mask = 1; mask < 16; ++mask) {
+      std::vector<int> axes;
+      for (int j = 0; j < 4; ++j)
+        if (mask >> j & 1) axes.push_back(j);
+      const int t = countedTValue(ps, axes, m);
+      int nonzeroJustAbove = 0;
+      for (std::size_t at = 0; at < gains.size(); ++at) {
+        const std::vector<int> k = levelsAt(at, 4, levels);
+        int sum = 0;
+        bool inside = true;  // k is supported exactly on `axes`
+        for (int j = 0; j < 4; ++j) {
+          inside = inside && ((mask >> j & 1) ? k[j] >= 1 : k[j] == 0);
+          sum += k[j];
+        }
+        if (!inside) continue;
+        if (sum <= m - t) {
+          EXPECT_EQ(gains[at], 0) << spec << " projection mask " << mask << " (t = " << t << ")";
+        }
+        if (sum == m - t + 1 && gains[at] != 0) ++nonzeroJustAbove;
+      }
+      // t is the smallest quality: one level above the zero region some gain is positive.
+      if (m - t + 1 >= int(axes.size())) {
+        EXPECT_GT(nonzeroJustAbove, 0) << spec << " projection mask " << mask;
+      }
+    }
+  }
+}
+
+TEST(OwenGains, ASetThatIsNotADigitalNetIsAClearError) {
+  EXPECT_THROW(SharedDigitHistogram::ofDigitalNet(points("jitter", 256, 2)), InputError);
+  EXPECT_THROW(SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=owen", 256, 2)), InputError);
+  // The pair sum takes any set: one point has gain 1 at every level (it pairs only with itself).
+  PointSet one(1, 1, 2);
+  one.data() = {0.3, 0.7};
+  const SharedDigitHistogram h = SharedDigitHistogram::ofPairs(one);
+  EXPECT_EQ(h.gain({3, 5}), 1.0);
+}
+
+TEST(HaarEnergies, LinearFactorHasItsClosedFormDetailsAndResidualAtFineLevels) {
+  // g(x) = x: detail k = 4^-k / 4, residual beyond L = 4^-L / 12, mean 1/2. The residual is
+  // 3e-16 of ||g||^2 at L = 24: it must come out without cancellation.
+  const double kRelative = 1e-9;
+  for (int levels : {4, 16, 24}) {
+    const HaarEnergies e = haarEnergies({[](double x) { return x; }, {}}, levels);
+    EXPECT_NEAR(e.mean, 0.5, 1e-15);
+    for (int k = 1; k <= levels; ++k)
+      EXPECT_NEAR(e.detail[k], std::pow(4.0, -k) / 4, kRelative * std::pow(4.0, -k) / 4) << "level " << k << " of " << levels;
+    EXPECT_NEAR(e.residual, std::pow(4.0, -levels) / 12, kRelative * std::pow(4.0, -levels) / 12) << "levels " << levels;
+  }
+  // A constant has no detail at all.
+  const HaarEnergies c = haarEnergies({[](double) { return 2.5; }, {}}, 12);
+  EXPECT_EQ(c.residual, 0.0);
+  for (int k = 1; k <= 12; ++k) EXPECT_EQ(c.detail[k], 0.0);
+}
+
+TEST(OwenVariance, StratifiedOneDimensionalNetHasTheStratifiedClosedForm) {
+  // Owen-scrambled van der Corput points are one uniform point in each interval of length 1/N:
+  // for a step at a, Var = p (1 - p) / N^2 with p the step's position inside its interval; for
+  // x^2 the sum of the intervals' variances over N^2 (tiny: 1e-20 at N = 2^16).
+  const double kRelative = 1e-9;
+  for (int m : {4, 10, 16}) {
+    const std::size_t n = std::size_t(1) << m;
+    const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=none", n, 1));
+    const double a = 0.3;
+    const double p = a * double(n) - std::floor(a * double(n));
+    const double step = owenScrambledVariance(h, {haarEnergies({[a](double x) { return x < a ? 1.0 : 0.0; }, {a}}, m + 1)});
+    EXPECT_NEAR(step, p * (1 - p) / double(n * n), kRelative * p * (1 - p) / double(n * n)) << "m " << m;
+    // Var of x^2 over one interval: x = mid + w z, z uniform on [-1/2, 1/2], so x^2 - mid^2 =
+    // r z + w^2 z^2 with r = 2 mid w, and Var = r^2 E z^2 + w^4 Var z^2 (E z^2 = 1/12,
+    // E z^4 = 1/80; the cross term is odd).
+    double reference = 0;
+    const double w = 1.0 / double(n);
+    for (std::size_t b = 0; b < n; ++b) {
+      const double mid = (double(b) + 0.5) * w, r = 2 * mid * w, s2 = w * w;
+      reference += r * r / 12 + s2 * s2 * (1.0 / 80 - 1.0 / 144);
+    }
+    reference /= double(n) * double(n);
+    const double square = owenScrambledVariance(h, {haarEnergies({[](double x) { return x * x; }, {}}, m + 1)});
+    EXPECT_NEAR(square, reference, kRelative * reference) << "m " << m;
+  }
+}
+
+TEST(OwenVariance, MatchesTheSpreadOfScrambledRealizationsIn4D) {
+  // A product integrand with a step on two axes and smooth factors on the others; 4000
+  // Owen-scrambled realizations of N = 256; the empirical variance of their means is compared
+  // with the formula within kSigmas of its standard error (from the fourth moment).
+  const double kSigmas = 4.0;
+  const std::size_t n = 256, trials = 4000;
+  const std::vector<AxisFactor> factors{
+      {[](double x) { return x < 0.37 ? 1.5 : 0.5; }, {0.37}},
+      {[](double y) { return std::exp(y); }, {}},
+      {[](double u) { return u < 0.61 ? 1 + u : 0.0; }, {0.61}},
+      {[](double v) { return std::cos(3 * v); }, {}}};
+  for (const char* spec : {"sobol", "dofnet"}) {
+    const SharedDigitHistogram h =
+        SharedDigitHistogram::ofDigitalNet(points(std::string(spec) + ":randomize=none", n, 4));
+    std::vector<HaarEnergies> energies;
+    for (const AxisFactor& f : factors) energies.push_back(haarEnergies(f, 9));
+    const double exact = owenScrambledVariance(h, energies);
+    double mean = 1;
+    for (const HaarEnergies& e : energies) mean *= e.mean;
+    const PointSet ps = points(std::string(spec) + ":randomize=owen", n, 4, trials, 7);
+    std::vector<double> estimates(trials);
+    for (std::size_t s = 0; s < trials; ++s) {
+      double sum = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        double f = 1;
+        for (int j = 0; j < 4; ++j) f *= factors[j].value(ps.at(s, i, j));
+        sum += f;
+      }
+      estimates[s] = sum / double(n);
+    }
+    double m2 = 0, m4 = 0;
+    for (double e : estimates) {
+      const double d = e - mean;  // the true mean: the estimator is unbiased
+      m2 += d * d;
+      m4 += d * d * d * d;
+    }
+    m2 /= double(trials);
+    m4 /= double(trials);
+    const double standardError = std::sqrt((m4 - m2 * m2) / double(trials));
+    EXPECT_NEAR(m2, exact, kSigmas * standardError) << spec << ": empirical " << m2 << ", formula " << exact;
+    std::cout << spec << ": empirical " << m2 << " +- " << standardError << ", formula " << exact << "\n";
+    // Sanity of scale: a net beats independent points on this integrand.
+    double varF = 1;
+    for (const HaarEnergies& e : energies) varF *= e.projectedSquaredNorm() + e.residual;
+    varF -= mean * mean;
+    EXPECT_LT(exact, varF / double(n)) << spec;
+  }
+}
+
+TEST(OwenVariance, EnergiesThatStopBeforeTheNetsDeepestDigitsAreRefused) {
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=none", 1024, 2));
+  const AxisFactor f{[](double x) { return x; }, {}};
+  EXPECT_THROW(owenScrambledVariance(h, {haarEnergies(f, 5), haarEnergies(f, 5)}), std::invalid_argument);
+  EXPECT_NO_THROW(owenScrambledVariance(h, {haarEnergies(f, 10), haarEnergies(f, 10)}));
+}
+
+TEST(GainsCli, DofnetsDesignedProjectionsAreNetsAndTheOthersLoseADigit) {
+  // dofnet's contract (samplers/dofnet.cpp): XY, UV, XU, YV are (0,m,2)-nets, so their gains
+  // vanish through s = m; XV and YU have t <= 1; every axis is a (0,m,1)-net.
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("gains dofnet -n 1024 --json -o " + dir + "/g.json"), 0);
+  const auto j = nlohmann::json::parse(test::readFile(dir + "/g.json"));
+  EXPECT_EQ(j["points"], 1024);
+  std::map<std::string, int> zero;
+  for (const auto& p : j["projections"]) {
+    zero[p["axes"]] = p["zero_through"];
+    for (std::size_t s = 0; s < p["max_gain"].size(); ++s) {
+      EXPECT_LE(double(p["mean_gain"][s]), double(p["max_gain"][s])) << p["axes"] << " s = " << s;
+      if (int(s) <= int(p["zero_through"])) {
+        EXPECT_EQ(double(p["max_gain"][s]), 0.0) << p["axes"] << " s = " << s;
+      }
+    }
+  }
+  for (const char* axes : {"x", "y", "u", "v", "xy", "uv", "xu", "yv"}) EXPECT_EQ(zero[axes], 10) << axes;
+  for (const char* axes : {"xv", "yu"}) EXPECT_GE(zero[axes], 9) << axes;
+  EXPECT_EQ(j["projections"].size(), 15u);
+  // The Markdown form names every projection in a row.
+  std::string table;
+  ASSERT_EQ(test::runAnisamp("gains sobol -n 256 -d 2", &table), 0);
+  EXPECT_NE(table.find("| xy | 8 |"), std::string::npos) << table;
+}
+
+TEST(GainsCli, RandomizedOrNonNetInputIsAClearError) {
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("gains sobol:randomize=owen -n 64", &out), 2);
+  EXPECT_NE(out.find("randomize=owen"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains jitter -n 64 -d 2", &out), 2);
+  EXPECT_NE(out.find("--pair-sum"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains jitter -n 64 -d 2 --pair-sum", &out), 0) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 6", &out), 2);
+  EXPECT_NE(out.find("6 dimensions"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace anisamp
