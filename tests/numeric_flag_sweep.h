@@ -81,7 +81,9 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "evaluate --sampler random -n 64 -d VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
       "evaluate " + p + " -s VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
       "farm run " + dir + "/farm-run --shard VAL", "farm slurm " + dir + "/farm-run --cpus-per-task VAL -o " + dir + "/s.sh",
-      "scene " + scene + " render --spp 4 -s VAL -q"
+      "scene " + scene + " render --spp 4 -s VAL -q",
+      "gains sobol -n VAL -d 2", "gains dofnet -n 64 -d VAL", "gains sobol -n 64 -d 2 -m VAL",
+      "gains sobol -n 64 -d 2 -s VAL", "gains dofnet -n 64 --max-level-sum VAL"
   };
 }
 

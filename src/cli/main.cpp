@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   anisamp::addSceneCommand(app);
   anisamp::addMergeCommand(app);
   anisamp::addFarmCommand(app);
+  anisamp::addGainsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {  // --help and --version are "errors" of status 0
