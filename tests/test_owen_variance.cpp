@@ -124,16 +124,17 @@ TEST(HaarEnergies, LinearFactorHasItsClosedFormDetailsAndResidualAtFineLevels) {
   // 3e-16 of ||g||^2 at L = 24: it must come out without cancellation.
   const double kRelative = 1e-9;
   for (int levels : {4, 16, 24}) {
-    const HaarEnergies e = haarEnergies({[](double x) { return x; }, {}}, levels);
+    const HaarEnergies e = haarEnergies({[](double x) { return x; }, {}}, 0, levels);
     EXPECT_NEAR(e.mean, 0.5, 1e-15);
     for (int k = 1; k <= levels; ++k)
-      EXPECT_NEAR(e.detail[k], std::pow(4.0, -k) / 4, kRelative * std::pow(4.0, -k) / 4) << "level " << k << " of " << levels;
+      EXPECT_NEAR(e[k], std::pow(4.0, -k) / 4, kRelative * std::pow(4.0, -k) / 4) << "level " << k << " of " << levels;
     EXPECT_NEAR(e.residual, std::pow(4.0, -levels) / 12, kRelative * std::pow(4.0, -levels) / 12) << "levels " << levels;
   }
   // A constant has no detail at all.
-  const HaarEnergies c = haarEnergies({[](double) { return 2.5; }, {}}, 12);
+  const HaarEnergies c = haarEnergies({[](double) { return 2.5; }, {}}, 0, 12);
   EXPECT_EQ(c.residual, 0.0);
-  for (int k = 1; k <= 12; ++k) EXPECT_EQ(c.detail[k], 0.0);
+  for (int k = 1; k <= 12; ++k) EXPECT_EQ(c[k], 0.0);
+  EXPECT_EQ(c[0], 2.5 * 2.5);
 }
 
 TEST(OwenVariance, StratifiedOneDimensionalNetHasTheStratifiedClosedForm) {
@@ -146,7 +147,7 @@ TEST(OwenVariance, StratifiedOneDimensionalNetHasTheStratifiedClosedForm) {
     const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=none", n, 1));
     const double a = 0.3;
     const double p = a * double(n) - std::floor(a * double(n));
-    const double step = owenScrambledVariance(h, {haarEnergies({[a](double x) { return x < a ? 1.0 : 0.0; }, {a}}, m + 1)});
+    const double step = owenScrambledVariance(h, {haarEnergies({[a](double x) { return x < a ? 1.0 : 0.0; }, {a}}, 0, m + 1)});
     EXPECT_NEAR(step, p * (1 - p) / double(n * n), kRelative * p * (1 - p) / double(n * n)) << "m " << m;
     // Var of x^2 over one interval: x = mid + w z, z uniform on [-1/2, 1/2], so x^2 - mid^2 =
     // r z + w^2 z^2 with r = 2 mid w, and Var = r^2 E z^2 + w^4 Var z^2 (E z^2 = 1/12,
@@ -158,9 +159,36 @@ TEST(OwenVariance, StratifiedOneDimensionalNetHasTheStratifiedClosedForm) {
       reference += r * r / 12 + s2 * s2 * (1.0 / 80 - 1.0 / 144);
     }
     reference /= double(n) * double(n);
-    const double square = owenScrambledVariance(h, {haarEnergies({[](double x) { return x * x; }, {}}, m + 1)});
+    const double square = owenScrambledVariance(h, {haarEnergies({[](double x) { return x * x; }, {}}, 0, m + 1)});
     EXPECT_NEAR(square, reference, kRelative * reference) << "m " << m;
   }
+}
+
+// The second moment about the true mean of `trials` Owen-scrambled estimates of N points, and
+// its standard error from the fourth moment.
+struct Spread {
+  double variance, standardError;
+};
+Spread scrambledSpread(const std::string& spec, std::size_t n, std::size_t trials, double mean,
+                       const std::function<double(const double*)>& f) {
+  const PointSet ps = points(spec + ":randomize=owen", n, 4, trials, 7);
+  double m2 = 0, m4 = 0;
+  for (std::size_t s = 0; s < trials; ++s) {
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i) sum += f(ps.set(s) + i * 4);
+    const double d = sum / double(n) - mean;  // the estimator is unbiased
+    m2 += d * d;
+    m4 += d * d * d * d;
+  }
+  m2 /= double(trials);
+  m4 /= double(trials);
+  return {m2, std::sqrt((m4 - m2 * m2) / double(trials))};
+}
+
+double meanOf(const std::vector<HaarEnergies>& energies) {
+  double mean = 1;
+  for (const HaarEnergies& e : energies) mean *= e.mean;
+  return mean;
 }
 
 TEST(OwenVariance, MatchesTheSpreadOfScrambledRealizationsIn4D) {
@@ -178,32 +206,17 @@ TEST(OwenVariance, MatchesTheSpreadOfScrambledRealizationsIn4D) {
     const SharedDigitHistogram h =
         SharedDigitHistogram::ofDigitalNet(points(std::string(spec) + ":randomize=none", n, 4));
     std::vector<HaarEnergies> energies;
-    for (const AxisFactor& f : factors) energies.push_back(haarEnergies(f, 9));
+    for (int j = 0; j < 4; ++j) energies.push_back(haarEnergies(factors[j], j, 9));
     const double exact = owenScrambledVariance(h, energies);
-    double mean = 1;
-    for (const HaarEnergies& e : energies) mean *= e.mean;
-    const PointSet ps = points(std::string(spec) + ":randomize=owen", n, 4, trials, 7);
-    std::vector<double> estimates(trials);
-    for (std::size_t s = 0; s < trials; ++s) {
-      double sum = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        double f = 1;
-        for (int j = 0; j < 4; ++j) f *= factors[j].value(ps.at(s, i, j));
-        sum += f;
-      }
-      estimates[s] = sum / double(n);
-    }
-    double m2 = 0, m4 = 0;
-    for (double e : estimates) {
-      const double d = e - mean;  // the true mean: the estimator is unbiased
-      m2 += d * d;
-      m4 += d * d * d * d;
-    }
-    m2 /= double(trials);
-    m4 /= double(trials);
-    const double standardError = std::sqrt((m4 - m2 * m2) / double(trials));
-    EXPECT_NEAR(m2, exact, kSigmas * standardError) << spec << ": empirical " << m2 << ", formula " << exact;
-    std::cout << spec << ": empirical " << m2 << " +- " << standardError << ", formula " << exact << "\n";
+    const double mean = meanOf(energies);
+    const Spread spread = scrambledSpread(spec, n, trials, mean, [&](const double* x) {
+      double f = 1;
+      for (int j = 0; j < 4; ++j) f *= factors[j].value(x[j]);
+      return f;
+    });
+    EXPECT_NEAR(spread.variance, exact, kSigmas * spread.standardError)
+        << spec << ": empirical " << spread.variance << ", formula " << exact;
+    std::cout << spec << ": empirical " << spread.variance << " +- " << spread.standardError << ", formula " << exact << "\n";
     // Sanity of scale: a net beats independent points on this integrand.
     double varF = 1;
     for (const HaarEnergies& e : energies) varF *= e.projectedSquaredNorm() + e.residual;
@@ -212,11 +225,63 @@ TEST(OwenVariance, MatchesTheSpreadOfScrambledRealizationsIn4D) {
   }
 }
 
+TEST(OwenVariance, PlaneFactorOfASeparableFunctionIsItsTwoAxisFactors) {
+  // g(x, u) = a(x) b(u) as one plane factor has the outer product of the axis factors' energies,
+  // and the same variance: the 2D quadrature and Haar transform against the 1D ones.
+  const double kRelative = 1e-9;
+  const int levels = 11;
+  const AxisFactor a{[](double x) { return std::exp(2 * x); }, {}}, b{[](double u) { return std::cos(4 * u) + 2; }, {}};
+  const AxisFactor c{[](double y) { return y * y; }, {}}, e{[](double v) { return 1 / (1 + v); }, {}};
+  const HaarEnergies plane = haarEnergies(PlaneFactor{[&](double x, double u) { return a.value(x) * b.value(u); }}, 0, 2, levels);
+  const HaarEnergies ea = haarEnergies(a, 0, levels), eb = haarEnergies(b, 2, levels);
+  double largest = 0;
+  for (double v : plane.energy) largest = std::max(largest, v);
+  for (int i = 0; i <= levels; ++i)
+    for (int j = 0; j <= levels; ++j) {
+      const double outer = ea[i] * eb[j];
+      EXPECT_NEAR(plane.energy[std::size_t(i) * (levels + 1) + j], outer, kRelative * outer + 1e-15 * largest)
+          << "levels (" << i << ", " << j << ")";
+    }
+  const double separableNorm = (ea.projectedSquaredNorm() + ea.residual) * (eb.projectedSquaredNorm() + eb.residual);
+  EXPECT_NEAR(plane.projectedSquaredNorm() + plane.residual, separableNorm, kRelative * separableNorm);
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("dofnet:randomize=none", 1024, 4));
+  const double asPlane = owenScrambledVariance(h, {plane, haarEnergies(c, 1, levels), haarEnergies(e, 3, levels)});
+  const double asAxes = owenScrambledVariance(h, {ea, haarEnergies(c, 1, levels), eb, haarEnergies(e, 3, levels)});
+  EXPECT_NEAR(asPlane, asAxes, kRelative * asAxes);
+}
+
+TEST(OwenVariance, MatchesScrambledRealizationsOnShearedDefocusFactors) {
+  // The structure of a defocus pixel: a texture read at x + s (u - 1/2) times one at
+  // y + t (v - 1/2), smooth (a Gaussian) and with an edge (a step, whose cut cells the 2D
+  // quadrature integrates only approximately); N = 256, 4000 realizations, within kSigmas.
+  const double kSigmas = 4.0;
+  const std::size_t n = 256, trials = 4000;
+  const double s = 0.6, t = -0.35;
+  const auto gauss = [](double z) { return std::exp(-(z - 0.5) * (z - 0.5) / (2 * 0.12 * 0.12)); };
+  const PlaneFactor smoothXU{[&](double x, double u) { return gauss(x + s * (u - 0.5)); }};
+  const PlaneFactor edgeYV{[&](double y, double v) { return y + t * (v - 0.5) < 0.43 ? 1.0 : 0.2; }};
+  for (const char* spec : {"sobol", "dofnet"}) {
+    const SharedDigitHistogram h =
+        SharedDigitHistogram::ofDigitalNet(points(std::string(spec) + ":randomize=none", n, 4));
+    const std::vector<HaarEnergies> energies{haarEnergies(smoothXU, 0, 2, 9), haarEnergies(edgeYV, 1, 3, 9)};
+    const double exact = owenScrambledVariance(h, energies);
+    const Spread spread = scrambledSpread(spec, n, trials, meanOf(energies), [&](const double* x) {
+      return smoothXU.value(x[0], x[2]) * edgeYV.value(x[1], x[3]);
+    });
+    EXPECT_NEAR(spread.variance, exact, kSigmas * spread.standardError)
+        << spec << ": empirical " << spread.variance << ", formula " << exact;
+    std::cout << spec << ": empirical " << spread.variance << " +- " << spread.standardError << ", formula " << exact << "\n";
+  }
+}
+
 TEST(OwenVariance, EnergiesThatStopBeforeTheNetsDeepestDigitsAreRefused) {
   const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=none", 1024, 2));
   const AxisFactor f{[](double x) { return x; }, {}};
-  EXPECT_THROW(owenScrambledVariance(h, {haarEnergies(f, 5), haarEnergies(f, 5)}), std::invalid_argument);
-  EXPECT_NO_THROW(owenScrambledVariance(h, {haarEnergies(f, 10), haarEnergies(f, 10)}));
+  EXPECT_THROW(owenScrambledVariance(h, {haarEnergies(f, 0, 5), haarEnergies(f, 1, 5)}), InputError);
+  EXPECT_NO_THROW(owenScrambledVariance(h, {haarEnergies(f, 0, 10), haarEnergies(f, 1, 10)}));
+  // Axes that are not a partition of 0..d-1.
+  EXPECT_THROW(owenScrambledVariance(h, {haarEnergies(f, 0, 10), haarEnergies(f, 0, 10)}), InputError);
+  EXPECT_THROW(owenScrambledVariance(h, {haarEnergies(f, 0, 10)}), InputError);
 }
 
 TEST(GainsCli, DofnetsDesignedProjectionsAreNetsAndTheOthersLoseADigit) {
@@ -254,6 +319,65 @@ TEST(GainsCli, RandomizedOrNonNetInputIsAClearError) {
   EXPECT_EQ(test::runAnisamp("gains jitter -n 64 -d 2 --pair-sum", &out), 0) << out;
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 6", &out), 2);
   EXPECT_NE(out.find("6 dimensions"), std::string::npos) << out;
+}
+
+TEST(GainsCli, FactorVarianceOfAStepConvergesToStratifiedSamplingsClosedForm) {
+  // Owen-scrambled van der Corput is one uniform point per interval of 1/N: for [x < 0.3] the
+  // variance is p (1 - p) / N^2, p = frac(0.3 N). A registry integrand carries no breakpoints,
+  // so the interval holding the jump is resolved by the energies' levels: the error falls like
+  // 2^(m - levels).
+  const std::string dir = test::freshTempDir();
+  const double n = 256, p = 0.3 * n - std::floor(0.3 * n), closedForm = p * (1 - p) / n;  // N Var
+  double previousError = 1;
+  for (int levels : {12, 16, 20}) {
+    const std::string out = dir + "/g" + std::to_string(levels) + ".json";
+    ASSERT_EQ(test::runAnisamp("gains sobol -n 256 -d 1 --factor x=step:d=1,c=0.3 --json --levels " +
+                                   std::to_string(levels) + " -o " + out), 0);
+    const auto j = nlohmann::json::parse(test::readFile(out))["owen_scrambled_variance"];
+    EXPECT_EQ(j["levels"], levels);
+    const double error = std::abs(double(j["n_variance"]) / closedForm - 1);
+    const double kBound = 4 * std::ldexp(1.0, 8 - levels);  // a few cells of the finest level
+    EXPECT_LT(error, kBound) << "levels " << levels;
+    EXPECT_LT(error, previousError) << "levels " << levels;
+    previousError = error;
+  }
+}
+
+TEST(GainsCli, SeveralSamplersShareTheEnergiesAndGiveEachOnesOwnVariance) {
+  // One call with two samplers gives the variances two calls give, bit for bit.
+  const std::string dir = test::freshTempDir();
+  const std::string factors = " -n 256 --factor xy=gauss:d=2,sigma=0.1 --json";
+  ASSERT_EQ(test::runAnisamp("gains sobol dofnet:xy=sobol" + factors + " -d 4 --factor uv=gauss:d=2,sigma=0.2 -o " +
+                             dir + "/both.json"), 0);
+  ASSERT_EQ(test::runAnisamp("gains sobol" + factors + " -d 4 --factor uv=gauss:d=2,sigma=0.2 -o " + dir + "/a.json"), 0);
+  ASSERT_EQ(test::runAnisamp("gains dofnet:xy=sobol" + factors + " -d 4 --factor uv=gauss:d=2,sigma=0.2 -o " + dir + "/b.json"), 0);
+  const auto both = nlohmann::json::parse(test::readFile(dir + "/both.json"));
+  ASSERT_TRUE(both.is_array());
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0]["owen_scrambled_variance"]["variance"],
+            nlohmann::json::parse(test::readFile(dir + "/a.json"))["owen_scrambled_variance"]["variance"]);
+  EXPECT_EQ(both[1]["owen_scrambled_variance"]["variance"],
+            nlohmann::json::parse(test::readFile(dir + "/b.json"))["owen_scrambled_variance"]["variance"]);
+  // With xy=sobol the XY projection is Sobol's own; UV differs, so the variances do too.
+  EXPECT_NE(both[0]["owen_scrambled_variance"]["variance"], both[1]["owen_scrambled_variance"]["variance"]);
+  std::string table;
+  ASSERT_EQ(test::runAnisamp("gains sobol dofnet -n 256 -d 4 --factor xu=gauss:d=2 --factor yv=gauss:d=2 --variance-only", &table), 0);
+  EXPECT_NE(table.find("| sobol |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("zero through"), std::string::npos) << table;
+}
+
+TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=step:d=1", &out), 2);
+  EXPECT_NE(out.find("1-dimensional, read on 2 axes"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor x=step:d=1", &out), 2);
+  EXPECT_NE(out.find("no factor reads axis 1"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor x=step:d=1 --factor x=gauss:d=1", &out), 2);
+  EXPECT_NE(out.find("not a partition"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy", &out), 2);
+  EXPECT_NE(out.find("AXES=INTEGRAND"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 20", &out), 2);
+  EXPECT_NE(out.find("13 levels"), std::string::npos) << out;
 }
 
 }  // namespace

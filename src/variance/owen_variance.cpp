@@ -210,13 +210,65 @@ std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLeve
 }
 
 double HaarEnergies::projectedSquaredNorm() const {
-  double s = mean * mean;
-  for (std::size_t k = 1; k < detail.size(); ++k) s += detail[k];
-  return s;
+  CompensatedSum s;
+  for (double e : energy) s.add(e);
+  return s.value();
 }
 
-HaarEnergies haarEnergies(const AxisFactor& factor, int levels) {
-  if (levels < 0 || levels > 26) throw std::invalid_argument("haarEnergies: levels outside 0..26");
+namespace {
+
+// In place along one axis of `cells` (shape `sides`, C order), n = 2^levels long: the
+// unnormalized Haar transform, x[0] the sum of the line and x[2^(k-1) + b] the level-k
+// difference (left half minus right half) of interval b.
+void haarAlongAxis(std::vector<double>& cells, const std::vector<std::size_t>& sides, int axis) {
+  std::size_t stride = 1, outer = 1;
+  for (std::size_t j = axis + 1; j < sides.size(); ++j) stride *= sides[j];
+  for (int j = 0; j < axis; ++j) outer *= sides[j];
+  const std::size_t n = sides[axis];
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t line = 0; line < std::ptrdiff_t(outer * stride); ++line) {
+    const std::size_t o = std::size_t(line) / stride, i = std::size_t(line) % stride;
+    double* x = cells.data() + o * n * stride + i;
+    std::vector<double> work(n), out(n);
+    for (std::size_t c = 0; c < n; ++c) work[c] = x[c * stride];
+    for (std::size_t half = n / 2; half >= 1; half /= 2) {
+      for (std::size_t b = 0; b < half; ++b) {
+        out[half + b] = work[2 * b] - work[2 * b + 1];
+        work[b] = work[2 * b] + work[2 * b + 1];
+      }
+    }
+    out[0] = work[0];
+    for (std::size_t c = 0; c < n; ++c) x[c * stride] = out[c];
+  }
+}
+
+// Energies of the level blocks of Haar-transformed cell integrals: block 0 = {0}, block k =
+// [2^(k-1), 2^k) per axis, weight 2^(k-1) per axis for k >= 1 (1 / the interval's length).
+std::vector<double> blockEnergies(const std::vector<double>& transformed, int dims, int levels) {
+  const std::size_t side = std::size_t(1) << levels, L1 = std::size_t(levels) + 1;
+  auto level = [](std::size_t c) { return c == 0 ? 0 : 64 - __builtin_clzll(uint64_t(c)); };
+  std::vector<CompensatedSum> sums(dims == 1 ? L1 : L1 * L1);
+  if (dims == 1) {
+    for (std::size_t c = 0; c < side; ++c) sums[level(c)].add(transformed[c] * transformed[c]);
+  } else {
+    for (std::size_t a = 0; a < side; ++a)
+      for (std::size_t b = 0; b < side; ++b) {
+        const double t = transformed[a * side + b];
+        sums[std::size_t(level(a)) * L1 + std::size_t(level(b))].add(t * t);
+      }
+  }
+  std::vector<double> energy(sums.size());
+  for (std::size_t at = 0; at < sums.size(); ++at) {
+    const int ka = dims == 1 ? int(at) : int(at / L1), kb = dims == 1 ? 0 : int(at % L1);
+    energy[at] = sums[at].value() * std::ldexp(1.0, std::max(ka - 1, 0) + std::max(kb - 1, 0));
+  }
+  return energy;
+}
+
+}  // namespace
+
+HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
+  if (levels < 0 || levels > 26) throw InputError("owen variance: a 1D factor's energies go to 26 levels, not " + std::to_string(levels));
   using Gauss = boost::math::quadrature::gauss<double, 16>;
   const std::size_t boxes = std::size_t(1) << levels;
   const double h = 1.0 / double(boxes);
@@ -242,60 +294,126 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int levels) {
     residual.add(std::max(0.0, squared - offset * offset / h));
   }
   HaarEnergies e;
-  e.detail.assign(std::size_t(levels) + 1, 0.0);
+  e.axes = {axis};
+  e.levels = levels;
   e.residual = residual.value();
-  // Level k's detail on an interval B of length 2^-(k-1) with halves L, R: (I_L - I_R)^2 / |B|.
-  for (int k = levels; k >= 1; --k) {
-    const std::size_t parents = std::size_t(1) << (k - 1);
-    CompensatedSum detail;
-    for (std::size_t b = 0; b < parents; ++b) {
-      const double d = integral[2 * b] - integral[2 * b + 1];
-      detail.add(d * d * double(parents));
-      integral[b] = integral[2 * b] + integral[2 * b + 1];
-    }
-    e.detail[k] = detail.value();
-  }
+  haarAlongAxis(integral, {boxes}, 0);
   e.mean = integral[0];
+  e.energy = blockEnergies(integral, 1, levels);
   return e;
+}
+
+HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels) {
+  if (levels < 0 || levels > 13) throw InputError("owen variance: a 2D factor's energies go to 13 levels per axis (4^levels cells), not " + std::to_string(levels));
+  if (axisA == axisB) throw InputError("haarEnergies: a plane factor needs two different axes");
+  using Gauss = boost::math::quadrature::gauss<double, 4>;
+  // The 4 nodes and weights on [-1, 1] from boost's non-negative half.
+  std::vector<double> node, weight;
+  for (std::size_t i = 0; i < Gauss::abscissa().size(); ++i) {
+    const double x = Gauss::abscissa()[i], w = Gauss::weights()[i];
+    node.push_back(x);
+    weight.push_back(w);
+    if (x != 0) {
+      node.push_back(-x);
+      weight.push_back(w);
+    }
+  }
+  const std::size_t side = std::size_t(1) << levels;
+  const double h = 1.0 / double(side);
+  std::vector<double> integral(side * side), rowResidual(side);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t ia = 0; ia < std::ptrdiff_t(side); ++ia) {
+    CompensatedSum rowSum;
+    for (std::size_t ib = 0; ib < side; ++ib) {
+      const double ca = (double(ia) + 0.5) * h, cb = (double(ib) + 0.5) * h;
+      const double centre = factor.value(ca, cb);
+      double offset = 0, squared = 0;
+      for (std::size_t p = 0; p < node.size(); ++p)
+        for (std::size_t q = 0; q < node.size(); ++q) {
+          const double e = factor.value(ca + 0.5 * h * node[p], cb + 0.5 * h * node[q]) - centre;
+          const double w = weight[p] * weight[q] * 0.25 * h * h;
+          offset += w * e;
+          squared += w * e * e;
+        }
+      integral[std::size_t(ia) * side + ib] = centre * h * h + offset;
+      rowSum.add(std::max(0.0, squared - offset * offset / (h * h)));
+    }
+    rowResidual[std::size_t(ia)] = rowSum.value();
+  }
+  HaarEnergies e;
+  e.axes = {axisA, axisB};
+  e.levels = levels;
+  CompensatedSum residual;
+  for (double r : rowResidual) residual.add(r);  // rows in order: the same sum on any thread count
+  e.residual = residual.value();
+  haarAlongAxis(integral, {side, side}, 0);
+  haarAlongAxis(integral, {side, side}, 1);
+  e.mean = integral[0];
+  e.energy = blockEnergies(integral, 2, levels);
+  return e;
+}
+
+HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels) {
+  if (factor.dims() != int(axes.size()) || axes.empty() || axes.size() > 2)
+    throw InputError("owen variance: factor " + factor.describe() + " is " + std::to_string(factor.dims()) +
+                     "-dimensional, read on " + std::to_string(axes.size()) + " axes (a factor reads 1 or 2)");
+  if (axes.size() == 1) return haarEnergies(AxisFactor{[&](double x) { return factor.eval(&x); }, {}}, axes[0], levels);
+  return haarEnergies(PlaneFactor{[&](double a, double b) {
+                        const double x[2] = {a, b};
+                        return factor.eval(x);
+                      }},
+                      axes[0], axes[1], levels);
 }
 
 double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies) {
   const int d = h.dims();
-  if (int(energies.size()) != d)
-    throw std::invalid_argument("owenScrambledVariance: " + std::to_string(energies.size()) + " factors for " +
-                                std::to_string(d) + " axes");
-  const int levels = int(energies[0].detail.size()) - 1;
+  if (energies.empty()) throw InputError("owenScrambledVariance: no factors");
+  const int levels = energies[0].levels;
+  std::vector<int> owner(d, -1);  // the factor that reads each axis
+  for (std::size_t f = 0; f < energies.size(); ++f) {
+    if (energies[f].levels != levels)
+      throw InputError("owenScrambledVariance: the factors' energies have different levels");
+    for (int axis : energies[f].axes) {
+      if (axis < 0 || axis >= d || owner[axis] >= 0)
+        throw InputError("owenScrambledVariance: the factors' axes are not a partition of 0.." +
+                                    std::to_string(d - 1) + " (axis " + std::to_string(axis) + ")");
+      owner[axis] = int(f);
+    }
+  }
   for (int j = 0; j < d; ++j) {
-    if (int(energies[j].detail.size()) - 1 != levels)
-      throw std::invalid_argument("owenScrambledVariance: the factors' energies have different levels");
+    if (owner[j] < 0) throw InputError("owenScrambledVariance: no factor reads axis " + std::to_string(j));
     if (levels < h.deepestSharedDigits(j) + 1)
-      throw std::invalid_argument("owenScrambledVariance: axis " + std::to_string(j) + " has distinct points sharing " +
+      throw InputError("owenScrambledVariance: axis " + std::to_string(j) + " has distinct points sharing " +
                                   std::to_string(h.deepestSharedDigits(j)) + " digits; energies to " +
                                   std::to_string(levels) + " levels do not reach past them (need " +
                                   std::to_string(h.deepestSharedDigits(j) + 1) + ")");
   }
   const std::vector<int64_t> gains = h.scaledGains(levels);
   const double n = double(h.points());
+  const std::size_t L1 = std::size_t(levels) + 1;
   CompensatedSum sum;
   std::vector<int> k(d, 0);
-  for (std::size_t at = 0; at < gains.size(); ++at) {
+  for (std::size_t at = 1; at < gains.size(); ++at) {  // at = 0 is k = 0, the constant
+    if (gains[at] == 0) continue;
     std::size_t rest = at;
-    double product = 1;
-    bool constant = true;
     for (int j = d - 1; j >= 0; --j) {
-      k[j] = int(rest % std::size_t(levels + 1));
-      rest /= std::size_t(levels + 1);
-      product *= k[j] == 0 ? energies[j].mean * energies[j].mean : energies[j].detail[k[j]];
-      constant = constant && k[j] == 0;
+      k[j] = int(rest % L1);
+      rest /= L1;
     }
-    if (!constant && gains[at] != 0) sum.add(double(gains[at]) / n * product);
+    double product = 1;
+    for (const HaarEnergies& e : energies) {
+      std::size_t index = 0;
+      for (int axis : e.axes) index = index * L1 + std::size_t(k[axis]);
+      product *= e.energy[index];
+    }
+    sum.add(double(gains[at]) / n * product);
   }
-  // Above `levels` on any axis Gamma = 1: sum_j (prod_{i<j} ||P_levels g_i||^2) residual_j
-  // (prod_{i>j} ||g_i||^2), every factor >= 0.
-  for (int j = 0; j < d; ++j) {
-    double term = energies[j].residual;
-    for (int i = 0; i < j; ++i) term *= energies[i].projectedSquaredNorm();
-    for (int i = j + 1; i < d; ++i) term *= energies[i].projectedSquaredNorm() + energies[i].residual;
+  // Above `levels` on any axis Gamma = 1: sum_f (prod_{g<f} ||P_levels g||^2) residual_f
+  // (prod_{g>f} ||g||^2), every factor >= 0.
+  for (std::size_t f = 0; f < energies.size(); ++f) {
+    double term = energies[f].residual;
+    for (std::size_t g = 0; g < f; ++g) term *= energies[g].projectedSquaredNorm();
+    for (std::size_t g = f + 1; g < energies.size(); ++g) term *= energies[g].projectedSquaredNorm() + energies[g].residual;
     sum.add(term);
   }
   return sum.value() / n;

@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "core/point_set.h"
+#include "integrands/integrand.h"
 
 namespace anisamp {
 
@@ -88,33 +89,57 @@ struct GainProfile {
 // One profile per non-empty projection (ordered by size, then axes), level sums to maxLevelSum.
 std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum);
 
-// One coordinate's factor g of a product integrand f(x) = prod_j g_j(x_j): its values and the
-// points where it (or a derivative) jumps, so that quadrature can split there.
+// Factors of a product integrand f = prod g, each reading one coordinate or two (a defocus
+// pixel through a square lens with a separable texture is g(x,u) h(y,v)).
+//
+// One coordinate's factor: its values and the points where it (or a derivative) jumps, so
+// that quadrature can split there.
 struct AxisFactor {
   std::function<double(double)> value;
   std::vector<double> breakpoints;  // in (0,1)
 };
-
-// The Haar energies of one factor: mean, detail[k] = ||P_k g - P_(k-1) g||^2 for k = 1..levels
-// (P_k: the average over dyadic intervals of length 2^-k), and residual = sum of the details
-// above `levels` (= ||g - P_levels g||^2), each computed without cancellation: box integrals by
-// 16-point Gauss-Legendre on every piece between breakpoints of the 2^levels finest intervals,
-// the residual from (g - g(box centre)) so that a smooth g keeps its digits at fine levels.
-// Exact to rounding for piecewise polynomials of degree <= 15 between breakpoints.
-struct HaarEnergies {
-  double mean = 0;
-  std::vector<double> detail;  // index 0 unused
-  double residual = 0;
-  double projectedSquaredNorm() const;  // mean^2 + sum of details = ||P_levels g||^2 (+ residual: ||g||^2)
+// Two coordinates' factor g(a, b), on [0,1)^2. Both kinds' `value` is called from several
+// threads at once.
+struct PlaneFactor {
+  std::function<double(double, double)> value;
 };
-HaarEnergies haarEnergies(const AxisFactor& factor, int levels);
 
-// Var((1/N) sum f(x_i)) under Owen scrambling of the set `h` describes, for the product
-// f = prod_j g_j with `energies[j]` of g_j (all computed to the same `levels`, at least one
-// above every deepestSharedDigits, or the call throws): sum over k in {0..levels}^d, k != 0, of
-// Gamma_k prod_j detail_j(k_j) (detail_j(0) = mean_j^2), plus the part above `levels` with
-// Gamma = 1. Every term is >= 0 (gains and energies are), so nothing cancels: the result has
-// the energies' relative accuracy, also for variances 1e-12 of Var f.
+// The Haar energies of one factor on its axes, to `levels` per axis: energy[k] =
+// ||(Q_k1 (x) Q_k2) g||^2 for the level vector k on the factor's axes (first axis slowest,
+// (levels + 1)^|axes| entries; Q_0 the mean over the axis, Q_k = P_k - P_(k-1), P_k the average
+// over dyadic intervals of length 2^-k), so energy[0] = mean^2; residual = ||g - P_levels g||^2,
+// the energy above `levels` on some axis. Both from the integrals of g over the 2^levels cells
+// per axis and the variance inside each cell, taken about g at the cell's centre so that a
+// smooth g keeps its digits at fine levels (no cancellation).
+//   1D: 16-point Gauss-Legendre on every piece between breakpoints: exact to rounding for
+//       piecewise polynomials of degree <= 15; levels <= 26.
+//   2D: 4 x 4 Gauss-Legendre per cell: exact for bicubic g, O(h^8) for smooth g; a cell cut by
+//       an edge of g is integrated with an error of about its area times the jump (the
+//       checks in tests/test_owen_variance.cpp bound what that does to the variance);
+//       levels <= 13 (4^levels cells: 67 million at 13, 0.5 GB).
+struct HaarEnergies {
+  std::vector<int> axes;
+  int levels = 0;
+  double mean = 0;
+  std::vector<double> energy;
+  double residual = 0;
+  double projectedSquaredNorm() const;  // sum of energy = ||P_levels g||^2 (+ residual: ||g||^2)
+  // energy at level k on an axis of a 1D factor.
+  double operator[](int k) const { return energy[std::size_t(k)]; }
+};
+HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels);
+HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels);
+// An integrand of the registry with dims() == axes.size() (1 or 2) as the factor on `axes`
+// (its coordinates 0, 1 read as axes[0], axes[1]); InputError otherwise. No breakpoints: a 1D
+// integrand's jumps are integrated like the 2D factor's edges.
+HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels);
+
+// Var((1/N) sum f(x_i)) under Owen scrambling of the set `h` describes, for the product f of
+// the factors whose `energies` are given (their axes a partition of 0..d-1; all computed to the
+// same `levels`, at least one above every deepestSharedDigits, or the call throws): the sum
+// over k in {0..levels}^d, k != 0, of Gamma_k prod_factors energy(k on its axes), plus the part
+// above `levels` with Gamma = 1. Every term is >= 0 (gains and energies are), so nothing
+// cancels: the result has the energies' relative accuracy, also for variances 1e-12 of Var f.
 double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies);
 
 }  // namespace anisamp
