@@ -83,7 +83,8 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "farm run " + dir + "/farm-run --shard VAL", "farm slurm " + dir + "/farm-run --cpus-per-task VAL -o " + dir + "/s.sh",
       "scene " + scene + " render --spp 4 -s VAL -q",
       "gains sobol -n VAL -d 2", "gains dofnet -n 64 -d VAL", "gains sobol -n 64 -d 2 -m VAL",
-      "gains sobol -n 64 -d 2 -s VAL", "gains dofnet -n 64 --max-level-sum VAL"
+      "gains sobol -n 64 -d 2 -s VAL", "gains dofnet -n 64 --max-level-sum VAL",
+      "gains sobol -n 64 -d 1 --factor x=step:d=1,c=0.3 --levels VAL"
   };
 }
 

@@ -1,7 +1,11 @@
-// anisamp gains SAMPLER -n N [-d D] [--pair-sum] [--max-level-sum S] [--json] [-o FILE]
-// Owen's gain coefficients of a base-2 construction (unrandomized: the command generates it with
+// anisamp gains SAMPLER... -n N [-d D] [--pair-sum] [--max-level-sum S] [--factor AXES=INTEGRAND]...
+//               [--levels L] [--variance-only] [--json] [-o FILE]
+// Owen's gain coefficients of base-2 constructions (unrandomized: the command generates each with
 // randomize=none), per projection and total level: where a net's stratification makes the
-// Owen-scrambled variance vanish and how large the gains are above it (variance/owen_variance.h).
+// Owen-scrambled variance vanish and how large the gains are above it; with --factor, the exact
+// Owen-scrambled variance of the product of the factors (variance/owen_variance.h). Several
+// samplers share one computation of the factors' energies (the costly part), so comparing
+// generator matrices costs little more than one of them.
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/sampler_flags.h"
 #include "core/error.h"
+#include "integrands/integrand.h"
 #include "io/atomic_file.h"
 #include "samplers/sampler.h"
 #include "spectra/spectrum.h"
@@ -17,79 +22,192 @@
 
 namespace anisamp {
 
+namespace {
+
+// --factor's AXES: letters x y u v t (axes 0..4) or indices "0,2".
+std::vector<int> factorAxes(const std::string& text, int d) {
+  static const std::string letters = "xyuvt";
+  if (text.find_first_not_of(letters) != std::string::npos) return parseAxes(text, d);
+  std::vector<int> axes;
+  for (char c : text) {
+    const int axis = int(letters.find(c));
+    if (axis >= d)
+      throw OptionError("--factor: axis '" + std::string(1, c) + "' of " + text + " is not one of the " +
+                        std::to_string(d) + " dimensions");
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+// One sampler's unrandomized set and its shared-digit histogram.
+struct GainedSet {
+  std::string spec;
+  PointSet points;
+  SharedDigitHistogram histogram;
+};
+
+GainedSet gainedSet(const CLI::App& cmd, SamplerFlags flags, const std::string& spec, bool pairs) {
+  flags.name = spec;
+  ParamSet params = samplerParams(cmd, flags);
+  const std::string name = samplerName(flags);
+  bool randomizable = false;
+  for (const SamplerEntry& e : samplerRegistry())
+    if (e.name == name)
+      for (const ParamDecl& k : e.keys) randomizable = randomizable || k.key == "randomize";
+  const auto given = params.entries().find("randomize");
+  if (given != params.entries().end() && given->second != "none")
+    throw OptionError("gains: the gains are the unrandomized set's (the formula is their Owen scrambling); "
+                      "drop randomize=" + given->second + " from " + spec);
+  if (randomizable) params.set("randomize", "none");
+  else if (!pairs)
+    throw OptionError("gains: " + name + " has no randomization to leave out, so it is not a digital net; "
+                      "--pair-sum gives the gains of its set as generated");
+  auto sampler = makeSampler(name, params);
+  const int d = flags.dims ? flags.dims : sampler->defaultDimension();
+  GainedSet g{spec, generatePointSet(*sampler, flags.n, d, 1, flags.seed), {}};
+  g.histogram = pairs ? SharedDigitHistogram::ofPairs(g.points) : SharedDigitHistogram::ofDigitalNet(g.points);
+  return g;
+}
+
+void writeGainTables(std::ostringstream& text, const GainedSet& g, const std::vector<GainProfile>& profiles,
+                     int maxSum) {
+  const int d = g.histogram.dims();
+  text << "Owen gain coefficients of " << g.spec << " (unrandomized), N = " << g.points.points() << ", d = " << d
+       << ". Gamma_k over the levels k on exactly each projection's axes with k_1+...+k_d = s: 1 for "
+          "independent points, 0 where the projection's stratification cancels the Owen-scrambled variance.\n";
+  for (const bool mean : {true, false}) {
+    text << "\n" << (mean ? "Mean over those k (the variance factor for energy spread evenly over them):"
+                            : "Largest over those k:")
+         << "\n\n| projection | zero through s |";
+    for (int s = 1; s <= maxSum; ++s) text << " s = " << s << " |";
+    text << "\n|---|---|";
+    for (int s = 1; s <= maxSum; ++s) text << "---|";
+    text << "\n";
+    for (const GainProfile& p : profiles) {
+      text << "| " << projectionLabel(p.axes, d) << " | " << p.zeroThrough << " |";
+      for (int s = 1; s <= maxSum; ++s) {
+        if (s < int(p.axes.size())) text << " - |";
+        else text << " " << std::setprecision(3) << (mean ? p.meanGain[s] : p.maxGain[s]) << " |";
+      }
+      text << "\n";
+    }
+  }
+  text << "\n";
+}
+
+}  // namespace
+
 void addGainsCommand(CLI::App& app) {
   struct Args {
+    std::vector<std::string> samplers;
     SamplerFlags sampler;
-    bool pairs = false, json = false;
-    int maxLevelSum = 0;
+    bool pairs = false, json = false, varianceOnly = false;
+    int maxLevelSum = 0, levels = 0;
+    std::vector<std::string> factors;
     std::string out;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
-      "gains", "Owen's gain coefficients of a base-2 net per projection and level (exact Owen-scrambled variance)");
-  cmd->add_option("sampler", a->sampler.name, "a base-2 digital construction: sobol, dofnet (generated unrandomized)")
+      "gains", "Owen's gain coefficients of base-2 nets per projection and level (exact Owen-scrambled variance)");
+  cmd->add_option("samplers", a->samplers,
+                  "base-2 digital constructions, e.g. sobol dofnet dofnet:matrices=5 (generated unrandomized); "
+                  "several share the factors' energies")
       ->required();
   addSamplerFlags(*cmd, a->sampler, /*withRandomize=*/false);
   cmd->add_flag("--pair-sum", a->pairs, "the O(N^2) pair sum, for sets that are not digital nets (default: the net's XOR shortcut)");
   cmd->add_option("--max-level-sum", a->maxLevelSum, "largest total level k_1+...+k_d shown (default log2 N + 2)")
       ->check(CLI::Range(1, SharedDigitHistogram::kAllDigits));
-  cmd->add_flag("--json", a->json, "write JSON instead of a Markdown table");
+  cmd->add_option("--factor", a->factors,
+                  "AXES=INTEGRAND: a factor of a product integrand, a 1D or 2D integrand read on AXES (x, xu, ...); "
+                  "factors covering every axis once give the exact Owen-scrambled variance (repeatable)");
+  cmd->add_option("--levels", a->levels,
+                  "Haar levels per axis of the factors' energies (default: one past the sets' deepest shared digit, "
+                  "at most 13 with a 2D factor)")
+      ->check(CLI::Range(1, 26));
+  cmd->add_flag("--variance-only", a->varianceOnly, "with --factor: print the variances, not the gain tables");
+  cmd->add_flag("--json", a->json,
+                "write JSON instead of Markdown: one object per sampler (an array when several are given)");
   cmd->add_option("-o,--output", a->out, "write to FILE (atomically) instead of standard output");
   cmd->callback([cmd, a] {
-    ParamSet params = samplerParams(*cmd, a->sampler);
-    const std::string name = samplerName(a->sampler);
-    bool randomizable = false;
-    for (const SamplerEntry& e : samplerRegistry())
-      if (e.name == name)
-        for (const ParamDecl& k : e.keys) randomizable = randomizable || k.key == "randomize";
-    const auto given = params.entries().find("randomize");
-    if (given != params.entries().end() && given->second != "none")
-      throw OptionError("gains: the gains are the unrandomized set's (the formula is their Owen scrambling); "
-                        "drop randomize=" + given->second);
-    if (randomizable) params.set("randomize", "none");
-    else if (!a->pairs)
-      throw OptionError("gains: " + name + " has no randomization to leave out, so it is not a digital net; "
-                        "--pair-sum gives the gains of its set as generated");
     if (cmd->count("-n") == 0) throw OptionError("gains: -n (number of points) is required");
     if (a->sampler.sets != 1) throw OptionError("gains: -m: the gains are those of one set, the unrandomized one");
-    auto sampler = makeSampler(samplerName(a->sampler), params);
-    const int d = a->sampler.dims ? a->sampler.dims : sampler->defaultDimension();
-    const PointSet ps = generatePointSet(*sampler, a->sampler.n, d, 1, a->sampler.seed);
+    if (a->varianceOnly && a->factors.empty()) throw OptionError("gains: --variance-only needs --factor");
+    std::vector<GainedSet> sets;
+    for (const std::string& spec : a->samplers) sets.push_back(gainedSet(*cmd, a->sampler, spec, a->pairs));
+    const int d = sets[0].histogram.dims();
+    for (const GainedSet& g : sets)
+      if (g.histogram.dims() != d || g.points.points() != sets[0].points.points())
+        throw OptionError("gains: " + g.spec + " makes " + g.points.describe() + ", " + sets[0].spec + " " +
+                          sets[0].points.describe() + ": compare sets of one size and dimension (-d)");
     int m = 0;
-    while ((std::size_t(1) << m) < ps.points()) ++m;
+    while ((std::size_t(1) << m) < sets[0].points.points()) ++m;
     const int maxSum = a->maxLevelSum ? a->maxLevelSum : std::min(m + 2, SharedDigitHistogram::kAllDigits);
-    const SharedDigitHistogram h =
-        a->pairs ? SharedDigitHistogram::ofPairs(ps) : SharedDigitHistogram::ofDigitalNet(ps);
-    const std::vector<GainProfile> profiles = gainProfiles(h, maxSum);
-    std::ostringstream text;
-    if (a->json) {
-      nlohmann::json j = {{"sampler", a->sampler.name}, {"points", ps.points()}, {"dims", d},
-                          {"method", a->pairs ? "pairs" : "digital net"}, {"max_level_sum", maxSum}};
-      for (const GainProfile& p : profiles)
-        j["projections"].push_back({{"axes", projectionLabel(p.axes, d)}, {"zero_through", p.zeroThrough},
-                                    {"max_gain", p.maxGain}, {"mean_gain", p.meanGain}});
-      text << j.dump(1) << "\n";
-    } else {
-      text << "Owen gain coefficients of " << a->sampler.name << " (unrandomized), N = " << ps.points() << ", d = " << d
-           << ". Gamma_k over the levels k on exactly each projection's axes with k_1+...+k_d = s: 1 for "
-              "independent points, 0 where the projection's stratification cancels the Owen-scrambled variance.\n";
-      for (const bool mean : {true, false}) {
-        text << "\n" << (mean ? "Mean over those k (the variance factor for energy spread evenly over them):"
-                                : "Largest over those k:")
-             << "\n\n| projection | zero through s |";
-        for (int s = 1; s <= maxSum; ++s) text << " s = " << s << " |";
-        text << "\n|---|---|";
-        for (int s = 1; s <= maxSum; ++s) text << "---|";
-        text << "\n";
-        for (const GainProfile& p : profiles) {
-          text << "| " << projectionLabel(p.axes, d) << " | " << p.zeroThrough << " |";
-          for (int s = 1; s <= maxSum; ++s) {
-            if (s < int(p.axes.size())) text << " - |";
-            else text << " " << std::setprecision(3) << (mean ? p.meanGain[s] : p.maxGain[s]) << " |";
-          }
-          text << "\n";
-        }
+
+    // The product integrand's factors, their energies computed once for every set.
+    const bool withVariance = !a->factors.empty();
+    int levels = a->levels;
+    std::vector<std::string> factorLabels;
+    std::vector<HaarEnergies> energies;
+    double varianceOfF = 0;
+    if (withVariance) {
+      int deepest = 0;
+      for (const GainedSet& g : sets)
+        for (int j = 0; j < d; ++j) deepest = std::max(deepest, g.histogram.deepestSharedDigits(j));
+      if (deepest >= SharedDigitHistogram::kAllDigits)
+        throw InputError("gains: two points repeat a coordinate in all 32 digits; the variance needs distinct coordinates");
+      if (levels == 0) levels = deepest + 1;
+      for (const std::string& f : a->factors) {
+        const std::size_t eq = f.find('=');
+        if (eq == std::string::npos || eq == 0)
+          throw OptionError("--factor expects AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5), got '" + f + "'");
+        const std::vector<int> axes = factorAxes(f.substr(0, eq), d);
+        const auto integrand = makeIntegrand(f.substr(eq + 1));
+        energies.push_back(haarEnergies(*integrand, axes, levels));
+        factorLabels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
       }
+      double norm = 1, mean = 1;
+      for (const HaarEnergies& e : energies) {
+        norm *= e.projectedSquaredNorm() + e.residual;
+        mean *= e.mean;
+      }
+      varianceOfF = norm - mean * mean;
+    }
+
+    std::ostringstream text;
+    nlohmann::json results = nlohmann::json::array();
+    std::vector<double> variances;
+    for (const GainedSet& g : sets) {
+      const std::vector<GainProfile> profiles = gainProfiles(g.histogram, maxSum);
+      const double variance = withVariance ? owenScrambledVariance(g.histogram, energies) : 0;
+      variances.push_back(variance);
+      const double n = double(g.points.points());
+      if (a->json) {
+        nlohmann::json j = {{"sampler", g.spec}, {"points", g.points.points()}, {"dims", d},
+                            {"method", a->pairs ? "pairs" : "digital net"}, {"max_level_sum", maxSum}};
+        for (const GainProfile& p : profiles)
+          j["projections"].push_back({{"axes", projectionLabel(p.axes, d)}, {"zero_through", p.zeroThrough},
+                                      {"max_gain", p.maxGain}, {"mean_gain", p.meanGain}});
+        if (withVariance)
+          j["owen_scrambled_variance"] = {{"factors", factorLabels}, {"levels", levels}, {"variance", variance},
+                                          {"n_variance", variance * n}, {"variance_of_f", varianceOfF},
+                                          {"against_independent_points", variance * n / varianceOfF}};
+        results.push_back(j);
+      } else if (!a->varianceOnly) {
+        writeGainTables(text, g, profiles, maxSum);
+      }
+    }
+    if (a->json) {
+      text << (results.size() == 1 ? results[0] : results).dump(1) << "\n";
+    } else if (withVariance) {
+      const double n = double(sets[0].points.points());
+      text << "Owen-scrambled variance, N = " << sets[0].points.points() << ", of the product of";
+      for (const std::string& f : factorLabels) text << " [" << f << "]";
+      text << " (energies to " << levels << " levels per axis; Var f = " << std::setprecision(6) << varianceOfF
+           << "):\n\n| sampler | Var | N Var | against independent points | against " << sets[0].spec
+           << " |\n|---|---|---|---|---|\n";
+      for (std::size_t i = 0; i < sets.size(); ++i)
+        text << "| " << sets[i].spec << " | " << variances[i] << " | " << variances[i] * n << " | "
+             << variances[i] * n / varianceOfF << " | " << variances[i] / variances[0] << " |\n";
     }
     if (a->out.empty()) std::cout << text.str();
     else writeFileAtomically(a->out, text.str());
