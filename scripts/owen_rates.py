@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""Exact convergence of Owen-scrambled nets on separable defocus integrands, no trials:
+`anisamp gains SAMPLER -n N --factor xu=... --factor yv=...` gives the Owen-scrambled variance of
+f(x,y,u,v) = g(x + s (u - 1/2)) h(y + s (v - 1/2)) exactly (docs/owen-gains.md); this script
+sweeps N, fits the slope of log Var against log N with its standard error (least squares over
+every N; exact values, so the error is the misfit of a power law, the oscillation between even
+and odd m included) and writes a Markdown table of N Var per N with the machine, date and the
+command's wall time.
+
+Usage: scripts/owen_rates.py [--quick] [-o FILE.md]   (from the repository root, after a build)
+"""
+import argparse, datetime, json, math, os, platform, subprocess, sys, time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXE = os.path.join(ROOT, "build", "anisamp")
+
+SAMPLERS = ["sobol", "dofnet", "dofnet:xy=sobol"]
+# (name, XU factor, YV factor): 1D textures through a defocus shear; a product of two 1D
+# textures is a separable 2D texture (an axis-aligned box or Gaussian), as in the battery's
+# wedge-periodic lightfields but separable so that the exact formula applies.
+INTEGRANDS = [
+    ("gauss texture, s = 0.625", "lightfield:tex=gauss,tex.sigma=0.12,s=0.625",
+     "lightfield:tex=gauss,tex.sigma=0.12,s=0.625"),
+    ("box texture (edges), s = 0.625", "lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625",
+     "lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625"),
+    ("step edge in XU, gauss in YV, s = 0.6 / -0.35", "lightfield:tex=step,tex.c=0.43,s=0.6",
+     "lightfield:tex=gauss,tex.sigma=0.12,s=-0.35"),
+]
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
+def slope(ns, variances):
+    xs = [math.log(n) for n in ns]
+    ys = [math.log(v) for v in variances]
+    k = len(xs)
+    mx, my = sum(xs) / k, sum(ys) / k
+    sxx = sum((x - mx) ** 2 for x in xs)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
+    residual = sum((y - my - b * (x - mx)) ** 2 for x, y in zip(xs, ys))
+    se = math.sqrt(residual / (k - 2) / sxx) if k > 2 else float("nan")
+    return b, se
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="N = 256..1024 only")
+    ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
+    args = ap.parse_args()
+    ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096]
+    lines = [f"Machine: {cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
+    for name, xu, yv in INTEGRANDS:
+        lines += [f"#### {name}: `xu={xu}`, `yv={yv}`", "",
+                  "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var | s per N (largest) |",
+                  "|---|" + "---|" * (len(ns) + 2)]
+        for sampler in SAMPLERS:
+            variances, seconds = [], 0.0
+            for n in ns:
+                cmd = [EXE, "gains", sampler, "-n", str(n), "-d", "4", "--factor", "xu=" + xu, "--factor", "yv=" + yv,
+                       "--json"]
+                t0 = time.time()
+                out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+                seconds = max(seconds, time.time() - t0)
+                variances.append(json.loads(out)["owen_scrambled_variance"]["variance"])
+                print(f"{name} {sampler} N={n}: {variances[-1]:.6g}", file=sys.stderr)
+            b, se = slope(ns, variances)
+            lines.append(f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances, ns)) +
+                         f" | {b:.2f} +- {se:.2f} | {seconds:.1f} |")
+        lines.append("")
+    text = "\n".join(lines)
+    if args.output:
+        tmp = args.output + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, args.output)
+    else:
+        print(text)
+
+
+if __name__ == "__main__":
+    main()
