@@ -9,7 +9,11 @@ command's wall time.
 
 Usage: scripts/owen_rates.py [--quick] [-o FILE.md]   (from the repository root, after a build)
 """
-import argparse, datetime, json, math, os, platform, subprocess, sys, time
+import argparse, datetime, json, os, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rates  # noqa: E402  (cpu_model)
+from designed_rates import fit_slope  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "anisamp")
@@ -28,36 +32,13 @@ INTEGRANDS = [
 ]
 
 
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
-
-
-def slope(ns, variances):
-    xs = [math.log(n) for n in ns]
-    ys = [math.log(v) for v in variances]
-    k = len(xs)
-    mx, my = sum(xs) / k, sum(ys) / k
-    sxx = sum((x - mx) ** 2 for x in xs)
-    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx
-    residual = sum((y - my - b * (x - mx)) ** 2 for x, y in zip(xs, ys))
-    se = math.sqrt(residual / (k - 2) / sxx) if k > 2 else float("nan")
-    return b, se
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="N = 256..1024 only")
     ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
     args = ap.parse_args()
     ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096]
-    lines = [f"Machine: {cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
+    lines = [f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
     for name, xu, yv in INTEGRANDS:
         lines += [f"#### {name}: `xu={xu}`, `yv={yv}`", "",
                   "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var | s per N (largest) |",
@@ -72,7 +53,7 @@ def main():
                 seconds = max(seconds, time.time() - t0)
                 variances.append(json.loads(out)["owen_scrambled_variance"]["variance"])
                 print(f"{name} {sampler} N={n}: {variances[-1]:.6g}", file=sys.stderr)
-            b, se = slope(ns, variances)
+            b, se = fit_slope(ns, variances)
             lines.append(f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances, ns)) +
                          f" | {b:.2f} +- {se:.2f} | {seconds:.1f} |")
         lines.append("")
