@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "integrands/integrand.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "samplers/sampler.h"
 #include "spectra/spectrum.h"
 #include "variance/owen_variance.h"
@@ -156,7 +157,10 @@ void addGainsCommand(CLI::App& app) {
       if (deepest >= SharedDigitHistogram::kAllDigits)
         throw InputError("gains: two points repeat a coordinate in all 32 digits; the variance needs distinct coordinates");
       if (levels == 0) levels = deepest + 1;
+      // A 2D factor at 13 levels is 67 million cells: tens of seconds per factor.
+      ProgressBar progress("gains: factor energies", /*quiet=*/false);
       for (const std::string& f : a->factors) {
+        progress.update(double(energies.size()) / double(a->factors.size()), f);
         const std::size_t eq = f.find('=');
         if (eq == std::string::npos || eq == 0)
           throw OptionError("--factor expects AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5), got '" + f + "'");
@@ -165,6 +169,7 @@ void addGainsCommand(CLI::App& app) {
         energies.push_back(haarEnergies(*integrand, axes, levels));
         factorLabels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
       }
+      progress.finish();
       double norm = 1, mean = 1;
       for (const HaarEnergies& e : energies) {
         norm *= e.projectedSquaredNorm() + e.residual;
