@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""A noise-free look at dofnet's generator-matrix seeds: the exact Owen-scrambled variance
+(`anisamp gains ... --factor`, docs/owen-gains.md) of every seed 1..K, with x, y searched and with
+x, y Sobol's (`xy=sobol`), against Owen-scrambled Sobol' on a panel of separable integrands that
+stand for the battery's groups: sheared textures inside the wedge, outside it, in focus, and
+XY-only and UV-only factors. One `gains` call per (N, integrand) scores every seed on the same
+energies. Writes a Markdown table per N: each candidate's geometric mean ratio to Sobol' over the
+in-wedge integrands, its worst ratio elsewhere (the issue's "lose by no more than 20 %"), and
+the seeds that meet it best. Exact values: no trials, no intervals.
+
+Usage: scripts/owen_seed_search.py [--seeds K] [--n 256,512,...] [-o FILE.md]
+"""
+import argparse, datetime, json, math, os, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rates  # noqa: E402  (cpu_model)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXE = os.path.join(ROOT, "build", "anisamp")
+CONST = "cosine:k=1;0,a=0,c=1"
+
+
+def lf(tex, s):
+    return "lightfield:tex=" + tex + ",s=" + str(s)
+
+
+GAUSS, BOX, STEP = "gauss,tex.sigma=0.12", "box,tex.a=0.3,tex.b=0.7", "step,tex.c=0.43"
+# (group, label, factors): in-wedge slopes 0.25..1 as the battery's.
+PANEL = [
+    ("in-wedge", "gauss s=0.625", ["xu=" + lf(GAUSS, 0.625), "yv=" + lf(GAUSS, 0.625)]),
+    ("in-wedge", "box s=0.625", ["xu=" + lf(BOX, 0.625), "yv=" + lf(BOX, 0.625)]),
+    ("in-wedge", "step/gauss s=0.6/-0.35", ["xu=" + lf(STEP, 0.6), "yv=" + lf(GAUSS, -0.35)]),
+    ("in-wedge", "gauss s=0.25", ["xu=" + lf(GAUSS, 0.25), "yv=" + lf(GAUSS, 0.25)]),
+    ("in-wedge", "box s=1", ["xu=" + lf(BOX, 1), "yv=" + lf(BOX, 1)]),
+    ("outside-wedge", "box s=2.5", ["xu=" + lf(BOX, 2.5), "yv=" + lf(BOX, 2.5)]),
+    ("outside-wedge", "gauss s=2.5", ["xu=" + lf(GAUSS, 2.5), "yv=" + lf(GAUSS, 2.5)]),
+    ("in-focus", "box s=0", ["xu=" + lf(BOX, 0), "yv=" + lf(BOX, 0)]),
+    ("in-focus", "gauss s=0", ["xu=" + lf(GAUSS, 0), "yv=" + lf(GAUSS, 0)]),
+    ("xy-only", "gauss on xy", ["xy=gauss:d=2,sigma=0.1", "uv=" + CONST]),
+    ("uv-only", "disk on uv", ["xy=" + CONST, "uv=disk:d=2,r=0.3"]),
+]
+
+
+def geo(values):
+    return math.exp(sum(math.log(v) for v in values) / len(values))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seeds", type=int, default=16, help="matrix seeds 1..K (default 16)")
+    ap.add_argument("--n", default="256,512,1024,2048,4096", help="point counts, powers of two up to 8192")
+    ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
+    args = ap.parse_args()
+    ns = [int(x) for x in args.n.split(",")]
+    candidates = ["dofnet"] + [f"dofnet:matrices={k}" for k in range(1, args.seeds + 1)] + \
+                 [f"dofnet:xy=sobol,matrices={k}" for k in range(1, args.seeds + 1)]
+    samplers = ["sobol"] + candidates
+    started = time.time()
+    lines = [f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}; "
+             f"`scripts/owen_seed_search.py --seeds {args.seeds} --n {args.n}`", ""]
+    for n in ns:
+        ratios = {c: {} for c in candidates}
+        for group, label, factors in PANEL:
+            cmd = [EXE, "gains"] + samplers + ["-n", str(n), "-d", "4", "--json"]
+            for f in factors:
+                cmd += ["--factor", f]
+            out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+            v = {r["sampler"]: r["owen_scrambled_variance"]["variance"] for r in out}
+            for c in candidates:
+                ratios[c][(group, label)] = v[c] / v["sobol"]
+            print(f"N={n} {label}: done ({time.time() - started:.0f} s)", file=sys.stderr)
+        rows = []
+        for c in candidates:
+            inside = [r for (g, _), r in ratios[c].items() if g == "in-wedge"]
+            others = [r for (g, _), r in ratios[c].items() if g != "in-wedge"]
+            rows.append((geo(inside), max(inside), max(others), c))
+        meets = sorted(r for r in rows if r[2] <= 1.2)
+        lines += [f"#### N = {n}", "",
+                  "| candidate | in-wedge, geometric mean | in-wedge, worst | elsewhere, worst | " +
+                  " | ".join(label for _, label, _ in PANEL) + " |",
+                  "|---|---|---|---|" + "---|" * len(PANEL)]
+        # The issue's criteria: beat Sobol' on every in-wedge integrand, lose by <= 20 % elsewhere.
+        by_worst = sorted(meets, key=lambda r: (r[1], r[0]))
+        shown = [r for r in rows if r[3] == "dofnet"] + by_worst[:3] + meets[:3] + sorted(rows)[:2]
+        seen = set()
+        for g, wi, wo, c in shown:
+            if c in seen:
+                continue
+            seen.add(c)
+            lines.append(f"| `{c}` | {g:.3g} | {wi:.3g} | {wo:.3g} | " +
+                         " | ".join(f"{ratios[c][(grp, label)]:.3g}" for grp, label, _ in PANEL) + " |")
+        beating = [r for r in meets if r[1] < 1]
+        lines += ["", f"{len(meets)} of {len(candidates)} candidates lose by no more than 20 % outside the wedge, "
+                  f"{len(beating)} of those also beat Sobol' on every in-wedge integrand; rows: the default (`dofnet`, "
+                  "matrices auto), the three of those with the smallest in-wedge worst, the three with the smallest "
+                  "in-wedge geometric mean, the two best in the wedge whatever they lose elsewhere.", ""]
+    lines.append(f"Wall time {time.time() - started:.0f} s.")
+    text = "\n".join(lines) + "\n"
+    if args.output:
+        tmp = args.output + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(text)
+        os.replace(tmp, args.output)
+    else:
+        print(text)
+
+
+if __name__ == "__main__":
+    main()
