@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """Exact convergence of Owen-scrambled nets on separable defocus integrands, no trials:
-`anisamp gains SAMPLER -n N --factor xu=... --factor yv=...` gives the Owen-scrambled variance of
-f(x,y,u,v) = g(x + s (u - 1/2)) h(y + s (v - 1/2)) exactly (docs/owen-gains.md); this script
-sweeps N, fits the slope of log Var against log N with its standard error (least squares over
+`anisamp gains SAMPLER... -n N --factor xu=... --factor yv=...` gives the Owen-scrambled variance
+of f(x,y,u,v) = g(x + s u) h(y + s v) exactly (periodic lightfields of 1D textures;
+docs/owen-gains.md). This script sweeps N = 256..8192 (a 2D factor's energies stop at 13
+levels), fits the slope of log Var against log N with its standard error (least squares over
 every N; exact values, so the error is the misfit of a power law, the oscillation between even
-and odd m included) and writes a Markdown table of N Var per N with the machine, date and the
-command's wall time.
+and odd m included) and writes a Markdown table of N Var per N with the machine, date and each
+call's wall time.
 
 Usage: scripts/owen_rates.py [--quick] [-o FILE.md]   (from the repository root, after a build)
 """
@@ -37,25 +38,29 @@ def main():
     ap.add_argument("--quick", action="store_true", help="N = 256..1024 only")
     ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
     args = ap.parse_args()
-    ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096]
+    ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096, 8192]
     lines = [f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
     for name, xu, yv in INTEGRANDS:
         lines += [f"#### {name}: `xu={xu}`, `yv={yv}`", "",
-                  "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var | s per N (largest) |",
-                  "|---|" + "---|" * (len(ns) + 2)]
+                  "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var |",
+                  "|---|" + "---|" * (len(ns) + 1)]
+        # One gains call per N scores every sampler on the same energies (the costly part).
+        variances = {sampler: [] for sampler in SAMPLERS}
+        seconds = []
+        for n in ns:
+            cmd = [EXE, "gains"] + SAMPLERS + ["-n", str(n), "-d", "4", "--factor", "xu=" + xu, "--factor", "yv=" + yv,
+                                               "--json"]
+            t0 = time.time()
+            out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+            seconds.append(time.time() - t0)
+            for r in out:
+                variances[r["sampler"]].append(r["owen_scrambled_variance"]["variance"])
+            print(f"{name} N={n}: {seconds[-1]:.1f} s", file=sys.stderr)
         for sampler in SAMPLERS:
-            variances, seconds = [], 0.0
-            for n in ns:
-                cmd = [EXE, "gains", sampler, "-n", str(n), "-d", "4", "--factor", "xu=" + xu, "--factor", "yv=" + yv,
-                       "--json"]
-                t0 = time.time()
-                out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-                seconds = max(seconds, time.time() - t0)
-                variances.append(json.loads(out)["owen_scrambled_variance"]["variance"])
-                print(f"{name} {sampler} N={n}: {variances[-1]:.6g}", file=sys.stderr)
-            b, se = fit_slope(ns, variances)
-            lines.append(f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances, ns)) +
-                         f" | {b:.2f} +- {se:.2f} | {seconds:.1f} |")
+            b, se = fit_slope(ns, variances[sampler])
+            lines.append(f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances[sampler], ns)) +
+                         f" | {b:.2f} +- {se:.2f} |")
+        lines.append(f"| seconds per call (all samplers) | " + " | ".join(f"{t:.1f}" for t in seconds) + " | |")
         lines.append("")
     text = "\n".join(lines)
     if args.output:
