@@ -378,6 +378,9 @@ TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {
   EXPECT_NE(out.find("AXES=INTEGRAND"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 20", &out), 2);
   EXPECT_NE(out.find("13 levels"), std::string::npos) << out;
+  // 4^13 cells of doubles (0.5 GiB) against a 100 MB limit: refused before allocating.
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 13", &out, "ANISAMP_MEMORY_LIMIT_MB=100"), 2);
+  EXPECT_NE(out.find("cell integrals (8192 x 8192"), std::string::npos) << out;
 }
 
 }  // namespace

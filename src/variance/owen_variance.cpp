@@ -8,6 +8,7 @@
 
 #include "core/compensated_sum.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace anisamp {
 
@@ -272,6 +273,7 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
   using Gauss = boost::math::quadrature::gauss<double, 16>;
   const std::size_t boxes = std::size_t(1) << levels;
   const double h = 1.0 / double(boxes);
+  requireMemory(boxes, sizeof(double), "a 1D factor's cell integrals (" + std::to_string(levels) + " levels)");
   std::vector<double> breaks = factor.breakpoints;
   std::sort(breaks.begin(), breaks.end());
   std::vector<double> integral(boxes);
@@ -320,6 +322,9 @@ HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int l
   }
   const std::size_t side = std::size_t(1) << levels;
   const double h = 1.0 / double(side);
+  requireMemory(side * side, sizeof(double),
+                "a 2D factor's cell integrals (" + std::to_string(side) + " x " + std::to_string(side) + ", " +
+                    std::to_string(levels) + " levels)");
   std::vector<double> integral(side * side), rowResidual(side);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ia = 0; ia < std::ptrdiff_t(side); ++ia) {
