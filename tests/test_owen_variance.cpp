@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/rng.h"
+#include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "test_util.h"
 #include "variance/owen_variance.h"
@@ -274,6 +276,48 @@ TEST(OwenVariance, MatchesScrambledRealizationsOnShearedDefocusFactors) {
   }
 }
 
+const char* const kSeparablePixels[] = {"pixel:s=0.625,tex=checker,tex.scale=5", "pixel:s=0.625,tex=gauss,tex.sigma=0.15",
+                                        "pixel:s=2.875,tex=checker,tex.scale=5", "pixel:s=0,tex=gauss,tex.sigma=0.15"};
+
+TEST(SeparablePixel, FactorsReproduceTheIntegrandPointwise) {
+  // offset + scale g(x,u) h(y,v) against the pixel integrand's own eval (the scene's rays).
+  const double kTolerance = 1e-12;
+  Rng rng(5);
+  for (const char* spec : kSeparablePixels) {
+    const auto f = makeIntegrand(spec);
+    const SeparablePixel p = separablePixel(spec);
+    double worst = 0;
+    for (int i = 0; i < 4000; ++i) {
+      double x[4];
+      for (double& c : x) c = rng.uniform();
+      worst = std::max(worst, std::abs(f->eval(x) - (p.offset + p.scale * p.xu.value(x[0], x[2]) * p.yv.value(x[1], x[3]))));
+    }
+    EXPECT_LT(worst, kTolerance) << spec;
+  }
+  EXPECT_THROW(separablePixel("pixel:s=0.625,lens=disk,tex=checker"), InputError);
+  EXPECT_THROW(separablePixel("pixel:s=0.625,tex=disk,tex.r=0.3"), InputError);
+  EXPECT_THROW(separablePixel("pixel:s=0.25,tex=checker,mask=step,s1=1"), InputError);
+  EXPECT_THROW(separablePixel("lightfield:d=4,tex=gauss"), InputError);
+}
+
+TEST(SeparablePixel, ExactVarianceMatchesScrambledTrialsOfTheBatteryPixel) {
+  // The battery's own pixels, N = 256, 4000 Owen-scrambled realizations, within kSigmas.
+  const double kSigmas = 4.0;
+  const std::size_t n = 256, trials = 4000;
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("dofnet:randomize=none", n, 4));
+  for (const char* spec : {kSeparablePixels[0], kSeparablePixels[1]}) {
+    const SeparablePixel p = separablePixel(spec);
+    const std::vector<HaarEnergies> energies{haarEnergies(p.xu, 0, 2, 9), haarEnergies(p.yv, 1, 3, 9)};
+    const double exact = p.scale * p.scale * owenScrambledVariance(h, energies);
+    const auto f = makeIntegrand(spec);
+    const Spread spread = scrambledSpread("dofnet", n, trials, p.offset + p.scale * meanOf(energies),
+                                          [&](const double* x) { return f->eval(x); });
+    EXPECT_NEAR(spread.variance, exact, kSigmas * spread.standardError)
+        << spec << ": empirical " << spread.variance << ", formula " << exact;
+    std::cout << spec << ": empirical " << spread.variance << " +- " << spread.standardError << ", formula " << exact << "\n";
+  }
+}
+
 TEST(OwenVariance, EnergiesThatStopBeforeTheNetsDeepestDigitsAreRefused) {
   const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol:randomize=none", 1024, 2));
   const AxisFactor f{[](double x) { return x; }, {}};
@@ -368,6 +412,12 @@ TEST(GainsCli, SeveralSamplersShareTheEnergiesAndGiveEachOnesOwnVariance) {
 
 TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {
   std::string out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 4 --integrand pixel:s=0.5,lens=disk,tex=checker", &out), 2);
+  EXPECT_NE(out.find("disk lens couples"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 4 --integrand pixel:s=0.5,tex=checker --factor xy=gauss:d=2", &out), 2);
+  EXPECT_NE(out.find("not both"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol dofnet -n 64 -d 4 --integrand pixel:s=0.5,tex=checker --variance-only", &out), 0) << out;
+  EXPECT_NE(out.find("| dofnet |"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=step:d=1", &out), 2);
   EXPECT_NE(out.find("1-dimensional, read on 2 axes"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor x=step:d=1", &out), 2);

@@ -1,5 +1,5 @@
-// anisamp gains SAMPLER... -n N [-d D] [--pair-sum] [--max-level-sum S] [--factor AXES=INTEGRAND]...
-//               [--levels L] [--variance-only] [--json] [-o FILE]
+// anisamp gains SAMPLER... -n N [-d D] [--pair-sum] [--max-level-sum S]
+//               [--factor AXES=INTEGRAND... | --integrand PIXEL_SPEC] [--levels L] [--variance-only] [--json] [-o FILE]
 // Owen's gain coefficients of base-2 constructions (unrandomized: the command generates each with
 // randomize=none), per projection and total level: where a net's stratification makes the
 // Owen-scrambled variance vanish and how large the gains are above it; with --factor, the exact
@@ -18,6 +18,7 @@
 #include "io/atomic_file.h"
 #include "io/progress.h"
 #include "samplers/sampler.h"
+#include "scenes/pixel_integrand.h"
 #include "spectra/spectrum.h"
 #include "variance/owen_variance.h"
 
@@ -105,7 +106,7 @@ void addGainsCommand(CLI::App& app) {
     bool pairs = false, json = false, varianceOnly = false;
     int maxLevelSum = 0, levels = 0;
     std::vector<std::string> factors;
-    std::string out;
+    std::string integrand, out;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -121,6 +122,9 @@ void addGainsCommand(CLI::App& app) {
   cmd->add_option("--factor", a->factors,
                   "AXES=INTEGRAND: a factor of a product integrand, a 1D or 2D integrand read on AXES (x, xu, ...); "
                   "factors covering every axis once give the exact Owen-scrambled variance (repeatable)");
+  cmd->add_option("--integrand", a->integrand,
+                  "a battery-style pixel: spec that is a product (lens=square, tex=checker or gauss, no mask): its exact "
+                  "Owen-scrambled variance, from its XU and YV factors");
   cmd->add_option("--levels", a->levels,
                   "Haar levels per axis of the factors' energies (default: one past the sets' deepest shared digit, "
                   "at most 13 with a 2D factor)")
@@ -132,7 +136,10 @@ void addGainsCommand(CLI::App& app) {
   cmd->callback([cmd, a] {
     if (cmd->count("-n") == 0) throw OptionError("gains: -n (number of points) is required");
     if (a->sampler.sets != 1) throw OptionError("gains: -m: the gains are those of one set, the unrandomized one");
-    if (a->varianceOnly && a->factors.empty()) throw OptionError("gains: --variance-only needs --factor");
+    if (a->varianceOnly && a->factors.empty() && a->integrand.empty())
+      throw OptionError("gains: --variance-only needs --factor or --integrand");
+    if (!a->factors.empty() && !a->integrand.empty())
+      throw OptionError("gains: give --factor or --integrand, not both");
     std::vector<GainedSet> sets;
     for (const std::string& spec : a->samplers) sets.push_back(gainedSet(*cmd, a->sampler, spec, a->pairs));
     const int d = sets[0].histogram.dims();
@@ -145,7 +152,8 @@ void addGainsCommand(CLI::App& app) {
     const int maxSum = a->maxLevelSum ? a->maxLevelSum : std::min(m + 2, SharedDigitHistogram::kAllDigits);
 
     // The product integrand's factors, their energies computed once for every set.
-    const bool withVariance = !a->factors.empty();
+    const bool withVariance = !a->factors.empty() || !a->integrand.empty();
+    double scale2 = 1;  // the integrand's factor: Var f = scale^2 Var(prod of factors)
     int levels = a->levels;
     std::vector<std::string> factorLabels;
     std::vector<HaarEnergies> energies;
@@ -159,6 +167,15 @@ void addGainsCommand(CLI::App& app) {
       if (levels == 0) levels = deepest + 1;
       // A 2D factor at 13 levels is 67 million cells: tens of seconds per factor.
       ProgressBar progress("gains: factor energies", /*quiet=*/false);
+      if (!a->integrand.empty()) {
+        if (d != 4) throw OptionError("gains: --integrand " + a->integrand + " is 4D (x, y, u, v); give -d 4");
+        const SeparablePixel pixel = separablePixel(a->integrand);
+        energies.push_back(haarEnergies(pixel.xu, 0, 2, levels));
+        progress.update(0.5, "yv");
+        energies.push_back(haarEnergies(pixel.yv, 1, 3, levels));
+        scale2 = pixel.scale * pixel.scale;
+        factorLabels.push_back(a->integrand);
+      }
       for (const std::string& f : a->factors) {
         progress.update(double(energies.size()) / double(a->factors.size()), f);
         const std::size_t eq = f.find('=');
@@ -175,7 +192,7 @@ void addGainsCommand(CLI::App& app) {
         norm *= e.projectedSquaredNorm() + e.residual;
         mean *= e.mean;
       }
-      varianceOfF = norm - mean * mean;
+      varianceOfF = scale2 * (norm - mean * mean);
     }
 
     std::ostringstream text;
@@ -183,7 +200,7 @@ void addGainsCommand(CLI::App& app) {
     std::vector<double> variances;
     for (const GainedSet& g : sets) {
       const std::vector<GainProfile> profiles = gainProfiles(g.histogram, maxSum);
-      const double variance = withVariance ? owenScrambledVariance(g.histogram, energies) : 0;
+      const double variance = withVariance ? scale2 * owenScrambledVariance(g.histogram, energies) : 0;
       variances.push_back(variance);
       const double n = double(g.points.points());
       if (a->json) {

@@ -12,6 +12,7 @@
 #include "core/params.h"
 #include "integrands/integrand.h"
 #include "scenes/scene.h"
+#include "variance/owen_variance.h"
 
 namespace anisamp {
 
@@ -22,6 +23,17 @@ void registerSceneIntegrands();
 std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p);
 // `pixel:s=...,lens=...,tex=...`: a one-pixel scene given by its spec (pixel_spec_integrand.cpp).
 std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p);
+// A `pixel:` spec through a square lens whose texture is a product of a function of the card's
+// x and one of its y (checker, gauss), with no mask: f = offset + scale g(x, u) h(y, v), card
+// coordinates (x + s (u - 1/2), y + s (v - 1/2)). Its Owen-scrambled variance is scale^2 times
+// that of g h (variance/owen_variance.h: exact, no trials). InputError naming what is not
+// separable otherwise.
+struct SeparablePixel {
+  double offset = 0, scale = 1;
+  PlaneFactor xu, yv;
+};
+SeparablePixel separablePixel(const std::string& spec);
+
 // `label`, if not empty, is what describe() returns (default: the scene source and the pixel).
 std::unique_ptr<Integrand> makePixelIntegrand(std::shared_ptr<const Scene> scene, int px, int py, int grid = 0,
                                               int supersample = 0, std::string label = "");

@@ -10,6 +10,7 @@
 // in scene.h (a camera of one pixel, focus 1, aperture 1: a card at depth 1 / (1 + s)).
 // Texture and mask keys are the scene file's (scene.h); the scene parser checks them.
 #include <nlohmann/json.hpp>
+#include <cmath>
 #include <sstream>
 
 #include "core/error.h"
@@ -75,6 +76,44 @@ std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p) {
   auto parsed = std::make_shared<const Scene>(Scene::parse(scene.dump(), p.context()));
   return makePixelIntegrand(parsed, 0, 0, int(p.getInt("grid", 0, 0, 4096)), int(p.getInt("super", 0, 0, 64)),
                             label.str());
+}
+
+SeparablePixel separablePixel(const std::string& spec) {
+  const ComponentSpec c = parseComponentSpec(spec, "integrand");
+  const ParamSet& p = c.params;
+  const std::string why = "owen variance: " + spec + " is not a separable pixel (a pixel: spec, d=4, lens=square, "
+                          "tex=checker or tex=gauss, no mask): ";
+  if (c.name != "pixel") throw InputError(why + "not a pixel: spec");
+  if (p.getInt("d", 4, 2, 4) != 4) throw InputError(why + "d is not 4");
+  if (p.getChoice("lens", "square", {"square", "disk"}) != "square") throw InputError(why + "a disk lens couples x and y");
+  if (p.has("mask")) throw InputError(why + "a masked card is a second depth");
+  const double s = p.getDouble("s", 0.5, -0.999, 1e6);
+  // The texture as the scene parser reads it (keys checked there).
+  const nlohmann::json texture = componentJson(p, "tex", "checker");
+  const nlohmann::json scene = {{"camera", {{"width", 1}, {"height", 1}, {"focus", 1.0}, {"aperture", 1.0}}},
+                                {"effects", nlohmann::json::array({"pixel", "defocus"})},
+                                {"cards", nlohmann::json::array({{{"name", "back"}, {"depth", depthOfSlope(s)},
+                                                                  {"texture", texture}}})}};
+  const Texture t = Scene::parse(scene.dump(), p.context()).cards()[0].texture;
+  SeparablePixel out;
+  if (t.kind == TextureKind::Checker) {
+    // low where floor(a cx) + floor(a cy) is even: (low + high)/2 + (low - high)/2 sq(cx) sq(cy).
+    const double a = t.a;
+    const auto sq = [a](double x) { return (int64_t(std::floor(x * a)) & 1) == 0 ? 1.0 : -1.0; };
+    out.offset = 0.5 * (t.low + t.high);
+    out.scale = 0.5 * (t.low - t.high);
+    out.xu.value = [sq, s](double x, double u) { return sq(x + s * (u - 0.5)); };
+    out.yv.value = [sq, s](double y, double v) { return sq(y + s * (v - 0.5)); };
+  } else if (t.kind == TextureKind::Gauss) {
+    const double cx = t.a, cy = t.b, k = 0.5 / (t.c * t.c);
+    out.offset = t.low;
+    out.scale = t.high - t.low;
+    out.xu.value = [cx, k, s](double x, double u) { const double e = x + s * (u - 0.5) - cx; return std::exp(-e * e * k); };
+    out.yv.value = [cy, k, s](double y, double v) { const double e = y + s * (v - 0.5) - cy; return std::exp(-e * e * k); };
+  } else {
+    throw InputError(why + "its texture (" + std::string(t.name()) + ") is not a product of x and y");
+  }
+  return out;
 }
 
 }  // namespace anisamp
