@@ -2,7 +2,7 @@
 """Exact convergence of Owen-scrambled nets on separable defocus integrands, no trials:
 `anisamp gains SAMPLER... -n N --factor xu=... --factor yv=...` gives the Owen-scrambled variance
 of f(x,y,u,v) = g(x + s u) h(y + s v) exactly (periodic lightfields of 1D textures;
-docs/owen-gains.md). This script sweeps N = 256..8192 (a 2D factor's energies stop at 13
+docs/owen-gains.md), and `--integrand` that of the battery's pixels that are such products. This script sweeps N = 256..8192 (a 2D factor's energies stop at 13
 levels), fits the slope of log Var against log N with its standard error (least squares over
 every N; exact values, so the error is the misfit of a power law, the oscillation between even
 and odd m included) and writes a Markdown table of N Var per N with the machine, date and each
@@ -23,13 +23,30 @@ SAMPLERS = ["sobol", "dofnet", "dofnet:xy=sobol"]
 # (name, XU factor, YV factor): 1D textures through a defocus shear; a product of two 1D
 # textures is a separable 2D texture (an axis-aligned box or Gaussian), as in the battery's
 # wedge-periodic lightfields but separable so that the exact formula applies.
+def pixel(s, tex):
+    return f"pixel:s={s},{tex}"
+
+
+CHECKER, BLOB = "tex=checker,tex.scale=5", "tex=gauss,tex.sigma=0.15"
+# (name, factor arguments of `gains`): 1D textures through a defocus shear (a product of two 1D
+# textures is a separable 2D texture, as in the battery's wedge-periodic lightfields but
+# separable so that the exact formula applies), then the battery's own pixels that are products
+# (square lens, checker or Gaussian texture; src/evaluation/battery.cpp, slopes 0.25..1 in the
+# wedge, 2.5 and 0.0625 outside it, 0 in focus).
 INTEGRANDS = [
-    ("gauss texture, s = 0.625", "lightfield:tex=gauss,tex.sigma=0.12,s=0.625",
-     "lightfield:tex=gauss,tex.sigma=0.12,s=0.625"),
-    ("box texture (edges), s = 0.625", "lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625",
-     "lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625"),
-    ("step edge in XU, gauss in YV, s = 0.6 / -0.35", "lightfield:tex=step,tex.c=0.43,s=0.6",
-     "lightfield:tex=gauss,tex.sigma=0.12,s=-0.35"),
+    ("gauss texture, s = 0.625", ["--factor", "xu=lightfield:tex=gauss,tex.sigma=0.12,s=0.625",
+                                  "--factor", "yv=lightfield:tex=gauss,tex.sigma=0.12,s=0.625"]),
+    ("box texture (edges), s = 0.625", ["--factor", "xu=lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625",
+                                        "--factor", "yv=lightfield:tex=box,tex.a=0.3,tex.b=0.7,s=0.625"]),
+    ("step edge in XU, gauss in YV, s = 0.6 / -0.35", ["--factor", "xu=lightfield:tex=step,tex.c=0.43,s=0.6",
+                                                       "--factor", "yv=lightfield:tex=gauss,tex.sigma=0.12,s=-0.35"]),
+    ("battery wedge-pixel", ["--integrand", pixel(0.625, CHECKER)]),
+    ("battery wedge-pixel", ["--integrand", pixel(0.625, BLOB)]),
+    ("battery wedge-pixel", ["--integrand", pixel(1, CHECKER)]),
+    ("battery outside-wedge", ["--integrand", pixel(2.5, CHECKER)]),
+    ("battery outside-wedge", ["--integrand", pixel(0.0625, BLOB)]),
+    ("battery in-focus", ["--integrand", pixel(0, CHECKER)]),
+    ("battery in-focus", ["--integrand", pixel(0, BLOB)]),
 ]
 
 
@@ -40,16 +57,16 @@ def main():
     args = ap.parse_args()
     ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096, 8192]
     lines = [f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
-    for name, xu, yv in INTEGRANDS:
-        lines += [f"#### {name}: `xu={xu}`, `yv={yv}`", "",
+    for name, factors in INTEGRANDS:
+        shown = ", ".join(f"`{factors[i]} {factors[i + 1]}`" for i in range(0, len(factors), 2))
+        lines += [f"#### {name}: {shown}", "",
                   "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var |",
                   "|---|" + "---|" * (len(ns) + 1)]
         # One gains call per N scores every sampler on the same energies (the costly part).
         variances = {sampler: [] for sampler in SAMPLERS}
         seconds = []
         for n in ns:
-            cmd = [EXE, "gains"] + SAMPLERS + ["-n", str(n), "-d", "4", "--factor", "xu=" + xu, "--factor", "yv=" + yv,
-                                               "--json"]
+            cmd = [EXE, "gains"] + SAMPLERS + ["-n", str(n), "-d", "4", "--json"] + factors
             t0 = time.time()
             out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
             seconds.append(time.time() - t0)
