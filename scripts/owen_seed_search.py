@@ -2,8 +2,9 @@
 """A noise-free look at dofnet's generator-matrix seeds: the exact Owen-scrambled variance
 (`anisamp gains ... --factor`, docs/owen-gains.md) of every seed 1..K, with x, y searched and with
 x, y Sobol's (`xy=sobol`), against Owen-scrambled Sobol' on a panel of separable integrands that
-stand for the battery's groups: sheared textures inside the wedge, outside it, in focus, and
-XY-only and UV-only factors. One `gains` call per (N, integrand) scores every seed on the same
+stand for the battery's groups (sheared periodic textures inside the wedge, outside it, in
+focus, XY-only and UV-only factors) and on the battery's own pixels that are products (square
+lens, checker or blob: `gains --integrand`). One `gains` call per (N, integrand) scores every seed on the same
 energies. Writes a Markdown table per N: each candidate's geometric mean ratio to Sobol' over the
 in-wedge integrands, its worst ratio elsewhere (the issue's "lose by no more than 20 %"), and
 the seeds that meet it best. Exact values: no trials, no intervals.
@@ -38,6 +39,12 @@ PANEL = [
     ("in-focus", "gauss s=0", ["xu=" + lf(GAUSS, 0), "yv=" + lf(GAUSS, 0)]),
     ("xy-only", "gauss on xy", ["xy=gauss:d=2,sigma=0.1", "uv=" + CONST]),
     ("uv-only", "disk on uv", ["xy=" + CONST, "uv=disk:d=2,r=0.3"]),
+    # The battery's own pixels that are products (square lens, checker or blob; battery.cpp).
+    ("in-wedge", "pixel checker s=0.625", ["pixel:s=0.625,tex=checker,tex.scale=5"]),
+    ("in-wedge", "pixel blob s=0.625", ["pixel:s=0.625,tex=gauss,tex.sigma=0.15"]),
+    ("in-wedge", "pixel checker s=1", ["pixel:s=1,tex=checker,tex.scale=5"]),
+    ("outside-wedge", "pixel checker s=2.5", ["pixel:s=2.5,tex=checker,tex.scale=5"]),
+    ("outside-wedge", "pixel blob s=0.0625", ["pixel:s=0.0625,tex=gauss,tex.sigma=0.15"]),
 ]
 
 
@@ -63,7 +70,7 @@ def main():
         for group, label, factors in PANEL:
             cmd = [EXE, "gains"] + samplers + ["-n", str(n), "-d", "4", "--json"]
             for f in factors:
-                cmd += ["--factor", f]
+                cmd += ["--integrand", f] if f.startswith("pixel:") else ["--factor", f]
             out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
             v = {r["sampler"]: r["owen_scrambled_variance"]["variance"] for r in out}
             for c in candidates:
