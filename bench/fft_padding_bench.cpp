@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   for (const auto& shape : shapes) {
     std::size_t cells = 1;
     for (int s : shape) cells *= std::size_t(s);
-    // About 0.3 s of work per cell, at least 3 repeats.
+    // Repeats: about 3e7 cell operations per timing (fewer with --quick), at least 3.
     const int repeats = std::max(3, int(3e7 / double(cells)) / (quick ? 4 : 1));
     const int n = shape.back();
     const double c = complexSeconds(shape, n, repeats), cp = complexSeconds(shape, n + 1, repeats);

@@ -79,14 +79,10 @@ def main():
                          f" | {b:.2f} +- {se:.2f} |")
         lines.append(f"| seconds per call (all samplers) | " + " | ".join(f"{t:.1f}" for t in seconds) + " | |")
         lines.append("")
-    text = "\n".join(lines)
     if args.output:
-        tmp = args.output + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, args.output)
+        rates.write_generated_doc(args.output, lines)  # atomically
     else:
-        print(text)
+        print("\n".join(lines))
 
 
 if __name__ == "__main__":

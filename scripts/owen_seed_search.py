@@ -102,14 +102,10 @@ def main():
                   "matrices auto), the three of those with the smallest in-wedge worst, the three with the smallest "
                   "in-wedge geometric mean, the two best in the wedge whatever they lose elsewhere.", ""]
     lines.append(f"Wall time {time.time() - started:.0f} s.")
-    text = "\n".join(lines) + "\n"
     if args.output:
-        tmp = args.output + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, args.output)
+        rates.write_generated_doc(args.output, lines)  # atomically
     else:
-        print(text)
+        print("\n".join(lines))
 
 
 if __name__ == "__main__":

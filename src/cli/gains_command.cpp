@@ -199,7 +199,9 @@ void addGainsCommand(CLI::App& app) {
     nlohmann::json results = nlohmann::json::array();
     std::vector<double> variances;
     for (const GainedSet& g : sets) {
-      const std::vector<GainProfile> profiles = gainProfiles(g.histogram, maxSum);
+      // The gain tables only where they are written (--variance-only prints none).
+      const std::vector<GainProfile> profiles =
+          a->json || !a->varianceOnly ? gainProfiles(g.histogram, maxSum) : std::vector<GainProfile>();
       const double variance = withVariance ? scale2 * owenScrambledVariance(g.histogram, energies) : 0;
       variances.push_back(variance);
       const double n = double(g.points.points());

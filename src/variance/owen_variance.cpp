@@ -58,12 +58,6 @@ void checkDimension(std::size_t d) {
 
 }  // namespace
 
-std::size_t SharedDigitHistogram::cell(const std::vector<int>& c) const {
-  std::size_t at = 0;
-  for (int j = 0; j < dims_; ++j) at = at * kCells + std::size_t(c[j]);
-  return at;
-}
-
 void SharedDigitHistogram::count(const uint32_t* a, const uint32_t* b, bool samePoint) {
   std::size_t at = 0;
   for (int j = 0; j < dims_; ++j) {
@@ -282,16 +276,17 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
     const double lo = double(b) * h, hi = double(b + 1) * h;
     const double centre = factor.value(lo + 0.5 * h);
     // Pieces of the box between breakpoints: the quadrature is exact on each polynomial piece.
-    std::vector<double> ends{lo};
-    for (auto it = std::upper_bound(breaks.begin(), breaks.end(), lo); it != breaks.end() && *it < hi; ++it)
-      ends.push_back(*it);
-    ends.push_back(hi);
     double offset = 0, squared = 0;  // integrals of g - centre and (g - centre)^2
-    for (std::size_t p = 0; p + 1 < ends.size(); ++p) {
-      offset += Gauss::integrate([&](double x) { return factor.value(x) - centre; }, ends[p], ends[p + 1]);
-      squared += Gauss::integrate([&](double x) { const double e = factor.value(x) - centre; return e * e; },
-                                  ends[p], ends[p + 1]);
+    const auto piece = [&](double from, double to) {
+      offset += Gauss::integrate([&](double x) { return factor.value(x) - centre; }, from, to);
+      squared += Gauss::integrate([&](double x) { const double e = factor.value(x) - centre; return e * e; }, from, to);
+    };
+    double start = lo;
+    for (auto it = std::upper_bound(breaks.begin(), breaks.end(), lo); it != breaks.end() && *it < hi; ++it) {
+      piece(start, *it);
+      start = *it;
     }
+    piece(start, hi);
     integral[b] = centre * h + offset;
     residual.add(std::max(0.0, squared - offset * offset / h));
   }

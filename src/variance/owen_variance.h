@@ -55,9 +55,6 @@ class SharedDigitHistogram {
 
   int dims() const { return dims_; }
   std::size_t points() const { return points_; }
-  // The number of ordered pairs (i, i'), i = i' included, whose coordinates share exactly c_j
-  // leading digits on every axis j, c_j in 0..kAllDigits.
-  int64_t pairs(const std::vector<int>& c) const { return counts_[cell(c)]; }
   // Gamma_k, k_j in 0..kAllDigits + 1: an exact count over N.
   double gain(const std::vector<int>& k) const;
   // N Gamma_k for every k in {0..levels}^d (axis 0 slowest), exact integers.
@@ -70,9 +67,10 @@ class SharedDigitHistogram {
  private:
   int dims_ = 0;
   std::size_t points_ = 0;
-  std::vector<int64_t> counts_;  // (kAllDigits + 1)^d cells, axis 0 slowest
+  // The number of ordered pairs (i, i'), i = i' included, whose coordinates share exactly c_j
+  // leading digits on every axis j, c_j in 0..kAllDigits: (kAllDigits + 1)^d cells, axis 0 slowest.
+  std::vector<int64_t> counts_;
   std::vector<int> deepest_;
-  std::size_t cell(const std::vector<int>& c) const;
   void count(const uint32_t* a, const uint32_t* b, bool samePoint);
 };
 
