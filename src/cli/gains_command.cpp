@@ -14,32 +14,16 @@
 #include "cli/commands.h"
 #include "cli/sampler_flags.h"
 #include "core/error.h"
-#include "integrands/integrand.h"
+#include "evaluation/exact_panel.h"
 #include "io/atomic_file.h"
 #include "io/progress.h"
 #include "samplers/sampler.h"
-#include "scenes/pixel_integrand.h"
 #include "spectra/spectrum.h"
 #include "variance/owen_variance.h"
 
 namespace anisamp {
 
 namespace {
-
-// --factor's AXES: letters x y u v t (axes 0..4) or indices "0,2".
-std::vector<int> factorAxes(const std::string& text, int d) {
-  static const std::string letters = "xyuvt";
-  if (text.find_first_not_of(letters) != std::string::npos) return parseAxes(text, d);
-  std::vector<int> axes;
-  for (char c : text) {
-    const int axis = int(letters.find(c));
-    if (axis >= d)
-      throw OptionError("--factor: axis '" + std::string(1, c) + "' of " + text + " is not one of the " +
-                        std::to_string(d) + " dimensions");
-    axes.push_back(axis);
-  }
-  return axes;
-}
 
 // One sampler's unrandomized set and its shared-digit histogram.
 struct GainedSet {
@@ -153,10 +137,9 @@ void addGainsCommand(CLI::App& app) {
 
     // The product integrand's factors, their energies computed once for every set.
     const bool withVariance = !a->factors.empty() || !a->integrand.empty();
-    double scale2 = 1;  // the integrand's factor: Var f = scale^2 Var(prod of factors)
     int levels = a->levels;
     std::vector<std::string> factorLabels;
-    std::vector<HaarEnergies> energies;
+    ProductEnergies energies;  // with a pixel's scale folded in
     double varianceOfF = 0;
     if (withVariance) {
       int deepest = 0;
@@ -167,32 +150,13 @@ void addGainsCommand(CLI::App& app) {
       if (levels == 0) levels = deepest + 1;
       // A 2D factor at 13 levels is 67 million cells: tens of seconds per factor.
       ProgressBar progress("gains: factor energies", /*quiet=*/false);
-      if (!a->integrand.empty()) {
-        if (d != 4) throw OptionError("gains: --integrand " + a->integrand + " is 4D (x, y, u, v); give -d 4");
-        const SeparablePixel pixel = separablePixel(a->integrand);
-        energies.push_back(haarEnergies(pixel.xu, 0, 2, levels));
-        progress.update(0.5, "yv");
-        energies.push_back(haarEnergies(pixel.yv, 1, 3, levels));
-        scale2 = pixel.scale * pixel.scale;
-        factorLabels.push_back(a->integrand);
-      }
-      for (const std::string& f : a->factors) {
-        progress.update(double(energies.size()) / double(a->factors.size()), f);
-        const std::size_t eq = f.find('=');
-        if (eq == std::string::npos || eq == 0)
-          throw OptionError("--factor expects AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5), got '" + f + "'");
-        const std::vector<int> axes = factorAxes(f.substr(0, eq), d);
-        const auto integrand = makeIntegrand(f.substr(eq + 1));
-        energies.push_back(haarEnergies(*integrand, axes, levels));
-        factorLabels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
-      }
+      const ProductIntegrand product =
+          productIntegrand(a->integrand.empty() ? a->factors : std::vector<std::string>{a->integrand}, d, levels,
+                           [&](double f, const std::string& spec) { progress.update(f, spec); });
       progress.finish();
-      double norm = 1, mean = 1;
-      for (const HaarEnergies& e : energies) {
-        norm *= e.projectedSquaredNorm() + e.residual;
-        mean *= e.mean;
-      }
-      varianceOfF = scale2 * (norm - mean * mean);
+      factorLabels = product.labels;
+      energies = product.energies(d);
+      varianceOfF = energies.varianceOfF();
     }
 
     std::ostringstream text;
@@ -202,7 +166,7 @@ void addGainsCommand(CLI::App& app) {
       // The gain tables only where they are written (--variance-only prints none).
       const std::vector<GainProfile> profiles =
           a->json || !a->varianceOnly ? gainProfiles(g.histogram, maxSum) : std::vector<GainProfile>();
-      const double variance = withVariance ? scale2 * owenScrambledVariance(g.histogram, energies) : 0;
+      const double variance = withVariance ? owenScrambledVariance(g.histogram, energies) : 0;
       variances.push_back(variance);
       const double n = double(g.points.points());
       if (a->json) {

@@ -78,6 +78,29 @@ uint32_t digitalNetCoordinate(const GeneratorMatrices& rows, int j, uint32_t i) 
   return v;
 }
 
+bool meetsRequirements(const GeneratorMatrices& rows, const DigitalNetRequirements& req, int m) {
+  if (int(rows.size()) != req.dims || m < 1 || m > 32) return false;
+  for (const auto& r : rows)
+    if (int(r.size()) < m) return false;
+  const uint32_t mask = m == 32 ? ~0u : (1u << m) - 1u;
+  for (const auto& [j, given] : req.fixedRows) {
+    if (j < 0 || j >= req.dims || int(given.size()) < m) return false;
+    for (int q = 0; q < m; ++q)
+      if ((rows[j][q] & mask) != (given[q] & mask)) return false;
+  }
+  const auto holds = [&](const std::vector<int>& dims, int t) {
+    return conditionHolds(rows, dims, m, t, std::vector<int>(dims.size(), m), -1);
+  };
+  for (int a = 0; a < req.dims; ++a)
+    for (int b = a + 1; b < req.dims; ++b) {
+      const bool zero = std::find(req.zeroPairs.begin(), req.zeroPairs.end(), std::make_pair(a, b)) != req.zeroPairs.end();
+      if (!holds({a, b}, zero ? 0 : req.pairT)) return false;
+    }
+  std::vector<int> all(req.dims);
+  for (int j = 0; j < req.dims; ++j) all[j] = j;
+  return req.dims <= 2 || holds(all, req.netT);
+}
+
 GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uint64_t seed) {
   if (m < 1 || m > 32 || req.dims < 1) throw std::invalid_argument("searchDigitalNet: bad size");
   std::vector<const std::vector<uint32_t>*> fixed(std::size_t(req.dims), nullptr);

@@ -44,6 +44,11 @@ struct DigitalNetRequirements {
 };
 
 
+// True when the first 2^m points of `rows` meet `req`: t = 0 on every zero pair, t <= pairT on
+// the other pairs, t <= netT for the whole set, and every fixed dimension's first m rows equal
+// the given ones (a designer's moves are checked with it).
+bool meetsRequirements(const GeneratorMatrices& rows, const DigitalNetRequirements& req, int m);
+
 // Throws std::runtime_error when the search's attempt budget runs out (not seen for the
 // toolkit's requirements, m <= 20; tests/test_samplers.cpp runs every m the sampler uses).
 GeneratorMatrices searchDigitalNet(int m, const DigitalNetRequirements& req, uint64_t seed);

@@ -135,15 +135,16 @@ double SharedDigitHistogram::gain(const std::vector<int>& k) const {
   return double(sum) / double(points_);
 }
 
-std::vector<int64_t> SharedDigitHistogram::scaledGains(int levels) const {
-  if (levels < 0 || levels > kAllDigits) throw std::invalid_argument("owen gains: levels outside 0..32");
-  // Transform one axis at a time: out[k] = sum_c w_k(c) in[c] = (sum_{c >= k} in[c]) - in[k-1].
-  std::vector<int64_t> current = counts_;
-  std::vector<std::size_t> sizes(dims_, kCells);
-  for (int axis = 0; axis < dims_; ++axis) {
+namespace {
+
+// From a histogram over shared digits (cellsPerAxis cells per axis, axis 0 slowest) to N Gamma_k
+// for k in {0..levels}^d, one axis at a time: out[k] = sum_c w_k(c) in[c] = (sum_{c >= k} in[c]) - in[k-1].
+std::vector<int64_t> gainsFromSharedDigits(std::vector<int64_t> current, int d, std::size_t cellsPerAxis, int levels) {
+  std::vector<std::size_t> sizes(d, cellsPerAxis);
+  for (int axis = 0; axis < d; ++axis) {
     std::size_t outer = 1, inner = 1;
     for (int j = 0; j < axis; ++j) outer *= sizes[j];
-    for (int j = axis + 1; j < dims_; ++j) inner *= sizes[j];
+    for (int j = axis + 1; j < d; ++j) inner *= sizes[j];
     const std::size_t from = sizes[axis], to = std::size_t(levels) + 1;
     std::vector<int64_t> next(outer * to * inner);
     std::vector<int64_t> suffix(from + 1);
@@ -158,6 +159,39 @@ std::vector<int64_t> SharedDigitHistogram::scaledGains(int levels) const {
     sizes[axis] = to;
   }
   return current;
+}
+
+}  // namespace
+
+std::vector<int64_t> SharedDigitHistogram::scaledGains(int levels) const {
+  if (levels < 0 || levels > kAllDigits) throw std::invalid_argument("owen gains: levels outside 0..32");
+  return gainsFromSharedDigits(counts_, dims_, kCells, levels);
+}
+
+std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int levels) {
+  const int d = int(rows.size());
+  checkDimension(rows.size());
+  if (m < 1 || m > 24) throw InputError("netScaledGains: m = " + std::to_string(m) + " outside 1..24");
+  if (levels < 1 || levels > SharedDigitHistogram::kAllDigits)
+    throw InputError("netScaledGains: levels " + std::to_string(levels) + " outside 1..32");
+  for (int j = 0; j < d; ++j)
+    if (int(rows[j].size()) < m || digitalNetTValue(rows, {j}, m) != 0)
+      throw InputError("netScaledGains: generator matrix " + std::to_string(j) + " is singular or has fewer than m rows");
+  const std::size_t cells = std::size_t(levels) + 1, n = std::size_t(1) << m;
+  std::size_t total = 1;
+  for (int j = 0; j < d; ++j) total *= cells;
+  std::vector<int64_t> counts(total, 0);
+  // The differences x_i XOR x_i' of the net are its points, each N times (a linear image).
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t at = 0;
+    for (int j = 0; j < d; ++j) {
+      const uint32_t x = digitalNetCoordinate(rows, j, uint32_t(i));
+      const int c = x == 0 ? levels : std::min(levels, __builtin_clz(x));
+      at = at * cells + std::size_t(c);
+    }
+    counts[at] += int64_t(n);
+  }
+  return gainsFromSharedDigits(std::move(counts), d, cells, levels);
 }
 
 std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum) {
@@ -365,8 +399,7 @@ HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes,
                       axes[0], axes[1], levels);
 }
 
-double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies) {
-  const int d = h.dims();
+ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d) {
   if (energies.empty()) throw InputError("owenScrambledVariance: no factors");
   const int levels = energies[0].levels;
   std::vector<int> owner(d, -1);  // the factor that reads each axis
@@ -380,21 +413,17 @@ double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<Ha
       owner[axis] = int(f);
     }
   }
-  for (int j = 0; j < d; ++j) {
+  for (int j = 0; j < d; ++j)
     if (owner[j] < 0) throw InputError("owenScrambledVariance: no factor reads axis " + std::to_string(j));
-    if (levels < h.deepestSharedDigits(j) + 1)
-      throw InputError("owenScrambledVariance: axis " + std::to_string(j) + " has distinct points sharing " +
-                                  std::to_string(h.deepestSharedDigits(j)) + " digits; energies to " +
-                                  std::to_string(levels) + " levels do not reach past them (need " +
-                                  std::to_string(h.deepestSharedDigits(j) + 1) + ")");
-  }
-  const std::vector<int64_t> gains = h.scaledGains(levels);
-  const double n = double(h.points());
+  ProductEnergies p;
+  p.dims = d;
+  p.levels = levels;
   const std::size_t L1 = std::size_t(levels) + 1;
-  CompensatedSum sum;
+  std::size_t total = 1;
+  for (int j = 0; j < d; ++j) total *= L1;
+  p.energy.assign(total, 0.0);
   std::vector<int> k(d, 0);
-  for (std::size_t at = 1; at < gains.size(); ++at) {  // at = 0 is k = 0, the constant
-    if (gains[at] == 0) continue;
+  for (std::size_t at = 0; at < total; ++at) {
     std::size_t rest = at;
     for (int j = d - 1; j >= 0; --j) {
       k[j] = int(rest % L1);
@@ -406,17 +435,55 @@ double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<Ha
       for (int axis : e.axes) index = index * L1 + std::size_t(k[axis]);
       product *= e.energy[index];
     }
-    sum.add(double(gains[at]) / n * product);
+    p.energy[at] = product;
   }
   // Above `levels` on any axis Gamma = 1: sum_f (prod_{g<f} ||P_levels g||^2) residual_f
   // (prod_{g>f} ||g||^2), every factor >= 0.
+  CompensatedSum above;
   for (std::size_t f = 0; f < energies.size(); ++f) {
     double term = energies[f].residual;
     for (std::size_t g = 0; g < f; ++g) term *= energies[g].projectedSquaredNorm();
     for (std::size_t g = f + 1; g < energies.size(); ++g) term *= energies[g].projectedSquaredNorm() + energies[g].residual;
-    sum.add(term);
+    above.add(term);
   }
+  p.aboveLevels = above.value();
+  return p;
+}
+
+double ProductEnergies::varianceOfF() const {
+  CompensatedSum s;
+  for (std::size_t at = 1; at < energy.size(); ++at) s.add(energy[at]);
+  s.add(aboveLevels);
+  return s.value();
+}
+
+double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f) {
+  if (scaledGains.size() != f.energy.size())
+    throw InputError("owenScrambledVariance: " + std::to_string(scaledGains.size()) + " gains for " +
+                     std::to_string(f.energy.size()) + " energies (levels differ)");
+  const double n = double(points);
+  CompensatedSum sum;
+  for (std::size_t at = 1; at < scaledGains.size(); ++at)  // at = 0 is k = 0, the constant
+    if (scaledGains[at] != 0) sum.add(double(scaledGains[at]) / n * f.energy[at]);
+  sum.add(f.aboveLevels);
   return sum.value() / n;
+}
+
+double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergies& product) {
+  if (product.dims != h.dims())
+    throw InputError("owenScrambledVariance: " + std::to_string(product.dims) + "-dimensional energies for a " +
+                     std::to_string(h.dims()) + "-dimensional set");
+  for (int j = 0; j < h.dims(); ++j)
+    if (product.levels < h.deepestSharedDigits(j) + 1)
+      throw InputError("owenScrambledVariance: axis " + std::to_string(j) + " has distinct points sharing " +
+                                  std::to_string(h.deepestSharedDigits(j)) + " digits; energies to " +
+                                  std::to_string(product.levels) + " levels do not reach past them (need " +
+                                  std::to_string(h.deepestSharedDigits(j) + 1) + ")");
+  return owenScrambledVariance(h.scaledGains(product.levels), h.points(), product);
+}
+
+double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies) {
+  return owenScrambledVariance(h, productEnergies(energies, h.dims()));
 }
 
 }  // namespace anisamp

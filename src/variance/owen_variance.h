@@ -37,6 +37,7 @@
 
 #include "core/point_set.h"
 #include "integrands/integrand.h"
+#include "samplers/digital_net.h"
 
 namespace anisamp {
 
@@ -139,5 +140,34 @@ HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes,
 // above `levels` with Gamma = 1. Every term is >= 0 (gains and energies are), so nothing
 // cancels: the result has the energies' relative accuracy, also for variances 1e-12 of Var f.
 double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<HaarEnergies>& energies);
+
+// The same sum split for a designer's inner loop, where one integrand meets many nets: the
+// product of the factors' energies at every k in {0..levels}^d (axis 0 slowest, the layout of
+// scaledGains), computed once, and the energy above `levels` (where Gamma = 1).
+struct ProductEnergies {
+  int dims = 0, levels = 0;
+  std::vector<double> energy;  // [k]: prod over factors of energy(k on its axes); energy[0] = mean^2
+  double aboveLevels = 0;      // sum_f (prod_{g<f} ||P_levels g||^2) residual_f (prod_{g>f} ||g||^2)
+  double varianceOfF() const;  // sum of energy[k != 0] + aboveLevels
+};
+// The factors' axes must partition 0..d-1 and share one `levels` (InputError otherwise).
+ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d);
+// The same for energies given as their product (checked like the call above).
+double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergies& f);
+// Var under Owen scrambling from N Gamma_k (scaledGains(f.levels) of a set of `points`, or
+// netScaledGains) and the product's energies; the caller answers for levels reaching past the
+// set's deepest shared digit (owenScrambledVariance above checks it).
+double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f);
+
+// N Gamma_k, k in {0..levels}^d, of the base-2 digital net of the first 2^m points of `rows`
+// (digital_net.h), straight from its matrices: the same integers as
+// SharedDigitHistogram::ofDigitalNet(points).scaledGains(levels), in O(2^m d m + (levels+1)^d d)
+// (shared digits >= levels weigh alike for every k <= levels, so the histogram keeps levels + 1
+// cells per axis). Every matrix must be nonsingular (InputError otherwise); then distinct points
+// share at most m - 1 digits on every axis, and with levels >= m owenScrambledVariance of the
+// result is exact. levels < m gives the exact gains up to `levels`, and the variance from them
+// counts the energy above `levels` at gain 1: an approximation, not a bound (a net's gains there
+// are 0 below its strength and can exceed 1 above it), for ranking nets larger than 2^levels.
+std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int levels);
 
 }  // namespace anisamp

@@ -1,0 +1,169 @@
+#include "evaluation/exact_panel.h"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/atomic_file.h"
+#include "integrands/integrand.h"
+#include "scenes/pixel_integrand.h"
+#include "spectra/spectrum.h"
+
+namespace anisamp {
+
+namespace {
+
+// AXES of "AXES=INTEGRAND": letters x y u v t (axes 0..4) or indices "0,2".
+std::vector<int> factorAxes(const std::string& text, int d, const std::string& spec) {
+  static const std::string letters = "xyuvt";
+  if (text.find_first_not_of(letters) != std::string::npos) return parseAxes(text, d);
+  std::vector<int> axes;
+  for (char c : text) {
+    const int axis = int(letters.find(c));
+    if (axis >= d)
+      throw InputError("factor " + spec + ": axis '" + std::string(1, c) + "' is not one of the " + std::to_string(d) +
+                       " dimensions");
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
+}  // namespace
+
+ProductEnergies ProductIntegrand::energies(int d) const {
+  ProductEnergies p = productEnergies(factors, d);
+  for (double& e : p.energy) e *= scale2;
+  p.aboveLevels *= scale2;
+  return p;
+}
+
+ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
+                                  const std::function<void(double, const std::string&)>& progress) {
+  if (specs.empty()) throw InputError("product integrand: no factors given");
+  ProductIntegrand p;
+  for (const std::string& spec : specs) {
+    if (progress) progress(double(p.labels.size()) / double(specs.size()), spec);
+    if (spec.rfind("pixel:", 0) == 0) {
+      if (specs.size() != 1)
+        throw InputError("product integrand: " + spec + " covers all four axes; give it alone, not with other factors");
+      if (d != 4) throw InputError("product integrand: " + spec + " is 4D (x, y, u, v), not " + std::to_string(d) + "D");
+      const SeparablePixel pixel = separablePixel(spec);
+      p.factors.push_back(haarEnergies(pixel.xu, 0, 2, levels));
+      p.factors.push_back(haarEnergies(pixel.yv, 1, 3, levels));
+      p.scale2 = pixel.scale * pixel.scale;
+      p.labels.push_back(spec);
+      continue;
+    }
+    const std::size_t eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError("factor '" + spec + "': expected AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5) or pixel:...");
+    const std::vector<int> axes = factorAxes(spec.substr(0, eq), d, spec);
+    const auto integrand = makeIntegrand(spec.substr(eq + 1));
+    p.factors.push_back(haarEnergies(*integrand, axes, levels));
+    p.labels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
+  }
+  return p;
+}
+
+namespace {
+
+constexpr char kEnergiesMagic[] = "anisamp product energies 1\n";
+
+std::string joinedSpecs(const std::vector<std::string>& specs, int d, int levels) {
+  std::string key = "d=" + std::to_string(d) + " levels=" + std::to_string(levels);
+  for (const std::string& s : specs) key += "\n" + s;
+  return key;
+}
+
+// The cache's layout: magic, key length and key, dims, levels, count, energies, aboveLevels.
+bool readEnergies(const std::string& path, const std::string& key, ProductEnergies& p) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string magic(sizeof(kEnergiesMagic) - 1, '\0');
+  uint64_t keyLength = 0, count = 0;
+  if (!in.read(&magic[0], std::streamsize(magic.size())) || magic != kEnergiesMagic) return false;
+  if (!in.read(reinterpret_cast<char*>(&keyLength), sizeof keyLength) || keyLength != key.size()) return false;
+  std::string stored(keyLength, '\0');
+  if (!in.read(&stored[0], std::streamsize(keyLength)) || stored != key) return false;
+  int32_t dims = 0, levels = 0;
+  in.read(reinterpret_cast<char*>(&dims), sizeof dims);
+  in.read(reinterpret_cast<char*>(&levels), sizeof levels);
+  in.read(reinterpret_cast<char*>(&count), sizeof count);
+  if (!in || count > (uint64_t(1) << 32)) return false;
+  p.dims = dims;
+  p.levels = levels;
+  p.energy.resize(count);
+  in.read(reinterpret_cast<char*>(p.energy.data()), std::streamsize(count * sizeof(double)));
+  in.read(reinterpret_cast<char*>(&p.aboveLevels), sizeof p.aboveLevels);
+  return bool(in);
+}
+
+void writeEnergies(const std::string& path, const std::string& key, const ProductEnergies& p) {
+  std::ostringstream out;
+  const uint64_t keyLength = key.size(), count = p.energy.size();
+  const int32_t dims = p.dims, levels = p.levels;
+  out.write(kEnergiesMagic, sizeof(kEnergiesMagic) - 1);
+  out.write(reinterpret_cast<const char*>(&keyLength), sizeof keyLength);
+  out.write(key.data(), std::streamsize(key.size()));
+  out.write(reinterpret_cast<const char*>(&dims), sizeof dims);
+  out.write(reinterpret_cast<const char*>(&levels), sizeof levels);
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  out.write(reinterpret_cast<const char*>(p.energy.data()), std::streamsize(count * sizeof(double)));
+  out.write(reinterpret_cast<const char*>(&p.aboveLevels), sizeof p.aboveLevels);
+  writeFileAtomically(path, out.str());
+}
+
+}  // namespace
+
+ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir) {
+  if (cacheDir.empty()) return productIntegrand(specs, d, levels).energies(d);
+  const std::string key = joinedSpecs(specs, d, levels);
+  std::ostringstream name;
+  name << std::hex << std::hash<std::string>{}(key);
+  std::error_code ec;
+  std::filesystem::create_directories(cacheDir, ec);
+  if (ec) throw InputError("energies cache " + cacheDir + ": cannot create the directory (" + ec.message() + ")");
+  const std::string path = cacheDir + "/energies-d" + std::to_string(d) + "-l" + std::to_string(levels) + "-" + name.str() + ".bin";
+  ProductEnergies p;
+  if (readEnergies(path, key, p)) return p;
+  p = productIntegrand(specs, d, levels).energies(d);
+  writeEnergies(path, key, p);
+  return p;
+}
+
+bool ExactPanelTerm::inWedge() const { return group == "wedge-periodic" || group == "wedge-pixel"; }
+
+const std::vector<ExactPanelTerm>& exactDefocusPanel() {
+  static const std::vector<ExactPanelTerm> panel = [] {
+    const std::string gauss = "gauss,tex.sigma=0.12", box = "box,tex.a=0.3,tex.b=0.7", step = "step,tex.c=0.43";
+    const std::string constant = "cosine:k=1;0,a=0,c=1";
+    const auto lf = [](const std::string& tex, const std::string& s) { return "lightfield:tex=" + tex + ",s=" + s; };
+    const auto pair = [&](const std::string& group, const std::string& label, const std::string& tex, const std::string& s) {
+      return ExactPanelTerm{group, label, {"xu=" + lf(tex, s), "yv=" + lf(tex, s)}};
+    };
+    return std::vector<ExactPanelTerm>{
+        pair("wedge-periodic", "gauss s=0.625", gauss, "0.625"),
+        pair("wedge-periodic", "box s=0.625", box, "0.625"),
+        {"wedge-periodic", "step/gauss s=0.6/-0.35", {"xu=" + lf(step, "0.6"), "yv=" + lf(gauss, "-0.35")}},
+        pair("wedge-periodic", "gauss s=0.25", gauss, "0.25"),
+        pair("wedge-periodic", "box s=1", box, "1"),
+        pair("outside-wedge", "box s=2.5", box, "2.5"),
+        pair("outside-wedge", "gauss s=2.5", gauss, "2.5"),
+        pair("in-focus", "box s=0", box, "0"),
+        pair("in-focus", "gauss s=0", gauss, "0"),
+        {"xy-only", "gauss on xy", {"xy=gauss:d=2,sigma=0.1", "uv=" + constant}},
+        {"uv-only", "disk on uv", {"xy=" + constant, "uv=disk:d=2,r=0.3"}},
+        {"wedge-pixel", "pixel checker s=0.625", {"pixel:s=0.625,tex=checker,tex.scale=5"}},
+        {"wedge-pixel", "pixel blob s=0.625", {"pixel:s=0.625,tex=gauss,tex.sigma=0.15"}},
+        {"wedge-pixel", "pixel checker s=1", {"pixel:s=1,tex=checker,tex.scale=5"}},
+        {"outside-wedge", "pixel checker s=2.5", {"pixel:s=2.5,tex=checker,tex.scale=5"}},
+        {"outside-wedge", "pixel blob s=0.0625", {"pixel:s=0.0625,tex=gauss,tex.sigma=0.15"}},
+    };
+  }();
+  return panel;
+}
+
+}  // namespace anisamp

@@ -1,0 +1,50 @@
+// Product integrands whose Owen-scrambled variance is exact (variance/owen_variance.h), and the
+// panel of them that stands for the evaluation battery's groups (battery.h) when nets are
+// compared or designed without trials.
+//
+// A product integrand is given as factor specs: "AXES=INTEGRAND" (a 1D or 2D integrand of the
+// registry read on AXES: letters x y u v t or indices "0,2"), or one "pixel:..." spec, a
+// battery-style pixel that is a product (square lens, checker or gauss texture, no mask:
+// scenes/pixel_integrand.h separablePixel), which stands for its XU and YV factors.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "variance/owen_variance.h"
+
+namespace anisamp {
+
+struct ProductIntegrand {
+  std::vector<std::string> labels;   // one per spec given
+  std::vector<HaarEnergies> factors;  // their axes partition 0..d-1 (checked where the variance is taken)
+  double scale2 = 1;                  // Var f = scale2 * Var(prod of factors): a pixel's (high - low)^2 / 4 or so
+  // The product's energies with scale2 folded in: owenScrambledVariance of it is Var of the estimate.
+  ProductEnergies energies(int d) const;
+};
+
+// The factors' energies to `levels` per axis (2D factors: levels <= 13). A pixel spec must be
+// the only spec (it covers all four axes). InputError naming the spec on any bad one.
+// progress(fraction, spec) before each factor (may be empty).
+ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
+                                  const std::function<void(double, const std::string&)>& progress = {});
+
+// productIntegrand(specs, d, levels).energies(d), kept in `cacheDir` (created if missing; empty:
+// no cache) under a name from the specs, d and levels: the 13-level energies of a 2D factor
+// take tens of seconds, a cached copy milliseconds. A cache file records its specs and is
+// refused (recomputed and rewritten) when they differ; writes are atomic.
+ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir);
+
+struct ExactPanelTerm {
+  std::string group;   // the battery group it stands for (battery.h): wedge-periodic, wedge-pixel, ...
+  std::string label;
+  std::vector<std::string> specs;  // for productIntegrand
+  bool inWedge() const;            // the groups a designed table must win (wedge-periodic, wedge-pixel)
+};
+
+// Sheared periodic lightfields made separable (a 1D texture per pair) inside the wedge (s = 0.25
+// to 1), outside it (2.5) and in focus, an XY-only and a UV-only integrand, and the battery's
+// own product pixels that are defocused (checker at s = 0.625, 1, 2.5; blob at 0.625, 0.0625).
+const std::vector<ExactPanelTerm>& exactDefocusPanel();
+
+}  // namespace anisamp
