@@ -19,7 +19,8 @@ from designed_rates import fit_slope  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "anisamp")
 
-SAMPLERS = ["sobol", "dofnet", "dofnet:xy=sobol"]
+# dofnet: the designed tables (matrices=auto where one exists); seeded: the per-m seeds it replaced.
+SAMPLERS = ["sobol", "dofnet", "dofnet:matrices=seeded", "dofnet:xy=sobol"]
 # (name, XU factor, YV factor): 1D textures through a defocus shear; a product of two 1D
 # textures is a separable 2D texture (an axis-aligned box or Gaussian), as in the battery's
 # wedge-periodic lightfields but separable so that the exact formula applies.
@@ -56,7 +57,11 @@ def main():
     ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
     args = ap.parse_args()
     ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096, 8192]
-    lines = [f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
+    lines = ["# Exact rates of Owen-scrambled nets on separable defocus integrands (generated)", "",
+             "`scripts/owen_rates.py" + (" --quick" if args.quick else "") + "`: N Var per N and the fitted slope of Var "
+             "(exact values, no trials; docs/owen-gains.md). `dofnet` is the designed table of each N, "
+             "`dofnet:matrices=seeded` the seeded search it replaced (docs/net-design.md).", "",
+             f"Machine: {rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}", ""]
     for name, factors in INTEGRANDS:
         shown = ", ".join(f"`{factors[i]} {factors[i + 1]}`" for i in range(0, len(factors), 2))
         lines += [f"#### {name}: {shown}", "",

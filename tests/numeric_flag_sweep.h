@@ -84,7 +84,14 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "scene " + scene + " render --spp 4 -s VAL -q",
       "gains sobol -n VAL -d 2", "gains dofnet -n 64 -d VAL", "gains sobol -n 64 -d 2 -m VAL",
       "gains sobol -n 64 -d 2 -s VAL", "gains dofnet -n 64 --max-level-sum VAL",
-      "gains sobol -n 64 -d 1 --factor x=step:d=1,c=0.3 --levels VAL"
+      "gains sobol -n 64 -d 1 --factor x=step:d=1,c=0.3 --levels VAL",
+      "design-net -n VAL --iterations 10 --start-seeds 1 -q", "design-net -n 16 --levels VAL --iterations 10 --start-seeds 1 -q",
+      "design-net -n 16 --iterations VAL --start-seeds 1 -q", "design-net -n 16 --iterations 10 --start-seeds VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --seed VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --restarts VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --guard-limit VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --sharpness VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --temperature VAL -q"
   };
 }
 

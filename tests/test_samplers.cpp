@@ -184,39 +184,7 @@ TEST(Sobol, FirstTwoDimensionsAreZeroMTwoNetsForEveryMUpTo12) {
     }
 }
 
-// Brute force, independent of the rank criterion: the projection of set s onto `dims` is a
-// (t,m,|dims|)-net when every elementary interval of volume 2^(t-m) (2^k_j cells along dims[j],
-// sum k_j = m - t) holds exactly 2^t of the 2^m points.
-::testing::AssertionResult isNet(const PointSet& ps, std::size_t s, int m, int t, const std::vector<int>& dims) {
-  const int q = m - t;
-  std::vector<int> k(dims.size(), 0);
-  std::function<::testing::AssertionResult(std::size_t, int)> visit = [&](std::size_t at, int left) {
-    if (at + 1 == dims.size()) {
-      k[at] = left;
-      std::vector<int> counts(std::size_t(1) << q, 0);
-      for (std::size_t p = 0; p < ps.points(); ++p) {
-        std::size_t cell = 0;
-        for (std::size_t j = 0; j < dims.size(); ++j)
-          cell = (cell << k[j]) | std::size_t(ps.at(s, p, dims[j]) * double(1L << k[j]));
-        ++counts[cell];
-      }
-      for (std::size_t c = 0; c < counts.size(); ++c)
-        if (counts[c] != (1 << t)) {
-          auto r = ::testing::AssertionFailure() << "cell " << c << " of splits";
-          for (int v : k) r << " 2^" << v;
-          return r << " holds " << counts[c] << " points, not " << (1 << t);
-        }
-      return ::testing::AssertionSuccess();
-    }
-    for (int v = 0; v <= left; ++v) {
-      k[at] = v;
-      auto r = visit(at + 1, left - v);
-      if (!r) return r;
-    }
-    return ::testing::AssertionSuccess();
-  };
-  return visit(0, q);
-}
+using test::isNet;
 
 TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   // The defining properties, counted point by point: the four projections a depth-of-field
@@ -237,10 +205,14 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(isNet(big, 0, 16, 0, {a, b})) << a << b;
 }
 
-// matrices=auto (the default) is the seed chosen for each m: the same points as naming that seed,
-// a different net where the choice is not the fallback seed, and any other text is refused by key.
-TEST(DofNet, AutoMatricesIsTheSeedChosenForEachM) {
-  for (int m : {8, 9, 11, 13, 14}) {
+// matrices=auto (the default) is the designed table where one exists (tests/test_net_design.cpp
+// checks those), else the seed chosen for each m: the same points as naming that seed, a
+// different net where the choice is not the fallback seed, and any other text is refused by key.
+TEST(DofNet, AutoMatricesIsTheSeedChosenForEachMWithoutADesignedTable) {
+  int checked = 0;
+  for (int m : {8, 9, 11, 13, 14, 15, 16}) {
+    if (designedDofNetMatrices(m)) continue;
+    ++checked;
     const std::size_t n = std::size_t(1) << m;
     const PointSet chosen = make("dofnet", n, 4, 2, 5, "matrices=" + std::to_string(defaultMatrixSeed(m)));
     EXPECT_TRUE(make("dofnet", n, 4, 2, 5).data() == chosen.data()) << "m=" << m;
@@ -250,6 +222,7 @@ TEST(DofNet, AutoMatricesIsTheSeedChosenForEachM) {
           << "m=" << m << ": the chosen seed's net equals the fallback's";
     }
   }
+  EXPECT_GT(checked, 0) << "every size has a designed table: nothing left to check here";
   EXPECT_EQ(defaultMatrixSeed(14), kFallbackMatrixSeed) << "the main job's size keeps the validated seed";
   try {
     makeSamplerFromSpec("dofnet:matrices=three");

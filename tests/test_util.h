@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <utility>
@@ -54,6 +55,40 @@ inline ::testing::AssertionResult oneInEachCell(const PointSet& ps, std::size_t 
              << " points (expected 1)";
     }
   return ::testing::AssertionSuccess();
+}
+
+// Brute force, independent of the rank criterion: the projection of set s onto `dims` is a
+// (t,m,|dims|)-net when every elementary interval of volume 2^(t-m) (2^k_j cells along dims[j],
+// sum k_j = m - t) holds exactly 2^t of the 2^m points.
+inline ::testing::AssertionResult isNet(const PointSet& ps, std::size_t s, int m, int t, const std::vector<int>& dims) {
+  const int q = m - t;
+  std::vector<int> k(dims.size(), 0);
+  std::function<::testing::AssertionResult(std::size_t, int)> visit = [&](std::size_t at, int left) {
+    if (at + 1 == dims.size()) {
+      k[at] = left;
+      std::vector<int> counts(std::size_t(1) << q, 0);
+      for (std::size_t p = 0; p < ps.points(); ++p) {
+        std::size_t cell = 0;
+        for (std::size_t j = 0; j < dims.size(); ++j)
+          cell = (cell << k[j]) | std::size_t(ps.at(s, p, dims[j]) * double(1L << k[j]));
+        ++counts[cell];
+      }
+      for (std::size_t c = 0; c < counts.size(); ++c)
+        if (counts[c] != (1 << t)) {
+          auto r = ::testing::AssertionFailure() << "cell " << c << " of splits";
+          for (int v : k) r << " 2^" << v;
+          return r << " holds " << counts[c] << " points, not " << (1 << t);
+        }
+      return ::testing::AssertionSuccess();
+    }
+    for (int v = 0; v <= left; ++v) {
+      k[at] = v;
+      auto r = visit(at + 1, left - v);
+      if (!r) return r;
+    }
+    return ::testing::AssertionSuccess();
+  };
+  return visit(0, q);
 }
 
 // A scratch directory of the running test case alone, so that tests run in parallel by CTest

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   anisamp::addMergeCommand(app);
   anisamp::addFarmCommand(app);
   anisamp::addGainsCommand(app);
+  anisamp::addDesignNetCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {  // --help and --version are "errors" of status 0

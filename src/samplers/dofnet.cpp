@@ -6,13 +6,19 @@
 // matrices makes the four projections nets but puts the points on a 2D surface). For
 // comparison, Sobol's first four dimensions are (0,m,2) in XY only and a 4D net of t = 3.
 //
-// The matrices are found at first use for each m (milliseconds up to m = 20) by a search with
-// a fixed seed (`matrices`), so a table is reproducible from its spec alone. A seed is an
-// independent search at each m, so the default (`auto`) is chosen per m where that was measured
-// against Owen-scrambled Sobol' on the evaluation battery (defaultMatrixSeed below; seed 3, better
-// than the old default 1 at m = 8, 10, 12, 14, 16 on trials no choice saw, was weak at the odd m
-// in between, docs/net-validation.md); the
-// realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
+// Where the matrices come from (`matrices`):
+//   designed  the table shipped for m (dofnet_designed.cpp): matrices designed by the exact
+//             Owen-scrambled variance against Sobol' on the exact defocus panel
+//             (`anisamp design-net`, docs/net-design.md); an error for an m without one.
+//   FILE.json the matrices of a design-net report (its own m only).
+//   K         the seeded search: found at first use for each m (milliseconds up to m = 20)
+//             with seed K, so a table is reproducible from its spec alone.
+//   seeded    the seed chosen per m (below), for every m: what auto was before designed tables.
+//   auto      (default) the designed table where one exists, else the seed chosen per m
+//             against Owen-scrambled Sobol' on the evaluation battery (defaultMatrixSeed below;
+//             seed 3, better than the old default 1 at m = 8, 10, 12, 14, 16 on trials no choice
+//             saw, was weak at the odd m in between, docs/net-validation.md).
+// The realization seed only drives the randomization. `xy=sobol` fixes x and y to Sobol's first two
 // matrices (van der Corput and Pascal) and searches u and v only: the XY projection is then
 // Sobol's own (Owen-scrambled, the same distribution as Owen-scrambled Sobol's XY), so an
 // in-focus or XY-only integrand sees exactly what it sees with Sobol'; `xy=search` (default)
@@ -20,7 +26,9 @@
 // first N points of the net of the next power of two (not a net: use powers of two).
 // randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
 // net is meant to be used), xor, cp or none. m <= 20 (N <= 1048576).
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <mutex>
 #include <tuple>
 #include <string>
@@ -28,6 +36,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "samplers/digital_net.h"
+#include "samplers/dofnet.h"
 #include "samplers/randomization.h"
 #include "samplers/samplers.h"
 
@@ -37,6 +46,12 @@ namespace {
 
 // `matrices=auto`: the seed is defaultMatrixSeed(m) of the size generated.
 constexpr int64_t kAutoMatrixSeed = -1;
+// `matrices=designed`: designedDofNetMatrices(m) (an error for an m without a table).
+constexpr int64_t kDesignedMatrices = -2;
+// `matrices=FILE.json`: the matrices of a design-net report.
+constexpr int64_t kFileMatrices = -3;
+// `matrices=seeded`: defaultMatrixSeed(m), what auto is where no designed table exists.
+constexpr int64_t kSeededMatrices = -4;
 
 constexpr int kMaxLog2 = 20;
 
@@ -46,10 +61,42 @@ int ceilLog2(std::size_t n) {
   return m;
 }
 
+// A design-net report (`anisamp design-net -o FILE.json`): its m and rows, checked against
+// dofnet's requirements; InputError naming the file and key otherwise.
+std::pair<int, GeneratorMatrices> readDesignReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("matrices=" + path + ": cannot read the file", "matrices");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("matrices=" + path + ": not JSON (" + e.what() + ")", "matrices");
+  }
+  if (!j.is_object() || !j.contains("m") || !j["m"].is_number_integer() || !j.contains("rows"))
+    throw InputError("matrices=" + path + ": not a design-net report (needs keys m and rows)", "matrices");
+  const int m = j["m"].get<int>();
+  GeneratorMatrices rows;
+  try {
+    rows = j["rows"].get<GeneratorMatrices>();
+  } catch (const nlohmann::json::exception&) {
+    throw InputError("matrices=" + path + ": key rows is not 4 lists of m unsigned integers", "matrices");
+  }
+  if (m < 1 || m > kMaxLog2 || !meetsRequirements(rows, dofNetRequirements(m, false), m))
+    throw InputError("matrices=" + path + ": key rows does not meet dofnet's requirements at m = " + std::to_string(m) +
+                         " (XY, UV, XU, YV (0,m,2)-nets, XV, YU t <= 1, 4D t <= 2)",
+                     "matrices");
+  for (auto& r : rows) r.resize(std::size_t(m));
+  return {m, rows};
+}
+
 class DofNetSampler final : public Sampler {
  public:
   DofNetSampler(Randomization r, int64_t matrixSeed, bool sobolXY)
       : randomization_(r), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
+  // Matrices from a design report: only its 2^m points (or a prefix of them).
+  DofNetSampler(Randomization r, std::string path, int m, GeneratorMatrices rows)
+      : randomization_(r), matrixSeed_(kFileMatrices), sobolXY_(false), file_(std::move(path)), fileM_(m),
+        fileRows_(std::move(rows)) {}
   bool randomizedDigitally() const override {
     return randomization_ == Randomization::Owen || randomization_ == Randomization::DigitPermutation ||
            randomization_ == Randomization::DigitalShift;
@@ -61,22 +108,54 @@ class DofNetSampler final : public Sampler {
     if (n > (std::size_t(1) << kMaxLog2))
       throw InputError("sampler dofnet: at most 2^" + std::to_string(kMaxLog2) + " points (got " +
                        std::to_string(n) + ")");
+    if (matrixSeed_ == kFileMatrices && ceilLog2(n) != fileM_)
+      throw InputError("sampler dofnet: matrices=" + file_ + " is a net of 2^" + std::to_string(fileM_) + " points; " +
+                           std::to_string(n) + " points need m = " + std::to_string(ceilLog2(n)),
+                       "matrices");
+    if (matrixSeed_ == kDesignedMatrices && !designedDofNetMatrices(ceilLog2(n))) {
+      std::string sizes;
+      for (int m : designedDofNetSizes()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(std::size_t(1) << m);
+      throw InputError("sampler dofnet: matrices=designed has no table for " + std::to_string(n) + " points (designed: " +
+                           (sizes.empty() ? std::string("none") : sizes) + ")",
+                       "matrices");
+    }
   }
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
     const int m = ceilLog2(n);
-    const GeneratorMatrices& rows =
-        dofNetMatrices(m, matrixSeed_ == kAutoMatrixSeed ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
+    const GeneratorMatrices& rows = matricesFor(m);
     writeDigitalPoints(n, d, seed, randomization_,
                        [&](std::size_t k, int j) { return digitalNetCoordinate(rows, j, uint32_t(k)); }, out);
   }
 
  private:
+  // auto: the designed table where one exists (x, y searched), else defaultMatrixSeed(m).
+  const GeneratorMatrices& matricesFor(int m) const {
+    if (matrixSeed_ == kFileMatrices) return fileRows_;
+    const GeneratorMatrices* designed = sobolXY_ ? nullptr : designedDofNetMatrices(m);
+    if (matrixSeed_ == kDesignedMatrices || (matrixSeed_ == kAutoMatrixSeed && designed)) return *designed;
+    const bool chosen = matrixSeed_ == kAutoMatrixSeed || matrixSeed_ == kSeededMatrices;
+    return dofNetMatrices(m, chosen ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
+  }
+
   Randomization randomization_;
-  int64_t matrixSeed_;  // kAutoMatrixSeed: defaultMatrixSeed of each size's m
+  int64_t matrixSeed_;  // or kAutoMatrixSeed, kDesignedMatrices, kFileMatrices
   bool sobolXY_;
+  std::string file_;  // kFileMatrices: the report, its m and matrices
+  int fileM_ = 0;
+  GeneratorMatrices fileRows_;
 };
 
 }  // namespace
+
+DigitalNetRequirements dofNetRequirements(int m, bool sobolXY) {
+  DigitalNetRequirements req;
+  req.dims = 4;
+  req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
+  req.pairT = 1;
+  req.netT = 2;
+  if (sobolXY) req.fixedRows = {{0, sobolGeneratorRows(0, m)}, {1, sobolGeneratorRows(1, m)}};
+  return req;
+}
 
 const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY) {
   static std::mutex mutex;
@@ -85,12 +164,7 @@ const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY
   const auto key = std::make_tuple(m, matrixSeed, sobolXY);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  DigitalNetRequirements req;
-  req.dims = 4;
-  req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
-  req.pairT = 1;
-  req.netT = 2;
-  if (sobolXY) req.fixedRows = {{0, sobolGeneratorRows(0, m)}, {1, sobolGeneratorRows(1, m)}};
+  const DigitalNetRequirements req = dofNetRequirements(m, sobolXY);
   GeneratorMatrices rows;
   if (m == 0) {
     rows.assign(4, {});
@@ -115,10 +189,20 @@ int defaultMatrixSeed(int m) {
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
   const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen"});
   const std::string matrices = p.getString("matrices", "auto");
-  int64_t seed = kAutoMatrixSeed;
-  if (matrices != "auto" && (!parseInt64(matrices, seed) || seed < 0))
-    throw InputError("matrices '" + matrices + "': expected auto or a whole number >= 0", "matrices");
   const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
+  const bool file = matrices.size() > 5 && matrices.compare(matrices.size() - 5, 5, ".json") == 0;
+  if (file) {
+    if (xy == "sobol") throw InputError("matrices=" + matrices + ": a design report gives all four matrices; drop xy=sobol", "matrices");
+    auto [m, rows] = readDesignReport(matrices);
+    return std::make_unique<DofNetSampler>(r, matrices, m, std::move(rows));
+  }
+  int64_t seed = matrices == "designed" ? kDesignedMatrices : matrices == "seeded" ? kSeededMatrices : kAutoMatrixSeed;
+  if (matrices != "auto" && matrices != "designed" && matrices != "seeded" && (!parseInt64(matrices, seed) || seed < 0))
+    throw InputError("matrices '" + matrices +
+                         "': expected auto, designed, seeded, a design report FILE.json or a whole number >= 0",
+                     "matrices");
+  if (xy == "sobol" && seed == kDesignedMatrices)
+    throw InputError("matrices=designed: the designed tables search x and y too; drop xy=sobol", "matrices");
   return std::make_unique<DofNetSampler>(r, seed, xy == "sobol");
 }
 

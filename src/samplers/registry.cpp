@@ -35,8 +35,10 @@ const std::vector<SamplerEntry>& samplerRegistry() {
       {"dofnet", "4", "any (2^m are nets, m <= 20)",
        "digital net with XY, UV, XU, YV all (0,m,2)-nets, 4D t <= 2 (generator-matrix search)",
        {randomize("none|cp|xor|owen", "owen"),
-        {"matrices", "auto, 0..", "auto",
-         "seed of the generator-matrix search; auto: the seed chosen for each m = log2 N (docs/net-validation.md)",
+        {"matrices", "auto, designed, seeded, FILE.json, 0..", "auto",
+         "seed of the generator-matrix search; designed: the table designed by exact variance for m = log2 N "
+         "(docs/net-design.md); seeded: the seed chosen for m; FILE.json: the matrices of an `anisamp design-net` "
+         "report; auto: the designed table where one exists, else seeded",
          false},
         {"xy", "search|sobol", "search", "search: all four matrices searched; sobol: XY is Sobol's", false}},
        createDofNetSampler},

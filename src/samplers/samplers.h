@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "samplers/dofnet.h"
 #include "samplers/sampler.h"
 
 namespace anisamp {
@@ -45,15 +46,7 @@ uint32_t sobolSample32(uint32_t index, int dim);
 // Corput and the Pascal matrix mod 2.
 std::vector<uint32_t> sobolGeneratorRows(int dim, int m);
 
-// The generator matrices of dofnet's net of 2^m points (dofnet.cpp; digital_net.h): found once
-// per (m, matrix seed, XY choice) and cached. sobolXY: x and y are Sobol's first two matrices
-// (the XY projection is exactly Sobol's), only u and v searched. m <= 20.
-const std::vector<std::vector<uint32_t>>& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY = false);
-// dofnet's `matrices` when none is given (`auto`): the search seed chosen for N = 2^m where a
-// choice per m was measured (docs/net-validation.md, "A seed per m"), 3 elsewhere (the seed
-// validated against Owen-scrambled Sobol' at m = 8, 10, 12, 14, 16).
-int defaultMatrixSeed(int m);
-constexpr int kFallbackMatrixSeed = 3;
+// dofnet's matrices, seeds and designed tables: samplers/dofnet.h.
 
 // Capacity-constrained Voronoi tessellation (ccvt.cpp), exposed for its property tests.
 struct CcvtOptions {

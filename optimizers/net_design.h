@@ -1,0 +1,83 @@
+// Generator matrices designed by the exact Owen-scrambled variance (variance/owen_variance.h):
+// a walk over the matrices of a base-2 digital net that keeps its stratification requirements
+// (digital_net.h: dofnet's XY, UV, XU, YV (0,m,2)-nets, 4D t <= 2) and lowers its variance
+// against a baseline (Owen-scrambled Sobol') on a panel of product integrands.
+//
+// Why exact variance and not spectra or trials: the variance of an Owen-scrambled net is a sum
+// of gain coefficients times the integrand's Haar energies, so one candidate is scored on every
+// integrand in milliseconds and without noise; trials of 200 realizations are uncertain by about
+// x/1.3 per integrand, which is larger than most differences between candidates.
+//
+// The score asks what issue #11 asks of a table: beat the baseline on the `improve` terms (ratio
+// < 1) and lose by at most `guardLimit` on the others. With z_i = log(ratio_i / limit_i) (limit 1
+// or guardLimit), score = (1 / sharpness) log sum_i exp(sharpness z_i) (a smooth maximum of the
+// z_i, within log(terms) / sharpness of it) + tieWeight * mean over improve terms of log ratio_i;
+// a design meets the criteria when every z_i < 0. Lower is better.
+//
+// The walk: walk w starts from the (w mod S)-th best-scoring of the S given starts; each step changes one row of
+// one matrix (a random row, or one bit of it), rejects it unless meetsRequirements holds, and
+// accepts it if the score does not rise, or with probability exp(-rise / T) (T falls linearly
+// from `temperature` to 0). `restarts` walks, each with its own seed; the best design any of
+// them saw is returned (the lowest restart index on a tie; the best start when no walk beat
+// it). Deterministic in (inputs, seed, restarts) on any thread count.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "samplers/digital_net.h"
+#include "variance/owen_variance.h"
+
+namespace anisamp {
+
+struct NetDesignTerm {
+  std::string label;
+  bool improve = true;  // must beat the baseline; otherwise a guard (lose by at most guardLimit)
+  ProductEnergies energies;  // to m levels: exact; fewer: the variance above them at gain 1 (owen_variance.h netScaledGains)
+  double baselineVariance = 0;  // > 0: the baseline's exact variance on this term
+};
+
+struct NetDesignStart {
+  std::string label;  // e.g. "dofnet:matrices=7"
+  GeneratorMatrices rows;
+};
+
+struct NetDesignOptions {
+  int iterations = 200000;  // the shipped tables: 200000 (600000 at m = 12, 400000 at 13)
+  uint64_t seed = 1;
+  double guardLimit = 1.2;
+  double sharpness = 24;
+  double tieWeight = 0.1;
+  double temperature = 0.0005;  // most moves leave the score unchanged; rises are ~1e-3
+  double bitFlipShare = 0.7;  // moves that flip one bit of a row (the rest redraw the row)
+  int restarts = 8;           // independent walks (seeds derived from `seed`, run in parallel); the best is kept
+};
+
+struct NetDesignScore {
+  std::vector<double> ratios;  // per term: variance / baseline
+  double score = 0;
+  bool meetsCriteria = false;  // every improve ratio < 1, every guard ratio <= guardLimit
+};
+
+struct NetDesignResult {
+  GeneratorMatrices rows;
+  std::string start;  // the start the returned walk began from, and its score
+  NetDesignScore startScore, score;
+  std::vector<NetDesignScore> startScores;  // one per start, in the order given
+  int restart = 0;  // the walk that found `rows`; the counts below are its own
+  int proposals = 0, valid = 0, accepted = 0, improvements = 0;
+};
+
+// The score of the net of 2^m points of `rows` on `terms`.
+NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::vector<NetDesignTerm>& terms,
+                              const NetDesignOptions& options);
+
+// starts: at least one, each meeting `req` for m (InputError otherwise); terms: at least one
+// improve term, all with energies to one number of levels, baselines > 0. progress(fraction, best score)
+// is called now and then (may be empty).
+NetDesignResult designNet(int m, const DigitalNetRequirements& req, const std::vector<NetDesignStart>& starts,
+                          const std::vector<NetDesignTerm>& terms, const NetDesignOptions& options,
+                          const std::function<void(double, const NetDesignScore&)>& progress = {});
+
+}  // namespace anisamp

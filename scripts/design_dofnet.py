@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""dofnet's designed generator matrices: runs `anisamp design-net` for N = 2^m (the exact
+Owen-scrambled variance against Sobol' on the exact defocus panel, docs/net-design.md), keeps
+each report in out/net-design/m<M>.json (reused unless --force or the settings changed), and
+writes
+
+  src/samplers/dofnet_designed.cpp   the tables dofnet ships (`matrices=designed`, and `auto`
+                                     where a table exists) for the sizes given in --ship
+  docs/net-design-tables.md          per N: the panel's ratios to Sobol' of the shipped seed,
+                                     the start and the design, and the walk's counts
+
+Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--iterations K]
+       [--restarts 8] [--start-seeds 64] [--temperature 0.0005] [--sharpness A] [--force]
+(repository root, after a build; about 50 minutes for m = 8..13 on 2 cores: the walks at m = 12
+and 13, and the 12- and 13-level energies of the panel's 2D factors, which
+out/net-design/energies keeps for the next run). Rebuild afterwards: the shipped tables are source.
+"""
+import argparse, datetime, json, math, os, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rates  # noqa: E402  (cpu_model, write_generated_doc)
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
+OUT = os.path.join(ROOT, "out", "net-design")
+TABLE = os.path.join(ROOT, "src", "samplers", "dofnet_designed.cpp")
+DOC = os.path.join(ROOT, "docs", "net-design-tables.md")
+
+
+# Steps of each walk, and the score's sharpness, per m when not given: larger nets take longer
+# to settle (at m = 12, 200000 steps left a checker pixel at 1.03x Sobol', 600000 reached 0.94x;
+# at m = 13, 400000 steps at sharpness 24 left it at 1.02x and a guard at 1.22x, 800000 at 48
+# gave 1.005x and 1.00x).
+DEFAULT_ITERATIONS = {12: 600000, 13: 800000}
+DEFAULT_SHARPNESS = {13: 48}
+
+
+def iterations(m, a):
+    return a.iterations or DEFAULT_ITERATIONS.get(m, 200000)
+
+
+def sharpness(m, a):
+    return a.sharpness or DEFAULT_SHARPNESS.get(m, 24)
+
+
+def design(m, a):
+    path = os.path.join(OUT, f"m{m}.json")
+    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": a.start_seeds, "seed": a.seed,
+                "temperature": a.temperature, "sharpness": sharpness(m, a)}
+    if os.path.exists(path) and not a.force:
+        with open(path) as f:
+            report = json.load(f)
+        if report.get("settings") == settings:
+            return report
+    cmd = [EXE, "design-net", "-n", str(1 << m), "--iterations", str(iterations(m, a)), "--restarts", str(a.restarts),
+           "--start-seeds", str(a.start_seeds), "--seed", str(a.seed), "--temperature", str(a.temperature), "--sharpness", str(sharpness(m, a)), "--energies-cache", os.path.join(OUT, "energies"),
+           "-q", "-o", path + ".run"]
+    print("running " + " ".join(cmd[1:]), file=sys.stderr)
+    t0 = time.time()
+    subprocess.run(cmd, check=True, capture_output=True)
+    with open(path + ".run") as f:
+        report = json.load(f)
+    report["settings"] = settings
+    report["wall_seconds"] = time.time() - t0
+    with open(path + ".tmp", "w") as f:
+        json.dump(report, f, indent=1)
+    os.replace(path + ".tmp", path)
+    os.remove(path + ".run")
+    return report
+
+
+def table_source(reports, ship, command):
+    lines = ["// dofnet's designed generator matrices (samplers/dofnet.h), written by",
+             "// scripts/design_dofnet.py from `anisamp design-net` reports; do not edit by hand.",
+             f"// {command}",
+             "// Rows: [dimension x, y, u, v][row r]: row r of the matrix as an m-bit mask over index digits.",
+             "#include <map>", "", '#include "samplers/dofnet.h"', "", "namespace anisamp {", "", "namespace {", "",
+             "const std::map<int, GeneratorMatrices>& designedTables() {",
+             "  static const std::map<int, GeneratorMatrices> tables = {"]
+    for m in ship:
+        r = reports[m]
+        lines.append(f"      // N = {1 << m}: from {r['start']}, score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}")
+        lines.append(f"      {{{m}, {{")
+        for row in r["rows"]:
+            lines.append("          {" + ", ".join(f"0x{v:x}u" for v in row) + "},")
+        lines.append("      }},")
+    lines += ["  };", "  return tables;", "}", "", "}  // namespace", "",
+              "const GeneratorMatrices* designedDofNetMatrices(int m) {",
+              "  const auto it = designedTables().find(m);",
+              "  return it == designedTables().end() ? nullptr : &it->second;", "}", "",
+              "std::vector<int> designedDofNetSizes() {", "  std::vector<int> sizes;",
+              "  for (const auto& entry : designedTables()) sizes.push_back(entry.first);", "  return sizes;", "}", "",
+              "}  // namespace anisamp"]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--m", default="8,9,10,11,12,13")
+    ap.add_argument("--ship", default=None, help="sizes (m) whose designs dofnet ships (default: every --m)")
+    ap.add_argument("--iterations", type=int, default=0, help="steps per walk (default: 200000, more at m = 12, 13)")
+    ap.add_argument("--restarts", type=int, default=8)
+    ap.add_argument("--temperature", type=float, default=0.0005)
+    ap.add_argument("--sharpness", type=float, default=0, help="of the score (default: 24, 48 at m = 13)")
+    ap.add_argument("--start-seeds", type=int, default=64)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--force", action="store_true")
+    a = ap.parse_args()
+    ms = [int(x) for x in a.m.split(",")]
+    ship = [int(x) for x in a.ship.split(",")] if a.ship else ms
+    os.makedirs(OUT, exist_ok=True)
+    reports = {m: design(m, a) for m in sorted(set(ms + ship))}
+    command = (f"scripts/design_dofnet.py --m {a.m} --ship {','.join(map(str, ship))}"
+               + (f" --iterations {a.iterations}" if a.iterations else "") + (f" --sharpness {a.sharpness}" if a.sharpness else "")
+               + f" --restarts {a.restarts} --start-seeds {a.start_seeds} --seed {a.seed} --temperature {a.temperature}")
+    with open(TABLE + ".tmp", "w") as f:
+        f.write(table_source(reports, ship, command))
+    os.replace(TABLE + ".tmp", TABLE)
+    print("wrote " + TABLE, file=sys.stderr)
+
+    lines = ["# dofnet's designed matrices, per N (generated)", "",
+             f"Generated by `{command}` on {datetime.date.today().isoformat()}, {rates.cpu_model()}, "
+             f"{os.cpu_count()} cores. A cell is the exact Owen-scrambled variance against Owen-scrambled Sobol' "
+             "(below 1: better); `seeded` is the seed dofnet used before the designs (`matrices=seeded`, what auto was), "
+             "`start` the best-scoring seeded search, `designed` the walk's result. In-wedge terms must be below 1, "
+             "the others at most 1.2 (issue #11).", ""]
+    lines += ["| N | start | in-wedge worst: seeded / designed | in-wedge geometric mean: seeded / designed | "
+              "elsewhere worst: seeded / designed | criteria met: seeded / designed |", "|---|---|---|---|---|---|"]
+    for m in ms:
+        r = reports[m]
+        inside = [t for t in r["terms"] if t["improve"]]
+        others = [t for t in r["terms"] if not t["improve"]]
+        worst = lambda ts, k: max(t[k] for t in ts)
+        geo = lambda ts, k: math.exp(sum(math.log(t[k]) for t in ts) / len(ts))
+        met = lambda k: worst(inside, k) < 1 and worst(others, k) <= 1.2
+        lines.append(f"| {1 << m} | `{r['start']}` | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
+                     f"{geo(inside, 'shipped_ratio'):.3g} / {geo(inside, 'designed_ratio'):.3g} | "
+                     f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
+                     f"{'yes' if met('shipped_ratio') else 'no'} / {'yes' if met('designed_ratio') else 'no'} |")
+    lines.append("")
+    for m in ms:
+        r = reports[m]
+        lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
+                  f"Start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
+                  f"start {'yes' if r['score']['start_meets_criteria'] else 'no'}, design "
+                  f"{'yes' if r['score']['meets_criteria'] else 'no'}; walk {r['walk']['valid']} valid of "
+                  f"{r['walk']['proposals']} moves, {r['walk']['accepted']} accepted; {r['wall_seconds']:.0f} s "
+                  "(the panel's energies are most of it).", "",
+                  "| group | term | Sobol' Var | seeded | start | designed |", "|---|---|---|---|---|---|"]
+        for t in r["terms"]:
+            lines.append(f"| {t['group']} | {t['label']} | {t['sobol_variance']:.4g} | {t['shipped_ratio']:.3g} | "
+                         f"{t['start_ratio']:.3g} | {t['designed_ratio']:.3g} |")
+        lines.append("")
+    rates.write_generated_doc(DOC, lines)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,92 @@
+#include "evaluation/dofnet_design.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "samplers/dofnet.h"
+#include "samplers/sampler.h"
+
+namespace anisamp {
+
+namespace {
+
+std::vector<int64_t> sobolGains(int m, int levels) {
+  ParamSet params;
+  params.set("randomize", "none");
+  const PointSet sobol = generatePointSet(*makeSampler("sobol", params), std::size_t(1) << m, 4, 1, 1);
+  return SharedDigitHistogram::ofDigitalNet(sobol).scaledGains(levels);
+}
+
+}  // namespace
+
+DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
+                                       const std::function<void(double, const std::string&)>& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  const int m = request.m;
+  const int levels = request.levels ? request.levels : m;
+  if (m < 2 || m > 20) throw InputError("design-net: 2^" + std::to_string(m) + " points; dofnet's nets have m = 2..20");
+  if (levels > 13)
+    throw InputError("design-net: the panel's 2D energies go to 13 levels, not " + std::to_string(levels) +
+                     (request.levels ? std::string() : "; for 2^" + std::to_string(m) + " points give --levels 13 (approximate)"),
+                     "levels");
+  if (levels < 1) throw InputError("design-net: levels must be >= 1", "levels");
+  if (request.startSeeds < 1) throw InputError("design-net: --start-seeds must be >= 1");
+  DofNetDesignReport report;
+  report.m = m;
+  report.levels = levels;
+  report.terms = exactDefocusPanel();
+  const std::size_t n = std::size_t(1) << m;
+  const std::vector<int64_t> baseline = sobolGains(m, levels);
+  // The seeded default (what `auto` meant before designed tables), not the designed table: a
+  // rerun compares against the same thing.
+  report.shippedLabel = "dofnet:matrices=" + std::to_string(defaultMatrixSeed(m));
+  const GeneratorMatrices& shipped = dofNetMatrices(m, uint64_t(defaultMatrixSeed(m)));
+  const std::vector<int64_t> shippedGains = netScaledGains(shipped, m, levels);
+  std::vector<NetDesignTerm> terms;
+  for (std::size_t i = 0; i < report.terms.size(); ++i) {
+    const ExactPanelTerm& t = report.terms[i];
+    if (progress) progress(0.5 * double(i) / double(report.terms.size()), "energies: " + t.label);
+    NetDesignTerm term;
+    term.label = t.label;
+    term.improve = t.inWedge();
+    term.energies = cachedProductEnergies(t.specs, 4, levels, request.energiesCache);
+    term.baselineVariance = owenScrambledVariance(baseline, n, term.energies);
+    report.sobolVariance.push_back(term.baselineVariance);
+    report.shippedRatios.push_back(owenScrambledVariance(shippedGains, n, term.energies) / term.baselineVariance);
+    terms.push_back(std::move(term));
+  }
+  std::vector<NetDesignStart> starts;
+  for (const bool sobolXY : {false, true})
+    for (int seed = 1; seed <= request.startSeeds; ++seed)
+      starts.push_back({std::string("dofnet:") + (sobolXY ? "xy=sobol," : "") + "matrices=" + std::to_string(seed),
+                        dofNetMatrices(m, uint64_t(seed), sobolXY)});
+  report.result = designNet(m, dofNetRequirements(m, false), starts, terms, request.walk,
+                            [&](double f, const NetDesignScore& best) {
+                              if (progress) progress(0.5 + 0.5 * f, "walk, best score " + std::to_string(best.score));
+                            });
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+nlohmann::json DofNetDesignReport::toJson() const {
+  nlohmann::json j;
+  j["m"] = m;
+  j["points"] = std::size_t(1) << m;
+  j["levels"] = levels;
+  j["approximate"] = levels < m;  // energies above `levels` counted at gain 1
+  j["start"] = result.start;
+  j["rows"] = result.rows;
+  j["walk"] = {{"proposals", result.proposals}, {"valid", result.valid}, {"accepted", result.accepted},
+               {"improvements", result.improvements}};
+  j["score"] = {{"start", result.startScore.score}, {"designed", result.score.score},
+                {"meets_criteria", result.score.meetsCriteria}, {"start_meets_criteria", result.startScore.meetsCriteria}};
+  j["shipped"] = shippedLabel;
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    j["terms"].push_back({{"group", terms[i].group}, {"label", terms[i].label}, {"improve", terms[i].inWedge()},
+                          {"sobol_variance", sobolVariance[i]}, {"shipped_ratio", shippedRatios[i]},
+                          {"start_ratio", result.startScore.ratios[i]}, {"designed_ratio", result.score.ratios[i]}});
+  j["seconds"] = seconds;
+  return j;
+}
+
+}  // namespace anisamp

@@ -1,0 +1,47 @@
+// dofnet's generator matrices designed on the exact defocus panel (exact_panel.h) against
+// Owen-scrambled Sobol' (optimizers/net_design.h): the job behind `anisamp design-net` and the
+// tables that dofnet ships (samplers/dofnet.h designedDofNetMatrices).
+//
+// For 2^m points: the panel's energies to m levels; Sobol's exact variance on every term (the
+// baseline); the starts, dofnet's seeded searches 1..startSeeds with x, y searched and with x, y
+// Sobol's (both meet dofnet's requirements with x, y free); the walk from the best of them. The
+// in-wedge terms are the ones to improve, the others are guards. m = 2..13 exactly; 14..20 with
+// energies to 13 levels or fewer (approximate).
+#pragma once
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "evaluation/exact_panel.h"
+#include "optimizers/net_design.h"
+
+namespace anisamp {
+
+struct DofNetDesignRequest {
+  int m = 10;
+  int startSeeds = 16;
+  NetDesignOptions walk;
+  std::string energiesCache;  // a directory for the panel's energies (exact_panel.h), empty: none
+  // Haar levels of the panel's energies: 0 = m (exact). The 2D factors stop at 13, so m > 13
+  // needs levels <= 13: the design then ranks nets by the variance with everything above
+  // `levels` at gain 1 (approximate; the report says so).
+  int levels = 0;
+};
+
+struct DofNetDesignReport {
+  int m = 0, levels = 0;
+  std::vector<ExactPanelTerm> terms;
+  std::vector<double> sobolVariance;        // the baseline, per term
+  std::vector<double> shippedRatios;        // dofnet's seeded default (defaultMatrixSeed) against it
+  std::string shippedLabel;                 // that default's spec
+  NetDesignResult result;
+  double seconds = 0;
+  nlohmann::json toJson() const;            // everything above, the matrices as rows of integers
+};
+
+// progress(fraction, detail) for a terminal (may be empty).
+DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
+                                       const std::function<void(double, const std::string&)>& progress = {});
+
+}  // namespace anisamp

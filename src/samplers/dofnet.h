@@ -1,0 +1,34 @@
+// dofnet's generator matrices (dofnet.cpp, digital_net.h): what the net must satisfy, the
+// seeded searches that find matrices meeting it, and the tables designed by exact variance
+// (optimizers/net_design.h) that the sampler ships (dofnet_designed.cpp).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "samplers/digital_net.h"
+
+namespace anisamp {
+
+// What dofnet's net of 2^m points must be: XY, UV, XU and YV (0,m,2)-nets, XV and YU t <= 1,
+// the whole 4D set t <= 2; sobolXY: x and y are Sobol's first two matrices.
+DigitalNetRequirements dofNetRequirements(int m, bool sobolXY);
+
+// The matrices of the seeded search (searchDigitalNet with dofNetRequirements): found once per
+// (m, matrix seed, XY choice) and cached. m <= 20.
+const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY = false);
+
+// dofnet's `matrices` seed when none is given (`auto`) and no designed table exists for m: the
+// search seed chosen for N = 2^m where a choice per m was measured (docs/net-validation.md, "A
+// seed per m"), 3 elsewhere (the seed validated against Owen-scrambled Sobol' at m = 8, 10, 12,
+// 14, 16).
+int defaultMatrixSeed(int m);
+constexpr int kFallbackMatrixSeed = 3;
+
+// The matrices designed for 2^m points by exact Owen-scrambled variance against Sobol' on the
+// exact defocus panel (`anisamp design-net`, docs/net-design.md), each meeting
+// dofNetRequirements(m, false); nullptr for an m without a designed table.
+const GeneratorMatrices* designedDofNetMatrices(int m);
+// The m that have a designed table, ascending.
+std::vector<int> designedDofNetSizes();
+
+}  // namespace anisamp

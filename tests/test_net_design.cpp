@@ -1,0 +1,270 @@
+// Generator matrices designed by exact variance (optimizers/net_design.h, evaluation/
+// dofnet_design.h) and the tables dofnet ships (samplers/dofnet.h): the designer's fast gains
+// against the histogram's, its score against its closed form, its walk against its contract
+// (never worse than its start, always within the requirements, deterministic on any thread
+// count), and every shipped table against the requirements (t-values exactly, by rank and by
+// counting points in boxes) and against the criteria it was designed for.
+#include <omp.h>
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+#include "core/error.h"
+#include "evaluation/dofnet_design.h"
+#include "evaluation/exact_panel.h"
+#include "optimizers/net_design.h"
+#include "samplers/dofnet.h"
+#include "samplers/sampler.h"
+#include "samplers/samplers.h"
+#include "test_util.h"
+#include "variance/owen_variance.h"
+
+namespace anisamp {
+namespace {
+
+PointSet netPoints(const GeneratorMatrices& rows, int m) {
+  PointSet ps(1, std::size_t(1) << m, rows.size());
+  for (std::size_t i = 0; i < ps.points(); ++i)
+    for (std::size_t j = 0; j < rows.size(); ++j) ps.at(0, i, j) = digitalNetCoordinate(rows, int(j), uint32_t(i)) * 0x1p-32;
+  return ps;
+}
+
+GeneratorMatrices sobolMatrices(int m) {
+  GeneratorMatrices rows;
+  for (int j = 0; j < 4; ++j) rows.push_back(sobolGeneratorRows(j, m));
+  return rows;
+}
+
+// Two small product terms on 4D: a sheared texture pair in XU x YV (improve) and an in-focus
+// pair (guard), energies to `levels`.
+std::vector<NetDesignTerm> smallPanel(int m, int levels) {
+  std::vector<NetDesignTerm> terms;
+  const std::vector<int64_t> sobol = netScaledGains(sobolMatrices(m), m, levels);
+  for (const auto& [label, s, improve] :
+       {std::tuple{"gauss s=0.625", "0.625", true}, std::tuple{"gauss s=0", "0", false}}) {
+    NetDesignTerm t;
+    t.label = label;
+    t.improve = improve;
+    const std::string tex = std::string("lightfield:tex=gauss,tex.sigma=0.12,s=") + s;
+    t.energies = productIntegrand({"xu=" + tex, "yv=" + tex}, 4, levels).energies(4);
+    t.baselineVariance = owenScrambledVariance(sobol, std::size_t(1) << m, t.energies);
+    terms.push_back(t);
+  }
+  return terms;
+}
+
+TEST(NetGains, FromTheMatricesEqualTheHistogramsGainsExactly) {
+  for (int m : {5, 9}) {
+    for (const GeneratorMatrices& rows : {sobolMatrices(m), dofNetMatrices(m, 2), dofNetMatrices(m, 4, true)}) {
+      const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(netPoints(rows, m));
+      for (int levels : {m, m + 3}) EXPECT_EQ(netScaledGains(rows, m, levels), h.scaledGains(levels)) << "m=" << m;
+    }
+  }
+}
+
+TEST(NetGains, ProductEnergiesGiveTheFactorsVariance) {
+  const int m = 8;
+  const ProductIntegrand p = productIntegrand({"pixel:s=0.625,tex=checker,tex.scale=5"}, 4, m);
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(netPoints(dofNetMatrices(m, 3), m));
+  const double viaFactors = p.scale2 * owenScrambledVariance(h, p.factors);
+  const double viaProduct = owenScrambledVariance(netScaledGains(dofNetMatrices(m, 3), m, m), std::size_t(1) << m, p.energies(4));
+  constexpr double kRelative = 1e-13;  // the same terms summed in the same order, times scale2
+  EXPECT_NEAR(viaProduct / viaFactors, 1.0, kRelative) << viaProduct << " against " << viaFactors;
+}
+
+TEST(NetGains, CachedEnergiesAreTheComputedOnesAndABadCacheIsRecomputed) {
+  const std::string dir = test::freshTempDir();
+  const std::vector<std::string> specs = {"pixel:s=0.625,tex=gauss,tex.sigma=0.15"};
+  const ProductEnergies computed = productIntegrand(specs, 4, 6).energies(4);
+  const ProductEnergies first = cachedProductEnergies(specs, 4, 6, dir), second = cachedProductEnergies(specs, 4, 6, dir);
+  EXPECT_EQ(first.energy, computed.energy);
+  EXPECT_EQ(second.energy, computed.energy) << "read back from the cache";
+  EXPECT_EQ(second.aboveLevels, computed.aboveLevels);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    test::writeRaw(entry.path().string(), "anisamp product energies 1\ntruncated");
+  }
+  EXPECT_EQ(files, 1);
+  EXPECT_EQ(cachedProductEnergies(specs, 4, 6, dir).energy, computed.energy) << "a truncated cache is recomputed";
+  EXPECT_EQ(cachedProductEnergies(specs, 4, 5, dir).levels, 5) << "another level is another entry";
+}
+
+TEST(NetGains, SingularMatricesOrTooFewLevelsAreRefused) {
+  GeneratorMatrices rows = dofNetMatrices(6, 1);
+  EXPECT_THROW(netScaledGains(rows, 6, 0), InputError);
+  // Fewer levels than m: the gains up to them are the full histogram's.
+  const std::vector<int64_t> coarse = netScaledGains(rows, 6, 4);
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(netPoints(rows, 6));
+  EXPECT_EQ(coarse, h.scaledGains(4));
+  rows[2][3] = rows[2][1];  // u's matrix loses a row's rank
+  EXPECT_THROW(netScaledGains(rows, 6, 6), InputError);
+}
+
+TEST(NetDesign, RequirementsAreTheTValuesByRank) {
+  for (int m : {4, 10}) {
+    const DigitalNetRequirements req = dofNetRequirements(m, false);
+    GeneratorMatrices rows = dofNetMatrices(m, 5);
+    EXPECT_TRUE(meetsRequirements(rows, req, m));
+    EXPECT_TRUE(meetsRequirements(dofNetMatrices(m, 5, true), req, m)) << "an xy=sobol net meets the free requirements";
+    EXPECT_FALSE(meetsRequirements(sobolMatrices(m), req, m)) << "Sobol's XU is not a (0,m,2)-net";
+    EXPECT_FALSE(meetsRequirements(rows, dofNetRequirements(m, true), m)) << "x, y are not Sobol's";
+    rows[2][0] = rows[0][0];  // XU's first digits coincide: t = 0 fails at k = (1, 1)
+    EXPECT_FALSE(meetsRequirements(rows, req, m));
+    EXPECT_GT(digitalNetTValue(rows, {0, 2}, m), 0);
+  }
+}
+
+TEST(NetDesign, ScoreIsTheSmoothMaximumOfTheCriteriaInClosedForm) {
+  // Terms whose baseline is the scored net itself: every ratio 1, z = 0 for the improve terms
+  // and log(1 / guardLimit) for the guards, so the score is (1/a) log(k + g guardLimit^-a).
+  const int m = 7;
+  std::vector<NetDesignTerm> terms = smallPanel(m, m);
+  const GeneratorMatrices rows = dofNetMatrices(m, 3);
+  const std::vector<int64_t> gains = netScaledGains(rows, m, m);
+  for (NetDesignTerm& t : terms) t.baselineVariance = owenScrambledVariance(gains, std::size_t(1) << m, t.energies);
+  NetDesignOptions o;
+  const NetDesignScore s = scoreNetDesign(rows, m, terms, o);
+  const double closedForm = std::log(1.0 + std::pow(o.guardLimit, -o.sharpness)) / o.sharpness;
+  constexpr double kTolerance = 1e-12;
+  EXPECT_NEAR(s.score, closedForm, kTolerance);
+  for (double r : s.ratios) EXPECT_NEAR(r, 1.0, kTolerance);
+  EXPECT_FALSE(s.meetsCriteria) << "a ratio of 1 does not beat the baseline";
+  terms[0].baselineVariance *= 1.01;  // now the improve term wins by 1 %, the guard ties
+  EXPECT_TRUE(scoreNetDesign(rows, m, terms, o).meetsCriteria);
+}
+
+TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterministic) {
+  const int m = 7;
+  const std::vector<NetDesignTerm> terms = smallPanel(m, m);
+  const DigitalNetRequirements req = dofNetRequirements(m, false);
+  std::vector<NetDesignStart> starts;
+  for (int seed = 1; seed <= 3; ++seed) starts.push_back({"seed " + std::to_string(seed), dofNetMatrices(m, seed)});
+  NetDesignOptions o;
+  o.iterations = 600;
+  o.restarts = 3;
+  const NetDesignResult a = designNet(m, req, starts, terms, o);
+  ASSERT_EQ(a.startScores.size(), starts.size());
+  for (const NetDesignScore& s : a.startScores) EXPECT_LE(a.score.score, s.score) << "worse than a start";
+  EXPECT_LE(a.score.score, a.startScore.score);
+  EXPECT_GT(a.valid, 0);
+  EXPECT_TRUE(meetsRequirements(a.rows, req, m));
+  EXPECT_EQ(scoreNetDesign(a.rows, m, terms, o).score, a.score.score) << "the reported score is the design's";
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const NetDesignResult b = designNet(m, req, starts, terms, o);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(a.rows, b.rows) << "one thread and " << threads << " give different designs";
+  EXPECT_EQ(a.restart, b.restart);
+  // A start that breaks the requirements is refused by name.
+  starts.push_back({"sobol", sobolMatrices(m)});
+  try {
+    designNet(m, req, starts, terms, o);
+    ADD_FAILURE() << "a start outside the requirements was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sobol"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
+  const std::vector<int> sizes = designedDofNetSizes();
+  ASSERT_FALSE(sizes.empty()) << "dofnet ships no designed table";
+  for (int m : sizes) {
+    const GeneratorMatrices& rows = *designedDofNetMatrices(m);
+    ASSERT_EQ(rows.size(), 4u);
+    for (const auto& c : rows) ASSERT_EQ(int(c.size()), m);
+    for (const std::vector<int>& pair : {std::vector<int>{0, 1}, {2, 3}, {0, 2}, {1, 3}})
+      EXPECT_EQ(digitalNetTValue(rows, pair, m), 0) << "m=" << m;
+    for (const std::vector<int>& pair : {std::vector<int>{0, 3}, {1, 2}}) EXPECT_LE(digitalNetTValue(rows, pair, m), 1) << "m=" << m;
+    EXPECT_LE(digitalNetTValue(rows, {0, 1, 2, 3}, m), 2) << "m=" << m;
+    // The sampler's points, Owen-scrambled, are those nets counted box by box; auto is the table.
+    const std::size_t n = std::size_t(1) << m;
+    const PointSet ps = generatePointSet(*makeSamplerFromSpec("dofnet:matrices=designed"), n, 4, 1, 7);
+    for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {0, 2}, {1, 3}}) EXPECT_TRUE(test::isNet(ps, 0, m, 0, {a, b})) << m << a << b;
+    EXPECT_TRUE(test::isNet(ps, 0, m, 2, {0, 1, 2, 3})) << m;
+    EXPECT_TRUE(generatePointSet(*makeSamplerFromSpec("dofnet"), n, 4, 1, 7).data() == ps.data()) << "m=" << m;
+    const PointSet plain = generatePointSet(*makeSamplerFromSpec("dofnet:matrices=designed,randomize=none"), n, 4, 1, 7);
+    EXPECT_TRUE(plain.data() == netPoints(rows, m).data()) << "m=" << m;
+  }
+}
+
+TEST(NetDesign, ShippedTablesMeetTheCriteriaTheyWereDesignedFor) {
+  // On the exact defocus panel against Owen-scrambled Sobol': below 1 in the wedge, at most
+  // 1.2 elsewhere (the designer's criteria; docs/net-design.md). Sizes up to 2^10 (energies in
+  // about a second each).
+  for (int m : designedDofNetSizes()) {
+    if (m > 10) continue;
+    const std::vector<int64_t> sobol = netScaledGains(sobolMatrices(m), m, m);
+    const std::vector<int64_t> designed = netScaledGains(*designedDofNetMatrices(m), m, m);
+    constexpr double kGuardLimit = 1.2;
+    for (const ExactPanelTerm& t : exactDefocusPanel()) {
+      const ProductEnergies e = productIntegrand(t.specs, 4, m).energies(4);
+      const double ratio = owenScrambledVariance(designed, std::size_t(1) << m, e) / owenScrambledVariance(sobol, std::size_t(1) << m, e);
+      if (t.inWedge()) EXPECT_LT(ratio, 1.0) << "m=" << m << " " << t.label;
+      else EXPECT_LE(ratio, kGuardLimit) << "m=" << m << " " << t.label;
+    }
+  }
+}
+
+TEST(NetDesign, DesignedMatricesWithoutATableOrWithXySobolAreRefusedByKey) {
+  for (const char* spec : {"dofnet:matrices=designed,xy=sobol"}) {
+    try {
+      makeSamplerFromSpec(spec);
+      ADD_FAILURE() << spec << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "matrices") << e.what();
+    }
+  }
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=designed -n 64 -d 4", &out), 2) << out;
+  EXPECT_NE(out.find("no table for 64 points"), std::string::npos) << out;
+}
+
+TEST(DesignNetCli, BadSizesAreClearErrorsAndAReportHasTheMatrices) {
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 1000", &out), 2);
+  EXPECT_NE(out.find("not a power of two"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 16384", &out), 2);
+  EXPECT_NE(out.find("give --levels 13 (approximate)"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --levels 14", &out), 2);
+  // Fewer levels than log2 N: allowed, and the report says the design is approximate.
+  const std::string approx = test::freshTempDir() + "/approx.json";
+  ASSERT_EQ(test::runAnisamp("design-net -n 128 --levels 5 --iterations 50 --start-seeds 2 -q -o " + approx, &out), 0) << out;
+  EXPECT_NE(out.find("approximate: energies to 5 levels"), std::string::npos) << out;
+  EXPECT_TRUE(nlohmann::json::parse(test::readFile(approx))["approximate"].get<bool>());
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 200 --start-seeds 2 -q -o " + dir + "/r.json", &out), 0) << out;
+  const auto j = nlohmann::json::parse(test::readFile(dir + "/r.json"));
+  const GeneratorMatrices rows = j["rows"].get<GeneratorMatrices>();
+  EXPECT_TRUE(meetsRequirements(rows, dofNetRequirements(6, false), 6));
+  EXPECT_EQ(j["terms"].size(), exactDefocusPanel().size());
+  EXPECT_LE(double(j["score"]["designed"]), double(j["score"]["start"]));
+  EXPECT_NE(out.find("| wedge-pixel | pixel checker s=0.625 |"), std::string::npos) << out;
+
+  // The report is a sampler: dofnet:matrices=FILE.json gives its net, at its own size only.
+  const PointSet fromFile =
+      generatePointSet(*makeSamplerFromSpec("dofnet:randomize=none,matrices=" + dir + "/r.json"), 64, 4, 1, 1);
+  EXPECT_TRUE(fromFile.data() == netPoints(rows, 6).data());
+  EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=" + dir + "/r.json -n 128 -d 4", &out), 2);
+  EXPECT_NE(out.find("net of 2^6 points"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=" + dir + "/missing.json -n 64 -d 4", &out), 2);
+  EXPECT_NE(out.find("missing.json: cannot read"), std::string::npos) << out;
+  auto broken = j;
+  broken["rows"][2][0] = broken["rows"][0][0];  // XU loses its first stratum
+  test::writeRaw(dir + "/broken.json", broken.dump());
+  EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=" + dir + "/broken.json -n 64 -d 4", &out), 2);
+  EXPECT_NE(out.find("key rows does not meet dofnet's requirements"), std::string::npos) << out;
+}
+
+TEST(NetDesign, SeededIsTheSeedChosenForEachM) {
+  for (int m : {8, 9, 12}) {
+    const std::size_t n = std::size_t(1) << m;
+    EXPECT_TRUE(generatePointSet(*makeSamplerFromSpec("dofnet:matrices=seeded"), n, 4, 1, 3).data() ==
+                generatePointSet(*makeSamplerFromSpec("dofnet:matrices=" + std::to_string(defaultMatrixSeed(m))), n, 4, 1, 3).data())
+        << "m=" << m;
+  }
+}
+
+}  // namespace
+}  // namespace anisamp
