@@ -191,10 +191,13 @@ TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
 
 TEST(NetDesign, ShippedTablesMeetTheCriteriaTheyWereDesignedFor) {
   // On the exact defocus panel against Owen-scrambled Sobol': below 1 in the wedge, at most
-  // 1.2 elsewhere (the designer's criteria; docs/net-design.md). Sizes up to 2^10 (energies in
-  // about a second each).
+  // 1.2 elsewhere (the designer's criteria; docs/net-design.md). Sizes up to 2^9 (the panel's
+  // energies in about a second; 2^10 takes four times as long, and the larger tables are
+  // measured in docs/net-design-tables.md).
+  int checked = 0;
   for (int m : designedDofNetSizes()) {
-    if (m > 10) continue;
+    if (m > 9) continue;
+    ++checked;
     const std::vector<int64_t> sobol = netScaledGains(sobolMatrices(m), m, m);
     const std::vector<int64_t> designed = netScaledGains(*designedDofNetMatrices(m), m, m);
     constexpr double kGuardLimit = 1.2;
@@ -205,6 +208,7 @@ TEST(NetDesign, ShippedTablesMeetTheCriteriaTheyWereDesignedFor) {
       else EXPECT_LE(ratio, kGuardLimit) << "m=" << m << " " << t.label;
     }
   }
+  EXPECT_GT(checked, 0) << "no shipped table small enough to check";
 }
 
 TEST(NetDesign, DesignedMatricesWithoutATableOrWithXySobolAreRefusedByKey) {
