@@ -84,10 +84,7 @@ def main():
                          f" | {b:.2f} +- {se:.2f} |")
         lines.append(f"| seconds per call (all samplers) | " + " | ".join(f"{t:.1f}" for t in seconds) + " | |")
         lines.append("")
-    if args.output:
-        rates.write_generated_doc(args.output, lines)  # atomically
-    else:
-        print("\n".join(lines))
+    rates.write_or_print(args.output, lines)
 
 
 if __name__ == "__main__":

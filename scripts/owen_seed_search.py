@@ -11,41 +11,26 @@ the seeds that meet it best. Exact values: no trials, no intervals.
 
 Usage: scripts/owen_seed_search.py [--seeds K] [--n 256,512,...] [-o FILE.md]
 """
-import argparse, datetime, json, math, os, subprocess, sys, time
+import argparse, datetime, json, math, os, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "anisamp")
-CONST = "cosine:k=1;0,a=0,c=1"
 
 
-def lf(tex, s):
-    return "lightfield:tex=" + tex + ",s=" + str(s)
-
-
-GAUSS, BOX, STEP = "gauss,tex.sigma=0.12", "box,tex.a=0.3,tex.b=0.7", "step,tex.c=0.43"
-# (group, label, factors): in-wedge slopes 0.25..1 as the battery's.
-PANEL = [
-    ("in-wedge", "gauss s=0.625", ["xu=" + lf(GAUSS, 0.625), "yv=" + lf(GAUSS, 0.625)]),
-    ("in-wedge", "box s=0.625", ["xu=" + lf(BOX, 0.625), "yv=" + lf(BOX, 0.625)]),
-    ("in-wedge", "step/gauss s=0.6/-0.35", ["xu=" + lf(STEP, 0.6), "yv=" + lf(GAUSS, -0.35)]),
-    ("in-wedge", "gauss s=0.25", ["xu=" + lf(GAUSS, 0.25), "yv=" + lf(GAUSS, 0.25)]),
-    ("in-wedge", "box s=1", ["xu=" + lf(BOX, 1), "yv=" + lf(BOX, 1)]),
-    ("outside-wedge", "box s=2.5", ["xu=" + lf(BOX, 2.5), "yv=" + lf(BOX, 2.5)]),
-    ("outside-wedge", "gauss s=2.5", ["xu=" + lf(GAUSS, 2.5), "yv=" + lf(GAUSS, 2.5)]),
-    ("in-focus", "box s=0", ["xu=" + lf(BOX, 0), "yv=" + lf(BOX, 0)]),
-    ("in-focus", "gauss s=0", ["xu=" + lf(GAUSS, 0), "yv=" + lf(GAUSS, 0)]),
-    ("xy-only", "gauss on xy", ["xy=gauss:d=2,sigma=0.1", "uv=" + CONST]),
-    ("uv-only", "disk on uv", ["xy=" + CONST, "uv=disk:d=2,r=0.3"]),
-    # The battery's own pixels that are products (square lens, checker or blob; battery.cpp).
-    ("in-wedge", "pixel checker s=0.625", ["pixel:s=0.625,tex=checker,tex.scale=5"]),
-    ("in-wedge", "pixel blob s=0.625", ["pixel:s=0.625,tex=gauss,tex.sigma=0.15"]),
-    ("in-wedge", "pixel checker s=1", ["pixel:s=1,tex=checker,tex.scale=5"]),
-    ("outside-wedge", "pixel checker s=2.5", ["pixel:s=2.5,tex=checker,tex.scale=5"]),
-    ("outside-wedge", "pixel blob s=0.0625", ["pixel:s=0.0625,tex=gauss,tex.sigma=0.15"]),
-]
+def exact_panel():
+    """(group, label, specs) of the exact defocus panel (src/evaluation/exact_panel.cpp), read from
+    a design-net report (a 4-point design with no walk: milliseconds); both wedge groups are
+    "in-wedge" here, the terms a net must win."""
+    with tempfile.TemporaryDirectory() as tmp:
+        report = os.path.join(tmp, "panel.json")
+        subprocess.run([EXE, "design-net", "-n", "4", "--iterations", "0", "--start-seeds", "1", "-q", "-o", report],
+                       check=True, capture_output=True)
+        with open(report) as f:
+            terms = json.load(f)["terms"]
+    return [("in-wedge" if t["improve"] else t["group"], t["label"], t["specs"]) for t in terms]
 
 
 def geo(values):
@@ -59,7 +44,9 @@ def main():
     ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
     args = ap.parse_args()
     ns = [int(x) for x in args.n.split(",")]
-    candidates = ["dofnet"] + [f"dofnet:matrices={k}" for k in range(1, args.seeds + 1)] + \
+    panel = exact_panel()
+    # The old default: what `dofnet` (matrices=auto) was before the designed tables (docs/net-design.md).
+    candidates = ["dofnet:matrices=seeded"] + [f"dofnet:matrices={k}" for k in range(1, args.seeds + 1)] + \
                  [f"dofnet:xy=sobol,matrices={k}" for k in range(1, args.seeds + 1)]
     samplers = ["sobol"] + candidates
     started = time.time()
@@ -67,7 +54,7 @@ def main():
              f"`scripts/owen_seed_search.py --seeds {args.seeds} --n {args.n}`", ""]
     for n in ns:
         ratios = {c: {} for c in candidates}
-        for group, label, factors in PANEL:
+        for group, label, factors in panel:
             cmd = [EXE, "gains"] + samplers + ["-n", str(n), "-d", "4", "--json"]
             for f in factors:
                 cmd += ["--integrand", f] if f.startswith("pixel:") else ["--factor", f]
@@ -84,28 +71,25 @@ def main():
         meets = sorted(r for r in rows if r[2] <= 1.2)
         lines += [f"#### N = {n}", "",
                   "| candidate | in-wedge, geometric mean | in-wedge, worst | elsewhere, worst | " +
-                  " | ".join(label for _, label, _ in PANEL) + " |",
-                  "|---|---|---|---|" + "---|" * len(PANEL)]
+                  " | ".join(label for _, label, _ in panel) + " |",
+                  "|---|---|---|---|" + "---|" * len(panel)]
         # The issue's criteria: beat Sobol' on every in-wedge integrand, lose by <= 20 % elsewhere.
         by_worst = sorted(meets, key=lambda r: (r[1], r[0]))
-        shown = [r for r in rows if r[3] == "dofnet"] + by_worst[:3] + meets[:3] + sorted(rows)[:2]
+        shown = [r for r in rows if r[3] == "dofnet:matrices=seeded"] + by_worst[:3] + meets[:3] + sorted(rows)[:2]
         seen = set()
         for g, wi, wo, c in shown:
             if c in seen:
                 continue
             seen.add(c)
             lines.append(f"| `{c}` | {g:.3g} | {wi:.3g} | {wo:.3g} | " +
-                         " | ".join(f"{ratios[c][(grp, label)]:.3g}" for grp, label, _ in PANEL) + " |")
+                         " | ".join(f"{ratios[c][(grp, label)]:.3g}" for grp, label, _ in panel) + " |")
         beating = [r for r in meets if r[1] < 1]
         lines += ["", f"{len(meets)} of {len(candidates)} candidates lose by no more than 20 % outside the wedge, "
-                  f"{len(beating)} of those also beat Sobol' on every in-wedge integrand; rows: the default (`dofnet`, "
-                  "matrices auto), the three of those with the smallest in-wedge worst, the three with the smallest "
+                  f"{len(beating)} of those also beat Sobol' on every in-wedge integrand; rows: the old default "
+                  "(`dofnet:matrices=seeded`), the three of those with the smallest in-wedge worst, the three with the smallest "
                   "in-wedge geometric mean, the two best in the wedge whatever they lose elsewhere.", ""]
     lines.append(f"Wall time {time.time() - started:.0f} s.")
-    if args.output:
-        rates.write_generated_doc(args.output, lines)  # atomically
-    else:
-        print("\n".join(lines))
+    rates.write_or_print(args.output, lines)
 
 
 if __name__ == "__main__":

@@ -64,6 +64,15 @@ def empirical_variance(exe, source, integrand, trials, extra=()):
     return json.loads(out)["empirical"]["variance"]
 
 
+def write_or_print(path, lines):
+    """A study's Markdown: to `path` through write_generated_doc (atomically), or to standard
+    output when no path is given."""
+    if path:
+        write_generated_doc(path, lines)
+    else:
+        print("\n".join(lines))
+
+
 def write_generated_doc(path, lines, notes_name=None):
     """Writes a generated docs page atomically: `lines`, then docs/NOTES_NAME (the hand-written
     reading of the numbers) if it exists."""

@@ -82,7 +82,8 @@ nlohmann::json DofNetDesignReport::toJson() const {
                 {"meets_criteria", result.score.meetsCriteria}, {"start_meets_criteria", result.startScore.meetsCriteria}};
   j["shipped"] = shippedLabel;
   for (std::size_t i = 0; i < terms.size(); ++i)
-    j["terms"].push_back({{"group", terms[i].group}, {"label", terms[i].label}, {"improve", terms[i].inWedge()},
+    j["terms"].push_back({{"group", terms[i].group}, {"label", terms[i].label}, {"specs", terms[i].specs},
+                          {"improve", terms[i].inWedge()},
                           {"sobol_variance", sobolVariance[i]}, {"shipped_ratio", shippedRatios[i]},
                           {"start_ratio", result.startScore.ratios[i]}, {"designed_ratio", result.score.ratios[i]}});
   j["seconds"] = seconds;
