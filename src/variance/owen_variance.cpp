@@ -273,25 +273,88 @@ void haarAlongAxis(std::vector<double>& cells, const std::vector<std::size_t>& s
 
 // Energies of the level blocks of Haar-transformed cell integrals: block 0 = {0}, block k =
 // [2^(k-1), 2^k) per axis, weight 2^(k-1) per axis for k >= 1 (1 / the interval's length).
-std::vector<double> blockEnergies(const std::vector<double>& transformed, int dims, int levels) {
-  const std::size_t side = std::size_t(1) << levels, L1 = std::size_t(levels) + 1;
+// 1D: levelsB < 0, (levelsA + 1) blocks; 2D: 2^levelsA x 2^levelsB cells, (levelsA + 1) x
+// (levelsB + 1) blocks.
+std::vector<double> blockEnergies(const std::vector<double>& transformed, int levelsA, int levelsB = -1) {
+  const bool plane = levelsB >= 0;
+  const std::size_t sideA = std::size_t(1) << levelsA, sideB = plane ? std::size_t(1) << levelsB : 1;
+  const std::size_t LA = std::size_t(levelsA) + 1, LB = plane ? std::size_t(levelsB) + 1 : 1;
   auto level = [](std::size_t c) { return c == 0 ? 0 : 64 - __builtin_clzll(uint64_t(c)); };
-  std::vector<CompensatedSum> sums(dims == 1 ? L1 : L1 * L1);
-  if (dims == 1) {
-    for (std::size_t c = 0; c < side; ++c) sums[level(c)].add(transformed[c] * transformed[c]);
-  } else {
-    for (std::size_t a = 0; a < side; ++a)
-      for (std::size_t b = 0; b < side; ++b) {
-        const double t = transformed[a * side + b];
-        sums[std::size_t(level(a)) * L1 + std::size_t(level(b))].add(t * t);
-      }
-  }
+  std::vector<CompensatedSum> sums(LA * LB);
+  for (std::size_t a = 0; a < sideA; ++a)
+    for (std::size_t b = 0; b < sideB; ++b) {
+      const double t = transformed[a * sideB + b];
+      sums[std::size_t(level(a)) * LB + std::size_t(level(b))].add(t * t);
+    }
   std::vector<double> energy(sums.size());
   for (std::size_t at = 0; at < sums.size(); ++at) {
-    const int ka = dims == 1 ? int(at) : int(at / L1), kb = dims == 1 ? 0 : int(at % L1);
+    const int ka = int(at / LB), kb = int(at % LB);
     energy[at] = sums[at].value() * std::ldexp(1.0, std::max(ka - 1, 0) + std::max(kb - 1, 0));
   }
   return energy;
+}
+
+// The 4 Gauss-Legendre nodes and weights on [-1, 1], from boost's non-negative half.
+struct GaussRule4 {
+  std::vector<double> node, weight;
+  GaussRule4() {
+    using Gauss = boost::math::quadrature::gauss<double, 4>;
+    for (std::size_t i = 0; i < Gauss::abscissa().size(); ++i) {
+      const double x = Gauss::abscissa()[i], w = Gauss::weights()[i];
+      node.push_back(x);
+      weight.push_back(w);
+      if (x != 0) {
+        node.push_back(-x);
+        weight.push_back(w);
+      }
+    }
+  }
+};
+
+// The integral of g over [a0, a0 + ha] x [b0, b0 + hb] by the 4 x 4 rule; maxAbs grows to the
+// largest |g| it saw.
+double gaussCell(const PlaneFactor& g, const GaussRule4& rule, double a0, double ha, double b0, double hb, double& maxAbs) {
+  double sum = 0;
+  for (std::size_t p = 0; p < rule.node.size(); ++p)
+    for (std::size_t q = 0; q < rule.node.size(); ++q) {
+      const double v = g.value(a0 + 0.5 * ha * (1 + rule.node[p]), b0 + 0.5 * hb * (1 + rule.node[q]));
+      maxAbs = std::max(maxAbs, std::abs(v));
+      sum += rule.weight[p] * rule.weight[q] * v;
+    }
+  return 0.25 * ha * hb * sum;
+}
+
+// A strip cell, thin (ha) along a and long (hb >= ha) along b: the whole's rule against its two
+// halves along b, halving on where they differ by more than 1e-3 ha^2 max|g|, to square pieces.
+double stripCell(const PlaneFactor& g, const GaussRule4& rule, double a0, double ha, double b0, double hb, double whole,
+                 double maxAbs) {
+  if (hb <= ha) return whole;
+  double seen = maxAbs;
+  const double left = gaussCell(g, rule, a0, ha, b0, 0.5 * hb, seen);
+  const double right = gaussCell(g, rule, a0, ha, b0 + 0.5 * hb, 0.5 * hb, seen);
+  if (std::abs(left + right - whole) <= 1e-3 * ha * ha * seen) return left + right;
+  return stripCell(g, rule, a0, ha, b0, 0.5 * hb, left, seen) + stripCell(g, rule, a0, ha, b0 + 0.5 * hb, 0.5 * hb, right, seen);
+}
+
+// Energies (fineLevels + 1) x (stripLevels + 1) of g from its integrals over 2^fineLevels cells
+// along a times 2^stripLevels along b.
+std::vector<double> stripEnergies(const PlaneFactor& g, int fineLevels, int stripLevels) {
+  static const GaussRule4 rule;
+  const std::size_t na = std::size_t(1) << fineLevels, nb = std::size_t(1) << stripLevels;
+  const double ha = 1.0 / double(na), hb = 1.0 / double(nb);
+  requireMemory(na * nb, sizeof(double), "a 2D factor's strip cells (" + std::to_string(na) + " x " + std::to_string(nb) + ")");
+  std::vector<double> integral(na * nb);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t ia = 0; ia < std::ptrdiff_t(na); ++ia)
+    for (std::size_t ib = 0; ib < nb; ++ib) {
+      const double a0 = double(ia) * ha, b0 = double(ib) * hb;
+      double maxAbs = 0;
+      const double whole = gaussCell(g, rule, a0, ha, b0, hb, maxAbs);
+      integral[std::size_t(ia) * nb + ib] = stripCell(g, rule, a0, ha, b0, hb, whole, maxAbs);
+    }
+  haarAlongAxis(integral, {na, nb}, 0);
+  haarAlongAxis(integral, {na, nb}, 1);
+  return blockEnergies(integral, fineLevels, stripLevels);
 }
 
 }  // namespace
@@ -330,25 +393,18 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
   e.residual = residual.value();
   haarAlongAxis(integral, {boxes}, 0);
   e.mean = integral[0];
-  e.energy = blockEnergies(integral, 1, levels);
+  e.energy = blockEnergies(integral, levels);
   return e;
 }
 
 HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels) {
-  if (levels < 0 || levels > 13) throw InputError("owen variance: a 2D factor's energies go to 13 levels per axis (4^levels cells), not " + std::to_string(levels));
+  if (levels < 0 || levels > kPlaneSquareLevels)
+    throw InputError("owen variance: a 2D factor's square grid goes to " + std::to_string(kPlaneSquareLevels) +
+                     " levels per axis (4^levels cells; past them, deep strips), not " + std::to_string(levels));
   if (axisA == axisB) throw InputError("haarEnergies: a plane factor needs two different axes");
-  using Gauss = boost::math::quadrature::gauss<double, 4>;
-  // The 4 nodes and weights on [-1, 1] from boost's non-negative half.
-  std::vector<double> node, weight;
-  for (std::size_t i = 0; i < Gauss::abscissa().size(); ++i) {
-    const double x = Gauss::abscissa()[i], w = Gauss::weights()[i];
-    node.push_back(x);
-    weight.push_back(w);
-    if (x != 0) {
-      node.push_back(-x);
-      weight.push_back(w);
-    }
-  }
+  static const GaussRule4 rule;
+  const std::vector<double>& node = rule.node;
+  const std::vector<double>& weight = rule.weight;
   const std::size_t side = std::size_t(1) << levels;
   const double h = 1.0 / double(side);
   requireMemory(side * side, sizeof(double),
@@ -383,8 +439,65 @@ HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int l
   haarAlongAxis(integral, {side, side}, 0);
   haarAlongAxis(integral, {side, side}, 1);
   e.mean = integral[0];
-  e.energy = blockEnergies(integral, 2, levels);
+  e.energy = blockEnergies(integral, levels, levels);
   return e;
+}
+
+HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels, const DeepLevels& deep) {
+  if (!deep.enabled()) return haarEnergies(factor, axisA, axisB, levels);
+  if (deep.levels <= levels || deep.levels > 26)
+    throw InputError("owen variance: deep energies go past the square's " + std::to_string(levels) + " levels, to at most 26, not " +
+                     std::to_string(deep.levels));
+  if (deep.strip < 0 || deep.strip > levels)
+    throw InputError("owen variance: a deep strip is 0.." + std::to_string(levels) + " levels wide (the square's), not " +
+                     std::to_string(deep.strip));
+  if (deep.levels + deep.strip > 24)
+    throw InputError("owen variance: a deep strip of 2^" + std::to_string(deep.levels) + " x 2^" + std::to_string(deep.strip) +
+                     " cells (" + std::to_string(deep.levels) + " levels, " + std::to_string(deep.strip) +
+                     " wide) is more than 2^24 cells: a 2D factor's deep energies need levels + strip <= 24");
+  const HaarEnergies square = haarEnergies(factor, axisA, axisB, levels);
+  const std::vector<double> alongA = stripEnergies(factor, deep.levels, deep.strip);
+  const PlaneFactor swapped{[&factor](double b, double a) { return factor.value(a, b); }};
+  const std::vector<double> alongB = stripEnergies(swapped, deep.levels, deep.strip);
+  const std::size_t L = std::size_t(deep.levels) + 1, S = std::size_t(levels) + 1, W = std::size_t(deep.strip) + 1;
+  HaarEnergies e;
+  e.axes = {axisA, axisB};
+  e.levels = deep.levels;
+  e.mean = square.mean;
+  e.energy.assign(L * L, 0.0);
+  e.known.assign(L * L, 0);
+  CompensatedSum stripOnly;  // known now, above the square: taken out of the square's residual
+  for (std::size_t ka = 0; ka < L; ++ka)
+    for (std::size_t kb = 0; kb < L; ++kb) {
+      double value = 0;
+      if (ka < S && kb < S) {
+        value = square.energy[ka * S + kb];
+      } else if (kb < W) {
+        value = alongA[ka * W + kb];
+        stripOnly.add(value);
+      } else if (ka < W) {
+        value = alongB[kb * W + ka];
+        stripOnly.add(value);
+      } else {
+        continue;
+      }
+      e.energy[ka * L + kb] = value;
+      e.known[ka * L + kb] = 1;
+    }
+  // The two quadratures differ by their errors at edges; a residual cannot be negative.
+  e.residual = std::max(0.0, square.residual - stripOnly.value());
+  return e;
+}
+
+HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels, const DeepLevels& deep) {
+  if (!deep.enabled()) return haarEnergies(factor, axes, levels);
+  if (factor.dims() == 1 && axes.size() == 1) return haarEnergies(factor, axes, deep.levels);
+  if (factor.dims() != int(axes.size()) || axes.size() != 2) return haarEnergies(factor, axes, levels);  // its error
+  return haarEnergies(PlaneFactor{[&](double a, double b) {
+                        const double x[2] = {a, b};
+                        return factor.eval(x);
+                      }},
+                      axes[0], axes[1], levels, deep);
 }
 
 HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels) {
@@ -430,15 +543,22 @@ ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d
       rest /= L1;
     }
     double product = 1;
+    bool known = true;
     for (const HaarEnergies& e : energies) {
       std::size_t index = 0;
       for (int axis : e.axes) index = index * L1 + std::size_t(k[axis]);
       product *= e.energy[index];
+      known = known && e.isKnown(index);
     }
-    p.energy[at] = product;
+    p.energy[at] = known ? product : 0.0;
+    if (!known) {
+      if (p.known.empty()) p.known.assign(total, 1);
+      p.known[at] = 0;
+    }
   }
-  // Above `levels` on any axis Gamma = 1: sum_f (prod_{g<f} ||P_levels g||^2) residual_f
-  // (prod_{g>f} ||g||^2), every factor >= 0.
+  // Where a factor's energy is not known (above `levels`, or off its deep strips) Gamma = 1:
+  // sum_f (prod_{g<f} K_g) residual_f (prod_{g>f} ||g||^2), K_g the known part of ||g||^2,
+  // every factor >= 0.
   CompensatedSum above;
   for (std::size_t f = 0; f < energies.size(); ++f) {
     double term = energies[f].residual;
@@ -448,6 +568,41 @@ ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d
   }
   p.aboveLevels = above.value();
   return p;
+}
+
+ProductEnergies truncatedProductEnergies(const ProductEnergies& f, int levels) {
+  if (levels < 1 || levels > f.levels)
+    throw InputError("truncatedProductEnergies: " + std::to_string(levels) + " levels from energies to " + std::to_string(f.levels));
+  if (levels == f.levels) return f;
+  const std::size_t from = std::size_t(f.levels) + 1, to = std::size_t(levels) + 1;
+  std::size_t total = 1;
+  for (int j = 0; j < f.dims; ++j) total *= to;
+  ProductEnergies t;
+  t.dims = f.dims;
+  t.levels = levels;
+  t.energy.assign(total, 0.0);
+  if (!f.known.empty()) t.known.assign(total, 1);
+  CompensatedSum moved;
+  moved.add(f.aboveLevels);
+  for (std::size_t at = 0; at < f.energy.size(); ++at) {
+    std::size_t rest = at, inner = 0, scale = 1;
+    bool inside = true;
+    for (int j = f.dims - 1; j >= 0; --j) {
+      const std::size_t k = rest % from;
+      rest /= from;
+      inside = inside && k < to;
+      inner += k * scale;
+      scale *= to;
+    }
+    if (!inside) {
+      moved.add(f.energy[at]);
+      continue;
+    }
+    t.energy[inner] = f.energy[at];
+    if (!f.known.empty()) t.known[inner] = f.known[at];
+  }
+  t.aboveLevels = moved.value();
+  return t;
 }
 
 double ProductEnergies::varianceOfF() const {
@@ -462,6 +617,20 @@ double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_
     throw InputError("owenScrambledVariance: " + std::to_string(scaledGains.size()) + " gains for " +
                      std::to_string(f.energy.size()) + " energies (levels differ)");
   const double n = double(points);
+  if (!f.known.empty())
+    for (std::size_t at = 1; at < scaledGains.size(); ++at)
+      if (!f.known[at] && scaledGains[at] != int64_t(points)) {
+        std::string k;
+        std::size_t rest = at;
+        for (int j = 0; j < f.dims; ++j) {
+          k = std::to_string(rest % std::size_t(f.levels + 1)) + (j ? "," : "") + k;
+          rest /= std::size_t(f.levels + 1);
+        }
+        throw InputError("owenScrambledVariance: the gain at levels (" + k + ") is " +
+                         std::to_string(double(scaledGains[at]) / n) +
+                         ", not 1, where the energies are not known: this set's pairs share more digits than the deep "
+                         "strips cover (widen them)");
+      }
   CompensatedSum sum;
   for (std::size_t at = 1; at < scaledGains.size(); ++at)  // at = 0 is k = 0, the constant
     if (scaledGains[at] != 0) sum.add(double(scaledGains[at]) / n * f.energy[at]);

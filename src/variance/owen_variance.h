@@ -116,22 +116,54 @@ struct PlaneFactor {
 //       an edge of g is integrated with an error of about its area times the jump (the
 //       checks in tests/test_owen_variance.cpp bound what that does to the variance);
 //       levels <= 13 (4^levels cells: 67 million at 13, 0.5 GB).
+//
+// Deep energies (haarEnergies with DeepLevels): a 2D factor's energies past 13 levels, where
+// 4^levels cells no longer fit, on the two strips {k_a <= deep.levels, k_b <= deep.strip} and
+// its mirror, besides the square {k_a, k_b <= levels}. That is every level a net of 2^m points
+// can weigh differently from 1 when the factor's projection is a (t,m,2)-net and
+// deep.levels = m, levels + deep.strip >= m + t: distinct points then share at most m - 1 + t
+// digits between the two axes, and every k outside (sum of (k_j - 1) >= levels + strip >= m + t)
+// has Gamma = 1 (owenScrambledVariance checks this on the gains it is given, not trusting t).
+// A strip's cells (2^-deep.levels by 2^-strip) are integrated by 4 x 4 Gauss-Legendre, halved
+// along the long side wherever the halves disagree with the whole by more than 1e-3 of a
+// square cell's integral bound, down to square pieces: a cut by an edge costs a few hundred
+// evaluations, a smooth cell 48, and the error at an edge is that of a square cell of the same
+// side, as in the 2D grid above.
 struct HaarEnergies {
   std::vector<int> axes;
-  int levels = 0;
+  int levels = 0;  // the per-axis extent of `energy`
   double mean = 0;
-  std::vector<double> energy;
-  double residual = 0;
-  double projectedSquaredNorm() const;  // sum of energy = ||P_levels g||^2 (+ residual: ||g||^2)
+  std::vector<double> energy;  // 0 where not known
+  // Empty: every entry of `energy` is known. Otherwise one flag per entry (deep energies: the
+  // square and the strips); the unknown entries' energy is in `residual`.
+  std::vector<uint8_t> known;
+  double residual = 0;  // the energy at every level not in `energy`: unknown entries and above `levels`
+  double projectedSquaredNorm() const;  // sum of energy = ||g||^2 - residual
+  bool isKnown(std::size_t index) const { return known.empty() || known[index]; }
   // energy at level k on an axis of a 1D factor.
   double operator[](int k) const { return energy[std::size_t(k)]; }
 };
 HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels);
 HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels);
+
+// The most levels of a 2D factor's square grid (4^13 cells, 0.5 GB).
+constexpr int kPlaneSquareLevels = 13;
+
+// Where a 2D factor's energies go past its square grid (above). levels = 0: no deep energies.
+struct DeepLevels {
+  int levels = 0;  // the extent: up to 26, above the square's levels
+  int strip = 0;   // the short side's levels, 0..square levels; 2^(levels + strip) cells per strip, at most 2^24
+  bool enabled() const { return levels > 0; }
+};
+// The square to `levels` (<= 13) and the strips of `deep`; the result's extent is deep.levels,
+// with `known` set on the square and the strips. InputError on limits broken.
+HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels, const DeepLevels& deep);
 // An integrand of the registry with dims() == axes.size() (1 or 2) as the factor on `axes`
 // (its coordinates 0, 1 read as axes[0], axes[1]); InputError otherwise. No breakpoints: a 1D
 // integrand's jumps are integrated like the 2D factor's edges.
 HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels);
+// With deep energies for a 2D integrand; a 1D one is taken to deep.levels (its energies are all known).
+HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels, const DeepLevels& deep);
 
 // Var((1/N) sum f(x_i)) under Owen scrambling of the set `h` describes, for the product f of
 // the factors whose `energies` are given (their axes a partition of 0..d-1; all computed to the
@@ -147,16 +179,26 @@ double owenScrambledVariance(const SharedDigitHistogram& h, const std::vector<Ha
 struct ProductEnergies {
   int dims = 0, levels = 0;
   std::vector<double> energy;  // [k]: prod over factors of energy(k on its axes); energy[0] = mean^2
-  double aboveLevels = 0;      // sum_f (prod_{g<f} ||P_levels g||^2) residual_f (prod_{g>f} ||g||^2)
+  // Empty: all known. Otherwise [k]: every factor's energy at k is known; the others are 0 in
+  // `energy` and counted in aboveLevels at gain 1, which the variance checks.
+  std::vector<uint8_t> known;
+  double aboveLevels = 0;      // sum_f (prod_{g<f} K_g) residual_f (prod_{g>f} ||g||^2), K_g the known part of ||g||^2
   double varianceOfF() const;  // sum of energy[k != 0] + aboveLevels
 };
 // The factors' axes must partition 0..d-1 and share one `levels` (InputError otherwise).
 ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d);
+// The same energies to fewer levels (1..f.levels): every k with a level above `levels` moves
+// into aboveLevels, at gain 1, which holds for a set whose axes' deepest shared digits are
+// below `levels` (a net of 2^levels points with nonsingular matrices): one deep computation to
+// 16 levels serves nets of 2^14, 2^15 and 2^16 points.
+ProductEnergies truncatedProductEnergies(const ProductEnergies& f, int levels);
 // The same for energies given as their product (checked like the call above).
 double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergies& f);
 // Var under Owen scrambling from N Gamma_k (scaledGains(f.levels) of a set of `points`, or
 // netScaledGains) and the product's energies; the caller answers for levels reaching past the
-// set's deepest shared digit (owenScrambledVariance above checks it).
+// set's deepest shared digit (owenScrambledVariance above checks it). Where f.known is not
+// empty, every unknown k must have Gamma_k = 1 exactly (InputError naming k otherwise: the
+// energies need a wider strip).
 double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f);
 
 // N Gamma_k, k in {0..levels}^d, of the base-2 digital net of the first 2^m points of `rows`
