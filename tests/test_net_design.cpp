@@ -89,6 +89,16 @@ TEST(NetGains, CachedEnergiesAreTheComputedOnesAndABadCacheIsRecomputed) {
   EXPECT_EQ(files, 1);
   EXPECT_EQ(cachedProductEnergies(specs, 4, 6, dir).energy, computed.energy) << "a truncated cache is recomputed";
   EXPECT_EQ(cachedProductEnergies(specs, 4, 5, dir).levels, 5) << "another level is another entry";
+  // Deep energies keep their known flags through the cache (another entry again).
+  const DeepLevels deep{8, 3};
+  const ProductEnergies deepComputed = productIntegrand(specs, 4, 5, {}, deep).energies(4);
+  ASSERT_FALSE(deepComputed.known.empty());
+  cachedProductEnergies(specs, 4, 5, dir, deep);
+  const ProductEnergies deepRead = cachedProductEnergies(specs, 4, 5, dir, deep);
+  EXPECT_EQ(deepRead.levels, 8);
+  EXPECT_EQ(deepRead.energy, deepComputed.energy);
+  EXPECT_EQ(deepRead.known, deepComputed.known);
+  EXPECT_EQ(deepRead.aboveLevels, deepComputed.aboveLevels);
 }
 
 TEST(NetGains, SingularMatricesOrTooFewLevelsAreRefused) {
@@ -229,8 +239,8 @@ TEST(DesignNetCli, BadSizesAreClearErrorsAndAReportHasTheMatrices) {
   std::string out;
   EXPECT_EQ(test::runAnisamp("design-net -n 1000", &out), 2);
   EXPECT_NE(out.find("not a power of two"), std::string::npos) << out;
-  EXPECT_EQ(test::runAnisamp("design-net -n 16384", &out), 2);
-  EXPECT_NE(out.find("give --levels 13 (approximate)"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 2097152", &out), 2);
+  EXPECT_NE(out.find("from 4 to 2^20"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("design-net -n 64 --levels 14", &out), 2);
   // Fewer levels than log2 N: allowed, and the report says the design is approximate.
   const std::string approx = test::freshTempDir() + "/approx.json";

@@ -3,6 +3,7 @@
 // energies against closed forms at fine levels, stratified sampling's closed form, and the
 // formula against the spread of scrambled realizations.
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -387,6 +388,29 @@ TEST(GainsCli, FactorVarianceOfAStepConvergesToStratifiedSamplingsClosedForm) {
   }
 }
 
+TEST(GainsCli, PastThirteenLevelsTheEnergiesGoDeepAndTheCacheGivesTheSameVariance) {
+  // N = 16384 (m = 14) with --levels 20: the closed form of the step as above, within a few
+  // cells of the finest level; a second call reads the energies' cache and gives the same
+  // variance, bit for bit.
+  const std::string dir = test::freshTempDir(), cache = dir + "/cache";
+  const double n = 16384, p = 0.3 * n - std::floor(0.3 * n), closedForm = p * (1 - p) / n;  // N Var
+  const double kBound = 4 * std::ldexp(1.0, 14 - 20);
+  std::vector<double> variances;
+  for (int call = 0; call < 2; ++call) {
+    const std::string out = dir + "/g" + std::to_string(call) + ".json";
+    ASSERT_EQ(test::runAnisamp("gains sobol -n 16384 -d 1 --factor x=step:d=1,c=0.3 --levels 20 --json --energies-cache " +
+                               cache + " -o " + out), 0);
+    const auto j = nlohmann::json::parse(test::readFile(out))["owen_scrambled_variance"];
+    EXPECT_EQ(j["levels"], 20);
+    EXPECT_LT(std::abs(double(j["n_variance"]) / closedForm - 1), kBound);
+    variances.push_back(double(j["variance"]));
+  }
+  EXPECT_EQ(variances[0], variances[1]);
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(cache)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
 TEST(GainsCli, SeveralSamplersShareTheEnergiesAndGiveEachOnesOwnVariance) {
   // One call with two samplers gives the variances two calls give, bit for bit.
   const std::string dir = test::freshTempDir();
@@ -426,8 +450,11 @@ TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {
   EXPECT_NE(out.find("not a partition"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy", &out), 2);
   EXPECT_NE(out.find("AXES=INTEGRAND"), std::string::npos) << out;
+  // Past 13 levels a 2D factor takes deep strips, 2^24 cells at most (20 levels, 9 wide: 2^29).
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 20", &out), 2);
-  EXPECT_NE(out.find("13 levels"), std::string::npos) << out;
+  EXPECT_NE(out.find("more than 2^24"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --strip 3", &out), 2);
+  EXPECT_NE(out.find("--strip is for energies past 13 levels"), std::string::npos) << out;
   // 4^13 cells of doubles (0.5 GiB) against a 100 MB limit: refused before allocating.
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 13", &out, "ANISAMP_MEMORY_LIMIT_MB=100"), 2);
   EXPECT_NE(out.find("cell integrals (8192 x 8192"), std::string::npos) << out;

@@ -27,11 +27,11 @@ void addDesignNetCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
       "design-net", "design dofnet's generator matrices for N = 2^m by exact Owen-scrambled variance against Sobol'");
-  cmd->add_option("-n,--points", a->n, "points, a power of two 4..2^20 (exact to 8192; above, give --levels 13)")
+  cmd->add_option("-n,--points", a->n, "points, a power of two 4..2^20 (exact; above 8192 from deep energies past 13 levels)")
       ->required();
   cmd->add_option("--levels", a->request.levels,
-                  "Haar levels of the panel's energies (default log2 N, exact; at most 13, below log2 N approximate: "
-                  "the energy above them counted at gain 1)")
+                  "Haar levels of the panel's energies (default: exact, log2 N, past 13 by deep strips; given, at most 13, "
+                  "below log2 N approximate: the energy above them counted at gain 1)")
       ->check(CLI::Range(1, 13));
   cmd->add_option("--iterations", a->request.walk.iterations, "steps of each walk (default 200000)")->check(CLI::Range(0, 10000000));
   cmd->add_option("--start-seeds", a->request.startSeeds,
@@ -64,7 +64,11 @@ void addDesignNetCommand(CLI::App& app) {
     progress.finish();
     std::ostringstream text;
     text << "dofnet designed for N = " << a->n
-         << (report.levels < m ? " (approximate: energies to " + std::to_string(report.levels) + " levels)" : std::string())
+         << (report.levels < m ? " (approximate: energies to " + std::to_string(report.levels) + " levels)"
+             : report.deep.enabled() ? " (exact: a 13-level square and deep strips " + std::to_string(report.deep.levels) + " by " +
+                                           std::to_string(report.deep.strip) + " levels" +
+                                           (report.deep.levels > m ? ", cut to " + std::to_string(m) : std::string()) + ")"
+                                     : std::string())
          << " from " << report.result.start << " (best of " << a->request.walk.restarts
          << " walks: " << report.result.valid << " valid of " << report.result.proposals << " moves, " << report.result.accepted << " accepted); score "
          << std::setprecision(4) << report.result.startScore.score << " -> " << report.result.score.score

@@ -1,5 +1,5 @@
 // anisamp gains SAMPLER... -n N [-d D] [--pair-sum] [--max-level-sum S]
-//               [--factor AXES=INTEGRAND... | --integrand PIXEL_SPEC] [--levels L] [--variance-only] [--json] [-o FILE]
+//               [--factor AXES=INTEGRAND... | --integrand PIXEL_SPEC] [--levels L] [--strip W] [--energies-cache DIR] [--variance-only] [--json] [-o FILE]
 // Owen's gain coefficients of base-2 constructions (unrandomized: the command generates each with
 // randomize=none), per projection and total level: where a net's stratification makes the
 // Owen-scrambled variance vanish and how large the gains are above it; with --factor, the exact
@@ -88,7 +88,8 @@ void addGainsCommand(CLI::App& app) {
     std::vector<std::string> samplers;
     SamplerFlags sampler;
     bool pairs = false, json = false, varianceOnly = false;
-    int maxLevelSum = 0, levels = 0;
+    int maxLevelSum = 0, levels = 0, strip = -1;
+    std::string energiesCache;
     std::vector<std::string> factors;
     std::string integrand, out;
   };
@@ -110,9 +111,15 @@ void addGainsCommand(CLI::App& app) {
                   "a battery-style pixel: spec that is a product (lens=square, tex=checker or gauss, no mask): its exact "
                   "Owen-scrambled variance, from its XU and YV factors");
   cmd->add_option("--levels", a->levels,
-                  "Haar levels per axis of the factors' energies (default: one past the sets' deepest shared digit, "
-                  "at most 13 with a 2D factor)")
+                  "Haar levels per axis of the factors' energies (default: one past the sets' deepest shared digit); "
+                  "past 13, a 2D factor's are its 13-level square and deep strips to L (--strip)")
       ->check(CLI::Range(1, 26));
+  cmd->add_option("--strip", a->strip,
+                  "past 13 levels: the deep strips' width in levels (default L - 11: exact for projections up to "
+                  "(2,m,2)-nets; the variance refuses a set whose pairs reach past it)")
+      ->check(CLI::Range(0, 13));
+  cmd->add_option("--energies-cache", a->energiesCache,
+                  "keep the factors' energies in DIR and reuse them (a 13-level 2D factor takes tens of seconds)");
   cmd->add_flag("--variance-only", a->varianceOnly, "with --factor: print the variances, not the gain tables");
   cmd->add_flag("--json", a->json,
                 "write JSON instead of Markdown: one object per sampler (an array when several are given)");
@@ -148,14 +155,17 @@ void addGainsCommand(CLI::App& app) {
       if (deepest >= SharedDigitHistogram::kAllDigits)
         throw InputError("gains: two points repeat a coordinate in all 32 digits; the variance needs distinct coordinates");
       if (levels == 0) levels = deepest + 1;
-      // A 2D factor at 13 levels is 67 million cells: tens of seconds per factor.
+      if (a->strip >= 0 && levels <= kPlaneSquareLevels)
+        throw OptionError("gains: --strip is for energies past " + std::to_string(kPlaneSquareLevels) + " levels (--levels)");
+      const std::vector<std::string> specs = a->integrand.empty() ? a->factors : std::vector<std::string>{a->integrand};
+      factorLabels = productIntegrandLabels(specs, d);  // bad specs fail before minutes of energies
+      // A 2D factor at 13 levels is 67 million cells: tens of seconds per factor. Past 13, the
+      // square and deep strips (exact_panel.h deepLevelsForNet, or --strip).
       ProgressBar progress("gains: factor energies", /*quiet=*/false);
-      const ProductIntegrand product =
-          productIntegrand(a->integrand.empty() ? a->factors : std::vector<std::string>{a->integrand}, d, levels,
-                           [&](double f, const std::string& spec) { progress.update(f, spec); });
+      const auto report = [&](double f, const std::string& spec) { progress.update(f, spec); };
+      energies = a->strip >= 0 ? cachedProductEnergies(specs, d, kPlaneSquareLevels, a->energiesCache, DeepLevels{levels, a->strip}, report)
+                               : netProductEnergies(specs, d, levels, a->energiesCache, report);
       progress.finish();
-      factorLabels = product.labels;
-      energies = product.energies(d);
       varianceOfF = energies.varianceOfF();
     }
 

@@ -23,25 +23,29 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                                        const std::function<void(double, const std::string&)>& progress) {
   const auto started = std::chrono::steady_clock::now();
   const int m = request.m;
-  const int levels = request.levels ? request.levels : m;
   if (m < 2 || m > 20) throw InputError("design-net: 2^" + std::to_string(m) + " points; dofnet's nets have m = 2..20");
-  if (levels > 13)
-    throw InputError("design-net: the panel's 2D energies go to 13 levels, not " + std::to_string(levels) +
-                     (request.levels ? std::string() : "; for 2^" + std::to_string(m) + " points give --levels 13 (approximate)"),
+  // Exact: the square to m levels, or past 13 the square to 13 and deep strips (exact_panel.h).
+  const DeepLevels deep = request.levels == 0 ? deepLevelsForNet(m) : DeepLevels{};
+  const int levels = request.levels ? request.levels : std::min(m, kPlaneSquareLevels);
+  if (levels > kPlaneSquareLevels)
+    throw InputError("design-net: the panel's 2D energies go to " + std::to_string(kPlaneSquareLevels) + " levels, not " +
+                         std::to_string(levels) + " (without --levels, m > 13 takes deep energies, exactly)",
                      "levels");
   if (levels < 1) throw InputError("design-net: levels must be >= 1", "levels");
+  const int extent = deep.enabled() ? m : levels;
   if (request.startSeeds < 1) throw InputError("design-net: --start-seeds must be >= 1");
   DofNetDesignReport report;
   report.m = m;
-  report.levels = levels;
+  report.levels = extent;
+  report.deep = deep;
   report.terms = exactDefocusPanel();
   const std::size_t n = std::size_t(1) << m;
-  const std::vector<int64_t> baseline = sobolGains(m, levels);
+  const std::vector<int64_t> baseline = sobolGains(m, extent);
   // The seeded default (what `auto` meant before designed tables), not the designed table: a
   // rerun compares against the same thing.
   report.shippedLabel = "dofnet:matrices=" + std::to_string(defaultMatrixSeed(m));
   const GeneratorMatrices& shipped = dofNetMatrices(m, uint64_t(defaultMatrixSeed(m)));
-  const std::vector<int64_t> shippedGains = netScaledGains(shipped, m, levels);
+  const std::vector<int64_t> shippedGains = netScaledGains(shipped, m, extent);
   std::vector<NetDesignTerm> terms;
   for (std::size_t i = 0; i < report.terms.size(); ++i) {
     const ExactPanelTerm& t = report.terms[i];
@@ -49,7 +53,8 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
     NetDesignTerm term;
     term.label = t.label;
     term.improve = t.inWedge();
-    term.energies = cachedProductEnergies(t.specs, 4, levels, request.energiesCache);
+    term.energies = request.levels ? cachedProductEnergies(t.specs, 4, levels, request.energiesCache)
+                                   : netProductEnergies(t.specs, 4, m, request.energiesCache);
     term.baselineVariance = owenScrambledVariance(baseline, n, term.energies);
     report.sobolVariance.push_back(term.baselineVariance);
     report.shippedRatios.push_back(owenScrambledVariance(shippedGains, n, term.energies) / term.baselineVariance);
@@ -74,6 +79,7 @@ nlohmann::json DofNetDesignReport::toJson() const {
   j["points"] = std::size_t(1) << m;
   j["levels"] = levels;
   j["approximate"] = levels < m;  // energies above `levels` counted at gain 1
+  if (deep.enabled()) j["deep"] = {{"square_levels", kPlaneSquareLevels}, {"levels", deep.levels}, {"strip", deep.strip}};
   j["start"] = result.start;
   j["rows"] = result.rows;
   j["walk"] = {{"proposals", result.proposals}, {"valid", result.valid}, {"accepted", result.accepted},

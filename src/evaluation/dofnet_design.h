@@ -5,8 +5,9 @@
 // For 2^m points: the panel's energies to m levels; Sobol's exact variance on every term (the
 // baseline); the starts, dofnet's seeded searches 1..startSeeds with x, y searched and with x, y
 // Sobol's (both meet dofnet's requirements with x, y free); the walk from the best of them. The
-// in-wedge terms are the ones to improve, the others are guards. m = 2..13 exactly; 14..20 with
-// energies to 13 levels or fewer (approximate).
+// in-wedge terms are the ones to improve, the others are guards. m = 2..13 exactly from the
+// square energies; 14..20 exactly from the square to 13 levels and deep strips to m
+// (exact_panel.h deepLevelsForNet), or approximately from energies to fewer levels (request.levels).
 #pragma once
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -23,14 +24,16 @@ struct DofNetDesignRequest {
   int startSeeds = 16;
   NetDesignOptions walk;
   std::string energiesCache;  // a directory for the panel's energies (exact_panel.h), empty: none
-  // Haar levels of the panel's energies: 0 = m (exact). The 2D factors stop at 13, so m > 13
-  // needs levels <= 13: the design then ranks nets by the variance with everything above
-  // `levels` at gain 1 (approximate; the report says so).
+  // Haar levels of the panel's energies: 0 = exact (m, or deep strips past 13). Given (<= 13),
+  // the design ranks nets by the variance with everything above `levels` at gain 1
+  // (approximate; the report says so).
   int levels = 0;
 };
 
+
 struct DofNetDesignReport {
-  int m = 0, levels = 0;
+  int m = 0, levels = 0;  // levels: the energies' extent (m when exact)
+  DeepLevels deep;        // enabled when m > 13 and exact: the strips computed (then cut to m)
   std::vector<ExactPanelTerm> terms;
   std::vector<double> sobolVariance;        // the baseline, per term
   std::vector<double> shippedRatios;        // dofnet's seeded default (defaultMatrixSeed) against it

@@ -1,5 +1,6 @@
 #include "evaluation/exact_panel.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -40,8 +41,12 @@ ProductEnergies ProductIntegrand::energies(int d) const {
   return p;
 }
 
-ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
-                                  const std::function<void(double, const std::string&)>& progress) {
+namespace {
+
+// The specs read, checked and labelled; their energies too when `energies`.
+ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int levels,
+                             const std::function<void(double, const std::string&)>& progress, const DeepLevels& deep,
+                             bool energies) {
   if (specs.empty()) throw InputError("product integrand: no factors given");
   ProductIntegrand p;
   for (const std::string& spec : specs) {
@@ -51,8 +56,10 @@ ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, 
         throw InputError("product integrand: " + spec + " covers all four axes; give it alone, not with other factors");
       if (d != 4) throw InputError("product integrand: " + spec + " is 4D (x, y, u, v), not " + std::to_string(d) + "D");
       const SeparablePixel pixel = separablePixel(spec);
-      p.factors.push_back(haarEnergies(pixel.xu, 0, 2, levels));
-      p.factors.push_back(haarEnergies(pixel.yv, 1, 3, levels));
+      if (energies) {
+        p.factors.push_back(haarEnergies(pixel.xu, 0, 2, levels, deep));
+        p.factors.push_back(haarEnergies(pixel.yv, 1, 3, levels, deep));
+      }
       p.scale2 = pixel.scale * pixel.scale;
       p.labels.push_back(spec);
       continue;
@@ -62,29 +69,46 @@ ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, 
       throw InputError("factor '" + spec + "': expected AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5) or pixel:...");
     const std::vector<int> axes = factorAxes(spec.substr(0, eq), d, spec);
     const auto integrand = makeIntegrand(spec.substr(eq + 1));
-    p.factors.push_back(haarEnergies(*integrand, axes, levels));
+    if (energies) p.factors.push_back(haarEnergies(*integrand, axes, levels, deep));
     p.labels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
   }
   return p;
 }
 
+}  // namespace
+
+ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
+                                  const std::function<void(double, const std::string&)>& progress, const DeepLevels& deep) {
+  return readProduct(specs, d, levels, progress, deep, true);
+}
+
+std::vector<std::string> productIntegrandLabels(const std::vector<std::string>& specs, int d) {
+  return readProduct(specs, d, 0, {}, {}, false).labels;
+}
+
 namespace {
 
-constexpr char kEnergiesMagic[] = "anisamp product energies 1\n";
+// Version 1 files (before deep energies) have no known flags: every entry known.
+constexpr char kEnergiesMagicV1[] = "anisamp product energies 1\n";
+constexpr char kEnergiesMagic[] = "anisamp product energies 2\n";
+static_assert(sizeof kEnergiesMagicV1 == sizeof kEnergiesMagic, "one magic length");
 
-std::string joinedSpecs(const std::vector<std::string>& specs, int d, int levels) {
+std::string joinedSpecs(const std::vector<std::string>& specs, int d, int levels, const DeepLevels& deep) {
   std::string key = "d=" + std::to_string(d) + " levels=" + std::to_string(levels);
+  if (deep.enabled()) key += " deep=" + std::to_string(deep.levels) + " strip=" + std::to_string(deep.strip);
   for (const std::string& s : specs) key += "\n" + s;
   return key;
 }
 
-// The cache's layout: magic, key length and key, dims, levels, count, energies, aboveLevels.
+// The cache's layout: magic, key length and key, dims, levels, count, energies, aboveLevels,
+// then (version 2) the number of known flags (0 or count) and the flags.
 bool readEnergies(const std::string& path, const std::string& key, ProductEnergies& p) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   std::string magic(sizeof(kEnergiesMagic) - 1, '\0');
   uint64_t keyLength = 0, count = 0;
-  if (!in.read(&magic[0], std::streamsize(magic.size())) || magic != kEnergiesMagic) return false;
+  if (!in.read(&magic[0], std::streamsize(magic.size())) || (magic != kEnergiesMagic && magic != kEnergiesMagicV1)) return false;
+  const bool hasFlags = magic == kEnergiesMagic;
   if (!in.read(reinterpret_cast<char*>(&keyLength), sizeof keyLength) || keyLength != key.size()) return false;
   std::string stored(keyLength, '\0');
   if (!in.read(&stored[0], std::streamsize(keyLength)) || stored != key) return false;
@@ -98,6 +122,13 @@ bool readEnergies(const std::string& path, const std::string& key, ProductEnergi
   p.energy.resize(count);
   in.read(reinterpret_cast<char*>(p.energy.data()), std::streamsize(count * sizeof(double)));
   in.read(reinterpret_cast<char*>(&p.aboveLevels), sizeof p.aboveLevels);
+  p.known.clear();
+  if (hasFlags) {
+    uint64_t flags = 0;
+    if (!in.read(reinterpret_cast<char*>(&flags), sizeof flags) || (flags != 0 && flags != count)) return false;
+    p.known.resize(flags);
+    in.read(reinterpret_cast<char*>(p.known.data()), std::streamsize(flags));
+  }
   return bool(in);
 }
 
@@ -113,25 +144,44 @@ void writeEnergies(const std::string& path, const std::string& key, const Produc
   out.write(reinterpret_cast<const char*>(&count), sizeof count);
   out.write(reinterpret_cast<const char*>(p.energy.data()), std::streamsize(count * sizeof(double)));
   out.write(reinterpret_cast<const char*>(&p.aboveLevels), sizeof p.aboveLevels);
+  const uint64_t flags = p.known.size();
+  out.write(reinterpret_cast<const char*>(&flags), sizeof flags);
+  out.write(reinterpret_cast<const char*>(p.known.data()), std::streamsize(flags));
   writeFileAtomically(path, out.str());
 }
 
 }  // namespace
 
-ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir) {
-  if (cacheDir.empty()) return productIntegrand(specs, d, levels).energies(d);
-  const std::string key = joinedSpecs(specs, d, levels);
+ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir,
+                                      const DeepLevels& deep, const std::function<void(double, const std::string&)>& progress) {
+  if (cacheDir.empty()) return productIntegrand(specs, d, levels, progress, deep).energies(d);
+  const std::string key = joinedSpecs(specs, d, levels, deep);
   std::ostringstream name;
   name << std::hex << std::hash<std::string>{}(key);
   std::error_code ec;
   std::filesystem::create_directories(cacheDir, ec);
   if (ec) throw InputError("energies cache " + cacheDir + ": cannot create the directory (" + ec.message() + ")");
-  const std::string path = cacheDir + "/energies-d" + std::to_string(d) + "-l" + std::to_string(levels) + "-" + name.str() + ".bin";
+  const std::string path = cacheDir + "/energies-d" + std::to_string(d) + "-l" + std::to_string(levels) +
+                           (deep.enabled() ? "-deep" + std::to_string(deep.levels) + "x" + std::to_string(deep.strip) : "") +
+                           "-" + name.str() + ".bin";
   ProductEnergies p;
   if (readEnergies(path, key, p)) return p;
-  p = productIntegrand(specs, d, levels).energies(d);
+  p = productIntegrand(specs, d, levels, progress, deep).energies(d);
   writeEnergies(path, key, p);
   return p;
+}
+
+DeepLevels deepLevelsForNet(int m) {
+  if (m <= kPlaneSquareLevels) return {};
+  const int levels = std::max(m, 16);
+  return {levels, std::min(kPlaneSquareLevels, levels - kPlaneSquareLevels + 2)};
+}
+
+ProductEnergies netProductEnergies(const std::vector<std::string>& specs, int d, int m, const std::string& cacheDir,
+                                   const std::function<void(double, const std::string&)>& progress) {
+  const DeepLevels deep = deepLevelsForNet(m);
+  const ProductEnergies all = cachedProductEnergies(specs, d, std::min(m, kPlaneSquareLevels), cacheDir, deep, progress);
+  return all.levels == m ? all : truncatedProductEnergies(all, m);
 }
 
 bool ExactPanelTerm::inWedge() const { return group == "wedge-periodic" || group == "wedge-pixel"; }

@@ -23,17 +23,37 @@ struct ProductIntegrand {
   ProductEnergies energies(int d) const;
 };
 
-// The factors' energies to `levels` per axis (2D factors: levels <= 13). A pixel spec must be
-// the only spec (it covers all four axes). InputError naming the spec on any bad one.
-// progress(fraction, spec) before each factor (may be empty).
+// The factors' energies to `levels` per axis (2D factors: levels <= 13), and with `deep`
+// enabled the 2D factors' deep strips past them (owen_variance.h DeepLevels; 1D factors then
+// go to deep.levels): what a net of 2^m points, m > 13, needs for an exact variance. A pixel
+// spec must be the only spec (it covers all four axes). InputError naming the spec on any bad
+// one. progress(fraction, spec) before each factor (may be empty).
 ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
-                                  const std::function<void(double, const std::string&)>& progress = {});
+                                  const std::function<void(double, const std::string&)>& progress = {},
+                                  const DeepLevels& deep = {});
 
-// productIntegrand(specs, d, levels).energies(d), kept in `cacheDir` (created if missing; empty:
-// no cache) under a name from the specs, d and levels: the 13-level energies of a 2D factor
-// take tens of seconds, a cached copy milliseconds. A cache file records its specs and is
-// refused (recomputed and rewritten) when they differ; writes are atomic.
-ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir);
+// The labels productIntegrand gives, the specs checked the same way, without the energies.
+std::vector<std::string> productIntegrandLabels(const std::vector<std::string>& specs, int d);
+
+// productIntegrand(specs, d, levels, {}, deep).energies(d), kept in `cacheDir` (created if
+// missing; empty: no cache) under a name from the specs, d, levels and deep: the 13-level
+// energies of a 2D factor take tens of seconds, a cached copy milliseconds. A cache file
+// records its specs and is refused (recomputed and rewritten) when they differ; writes are
+// atomic.
+ProductEnergies cachedProductEnergies(const std::vector<std::string>& specs, int d, int levels, const std::string& cacheDir,
+                                      const DeepLevels& deep = {},
+                                      const std::function<void(double, const std::string&)>& progress = {});
+
+// The deep strips (owen_variance.h DeepLevels) past a 13-level square that make a product's
+// variance exact for nets of 2^m points: none for m <= 13; for m = 14..16 one computation to
+// 16 levels, 5 wide, that truncatedProductEnergies cuts to m (the energies' cache then holds
+// one entry for the three sizes); past 16, to m levels, m - 11 wide. Width 5 at m = 16 (m - 11
+// in general) covers projections up to (2,m,2)-nets: Sobol's XU and YV are (1,m,2), dofnet's
+// (0,m,2), and the variance refuses any set whose pairs reach further.
+DeepLevels deepLevelsForNet(int m);
+// cachedProductEnergies(specs, d, min(m, 13), cacheDir, deepLevelsForNet(m)) to m levels.
+ProductEnergies netProductEnergies(const std::vector<std::string>& specs, int d, int m, const std::string& cacheDir,
+                                   const std::function<void(double, const std::string&)>& progress = {});
 
 struct ExactPanelTerm {
   std::string group;   // the battery group it stands for (battery.h): wedge-periodic, wedge-pixel, ...
