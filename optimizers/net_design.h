@@ -44,7 +44,7 @@ struct NetDesignStart {
 };
 
 struct NetDesignOptions {
-  int iterations = 200000;  // the shipped tables: 200000 (600000 at m = 12, 400000 at 13)
+  int iterations = 200000;  // the shipped tables: 200000 (600000 at m = 12, 800000 at 13 and 14)
   uint64_t seed = 1;
   double guardLimit = 1.2;
   double sharpness = 24;

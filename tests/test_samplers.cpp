@@ -223,7 +223,7 @@ TEST(DofNet, AutoMatricesIsTheSeedChosenForEachMWithoutADesignedTable) {
     }
   }
   EXPECT_GT(checked, 0) << "every size has a designed table: nothing left to check here";
-  EXPECT_EQ(defaultMatrixSeed(14), kFallbackMatrixSeed) << "the main job's size keeps the validated seed";
+  EXPECT_EQ(defaultMatrixSeed(14), kFallbackMatrixSeed) << "matrices=seeded at the main job's size is the validated seed";
   try {
     makeSamplerFromSpec("dofnet:matrices=three");
     ADD_FAILURE() << "matrices=three was accepted";
