@@ -146,6 +146,28 @@ TEST(DeepEnergies, NetVarianceFromStripsEqualsTheFullSquaresAndTheApproximationD
   }
 }
 
+TEST(DeepEnergies, TruncatedEnergiesGiveASmallerNetTheSameVariance) {
+  // Energies to 10 levels (square 7, strips 5 wide) cut to 9: for a net of 2^9 points every
+  // level-10 k has gain 1, so the variance from the cut energies and 9-level gains is the one
+  // from all 10 levels, to kRoundoff; the cut keeps the known flags and moves the rest above.
+  const double kRoundoff = 1e-12;
+  const SeparablePixel p = separablePixel("pixel:s=0.625,tex=checker,tex.scale=5");
+  const ProductEnergies all =
+      productEnergies({haarEnergies(p.xu, 0, 2, 7, DeepLevels{10, 5}), haarEnergies(p.yv, 1, 3, 7, DeepLevels{10, 5})}, 4);
+  const ProductEnergies cut = truncatedProductEnergies(all, 9);
+  ASSERT_EQ(cut.levels, 9);
+  ASSERT_EQ(cut.energy.size(), std::size_t(10 * 10 * 10 * 10));
+  ASSERT_EQ(cut.known.size(), cut.energy.size());
+  EXPECT_NEAR(cut.varianceOfF(), all.varianceOfF(), kRoundoff * all.varianceOfF());
+  for (const char* net : {"sobol", "dofnet"}) {
+    const SharedDigitHistogram h = netOf(net, 512);
+    const double fromAll = owenScrambledVariance(h.scaledGains(10), h.points(), all);
+    EXPECT_NEAR(owenScrambledVariance(h, cut), fromAll, kRoundoff * fromAll) << net;
+  }
+  EXPECT_THROW(truncatedProductEnergies(all, 11), InputError);
+  EXPECT_THROW(truncatedProductEnergies(all, 0), InputError);
+}
+
 TEST(DeepEnergies, UnknownLevelsWhereTheNetsGainIsNotOneAreRefused) {
   // Strips 0 wide leave (k_x, k_u) with k_x, k_u >= 1 past the square unknown; Sobol's and
   // dofnet's XU pairs share digits there (a (t,10,2)-net's pairs share up to 9 + t), so their
