@@ -2,13 +2,15 @@
 """Exact convergence of Owen-scrambled nets on separable defocus integrands, no trials:
 `anisamp gains SAMPLER... -n N --factor xu=... --factor yv=...` gives the Owen-scrambled variance
 of f(x,y,u,v) = g(x + s u) h(y + s v) exactly (periodic lightfields of 1D textures;
-docs/owen-gains.md), and `--integrand` that of the battery's pixels that are such products. This script sweeps N = 256..8192 (a 2D factor's energies stop at 13
-levels), fits the slope of log Var against log N with its standard error (least squares over
-every N; exact values, so the error is the misfit of a power law, the oscillation between even
-and odd m included) and writes a Markdown table of N Var per N with the machine, date and each
-call's wall time.
+docs/owen-gains.md), and `--integrand` that of the battery's pixels that are such products. This script sweeps N = 256..65536 (past 8192
+a 2D factor's energies are its 13-level square and deep strips, computed once for N = 16384..65536
+and kept in --energies-cache), fits the slope of log Var against log N with its standard error
+(least squares over every N, and over N >= 4096 alone; exact values, so the error is the misfit
+of a power law, the oscillation between even and odd m included) and writes a Markdown table of N
+Var per N with the machine, date and each call's wall time.
 
-Usage: scripts/owen_rates.py [--quick] [-o FILE.md]   (from the repository root, after a build)
+Usage: scripts/owen_rates.py [--quick] [--max-n N] [--energies-cache DIR] [-o FILE.md]
+(from the repository root, after a build)
 """
 import argparse, datetime, json, os, subprocess, sys, time
 
@@ -54,9 +56,13 @@ INTEGRANDS = [
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="N = 256..1024 only")
+    ap.add_argument("--max-n", type=int, default=65536, help="largest N (a power of two; default 65536)")
+    ap.add_argument("--energies-cache", default=os.path.join(ROOT, "out", "owen-rates", "energies"),
+                    help="the factors' energies are kept here between calls (default out/owen-rates/energies)")
     ap.add_argument("-o", "--output", help="write the Markdown here (default: standard output)")
     args = ap.parse_args()
-    ns = [256, 512, 1024] if args.quick else [256, 512, 1024, 2048, 4096, 8192]
+    ns = [256, 512, 1024] if args.quick else [1 << m for m in range(8, 17) if (1 << m) <= args.max_n]
+    tail = [n for n in ns if n >= 4096]
     lines = ["# Exact rates of Owen-scrambled nets on separable defocus integrands (generated)", "",
              "`scripts/owen_rates.py" + (" --quick" if args.quick else "") + "`: N Var per N and the fitted slope of Var "
              "(exact values, no trials; docs/owen-gains.md). `dofnet` is the designed table of each N, "
@@ -65,13 +71,14 @@ def main():
     for name, factors in INTEGRANDS:
         shown = ", ".join(f"`{factors[i]} {factors[i + 1]}`" for i in range(0, len(factors), 2))
         lines += [f"#### {name}: {shown}", "",
-                  "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var |",
-                  "|---|" + "---|" * (len(ns) + 1)]
+                  "| sampler | " + " | ".join(f"N Var, N = {n}" for n in ns) + " | slope of Var |" +
+                  (" slope, N >= 4096 |" if len(tail) >= 3 else ""),
+                  "|---|" + "---|" * (len(ns) + 1 + (len(tail) >= 3))]
         # One gains call per N scores every sampler on the same energies (the costly part).
         variances = {sampler: [] for sampler in SAMPLERS}
         seconds = []
         for n in ns:
-            cmd = [EXE, "gains"] + SAMPLERS + ["-n", str(n), "-d", "4", "--json"] + factors
+            cmd = [EXE, "gains"] + SAMPLERS + ["-n", str(n), "-d", "4", "--json", "--energies-cache", args.energies_cache] + factors
             t0 = time.time()
             out = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
             seconds.append(time.time() - t0)
@@ -80,9 +87,13 @@ def main():
             print(f"{name} N={n}: {seconds[-1]:.1f} s", file=sys.stderr)
         for sampler in SAMPLERS:
             b, se = fit_slope(ns, variances[sampler])
-            lines.append(f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances[sampler], ns)) +
-                         f" | {b:.2f} +- {se:.2f} |")
-        lines.append(f"| seconds per call (all samplers) | " + " | ".join(f"{t:.1f}" for t in seconds) + " | |")
+            row = f"| {sampler} | " + " | ".join(f"{v * n:.4g}" for v, n in zip(variances[sampler], ns)) + f" | {b:.2f} +- {se:.2f} |"
+            if len(tail) >= 3:
+                bt, set_ = fit_slope(tail, variances[sampler][len(ns) - len(tail):])
+                row += f" {bt:.2f} +- {set_:.2f} |"
+            lines.append(row)
+        lines.append(f"| seconds per call (all samplers) | " + " | ".join(f"{t:.1f}" for t in seconds) + " | |" +
+                     (" |" if len(tail) >= 3 else ""))
         lines.append("")
     rates.write_or_print(args.output, lines)
 
