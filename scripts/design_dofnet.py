@@ -31,8 +31,8 @@ DOC = os.path.join(ROOT, "docs", "net-design-tables.md")
 # to settle (at m = 12, 200000 steps left a checker pixel at 1.03x Sobol', 600000 reached 0.94x;
 # at m = 13, 400000 steps at sharpness 24 left it at 1.02x and a guard at 1.22x, 800000 at 48
 # gave 1.005x and 1.00x).
-DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000}
-DEFAULT_SHARPNESS = {13: 48, 14: 48}
+DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 800000}
+DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48}
 
 
 def iterations(m, a):
