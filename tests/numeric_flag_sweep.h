@@ -85,6 +85,7 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "gains sobol -n VAL -d 2", "gains dofnet -n 64 -d VAL", "gains sobol -n 64 -d 2 -m VAL",
       "gains sobol -n 64 -d 2 -s VAL", "gains dofnet -n 64 --max-level-sum VAL",
       "gains sobol -n 64 -d 1 --factor x=step:d=1,c=0.3 --levels VAL",
+      "gains sobol -n 64 -d 1 --factor x=step:d=1,c=0.3 --levels 14 --strip VAL",
       "design-net -n VAL --iterations 10 --start-seeds 1 -q", "design-net -n 16 --levels VAL --iterations 10 --start-seeds 1 -q",
       "design-net -n 16 --iterations VAL --start-seeds 1 -q", "design-net -n 16 --iterations 10 --start-seeds VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --seed VAL -q",
