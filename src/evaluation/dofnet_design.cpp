@@ -4,17 +4,17 @@
 
 #include "core/error.h"
 #include "samplers/dofnet.h"
-#include "samplers/sampler.h"
+#include "samplers/samplers.h"
 
 namespace anisamp {
 
 namespace {
 
+// Straight from Sobol's first four generator matrices (the net the unrandomized sampler gives).
 std::vector<int64_t> sobolGains(int m, int levels) {
-  ParamSet params;
-  params.set("randomize", "none");
-  const PointSet sobol = generatePointSet(*makeSampler("sobol", params), std::size_t(1) << m, 4, 1, 1);
-  return SharedDigitHistogram::ofDigitalNet(sobol).scaledGains(levels);
+  GeneratorMatrices rows;
+  for (int j = 0; j < 4; ++j) rows.push_back(sobolGeneratorRows(j, m));
+  return netScaledGains(rows, m, levels);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "core/error.h"
@@ -49,6 +50,9 @@ ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int l
                              bool energies) {
   if (specs.empty()) throw InputError("product integrand: no factors given");
   ProductIntegrand p;
+  // Energies depend on the integrand, not on the axes it is read on: a texture pair such as
+  // xu=T, yv=T is integrated once (its 13-level square is most of a panel term's time).
+  std::map<std::string, std::size_t> computed;  // integrand text -> index in p.factors
   for (const std::string& spec : specs) {
     if (progress) progress(double(p.labels.size()) / double(specs.size()), spec);
     if (spec.rfind("pixel:", 0) == 0) {
@@ -69,7 +73,18 @@ ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int l
       throw InputError("factor '" + spec + "': expected AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5) or pixel:...");
     const std::vector<int> axes = factorAxes(spec.substr(0, eq), d, spec);
     const auto integrand = makeIntegrand(spec.substr(eq + 1));
-    if (energies) p.factors.push_back(haarEnergies(*integrand, axes, levels, deep));
+    if (energies) {
+      const std::string text = spec.substr(eq + 1);
+      const auto same = computed.find(text);
+      if (same != computed.end() && p.factors[same->second].axes.size() == axes.size()) {
+        HaarEnergies copy = p.factors[same->second];
+        copy.axes = axes;
+        p.factors.push_back(std::move(copy));
+      } else {
+        computed[text] = p.factors.size();
+        p.factors.push_back(haarEnergies(*integrand, axes, levels, deep));
+      }
+    }
     p.labels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
   }
   return p;

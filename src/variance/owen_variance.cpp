@@ -617,23 +617,22 @@ double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_
     throw InputError("owenScrambledVariance: " + std::to_string(scaledGains.size()) + " gains for " +
                      std::to_string(f.energy.size()) + " energies (levels differ)");
   const double n = double(points);
-  if (!f.known.empty())
-    for (std::size_t at = 1; at < scaledGains.size(); ++at)
-      if (!f.known[at] && scaledGains[at] != int64_t(points)) {
-        std::string k;
-        std::size_t rest = at;
-        for (int j = 0; j < f.dims; ++j) {
-          k = std::to_string(rest % std::size_t(f.levels + 1)) + (j ? "," : "") + k;
-          rest /= std::size_t(f.levels + 1);
-        }
-        throw InputError("owenScrambledVariance: the gain at levels (" + k + ") is " +
-                         std::to_string(double(scaledGains[at]) / n) +
-                         ", not 1, where the energies are not known: this set's pairs share more digits than the deep "
-                         "strips cover (widen them)");
-      }
   CompensatedSum sum;
-  for (std::size_t at = 1; at < scaledGains.size(); ++at)  // at = 0 is k = 0, the constant
+  for (std::size_t at = 1; at < scaledGains.size(); ++at) {  // at = 0 is k = 0, the constant
+    if (!f.known.empty() && !f.known[at] && scaledGains[at] != int64_t(points)) {
+      std::string k;
+      std::size_t rest = at;
+      for (int j = 0; j < f.dims; ++j) {
+        k = std::to_string(rest % std::size_t(f.levels + 1)) + (j ? "," : "") + k;
+        rest /= std::size_t(f.levels + 1);
+      }
+      throw InputError("owenScrambledVariance: the gain at levels (" + k + ") is " +
+                       std::to_string(double(scaledGains[at]) / n) +
+                       ", not 1, where the energies are not known: this set's pairs share more digits than the deep "
+                       "strips cover (widen them)");
+    }
     if (scaledGains[at] != 0) sum.add(double(scaledGains[at]) / n * f.energy[at]);
+  }
   sum.add(f.aboveLevels);
   return sum.value() / n;
 }
