@@ -32,7 +32,10 @@ NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::v
   if (int(rows.size()) != terms[0].energies.dims)
     throw InputError("net design: " + std::to_string(rows.size()) + " matrices for " +
                      std::to_string(terms[0].energies.dims) + "-dimensional terms");
-  const std::vector<int64_t> gains = netScaledGains(rows, m, terms[0].energies.levels);
+  // Per thread (the walks run in parallel): a net's gains are 17^4 integers at m = 16, and
+  // reusing the buffers spares the allocator and the page faults on every step.
+  thread_local std::vector<int64_t> gains, scratch;
+  netScaledGains(rows, m, terms[0].energies.levels, gains, scratch);
   const std::size_t n = std::size_t(1) << m;
   NetDesignScore s;
   s.meetsCriteria = true;

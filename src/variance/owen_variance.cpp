@@ -139,36 +139,41 @@ namespace {
 
 // From a histogram over shared digits (cellsPerAxis cells per axis, axis 0 slowest) to N Gamma_k
 // for k in {0..levels}^d, one axis at a time: out[k] = sum_c w_k(c) in[c] = (sum_{c >= k} in[c]) - in[k-1].
-std::vector<int64_t> gainsFromSharedDigits(std::vector<int64_t> current, int d, std::size_t cellsPerAxis, int levels) {
+// In place: `current` ends as the gains, `scratch` is the other buffer of the ping-pong (both keep
+// their capacity, so a caller that keeps them allocates nothing).
+void gainsFromSharedDigits(std::vector<int64_t>& current, std::vector<int64_t>& scratch, int d, std::size_t cellsPerAxis,
+                           int levels) {
   std::vector<std::size_t> sizes(d, cellsPerAxis);
+  std::vector<int64_t> suffix(cellsPerAxis + 1);
   for (int axis = 0; axis < d; ++axis) {
     std::size_t outer = 1, inner = 1;
     for (int j = 0; j < axis; ++j) outer *= sizes[j];
     for (int j = axis + 1; j < d; ++j) inner *= sizes[j];
     const std::size_t from = sizes[axis], to = std::size_t(levels) + 1;
-    std::vector<int64_t> next(outer * to * inner);
-    std::vector<int64_t> suffix(from + 1);
+    scratch.resize(outer * to * inner);
     for (std::size_t o = 0; o < outer; ++o)
       for (std::size_t i = 0; i < inner; ++i) {
         suffix[from] = 0;
         for (std::size_t c = from; c-- > 0;) suffix[c] = suffix[c + 1] + current[(o * from + c) * inner + i];
         for (std::size_t k = 0; k < to; ++k)
-          next[(o * to + k) * inner + i] = suffix[k] - (k > 0 ? current[(o * from + k - 1) * inner + i] : 0);
+          scratch[(o * to + k) * inner + i] = suffix[k] - (k > 0 ? current[(o * from + k - 1) * inner + i] : 0);
       }
-    current.swap(next);
+    current.swap(scratch);
     sizes[axis] = to;
   }
-  return current;
 }
 
 }  // namespace
 
 std::vector<int64_t> SharedDigitHistogram::scaledGains(int levels) const {
   if (levels < 0 || levels > kAllDigits) throw std::invalid_argument("owen gains: levels outside 0..32");
-  return gainsFromSharedDigits(counts_, dims_, kCells, levels);
+  std::vector<int64_t> gains = counts_, scratch;
+  gainsFromSharedDigits(gains, scratch, dims_, kCells, levels);
+  return gains;
 }
 
-std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int levels) {
+void netScaledGains(const GeneratorMatrices& rows, int m, int levels, std::vector<int64_t>& gains,
+                    std::vector<int64_t>& scratch) {
   const int d = int(rows.size());
   checkDimension(rows.size());
   if (m < 1 || m > 24) throw InputError("netScaledGains: m = " + std::to_string(m) + " outside 1..24");
@@ -180,18 +185,37 @@ std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int le
   const std::size_t cells = std::size_t(levels) + 1, n = std::size_t(1) << m;
   std::size_t total = 1;
   for (int j = 0; j < d; ++j) total *= cells;
-  std::vector<int64_t> counts(total, 0);
+  gains.assign(total, 0);
+  // Column c of axis j: the coordinate's digits (digitalNetCoordinate's layout, digit r at bit
+  // 31 - r) that index digit c switches. The coordinate of index i is the XOR of its set bits'
+  // columns, so visiting the indices in Gray-code order (one bit changes per step) costs one XOR
+  // per axis and point instead of m parities; the histogram does not depend on the order.
+  std::vector<uint32_t> columns(std::size_t(d) * std::size_t(m), 0), x(std::size_t(d), 0);
+  for (int j = 0; j < d; ++j)
+    for (std::size_t r = 0; r < rows[j].size(); ++r)
+      for (int c = 0; c < m; ++c)
+        if (rows[j][r] >> c & 1u) columns[std::size_t(j) * std::size_t(m) + std::size_t(c)] |= 1u << (31 - r);
   // The differences x_i XOR x_i' of the net are its points, each N times (a linear image).
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t step = 0; step < n; ++step) {
+    if (step > 0) {
+      const int c = __builtin_ctzll(uint64_t(step));
+      for (int j = 0; j < d; ++j) x[std::size_t(j)] ^= columns[std::size_t(j) * std::size_t(m) + std::size_t(c)];
+    }
     std::size_t at = 0;
     for (int j = 0; j < d; ++j) {
-      const uint32_t x = digitalNetCoordinate(rows, j, uint32_t(i));
-      const int c = x == 0 ? levels : std::min(levels, __builtin_clz(x));
+      const uint32_t v = x[std::size_t(j)];
+      const int c = v == 0 ? levels : std::min(levels, __builtin_clz(v));
       at = at * cells + std::size_t(c);
     }
-    counts[at] += int64_t(n);
+    gains[at] += int64_t(n);
   }
-  return gainsFromSharedDigits(std::move(counts), d, cells, levels);
+  gainsFromSharedDigits(gains, scratch, d, cells, levels);
+}
+
+std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int levels) {
+  std::vector<int64_t> gains, scratch;
+  netScaledGains(rows, m, levels, gains, scratch);
+  return gains;
 }
 
 std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum) {

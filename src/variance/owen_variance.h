@@ -203,7 +203,7 @@ double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_
 
 // N Gamma_k, k in {0..levels}^d, of the base-2 digital net of the first 2^m points of `rows`
 // (digital_net.h), straight from its matrices: the same integers as
-// SharedDigitHistogram::ofDigitalNet(points).scaledGains(levels), in O(2^m d m + (levels+1)^d d)
+// SharedDigitHistogram::ofDigitalNet(points).scaledGains(levels), in O(2^m d + (levels+1)^d d)
 // (shared digits >= levels weigh alike for every k <= levels, so the histogram keeps levels + 1
 // cells per axis). Every matrix must be nonsingular (InputError otherwise); then distinct points
 // share at most m - 1 digits on every axis, and with levels >= m owenScrambledVariance of the
@@ -211,5 +211,9 @@ double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_
 // counts the energy above `levels` at gain 1: an approximation, not a bound (a net's gains there
 // are 0 below its strength and can exceed 1 above it), for ranking nets larger than 2^levels.
 std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int levels);
+// The same into `gains`, with `scratch` as working space: a caller that scores many nets (a design
+// walk) keeps both and allocates nothing per net.
+void netScaledGains(const GeneratorMatrices& rows, int m, int levels, std::vector<int64_t>& gains,
+                    std::vector<int64_t>& scratch);
 
 }  // namespace anisamp
