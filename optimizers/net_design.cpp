@@ -29,6 +29,8 @@ void checkTerms(int m, const std::vector<NetDesignTerm>& terms) {
 NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::vector<NetDesignTerm>& terms,
                               const NetDesignOptions& options) {
   checkTerms(m, terms);
+  if (!(options.improveLimit > 0) || !std::isfinite(options.improveLimit))
+    throw InputError("net design: improve limit " + std::to_string(options.improveLimit) + " is not a positive number");
   if (int(rows.size()) != terms[0].energies.dims)
     throw InputError("net design: " + std::to_string(rows.size()) + " matrices for " +
                      std::to_string(terms[0].energies.dims) + "-dimensional terms");
@@ -45,7 +47,7 @@ NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::v
   for (const NetDesignTerm& t : terms) {
     const double ratio = owenScrambledVariance(gains, n, t.energies) / t.baselineVariance;
     s.ratios.push_back(ratio);
-    const double limit = t.improve ? 1.0 : options.guardLimit;
+    const double limit = t.improve ? options.improveLimit : options.guardLimit;
     z.push_back(std::log(ratio / limit));
     if (t.improve ? !(ratio < 1.0) : !(ratio <= options.guardLimit)) s.meetsCriteria = false;
     if (t.improve) {

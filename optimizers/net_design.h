@@ -9,10 +9,17 @@
 // x/1.3 per integrand, which is larger than most differences between candidates.
 //
 // The score asks what issue #11 asks of a table: beat the baseline on the `improve` terms (ratio
-// < 1) and lose by at most `guardLimit` on the others. With z_i = log(ratio_i / limit_i) (limit 1
-// or guardLimit), score = (1 / sharpness) log sum_i exp(sharpness z_i) (a smooth maximum of the
+// < 1) and lose by at most `guardLimit` on the others. With z_i = log(ratio_i / limit_i) (limit
+// improveLimit, 1 by default, or guardLimit), score = (1 / sharpness) log sum_i exp(sharpness z_i) (a smooth maximum of the
 // z_i, within log(terms) / sharpness of it) + tieWeight * mean over improve terms of log ratio_i;
-// a design meets the criteria when every z_i < 0. Lower is better.
+// a design meets the criteria when every improve ratio is < 1 and every guard ratio <= guardLimit
+// (whatever improveLimit is). Lower is better.
+//
+// Why improveLimit: a design aims at what the score rewards. With limit 1, the worst in-wedge
+// ratio stops mattering once its z falls to the guards' fixed z (the in-focus terms tie Sobol'
+// at every N: z = log(1 / guardLimit)), so large-N designs settle near 0.85 while small-N ones
+// reach 0.2-0.9: the ratio then rises with N and the fitted rate is flatter than Sobol's even
+// where every N wins. A limit below 1, lowered with N, asks the walk for a falling ratio: a rate.
 //
 // The walk: walk w starts from the (w mod S)-th best-scoring of the S given starts; each step changes one row of
 // one matrix (a random row, or one bit of it), rejects it unless meetsRequirements holds, and
@@ -47,6 +54,7 @@ struct NetDesignOptions {
   int iterations = 200000;  // the shipped tables: 200000 (600000 at m = 12, 800000 at 13 and 14)
   uint64_t seed = 1;
   double guardLimit = 1.2;
+  double improveLimit = 1.0;  // the ratio the improve terms are scored against (z = log(ratio / improveLimit))
   double sharpness = 24;
   double tieWeight = 0.1;
   double temperature = 0.0005;  // most moves leave the score unchanged; rises are ~1e-3

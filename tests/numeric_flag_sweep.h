@@ -91,6 +91,7 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "design-net -n 16 --iterations 10 --start-seeds 1 --seed VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --restarts VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --guard-limit VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --improve-limit VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --sharpness VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --temperature VAL -q"
   };

@@ -141,8 +141,18 @@ TEST(NetDesign, ScoreIsTheSmoothMaximumOfTheCriteriaInClosedForm) {
   EXPECT_NEAR(s.score, closedForm, kTolerance);
   for (double r : s.ratios) EXPECT_NEAR(r, 1.0, kTolerance);
   EXPECT_FALSE(s.meetsCriteria) << "a ratio of 1 does not beat the baseline";
+  // A lower improve limit L moves the improve term's z to log(1 / L); the criteria stay "beat
+  // the baseline", so a 1 % win still meets them while the score rises.
+  NetDesignOptions lowered = o;
+  lowered.improveLimit = 0.8;
+  const double loweredClosedForm =
+      std::log(std::pow(lowered.improveLimit, -o.sharpness) + std::pow(o.guardLimit, -o.sharpness)) / o.sharpness;
+  EXPECT_NEAR(scoreNetDesign(rows, m, terms, lowered).score, loweredClosedForm, kTolerance);
   terms[0].baselineVariance *= 1.01;  // now the improve term wins by 1 %, the guard ties
   EXPECT_TRUE(scoreNetDesign(rows, m, terms, o).meetsCriteria);
+  EXPECT_TRUE(scoreNetDesign(rows, m, terms, lowered).meetsCriteria) << "the limit shapes the score, not the criteria";
+  lowered.improveLimit = 0;
+  EXPECT_THROW(scoreNetDesign(rows, m, terms, lowered), InputError);
 }
 
 TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterministic) {
@@ -269,6 +279,34 @@ TEST(DesignNetCli, BadSizesAreClearErrorsAndAReportHasTheMatrices) {
   test::writeRaw(dir + "/broken.json", broken.dump());
   EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=" + dir + "/broken.json -n 64 -d 4", &out), 2);
   EXPECT_NE(out.find("key rows does not meet dofnet's requirements"), std::string::npos) << out;
+}
+
+TEST(DesignNetCli, StartRefinesAnEarlierDesignAndIsNeverWorseThanIt) {
+  std::string out;
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 200 --start-seeds 2 -q -o " + dir + "/first.json", &out), 0) << out;
+  const auto first = nlohmann::json::parse(test::readFile(dir + "/first.json"));
+  // No steps: the design is its start, scored the same way (the same doubles).
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start " + dir + "/first.json -o " + dir + "/same.json", &out), 0)
+      << out;
+  const auto same = nlohmann::json::parse(test::readFile(dir + "/same.json"));
+  EXPECT_EQ(same["rows"], first["rows"]);
+  EXPECT_EQ(double(same["score"]["designed"]), double(first["score"]["designed"]));
+  EXPECT_EQ(same["start"].get<std::string>(), "dofnet:matrices=" + dir + "/first.json");
+  // A refining walk with another seed: never worse than the design it starts from.
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 300 --seed 2 -q --start " + dir + "/first.json -o " + dir +
+                                 "/refined.json",
+                             &out),
+            0)
+      << out;
+  const auto refined = nlohmann::json::parse(test::readFile(dir + "/refined.json"));
+  EXPECT_LE(double(refined["score"]["designed"]), double(first["score"]["designed"]));
+  EXPECT_TRUE(meetsRequirements(refined["rows"].get<GeneratorMatrices>(), dofNetRequirements(6, false), 6));
+  // A start of another size, or no file: exit 2, naming the flag.
+  EXPECT_EQ(test::runAnisamp("design-net -n 128 --iterations 0 -q --start " + dir + "/first.json", &out), 2);
+  EXPECT_NE(out.find("--start: " + dir + "/first.json is a design for 2^6 points, not 2^7"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start " + dir + "/missing.json", &out), 2);
+  EXPECT_NE(out.find("--start: matrices=" + dir + "/missing.json: cannot read"), std::string::npos) << out;
 }
 
 TEST(NetDesign, SeededIsTheSeedChosenForEachM) {

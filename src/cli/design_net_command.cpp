@@ -1,5 +1,5 @@
-// anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G]
-//                    [--sharpness A] [--temperature T] [--energies-cache DIR] [-o FILE.json]
+// anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
+//                    [--sharpness A] [--temperature T] [--start REPORT.json] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
 // a table of the ratios (start, designed, what dofnet ships today) per panel term, writes the
@@ -43,11 +43,18 @@ void addDesignNetCommand(CLI::App& app) {
   cmd->add_option("--guard-limit", a->request.walk.guardLimit,
                   "the most a guard term (outside the wedge, in focus, XY-, UV-only) may lose against Sobol' (default 1.2)")
       ->check(finiteIn(1.0, 100.0));
+  cmd->add_option("--improve-limit", a->request.walk.improveLimit,
+                  "the ratio to Sobol' the in-wedge terms are scored against (default 1: beat it; below 1 asks for a larger win, "
+                  "lowered with N for a steeper rate)")
+      ->check(finiteIn(0.01, 1.0));
   cmd->add_option("--sharpness", a->request.walk.sharpness,
                   "of the score's smooth maximum over the terms (default 24; larger: closer to the worst term alone)")
       ->check(finiteIn(1.0, 10000.0));
   cmd->add_option("--temperature", a->request.walk.temperature, "start temperature of the walk's acceptance (default 0.0005)")
       ->check(finiteIn(0.0, 10.0));
+  cmd->add_option("--start", a->request.startReport,
+                  "walk from this design report's matrices (every restart, its own seed) instead of the seeded searches: "
+                  "refines an earlier design");
   cmd->add_option("--energies-cache", a->request.energiesCache,
                   "keep the panel's Haar energies in DIR and reuse them (13 levels take minutes to compute)");
   cmd->add_option("-o,--output", a->out, "write the JSON report here (atomically)");

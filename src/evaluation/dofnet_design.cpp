@@ -1,6 +1,7 @@
 #include "evaluation/dofnet_design.h"
 
 #include <chrono>
+#include <tuple>
 
 #include "core/error.h"
 #include "samplers/dofnet.h"
@@ -28,10 +29,10 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
   const DeepLevels deep = request.levels == 0 ? deepLevelsForNet(m) : DeepLevels{};
   const int levels = request.levels ? request.levels : std::min(m, kPlaneSquareLevels);
   if (levels > kPlaneSquareLevels)
-    throw InputError("design-net: the panel's 2D energies go to " + std::to_string(kPlaneSquareLevels) + " levels, not " +
+    throw InputError("levels: the panel's 2D energies go to " + std::to_string(kPlaneSquareLevels) + " levels, not " +
                          std::to_string(levels) + " (without --levels, m > 13 takes deep energies, exactly)",
                      "levels");
-  if (levels < 1) throw InputError("design-net: levels must be >= 1", "levels");
+  if (levels < 1) throw InputError("levels: must be >= 1", "levels");
   const int extent = deep.enabled() ? m : levels;
   if (request.startSeeds < 1) throw InputError("design-net: --start-seeds must be >= 1");
   DofNetDesignReport report;
@@ -61,10 +62,25 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
     terms.push_back(std::move(term));
   }
   std::vector<NetDesignStart> starts;
-  for (const bool sobolXY : {false, true})
-    for (int seed = 1; seed <= request.startSeeds; ++seed)
-      starts.push_back({std::string("dofnet:") + (sobolXY ? "xy=sobol," : "") + "matrices=" + std::to_string(seed),
-                        dofNetMatrices(m, uint64_t(seed), sobolXY)});
+  if (!request.startReport.empty()) {
+    int startM = 0;
+    GeneratorMatrices rows;
+    try {
+      std::tie(startM, rows) = readDofNetDesignReport(request.startReport);
+    } catch (const InputError& e) {  // its key is the sampler's `matrices`; here the file is --start
+      throw InputError(std::string("start: ") + e.what(), "start");
+    }
+    if (startM != m)
+      throw InputError("start: " + request.startReport + " is a design for 2^" + std::to_string(startM) +
+                           " points, not 2^" + std::to_string(m) + " (its key m)",
+                       "start");
+    starts.push_back({"dofnet:matrices=" + request.startReport, std::move(rows)});
+  } else {
+    for (const bool sobolXY : {false, true})
+      for (int seed = 1; seed <= request.startSeeds; ++seed)
+        starts.push_back({std::string("dofnet:") + (sobolXY ? "xy=sobol," : "") + "matrices=" + std::to_string(seed),
+                          dofNetMatrices(m, uint64_t(seed), sobolXY)});
+  }
   report.result = designNet(m, dofNetRequirements(m, false), starts, terms, request.walk,
                             [&](double f, const NetDesignScore& best) {
                               if (progress) progress(0.5 + 0.5 * f, "walk, best score " + std::to_string(best.score));

@@ -4,7 +4,8 @@
 //
 // For 2^m points: the panel's energies to m levels; Sobol's exact variance on every term (the
 // baseline); the starts, dofnet's seeded searches 1..startSeeds with x, y searched and with x, y
-// Sobol's (both meet dofnet's requirements with x, y free); the walk from the best of them. The
+// Sobol's (both meet dofnet's requirements with x, y free), or one earlier design
+// (request.startReport); the walk from the best of them. The
 // in-wedge terms are the ones to improve, the others are guards. m = 2..13 exactly from the
 // square energies; 14..20 exactly from the square to 13 levels and deep strips to m
 // (exact_panel.h deepLevelsForNet), or approximately from energies to fewer levels (request.levels).
@@ -28,6 +29,10 @@ struct DofNetDesignRequest {
   // the design ranks nets by the variance with everything above `levels` at gain 1
   // (approximate; the report says so).
   int levels = 0;
+  // A design report to walk from (every restart, each with its own seed) instead of the seeded
+  // searches: refines an earlier design, e.g. one that missed the criteria by a little. Its m
+  // must be request.m. Empty: the seeded starts.
+  std::string startReport;
 };
 
 

@@ -61,34 +61,6 @@ int ceilLog2(std::size_t n) {
   return m;
 }
 
-// A design-net report (`anisamp design-net -o FILE.json`): its m and rows, checked against
-// dofnet's requirements; InputError naming the file and key otherwise.
-std::pair<int, GeneratorMatrices> readDesignReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("matrices=" + path + ": cannot read the file", "matrices");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("matrices=" + path + ": not JSON (" + e.what() + ")", "matrices");
-  }
-  if (!j.is_object() || !j.contains("m") || !j["m"].is_number_integer() || !j.contains("rows"))
-    throw InputError("matrices=" + path + ": not a design-net report (needs keys m and rows)", "matrices");
-  const int m = j["m"].get<int>();
-  GeneratorMatrices rows;
-  try {
-    rows = j["rows"].get<GeneratorMatrices>();
-  } catch (const nlohmann::json::exception&) {
-    throw InputError("matrices=" + path + ": key rows is not 4 lists of m unsigned integers", "matrices");
-  }
-  if (m < 1 || m > kMaxLog2 || !meetsRequirements(rows, dofNetRequirements(m, false), m))
-    throw InputError("matrices=" + path + ": key rows does not meet dofnet's requirements at m = " + std::to_string(m) +
-                         " (XY, UV, XU, YV (0,m,2)-nets, XV, YU t <= 1, 4D t <= 2)",
-                     "matrices");
-  for (auto& r : rows) r.resize(std::size_t(m));
-  return {m, rows};
-}
-
 class DofNetSampler final : public Sampler {
  public:
   DofNetSampler(Randomization r, int64_t matrixSeed, bool sobolXY)
@@ -147,6 +119,32 @@ class DofNetSampler final : public Sampler {
 
 }  // namespace
 
+std::pair<int, GeneratorMatrices> readDofNetDesignReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("matrices=" + path + ": cannot read the file", "matrices");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("matrices=" + path + ": not JSON (" + e.what() + ")", "matrices");
+  }
+  if (!j.is_object() || !j.contains("m") || !j["m"].is_number_integer() || !j.contains("rows"))
+    throw InputError("matrices=" + path + ": not a design-net report (needs keys m and rows)", "matrices");
+  const int m = j["m"].get<int>();
+  GeneratorMatrices rows;
+  try {
+    rows = j["rows"].get<GeneratorMatrices>();
+  } catch (const nlohmann::json::exception&) {
+    throw InputError("matrices=" + path + ": key rows is not 4 lists of m unsigned integers", "matrices");
+  }
+  if (m < 1 || m > kMaxLog2 || !meetsRequirements(rows, dofNetRequirements(m, false), m))
+    throw InputError("matrices=" + path + ": key rows does not meet dofnet's requirements at m = " + std::to_string(m) +
+                         " (XY, UV, XU, YV (0,m,2)-nets, XV, YU t <= 1, 4D t <= 2)",
+                     "matrices");
+  for (auto& r : rows) r.resize(std::size_t(m));
+  return {m, rows};
+}
+
 DigitalNetRequirements dofNetRequirements(int m, bool sobolXY) {
   DigitalNetRequirements req;
   req.dims = 4;
@@ -193,7 +191,7 @@ std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
   const bool file = matrices.size() > 5 && matrices.compare(matrices.size() - 5, 5, ".json") == 0;
   if (file) {
     if (xy == "sobol") throw InputError("matrices=" + matrices + ": a design report gives all four matrices; drop xy=sobol", "matrices");
-    auto [m, rows] = readDesignReport(matrices);
+    auto [m, rows] = readDofNetDesignReport(matrices);
     return std::make_unique<DofNetSampler>(r, matrices, m, std::move(rows));
   }
   int64_t seed = matrices == "designed" ? kDesignedMatrices : matrices == "seeded" ? kSeededMatrices : kAutoMatrixSeed;

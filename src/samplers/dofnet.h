@@ -3,6 +3,8 @@
 // (optimizers/net_design.h) that the sampler ships (dofnet_designed.cpp).
 #pragma once
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "samplers/digital_net.h"
@@ -30,5 +32,10 @@ constexpr int kFallbackMatrixSeed = 3;
 const GeneratorMatrices* designedDofNetMatrices(int m);
 // The m that have a designed table, ascending.
 std::vector<int> designedDofNetSizes();
+
+// A design-net report (`anisamp design-net -o FILE.json`, what `matrices=FILE.json` reads): its m
+// and its rows cut to m, checked against dofNetRequirements(m, false); InputError naming the
+// file and the key (`rows`, `m`) otherwise.
+std::pair<int, GeneratorMatrices> readDofNetDesignReport(const std::string& path);
 
 }  // namespace anisamp
