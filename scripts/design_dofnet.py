@@ -13,7 +13,9 @@ Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--iterat
        [--restarts 8] [--start-seeds 64] [--temperature 0.0005] [--sharpness A] [--force]
 (repository root, after a build; about 50 minutes for m = 8..13 on 2 cores: the walks at m = 12
 and 13, and the 12- and 13-level energies of the panel's 2D factors, which
-out/net-design/energies keeps for the next run). Rebuild afterwards: the shipped tables are source.
+out/net-design/energies keeps for the next run; m = 14, 15, 16 take about 15, 60 and 45 minutes
+more, m = 16 as two walks, the second refining the first: out/net-design/m16-walk0.json,
+m16-walk1.json, m16.json the last). Rebuild afterwards: the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
@@ -31,8 +33,8 @@ DOC = os.path.join(ROOT, "docs", "net-design-tables.md")
 # to settle (at m = 12, 200000 steps left a checker pixel at 1.03x Sobol', 600000 reached 0.94x;
 # at m = 13, 400000 steps at sharpness 24 left it at 1.02x and a guard at 1.22x, 800000 at 48
 # gave 1.005x and 1.00x).
-DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 800000}
-DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48}
+DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 800000, 16: 800000}
+DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48, 16: 48}
 
 
 def iterations(m, a):
@@ -43,21 +45,34 @@ def sharpness(m, a):
     return a.sharpness or DEFAULT_SHARPNESS.get(m, 24)
 
 
-def design(m, a):
-    path = os.path.join(OUT, f"m{m}.json")
-    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": a.start_seeds, "seed": a.seed,
+# Refining walks after the first, per m: each starts every restart from the previous walk's design
+# with the next seed (`design-net --start`). At m = 13 the first 800000 steps left a checker pixel
+# at 1.005x Sobol', at m = 16 three in-wedge terms at 1.004-1.019x; one refining walk met the
+# criteria at both (worst 0.969 and 0.995). A second one at m = 16 (seed 3) made 4 improvements
+# and moved no in-wedge ratio: the walk had settled there.
+DEFAULT_REFINE = {13: 1, 16: 1}
+
+
+def run_walk(m, a, path, seed, start=None):
+    """One design-net walk into path (reused unless --force or its settings changed)."""
+    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": a.start_seeds, "seed": seed,
                 "temperature": a.temperature, "sharpness": sharpness(m, a)}
+    if start:
+        settings["start"] = os.path.relpath(start, ROOT)
     if os.path.exists(path) and not a.force:
         with open(path) as f:
             report = json.load(f)
         if report.get("settings") == settings:
             return report
     cmd = [EXE, "design-net", "-n", str(1 << m), "--iterations", str(iterations(m, a)), "--restarts", str(a.restarts),
-           "--start-seeds", str(a.start_seeds), "--seed", str(a.seed), "--temperature", str(a.temperature), "--sharpness", str(sharpness(m, a)), "--energies-cache", os.path.join(OUT, "energies"),
+           "--start-seeds", str(a.start_seeds), "--seed", str(seed), "--temperature", str(a.temperature),
+           "--sharpness", str(sharpness(m, a)), "--energies-cache", os.path.relpath(os.path.join(OUT, "energies"), ROOT),
            "-q", "-o", path + ".run"]
+    if start:
+        cmd += ["--start", os.path.relpath(start, ROOT)]
     print("running " + " ".join(cmd[1:]), file=sys.stderr)
     t0 = time.time()
-    subprocess.run(cmd, check=True, capture_output=True)
+    subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
     with open(path + ".run") as f:
         report = json.load(f)
     report["settings"] = settings
@@ -66,6 +81,29 @@ def design(m, a):
         json.dump(report, f, indent=1)
     os.replace(path + ".tmp", path)
     os.remove(path + ".run")
+    return report
+
+
+def design(m, a):
+    """The design for 2^m points: one walk from the seeded starts, then DEFAULT_REFINE[m] refining
+    walks, each from the one before; out/net-design/m<M>.json is the last (its wall_seconds the sum)."""
+    refine = DEFAULT_REFINE.get(m, 0)
+    if refine == 0:
+        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), a.seed)
+    path = os.path.join(OUT, f"m{m}-walk0.json")
+    report = run_walk(m, a, path, a.seed)
+    seconds = report["wall_seconds"]
+    for stage in range(1, refine + 1):
+        start, path = path, os.path.join(OUT, f"m{m}-walk{stage}.json")
+        report = run_walk(m, a, path, a.seed + stage, start)
+        seconds += report["wall_seconds"]
+    with open(os.path.join(OUT, f"m{m}-walk0.json")) as f:
+        first = json.load(f)
+    report = dict(report, wall_seconds=seconds, walks=refine + 1,
+                  first_walk={"start": first["start"], "score": first["score"], "start_ratios": [t["start_ratio"] for t in first["terms"]]})
+    with open(os.path.join(OUT, f"m{m}.json.tmp"), "w") as f:
+        json.dump(report, f, indent=1)
+    os.replace(os.path.join(OUT, f"m{m}.json.tmp"), os.path.join(OUT, f"m{m}.json"))
     return report
 
 
@@ -79,7 +117,11 @@ def table_source(reports, ship, command):
              "  static const std::map<int, GeneratorMatrices> tables = {"]
     for m in ship:
         r = reports[m]
-        lines.append(f"      // N = {1 << m}: from {r['start']}, score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}")
+        if "first_walk" in r:
+            lines.append(f"      // N = {1 << m}: from {r['first_walk']['start']} in {r['walks']} walks, score "
+                         f"{r['first_walk']['score']['start']:.4g} -> {r['score']['designed']:.4g}")
+        else:
+            lines.append(f"      // N = {1 << m}: from {r['start']}, score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}")
         lines.append(f"      {{{m}, {{")
         for row in r["rows"]:
             lines.append("          {" + ", ".join(f"0x{v:x}u" for v in row) + "},")
@@ -133,19 +175,26 @@ def main():
         worst = lambda ts, k: max(t[k] for t in ts)
         geo = lambda ts, k: math.exp(sum(math.log(t[k]) for t in ts) / len(ts))
         met = lambda k: worst(inside, k) < 1 and worst(others, k) <= 1.2
-        lines.append(f"| {1 << m} | `{r['start']}` | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
+        start = f"`{r['first_walk']['start']}` ({r['walks']} walks)" if "first_walk" in r else f"`{r['start']}`"
+        lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
                      f"{geo(inside, 'shipped_ratio'):.3g} / {geo(inside, 'designed_ratio'):.3g} | "
                      f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
                      f"{'yes' if met('shipped_ratio') else 'no'} / {'yes' if met('designed_ratio') else 'no'} |")
     lines.append("")
     for m in ms:
         r = reports[m]
+        walks = ""
+        if "first_walk" in r:
+            fw = r["first_walk"]
+            walks = (f"{r['walks']} walks: the first from {fw['start']} (score {fw['score']['start']:.4g} -> "
+                     f"{fw['score']['designed']:.4g}, criteria {'met' if fw['score']['meets_criteria'] else 'not met'}), "
+                     "each next one from the design before it; the last: ")
         lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
-                  f"Start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
+                  walks + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
                   f"start {'yes' if r['score']['start_meets_criteria'] else 'no'}, design "
                   f"{'yes' if r['score']['meets_criteria'] else 'no'}; walk {r['walk']['valid']} valid of "
                   f"{r['walk']['proposals']} moves, {r['walk']['accepted']} accepted; {r['wall_seconds']:.0f} s "
-                  "(the panel's energies are most of it).", "",
+                  "in all (the panel's energies from out/net-design/energies where cached, the walks' time otherwise).", "",
                   "| group | term | Sobol' Var | seeded | start | designed |", "|---|---|---|---|---|---|"]
         for t in r["terms"]:
             lines.append(f"| {t['group']} | {t['label']} | {t['sobol_variance']:.4g} | {t['shipped_ratio']:.3g} | "

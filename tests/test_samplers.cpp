@@ -210,7 +210,7 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
 // different net where the choice is not the fallback seed, and any other text is refused by key.
 TEST(DofNet, AutoMatricesIsTheSeedChosenForEachMWithoutADesignedTable) {
   int checked = 0;
-  for (int m : {8, 9, 11, 13, 14, 15, 16}) {
+  for (int m : {5, 6, 7, 8, 9, 11, 13, 14, 15, 16, 17}) {  // the designed tables cover 2^8..2^16
     if (designedDofNetMatrices(m)) continue;
     ++checked;
     const std::size_t n = std::size_t(1) << m;
