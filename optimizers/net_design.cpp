@@ -11,7 +11,9 @@ namespace anisamp {
 
 namespace {
 
-void checkTerms(int m, const std::vector<NetDesignTerm>& terms) {
+void checkTerms(int m, const std::vector<NetDesignTerm>& terms, const NetDesignOptions& options) {
+  if (!(options.improveLimit > 0) || !std::isfinite(options.improveLimit))
+    throw InputError("net design: improve limit " + std::to_string(options.improveLimit) + " is not a positive number");
   if (terms.empty()) throw InputError("net design: no terms to score");
   if (std::none_of(terms.begin(), terms.end(), [](const NetDesignTerm& t) { return t.improve; }))
     throw InputError("net design: no term to improve (every term is a guard)");
@@ -28,9 +30,7 @@ void checkTerms(int m, const std::vector<NetDesignTerm>& terms) {
 
 NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::vector<NetDesignTerm>& terms,
                               const NetDesignOptions& options) {
-  checkTerms(m, terms);
-  if (!(options.improveLimit > 0) || !std::isfinite(options.improveLimit))
-    throw InputError("net design: improve limit " + std::to_string(options.improveLimit) + " is not a positive number");
+  checkTerms(m, terms, options);
   if (int(rows.size()) != terms[0].energies.dims)
     throw InputError("net design: " + std::to_string(rows.size()) + " matrices for " +
                      std::to_string(terms[0].energies.dims) + "-dimensional terms");
@@ -66,7 +66,7 @@ NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::v
 NetDesignResult designNet(int m, const DigitalNetRequirements& req, const std::vector<NetDesignStart>& starts,
                           const std::vector<NetDesignTerm>& terms, const NetDesignOptions& options,
                           const std::function<void(double, const NetDesignScore&)>& progress) {
-  checkTerms(m, terms);
+  checkTerms(m, terms, options);
   if (starts.empty()) throw InputError("net design: no start matrices");
   if (options.iterations < 0) throw InputError("net design: iterations must be >= 0");
   NetDesignResult result;

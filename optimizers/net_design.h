@@ -19,7 +19,9 @@
 // ratio stops mattering once its z falls to the guards' fixed z (the in-focus terms tie Sobol'
 // at every N: z = log(1 / guardLimit)), so large-N designs settle near 0.85 while small-N ones
 // reach 0.2-0.9: the ratio then rises with N and the fitted rate is flatter than Sobol's even
-// where every N wins. A limit below 1, lowered with N, asks the walk for a falling ratio: a rate.
+// where every N wins. A limit below 1 asks for a larger win on the worst in-wedge term; measured
+// at N = 4096 (docs/net-design.md, "The rate") it moved variance between the terms instead of
+// lowering them all, so lowering it with N is not a way to a rate.
 //
 // The walk: walk w starts from the (w mod S)-th best-scoring of the S given starts; each step changes one row of
 // one matrix (a random row, or one bit of it), rejects it unless meetsRequirements holds, and

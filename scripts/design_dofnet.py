@@ -13,9 +13,9 @@ Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--iterat
        [--restarts 8] [--start-seeds 64] [--temperature 0.0005] [--sharpness A] [--force]
 (repository root, after a build; about 50 minutes for m = 8..13 on 2 cores: the walks at m = 12
 and 13, and the 12- and 13-level energies of the panel's 2D factors, which
-out/net-design/energies keeps for the next run; m = 14, 15, 16 take about 15, 60 and 45 minutes
-more, m = 16 as two walks, the second refining the first: out/net-design/m16-walk0.json,
-m16-walk1.json, m16.json the last). Rebuild afterwards: the shipped tables are source.
+out/net-design/energies keeps for the next run; the walks at m = 14 and 15 took 855 s and 3537 s
+before the Gray-code gains, m = 16 1290 s + 1010 s after them, as two walks, the second refining
+the first: out/net-design/m16-walk0.json, m16-walk1.json, m16.json the last). Rebuild afterwards: the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
@@ -91,16 +91,13 @@ def design(m, a):
     if refine == 0:
         return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), a.seed)
     path = os.path.join(OUT, f"m{m}-walk0.json")
-    report = run_walk(m, a, path, a.seed)
+    first = report = run_walk(m, a, path, a.seed)
     seconds = report["wall_seconds"]
     for stage in range(1, refine + 1):
         start, path = path, os.path.join(OUT, f"m{m}-walk{stage}.json")
         report = run_walk(m, a, path, a.seed + stage, start)
         seconds += report["wall_seconds"]
-    with open(os.path.join(OUT, f"m{m}-walk0.json")) as f:
-        first = json.load(f)
-    report = dict(report, wall_seconds=seconds, walks=refine + 1,
-                  first_walk={"start": first["start"], "score": first["score"], "start_ratios": [t["start_ratio"] for t in first["terms"]]})
+    report = dict(report, wall_seconds=seconds, walks=refine + 1, first_walk={"start": first["start"], "score": first["score"]})
     with open(os.path.join(OUT, f"m{m}.json.tmp"), "w") as f:
         json.dump(report, f, indent=1)
     os.replace(os.path.join(OUT, f"m{m}.json.tmp"), os.path.join(OUT, f"m{m}.json"))
