@@ -3,7 +3,9 @@
 // against the histogram's, its score against its closed form, its walk against its contract
 // (never worse than its start, always within the requirements, deterministic on any thread
 // count), and every shipped table against the requirements (t-values exactly, by rank and by
-// counting points in boxes) and against the criteria it was designed for.
+// counting points in boxes) and against the criteria it was designed for. Nested tables: the
+// (0,2)-sequence characterization that dofseq rests on, by exhaustion; the shipped tables
+// against one-step extension; dofseq's prefixes, its Sobol' form and its design.
 #include <omp.h>
 
 #include <cmath>
@@ -14,7 +16,11 @@
 #include "evaluation/dofnet_design.h"
 #include "evaluation/exact_panel.h"
 #include "optimizers/net_design.h"
+#include "core/rng.h"
+#include "evaluation/dofseq_design.h"
 #include "samplers/dofnet.h"
+#include "samplers/dofseq.h"
+#include "samplers/net_extension.h"
 #include "samplers/sampler.h"
 #include "samplers/samplers.h"
 #include "test_util.h"
@@ -316,6 +322,150 @@ TEST(NetDesign, SeededIsTheSeedChosenForEachM) {
                 generatePointSet(*makeSamplerFromSpec("dofnet:matrices=" + std::to_string(defaultMatrixSeed(m))), n, 4, 1, 3).data())
         << "m=" << m;
   }
+}
+
+// ---- Nested tables: the one-step extension of a net (samplers/net_extension.h) and dofseq, the
+// nested sequences (samplers/dofseq.h, evaluation/dofseq_design.h).
+
+// Rows of A B over GF(2), rows as masks over columns.
+std::vector<uint32_t> gf2Product(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  std::vector<uint32_t> out(a.size(), 0);
+  for (std::size_t r = 0; r < a.size(); ++r)
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if ((a[r] >> k) & 1u) out[r] ^= b[k];
+  return out;
+}
+
+TEST(NestedNets, TheZeroTwoPartnersOfVanDerCorputAreLowerTimesPascal) {
+  // dofseq.h's argument: with x = I, (I, C) is a (0,2)-sequence (every prefix 2^k a
+  // (0,k,2)-net) iff C = L P with L lower unitriangular, here exhaustively over all 4 x 4 C.
+  constexpr int m = 4;
+  const std::vector<uint32_t> pascal = sobolGeneratorRows(1, m);
+  std::vector<uint32_t> identity(m);
+  for (int r = 0; r < m; ++r) identity[std::size_t(r)] = 1u << r;
+  int partners = 0;
+  for (uint32_t bits = 0; bits < (1u << (m * m)); ++bits) {
+    std::vector<uint32_t> c(m);
+    for (int r = 0; r < m; ++r) c[std::size_t(r)] = (bits >> (m * r)) & 0xfu;
+    bool sequence = true;
+    for (int k = 1; k <= m && sequence; ++k) sequence = digitalNetTValue({identity, c}, {0, 1}, k) == 0;
+    if (!sequence) continue;
+    ++partners;
+    // C P = L (P = P^-1): row r has bit r and none above it.
+    const std::vector<uint32_t> l = gf2Product(c, pascal);
+    for (int r = 0; r < m; ++r) EXPECT_EQ(l[std::size_t(r)] >> r, 1u) << "C = " << bits << ", row " << r;
+  }
+  EXPECT_EQ(partners, 1 << (m * (m - 1) / 2)) << "every L P is a partner, and only they";
+  // P^2 = I over GF(2), which puts the end pairs of a (0,2)-path on a curve.
+  const std::vector<uint32_t> big = sobolGeneratorRows(1, 20);
+  const std::vector<uint32_t> square = gf2Product(big, big);
+  for (int r = 0; r < 20; ++r) EXPECT_EQ(square[std::size_t(r)], 1u << r) << "row " << r;
+}
+
+TEST(NestedNets, NoShippedDofnetTableExtendsButSobolDoes) {
+  for (int m : designedDofNetSizes()) {
+    if (m >= 16) continue;
+    const NetExtensionSpace space(*designedDofNetMatrices(m), m + 1, dofNetRequirements(m + 1, false));
+    EXPECT_FALSE(space.solvable()) << "the designed table of 2^" << m << " points extends with dofnet's requirements";
+  }
+  // Sobol's first four dimensions are a sequence: each prefix extends to the next under what
+  // every prefix meets (XY (0,2), pairs t <= 2, 4D t <= 3), and Sobol's own next column is one
+  // solution, so the system must be solvable; a random solution keeps the block and meets them.
+  DigitalNetRequirements req;
+  req.zeroPairs = {{0, 1}};
+  req.pairT = 2;
+  req.netT = 3;
+  for (int m = 2; m <= 16; ++m) {
+    const GeneratorMatrices sobol = sobolMatrices(m - 1);
+    const NetExtensionSpace space(sobol, m, req);
+    ASSERT_TRUE(space.solvable()) << "Sobol' at 2^" << m - 1 << " does not extend";
+    const GeneratorMatrices next = extendDigitalNet(sobol, m, req, uint64_t(m));
+    EXPECT_TRUE(meetsRequirements(next, req, m)) << "m = " << m;
+    const uint32_t old = (1u << (m - 1)) - 1u;
+    for (int j = 0; j < 4; ++j)
+      for (int r = 0; r < m - 1; ++r)
+        EXPECT_EQ(next[std::size_t(j)][std::size_t(r)] & old, sobol[std::size_t(j)][std::size_t(r)] & old)
+            << "the base's block changed: m = " << m << ", dim " << j << ", row " << r;
+  }
+}
+
+TEST(NestedNets, DofseqInSobolsFormHasSobolsExactGains) {
+  const DofSequence seq = sobolDofSequence(12);
+  for (int m = 1; m <= 12; ++m)
+    EXPECT_EQ(netScaledGains(dofSequenceMatrices(seq, m), m, m), netScaledGains(sobolMatrices(m), m, m)) << "m = " << m;
+}
+
+TEST(NestedNets, DofseqPrefixesAreTheSmallerNetsAndKeepTheirPairs) {
+  Rng rng(5, 1);
+  for (DofSequenceForm form : {DofSequenceForm::SobolXY, DofSequenceForm::DefocusPairs}) {
+    DofSequence seq;
+    seq.form = form;
+    seq.columns.assign(std::size_t(dofSequenceMatrixCount(form)), {});
+    for (auto& cols : seq.columns)
+      for (int c = 0; c < 10; ++c) cols.push_back(c == 0 ? 0u : rng.next32() & ((1u << c) - 1u));
+    const GeneratorMatrices full = dofSequenceMatrices(seq, 10);
+    for (int k = 1; k <= 10; ++k) {
+      const GeneratorMatrices rows = dofSequenceMatrices(seq, k);
+      for (std::size_t i = 0; i < (std::size_t(1) << k); ++i)
+        for (int j = 0; j < 4; ++j)
+          ASSERT_EQ(digitalNetCoordinate(full, j, uint32_t(i)), digitalNetCoordinate(rows, j, uint32_t(i)))
+              << dofSequenceFormName(form) << ": point " << i << " of the first 2^" << k;
+      if (form == DofSequenceForm::SobolXY) {
+        EXPECT_EQ(digitalNetTValue(rows, {0, 1}, k), 0) << "XY at 2^" << k;
+      } else {
+        EXPECT_EQ(digitalNetTValue(rows, {0, 2}, k), 0) << "XU at 2^" << k;
+        EXPECT_EQ(digitalNetTValue(rows, {1, 3}, k), 0) << "YV at 2^" << k;
+      }
+    }
+  }
+}
+
+TEST(NestedNets, DesignSeqNeverEndsBelowSobolAndIsDeterministic) {
+  DofSeqDesignRequest request;
+  request.maxLog2 = 7;
+  request.beam = 2;
+  const DofSeqDesignReport a = designDofSequence(request);
+  ASSERT_EQ(a.prefixes.size(), 7u);
+  const DofSeqPrefix& last = a.prefixes.back();
+  // Sobol's own score on the same terms, in closed form: every ratio 1, so z = 0 on the improve
+  // terms and log(1 / guardLimit) on the guards, and the tie term is 0.
+  double sum = 0;
+  for (const ExactPanelTerm& t : a.terms)
+    sum += std::exp(request.score.sharpness * (t.inWedge() ? 0.0 : std::log(1.0 / request.score.guardLimit)));
+  NetDesignScore sobolScore;
+  sobolScore.score = std::log(sum) / request.score.sharpness;
+  EXPECT_LE(last.score.score, sobolScore.score + 1e-12) << "the design ends worse than Sobol's own path";
+  for (const DofSeqPrefix& p : a.prefixes) {
+    for (int t : p.pairT) EXPECT_LE(t, 2) << "a pair past t = 2 at 2^" << p.m;
+    EXPECT_EQ(p.pairT[0], 0) << "sobol-xy's XY at 2^" << p.m;
+  }
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const DofSeqDesignReport b = designDofSequence(request);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(a.sequence.columns, b.sequence.columns) << "one thread and " << threads << " give different sequences";
+}
+
+TEST(NestedNets, DesignSeqCliWritesAReportTheSamplerReads) {
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("design-seq -n 12 -q", &out), 2) << out;
+  EXPECT_NE(out.find("not a power of two"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-seq -n 131072 -q", &out), 2) << out;
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("design-seq -n 16 --beam 2 -q -o " + dir + "/r.json", &out), 0) << out;
+  EXPECT_NE(out.find("| 16 |"), std::string::npos) << out;
+  const auto j = nlohmann::json::parse(test::readFile(dir + "/r.json"));
+  EXPECT_EQ(j["form"], "sobol-xy");
+  EXPECT_EQ(j["prefixes"].size(), 4u);
+  ASSERT_EQ(test::runAnisamp("sample dofseq:columns=" + dir + "/r.json -n 16 -o " + dir + "/p.npy", &out), 0) << out;
+  EXPECT_EQ(test::runAnisamp("sample dofseq:columns=" + dir + "/r.json -n 32 -o " + dir + "/p.npy", &out), 2) << out;
+  EXPECT_NE(out.find("has 2^4 points"), std::string::npos) << out;
+  test::writeRaw(dir + "/bad.json", R"({"form": "sobol-xy", "columns": [[0, 2], [0, 0]]})");
+  EXPECT_EQ(test::runAnisamp("sample dofseq:columns=" + dir + "/bad.json -n 4 -o " + dir + "/p.npy", &out), 2) << out;
+  EXPECT_NE(out.find("entry 1 has bits on or below the diagonal"), std::string::npos) << out;
+  test::writeRaw(dir + "/form.json", R"({"form": "xyz", "columns": [[0]]})");
+  EXPECT_EQ(test::runAnisamp("sample dofseq:columns=" + dir + "/form.json -n 2 -o " + dir + "/p.npy", &out), 2) << out;
+  EXPECT_NE(out.find("key form 'xyz'"), std::string::npos) << out;
 }
 
 }  // namespace

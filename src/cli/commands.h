@@ -22,6 +22,7 @@ void addMergeCommand(CLI::App& app);
 void addFarmCommand(CLI::App& app);
 void addGainsCommand(CLI::App& app);
 void addDesignNetCommand(CLI::App& app);
+void addDesignSeqCommand(CLI::App& app);
 // Exit status decided by `check` (0 pass, 1 fail); 0 for the other commands.
 int checkExitStatus();
 

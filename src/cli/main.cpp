@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   anisamp::addFarmCommand(app);
   anisamp::addGainsCommand(app);
   anisamp::addDesignNetCommand(app);
+  anisamp::addDesignSeqCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {  // --help and --version are "errors" of status 0

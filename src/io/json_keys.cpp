@@ -1,5 +1,6 @@
 #include "io/json_keys.h"
 
+#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
@@ -67,6 +68,16 @@ void JsonKeys::done() const {
   for (auto it = j_.begin(); it != j_.end(); ++it)
     if (!used_.count(it.key()) && it.key() != "type")
       throw InputError(where_ + ": unknown key \"" + it.key() + "\"" + declaredKeysHint(decls_));
+}
+
+nlohmann::json readJsonFile(const std::string& path, const std::string& label, const std::string& key) {
+  std::ifstream in(path);
+  if (!in) throw InputError(label + ": cannot read the file", key);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(label + ": not JSON (" + e.what() + ")", key);
+  }
 }
 
 }  // namespace anisamp

@@ -41,4 +41,8 @@ class JsonKeys {
   std::set<std::string> used_;
 };
 
+// The JSON document in `path`; InputError (with `key`, e.g. a spec key naming the file) that
+// says "<label>: cannot read the file" or "<label>: not JSON (...)" otherwise.
+nlohmann::json readJsonFile(const std::string& path, const std::string& label, const std::string& key);
+
 }  // namespace anisamp

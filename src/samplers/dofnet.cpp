@@ -26,7 +26,6 @@
 // first N points of the net of the next power of two (not a net: use powers of two).
 // randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
 // net is meant to be used), xor, cp or none. m <= 20 (N <= 1048576).
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <mutex>
@@ -34,6 +33,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "io/json_keys.h"
 #include "core/rng.h"
 #include "samplers/digital_net.h"
 #include "samplers/dofnet.h"
@@ -120,14 +120,7 @@ class DofNetSampler final : public Sampler {
 }  // namespace
 
 std::pair<int, GeneratorMatrices> readDofNetDesignReport(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("matrices=" + path + ": cannot read the file", "matrices");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("matrices=" + path + ": not JSON (" + e.what() + ")", "matrices");
-  }
+  const nlohmann::json j = readJsonFile(path, "matrices=" + path, "matrices");
   if (!j.is_object() || !j.contains("m") || !j["m"].is_number_integer() || !j.contains("rows"))
     throw InputError("matrices=" + path + ": not a design-net report (needs keys m and rows)", "matrices");
   const int m = j["m"].get<int>();

@@ -42,6 +42,15 @@ const std::vector<SamplerEntry>& samplerRegistry() {
          false},
         {"xy", "search|sobol", "search", "search: all four matrices searched; sobol: XY is Sobol's", false}},
        createDofNetSampler},
+      {"dofseq", "4", "any up to the sequence's 2^m (2^k prefixes are nets)",
+       "nested 4D digital sequence (x, y, u, v) = (I, P, U1, U2) or (I, U1, P, P U1), columns chosen per prefix by "
+       "exact variance (`anisamp design-seq`, docs/net-design.md \"Nested tables\")",
+       {randomize("none|cp|xor|owen", "owen"),
+        {"columns", "sobol, FILE.json", "sobol",
+         "sobol: Sobol's first four dimensions in this form (the same exact variance); FILE.json: the columns of an "
+         "`anisamp design-seq` report",
+         false}},
+       createDofSeqSampler},
       {"padded", "2k", "as the pair samplers", "Cook's padding: independent 2D pairs, permuted",
        {{"pairs", "SAMPLER[+SAMPLER...]", "jitter", "2D sampler(s) per pair, e.g. jitter or jitter,mj (jitter+mj in a spec)", true}},
        createPaddedSampler},

@@ -26,6 +26,7 @@ std::unique_ptr<Sampler> createPaddedSampler(const ParamSet&);
 std::unique_ptr<Sampler> createXuyvSampler(const ParamSet&);
 std::unique_ptr<Sampler> createShearedSampler(const ParamSet&);
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet&);
+std::unique_ptr<Sampler> createDofSeqSampler(const ParamSet&);
 
 // Kensler's cmj sample s of pattern p on an m x n grid (cmj.cpp).
 std::array<double, 2> cmjSample(uint32_t s, uint32_t m, uint32_t n, uint32_t p);
