@@ -24,6 +24,9 @@ const std::vector<std::vector<int>>& dofPairs() {
 // Every pair of t <= 2: what the deep strips are exact for past 2^13 points, kept at every size
 // so that the beam never holds a prefix that no later column can bring back under it.
 constexpr int kMaxPairT = 2;
+// Up to this many free bits per step (all designed matrices' new columns together) every tuple
+// is scored: 2^14 candidates, about 2^8 points for sobol-xy; past it, coordinate passes.
+constexpr int kExhaustiveBits = 14;
 bool admissible(const GeneratorMatrices& rows, int m) {
   for (const auto& p : dofPairs())
     if (digitalNetTValue(rows, p, m) > kMaxPairT) return false;
@@ -85,44 +88,72 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
   std::vector<int> candidatesAt(std::size_t(top) + 1, 0), skippedAt(std::size_t(top) + 1, 0);
   std::vector<double> bestScore;  // of each beam entry at the last size
   double totalWork = 0, doneWork = 0;
-  for (int m = 1; m <= top; ++m) totalWork += double(request.beam) * passes * double(std::size_t(1) << (m - 1));
+  for (int m = 1; m <= top; ++m)
+    totalWork += double(request.beam + 1) * ((m - 1) * matrices <= kExhaustiveBits ? std::ldexp(1.0, (m - 1) * matrices)
+                                                                                   : passes * std::ldexp(1.0, m - 1));
   for (int m = 1; m <= top; ++m) {
     const std::size_t perPass = std::size_t(1) << (m - 1);
+    const uint64_t perPassMask = perPass - 1;
     // Every candidate scored at this size, in a fixed order: (score, sequence).
     std::vector<std::pair<double, DofSequence>> pool;
     int skipped = 0, scored = 0;
     for (const DofSequence& state : beam) {
+      // Scores every tuple of new columns in `batch` (one column per designed matrix) on top of
+      // `state`, adds the admissible ones to the pool, and returns the index of the best (or
+      // batch.size() when none is admissible).
+      const auto scoreBatch = [&](const std::vector<std::vector<uint32_t>>& batch) {
+        std::vector<double> score(batch.size(), std::numeric_limits<double>::infinity());
+        int batchSkipped = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : batchSkipped)
+        for (std::size_t c = 0; c < batch.size(); ++c) {
+          DofSequence s = state;
+          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(batch[c][std::size_t(q)]);
+          const GeneratorMatrices rows = dofSequenceMatrices(s, m);
+          if (!admissible(rows, m)) {
+            ++batchSkipped;
+            continue;
+          }
+          score[c] = scoreNetDesign(rows, m, terms[std::size_t(m)], request.score).score;
+        }
+        skipped += batchSkipped;
+        scored += int(batch.size());
+        std::size_t best = batch.size();
+        for (std::size_t c = 0; c < batch.size(); ++c) {
+          if (!std::isfinite(score[c])) continue;
+          if (best == batch.size() || score[c] < score[best]) best = c;
+          DofSequence s = state;
+          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(batch[c][std::size_t(q)]);
+          pool.emplace_back(score[c], std::move(s));
+        }
+        doneWork += double(batch.size());
+        if (progress) progress(0.2 + 0.8 * std::min(1.0, doneWork / totalWork), "2^" + std::to_string(m) + " points");
+        return best;
+      };
+      const int freeBits = (m - 1) * matrices;
+      if (freeBits <= kExhaustiveBits) {
+        // Few enough: every tuple at once.
+        std::vector<std::vector<uint32_t>> batch;
+        for (uint64_t t = 0; t < (uint64_t(1) << freeBits); ++t) {
+          std::vector<uint32_t> tuple;
+          for (int q = 0; q < matrices; ++q) tuple.push_back(uint32_t((t >> (q * (m - 1))) & perPassMask));
+          batch.push_back(std::move(tuple));
+        }
+        scoreBatch(batch);
+        continue;
+      }
       std::vector<uint32_t> guess(std::size_t(matrices), 0u);  // the other matrices' new columns
       if (sobolForm)
         for (int q = 0; q < matrices; ++q) guess[std::size_t(q)] = sobolPath.columns[std::size_t(q)][std::size_t(m - 1)];
       for (int pass = 0; pass < passes; ++pass) {
         const int i = pass % matrices;
-        std::vector<double> score(perPass, std::numeric_limits<double>::infinity());
-        int passSkipped = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : passSkipped)
+        std::vector<std::vector<uint32_t>> batch;
         for (std::size_t c = 0; c < perPass; ++c) {
-          DofSequence s = state;
-          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(q == i ? uint32_t(c) : guess[std::size_t(q)]);
-          const GeneratorMatrices rows = dofSequenceMatrices(s, m);
-          if (!admissible(rows, m)) {
-            ++passSkipped;
-            continue;
-          }
-          score[c] = scoreNetDesign(rows, m, terms[std::size_t(m)], request.score).score;
+          std::vector<uint32_t> tuple = guess;
+          tuple[std::size_t(i)] = uint32_t(c);
+          batch.push_back(std::move(tuple));
         }
-        skipped += passSkipped;
-        scored += int(perPass);
-        std::size_t best = 0;
-        for (std::size_t c = 0; c < perPass; ++c) {
-          if (score[c] < score[best]) best = c;
-          if (!std::isfinite(score[c])) continue;
-          DofSequence s = state;
-          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(q == i ? uint32_t(c) : guess[std::size_t(q)]);
-          pool.emplace_back(score[c], std::move(s));
-        }
-        if (std::isfinite(score[best])) guess[std::size_t(i)] = uint32_t(best);
-        doneWork += double(perPass);
-        if (progress) progress(0.2 + 0.8 * std::min(1.0, doneWork / totalWork), "2^" + std::to_string(m) + " points");
+        const std::size_t best = scoreBatch(batch);
+        if (best < batch.size()) guess[std::size_t(i)] = uint32_t(best);
       }
     }
     candidatesAt[std::size_t(m)] = scored;
