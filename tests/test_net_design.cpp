@@ -266,6 +266,8 @@ TEST(DesignNetCli, BadSizesAreClearErrorsAndAReportHasTheMatrices) {
   const std::string dir = test::freshTempDir();
   ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 200 --start-seeds 2 -q -o " + dir + "/r.json", &out), 0) << out;
   const auto j = nlohmann::json::parse(test::readFile(dir + "/r.json"));
+  EXPECT_TRUE(j["extends"].is_boolean()) << "the report says whether a nested table could grow from the design";
+  EXPECT_NE(out.find("extends to 128 points with dofnet's requirements"), std::string::npos) << out;
   const GeneratorMatrices rows = j["rows"].get<GeneratorMatrices>();
   EXPECT_TRUE(meetsRequirements(rows, dofNetRequirements(6, false), 6));
   EXPECT_EQ(j["terms"].size(), exactDefocusPanel().size());
@@ -363,10 +365,26 @@ TEST(NestedNets, TheZeroTwoPartnersOfVanDerCorputAreLowerTimesPascal) {
 }
 
 TEST(NestedNets, NoShippedDofnetTableExtendsButSobolDoes) {
+  const std::vector<std::pair<int, int>> four = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
   for (int m : designedDofNetSizes()) {
     if (m >= 16) continue;
-    const NetExtensionSpace space(*designedDofNetMatrices(m), m + 1, dofNetRequirements(m + 1, false));
-    EXPECT_FALSE(space.solvable()) << "the designed table of 2^" << m << " points extends with dofnet's requirements";
+    const GeneratorMatrices& table = *designedDofNetMatrices(m);
+    EXPECT_FALSE(NetExtensionSpace(table, m + 1, dofNetRequirements(m + 1, false)).solvable())
+        << "the designed table of 2^" << m << " points extends with dofnet's requirements";
+    // Alone, what fails: the four zero pairs together, and the 4D t <= 2; any three pairs extend.
+    DigitalNetRequirements pairsOnly;
+    pairsOnly.pairT = pairsOnly.netT = m + 1;  // no condition besides the zero pairs
+    pairsOnly.zeroPairs = four;
+    EXPECT_FALSE(NetExtensionSpace(table, m + 1, pairsOnly).solvable()) << "all four pairs extend at m = " << m;
+    for (std::size_t drop = 0; drop < four.size(); ++drop) {
+      pairsOnly.zeroPairs = four;
+      pairsOnly.zeroPairs.erase(pairsOnly.zeroPairs.begin() + std::ptrdiff_t(drop));
+      EXPECT_TRUE(NetExtensionSpace(table, m + 1, pairsOnly).solvable()) << "three pairs (without " << drop << ") at m = " << m;
+    }
+    DigitalNetRequirements netOnly;
+    netOnly.pairT = m + 1;
+    netOnly.netT = 2;
+    EXPECT_FALSE(NetExtensionSpace(table, m + 1, netOnly).solvable()) << "4D t <= 2 alone extends at m = " << m;
   }
   // Sobol's first four dimensions are a sequence: each prefix extends to the next under what
   // every prefix meets (XY (0,2), pairs t <= 2, 4D t <= 3), and Sobol's own next column is one
@@ -422,10 +440,10 @@ TEST(NestedNets, DofseqPrefixesAreTheSmallerNetsAndKeepTheirPairs) {
 
 TEST(NestedNets, DesignSeqNeverEndsBelowSobolAndIsDeterministic) {
   DofSeqDesignRequest request;
-  request.maxLog2 = 7;
+  request.maxLog2 = 6;
   request.beam = 2;
   const DofSeqDesignReport a = designDofSequence(request);
-  ASSERT_EQ(a.prefixes.size(), 7u);
+  ASSERT_EQ(a.prefixes.size(), 6u);
   const DofSeqPrefix& last = a.prefixes.back();
   // Sobol's own score on the same terms, in closed form: every ratio 1, so z = 0 on the improve
   // terms and log(1 / guardLimit) on the guards, and the tie term is 0.

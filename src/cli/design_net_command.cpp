@@ -80,7 +80,9 @@ void addDesignNetCommand(CLI::App& app) {
          << " walks: " << report.result.valid << " valid of " << report.result.proposals << " moves, " << report.result.accepted << " accepted); score "
          << std::setprecision(4) << report.result.startScore.score << " -> " << report.result.score.score
          << "; the issue's criteria (beat Sobol' in the wedge, lose <= " << a->request.walk.guardLimit
-         << "x elsewhere): " << (report.result.score.meetsCriteria ? "met" : "not met") << "\n\n"
+         << "x elsewhere): " << (report.result.score.meetsCriteria ? "met" : "not met")
+         << "; extends to " << 2 * a->n << " points with dofnet's requirements (a nested table could grow from it): "
+         << (report.extends ? "yes" : "no") << "\n\n"
          << "| group | term | Sobol' Var | " << report.shippedLabel << " | start | designed |\n|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < report.terms.size(); ++i)
       text << "| " << report.terms[i].group << " | " << report.terms[i].label << " | " << std::setprecision(4)

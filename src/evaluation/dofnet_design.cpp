@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "samplers/dofnet.h"
+#include "samplers/net_extension.h"
 #include "samplers/samplers.h"
 
 namespace anisamp {
@@ -85,6 +86,7 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                             [&](double f, const NetDesignScore& best) {
                               if (progress) progress(0.5 + 0.5 * f, "walk, best score " + std::to_string(best.score));
                             });
+  report.extends = m < 20 && NetExtensionSpace(report.result.rows, m + 1, dofNetRequirements(m + 1, false)).solvable();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
@@ -108,6 +110,7 @@ nlohmann::json DofNetDesignReport::toJson() const {
                           {"improve", terms[i].inWedge()},
                           {"sobol_variance", sobolVariance[i]}, {"shipped_ratio", shippedRatios[i]},
                           {"start_ratio", result.startScore.ratios[i]}, {"designed_ratio", result.score.ratios[i]}});
+  j["extends"] = extends;
   j["seconds"] = seconds;
   return j;
 }

@@ -44,6 +44,9 @@ struct DofNetDesignReport {
   std::vector<double> shippedRatios;        // dofnet's seeded default (defaultMatrixSeed) against it
   std::string shippedLabel;                 // that default's spec
   NetDesignResult result;
+  // Whether the design's net extends to 2^(m+1) points keeping its own 2^m as the first half and
+  // dofnet's requirements (samplers/net_extension.h): a nested table could grow from it. m < 20.
+  bool extends = false;
   double seconds = 0;
   nlohmann::json toJson() const;            // everything above, the matrices as rows of integers
 };

@@ -113,7 +113,14 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
             ++batchSkipped;
             continue;
           }
-          score[c] = scoreNetDesign(rows, m, terms[std::size_t(m)], request.score).score;
+          try {
+            score[c] = scoreNetDesign(rows, m, terms[std::size_t(m)], request.score).score;
+          } catch (const InputError&) {
+            // The deep strips do not cover this net (a gain that must be 1 where the energies
+            // are unknown): it cannot be scored exactly, so it is not a candidate. Nothing may
+            // leave an OpenMP region as an exception.
+            ++batchSkipped;
+          }
         }
         skipped += batchSkipped;
         scored += int(batch.size());

@@ -11,7 +11,9 @@
 //
 // Exactness: energies to maxLog2 levels (past 13 with deep strips, exact_panel.h), cut to each
 // m; deep strips are exact only for pairs of t <= 2 (deepLevelsForNet), so a candidate with a
-// pair of larger t is skipped, at every size. Deterministic in its inputs on any thread count.
+// pair of larger t is skipped, at every size, and so is one the variance refuses (a gain that
+// is not 1 where the strips' energies are unknown: seen at 2^14 with every pair t <= 2).
+// Deterministic in its inputs on any thread count.
 #pragma once
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -39,7 +41,7 @@ struct DofSeqPrefix {  // the chosen sequence at 2^m points
   std::vector<double> designedRatios;  // dofnet's designed table for m (empty: none)
   std::vector<int> pairT;            // t of XY, UV, XU, YV, XV, YU
   int netT = 0;                      // t of the whole 4D net
-  int candidates = 0, skipped = 0;   // scored at this size (all beams), skipped (a pair past t = 2 above 2^13)
+  int candidates = 0, skipped = 0;   // tried at this size (all beams), skipped (a pair past t = 2, or refused by the strips)
 };
 
 struct DofSeqDesignReport {

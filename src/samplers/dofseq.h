@@ -6,9 +6,9 @@
 // designed table the one-step extension's parity conditions on the new column contradict each
 // other (net_extension.h). And a (0,2)-sequence shared by two pairs, e.g. XY and XU, forces the
 // third pair (YU) onto a curve: the generator matrices of a digital (0,2)-sequence in base 2 are
-// (L1 W, L2 P W), P the Pascal matrix, L lower and W upper triangular and invertible
-// (tests/test_net_design.cpp checks it exhaustively at m = 4), and P^2 = I over GF(2). So a
-// nested table keeps (0,2)-sequences on two disjoint pairs at most.
+// (L1 W, L2 P W), P the Pascal matrix, L lower and W upper triangular and invertible (with
+// x = I: C = L P, which tests/test_net_design.cpp checks over all 4 x 4 matrices), and P^2 = I
+// over GF(2). So a nested table keeps (0,2)-sequences on two disjoint pairs at most.
 //
 // Left factors L change no Owen-scrambled variance (they map elementary intervals onto
 // elementary intervals at every level) and a common right factor W only reorders each prefix,
