@@ -315,6 +315,14 @@ TEST(DesignNetCli, StartRefinesAnEarlierDesignAndIsNeverWorseThanIt) {
   EXPECT_NE(out.find("--start: " + dir + "/first.json is a design for 2^6 points, not 2^7"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start " + dir + "/missing.json", &out), 2);
   EXPECT_NE(out.find("--start: matrices=" + dir + "/missing.json: cannot read"), std::string::npos) << out;
+  // `designed`: the shipped table is the start, and with no steps the design is that table.
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start designed", &out), 2) << "no table at 64: " << out;
+  EXPECT_NE(out.find("no designed table for 2^6"), std::string::npos) << out;
+  ASSERT_EQ(test::runAnisamp("design-net -n 256 --iterations 0 -q --start designed -o " + dir + "/shipped.json", &out), 0) << out;
+  const auto shipped = nlohmann::json::parse(test::readFile(dir + "/shipped.json"));
+  EXPECT_EQ(shipped["start"], "dofnet:matrices=designed");
+  EXPECT_EQ(shipped["rows"].get<GeneratorMatrices>(), *designedDofNetMatrices(8));
+  EXPECT_TRUE(shipped["score"]["meets_criteria"].get<bool>()) << "the shipped 256-point table meets the criteria";
 }
 
 TEST(NetDesign, SeededIsTheSeedChosenForEachM) {

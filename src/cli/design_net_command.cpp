@@ -1,5 +1,5 @@
 // anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
-//                    [--sharpness A] [--temperature T] [--start REPORT.json] [--energies-cache DIR] [-o FILE.json]
+//                    [--sharpness A] [--temperature T] [--start REPORT.json|designed] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
 // a table of the ratios (start, designed, what dofnet ships today) per panel term, writes the
@@ -54,7 +54,7 @@ void addDesignNetCommand(CLI::App& app) {
       ->check(finiteIn(0.0, 10.0));
   cmd->add_option("--start", a->request.startReport,
                   "walk from this design report's matrices (every restart, its own seed) instead of the seeded searches: "
-                  "refines an earlier design");
+                  "refines an earlier design; `designed`: dofnet's shipped table for N");
   cmd->add_option("--energies-cache", a->request.energiesCache,
                   "keep the panel's Haar energies in DIR and reuse them (13 levels take minutes to compute)");
   cmd->add_option("-o,--output", a->out, "write the JSON report here (atomically)");

@@ -63,7 +63,12 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
     terms.push_back(std::move(term));
   }
   std::vector<NetDesignStart> starts;
-  if (!request.startReport.empty()) {
+  if (request.startReport == "designed") {
+    const GeneratorMatrices* table = designedDofNetMatrices(m);
+    if (!table)
+      throw InputError("start: dofnet has no designed table for 2^" + std::to_string(m) + " points to start from", "start");
+    starts.push_back({"dofnet:matrices=designed", *table});
+  } else if (!request.startReport.empty()) {
     int startM = 0;
     GeneratorMatrices rows;
     try {

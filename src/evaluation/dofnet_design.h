@@ -31,7 +31,8 @@ struct DofNetDesignRequest {
   int levels = 0;
   // A design report to walk from (every restart, each with its own seed) instead of the seeded
   // searches: refines an earlier design, e.g. one that missed the criteria by a little. Its m
-  // must be request.m. Empty: the seeded starts.
+  // must be request.m. `designed`: dofnet's shipped table for m (what a fresh checkout can refine
+  // without the reports it was made from). Empty: the seeded starts.
   std::string startReport;
 };
 
