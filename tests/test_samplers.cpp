@@ -49,6 +49,8 @@ const std::vector<Case> kConformance = {
     {"sheared", "shear=-1.2;0.4,wrap=footprint,base=padded", 64, 4, true},
     {"sheared", "shear=2.5,wrap=footprint", 64, 2, true},
     {"pmj02", "", 100, 2, true},
+    {"dofnet", "", 256, 4, true},        {"dofseq", "", 100, 4, true},
+    {"dofseq", "randomize=none", 64, 4, false},
 };
 
 TEST(SamplerConformance, CountRangeAndDeterminism) {
