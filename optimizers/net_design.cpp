@@ -23,6 +23,8 @@ void checkTerms(int m, const std::vector<NetDesignTerm>& terms, const NetDesignO
                        terms[0].label);
     if (!(t.baselineVariance > 0))
       throw InputError("net design: term " + t.label + " has no positive baseline variance");
+    if (!(t.limit >= 0) || !std::isfinite(t.limit))
+      throw InputError("net design: term " + t.label + " has a limit that is not a number >= 0");
   }
 }
 
@@ -47,7 +49,7 @@ NetDesignScore scoreNetDesign(const GeneratorMatrices& rows, int m, const std::v
   for (const NetDesignTerm& t : terms) {
     const double ratio = owenScrambledVariance(gains, n, t.energies) / t.baselineVariance;
     s.ratios.push_back(ratio);
-    const double limit = t.improve ? options.improveLimit : options.guardLimit;
+    const double limit = t.limit > 0 ? t.limit : t.improve ? options.improveLimit : options.guardLimit;
     z.push_back(std::log(ratio / limit));
     if (t.improve ? !(ratio < 1.0) : !(ratio <= options.guardLimit)) s.meetsCriteria = false;
     if (t.improve) {

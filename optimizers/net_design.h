@@ -10,7 +10,7 @@
 //
 // The score asks what issue #11 asks of a table: beat the baseline on the `improve` terms (ratio
 // < 1) and lose by at most `guardLimit` on the others. With z_i = log(ratio_i / limit_i) (limit
-// improveLimit, 1 by default, or guardLimit), score = (1 / sharpness) log sum_i exp(sharpness z_i) (a smooth maximum of the
+// the term's own when it has one, else improveLimit, 1 by default, or guardLimit), score = (1 / sharpness) log sum_i exp(sharpness z_i) (a smooth maximum of the
 // z_i, within log(terms) / sharpness of it) + tieWeight * mean over improve terms of log ratio_i;
 // a design meets the criteria when every improve ratio is < 1 and every guard ratio <= guardLimit
 // (whatever improveLimit is). Lower is better.
@@ -45,6 +45,10 @@ struct NetDesignTerm {
   bool improve = true;  // must beat the baseline; otherwise a guard (lose by at most guardLimit)
   ProductEnergies energies;  // to m levels: exact; fewer: the variance above them at gain 1 (owen_variance.h netScaledGains)
   double baselineVariance = 0;  // > 0: the baseline's exact variance on this term
+  // > 0: the ratio this term alone is scored against, in place of improveLimit or guardLimit
+  // (e.g. a larger win asked of one term at one N, to steer a ratio's trend over N); 0: those.
+  // The criteria do not change.
+  double limit = 0;
 };
 
 struct NetDesignStart {

@@ -159,6 +159,13 @@ TEST(NetDesign, ScoreIsTheSmoothMaximumOfTheCriteriaInClosedForm) {
   EXPECT_TRUE(scoreNetDesign(rows, m, terms, lowered).meetsCriteria) << "the limit shapes the score, not the criteria";
   lowered.improveLimit = 0;
   EXPECT_THROW(scoreNetDesign(rows, m, terms, lowered), InputError);
+  // A term's own limit acts as the improve limit does, on that term alone.
+  terms[0].baselineVariance /= 1.01;  // back to a tie
+  std::vector<NetDesignTerm> own = terms;
+  own[0].limit = 0.8;
+  EXPECT_NEAR(scoreNetDesign(rows, m, own, o).score, loweredClosedForm, kTolerance);
+  own[0].limit = -1;
+  EXPECT_THROW(scoreNetDesign(rows, m, own, o), InputError);
 }
 
 TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterministic) {
@@ -315,6 +322,14 @@ TEST(DesignNetCli, StartRefinesAnEarlierDesignAndIsNeverWorseThanIt) {
   EXPECT_NE(out.find("--start: " + dir + "/first.json is a design for 2^6 points, not 2^7"), std::string::npos) << out;
   EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start " + dir + "/missing.json", &out), 2);
   EXPECT_NE(out.find("--start: matrices=" + dir + "/missing.json: cannot read"), std::string::npos) << out;
+  // --term-limit: a panel term by its label, the limit after the last colon.
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --term-limit 'no such term:0.5'", &out), 2);
+  EXPECT_NE(out.find("--term-limit: the panel has no term 'no such term'"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --term-limit 'pixel blob s=0.625'", &out), 2);
+  EXPECT_NE(out.find("expected LABEL:L"), std::string::npos) << out;
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 --start-seeds 1 -q --term-limit 'pixel blob s=0.625:0.5' -o " +
+                                 dir + "/limited.json", &out), 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(test::readFile(dir + "/limited.json"))["term_limits"]["pixel blob s=0.625"].get<double>(), 0.5);
   // `designed`: the shipped table is the start, and with no steps the design is that table.
   EXPECT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 -q --start designed", &out), 2) << "no table at 64: " << out;
   EXPECT_NE(out.find("no designed table for 2^6"), std::string::npos) << out;

@@ -1,4 +1,5 @@
 // anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
+//                    [--term-limit LABEL:L ...]
 //                    [--sharpness A] [--temperature T] [--start REPORT.json|designed] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
@@ -22,6 +23,7 @@ void addDesignNetCommand(CLI::App& app) {
     std::size_t n = 0;
     DofNetDesignRequest request;
     std::string out;
+    std::vector<std::string> termLimits;
     bool quiet = false;
   };
   auto a = std::make_shared<Args>();
@@ -52,6 +54,9 @@ void addDesignNetCommand(CLI::App& app) {
       ->check(finiteIn(1.0, 10000.0));
   cmd->add_option("--temperature", a->request.walk.temperature, "start temperature of the walk's acceptance (default 0.0005)")
       ->check(finiteIn(0.0, 10.0));
+  cmd->add_option("--term-limit", a->termLimits,
+                  "LABEL:L (repeatable): score the panel term LABEL (as printed, e.g. 'pixel blob s=0.625') against the "
+                  "ratio L instead of the improve or guard limit; the criteria do not change");
   cmd->add_option("--start", a->request.startReport,
                   "walk from this design report's matrices (every restart, its own seed) instead of the seeded searches: "
                   "refines an earlier design; `designed`: dofnet's shipped table for N");
@@ -65,6 +70,19 @@ void addDesignNetCommand(CLI::App& app) {
     int m = 0;
     while ((std::size_t(1) << m) < a->n) ++m;
     a->request.m = m;
+    for (const std::string& spec : a->termLimits) {
+      const std::size_t colon = spec.rfind(':');
+      double limit = 0;
+      std::size_t used = 0;
+      try {
+        if (colon != std::string::npos) limit = std::stod(spec.substr(colon + 1), &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (colon == std::string::npos || colon == 0 || used == 0 || used != spec.size() - colon - 1)
+        throw OptionError("--term-limit '" + spec + "': expected LABEL:L, L a number (e.g. 'pixel blob s=0.625:0.6')");
+      a->request.termLimits[spec.substr(0, colon)] = limit;
+    }
     ProgressBar progress("design-net", a->quiet);
     const DofNetDesignReport report =
         designDofNetOnPanel(a->request, [&](double f, const std::string& detail) { progress.update(f, detail); });

@@ -48,6 +48,18 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
   report.shippedLabel = "dofnet:matrices=" + std::to_string(defaultMatrixSeed(m));
   const GeneratorMatrices& shipped = dofNetMatrices(m, uint64_t(defaultMatrixSeed(m)));
   const std::vector<int64_t> shippedGains = netScaledGains(shipped, m, extent);
+  for (const auto& [label, limit] : request.termLimits) {
+    std::string labels;
+    bool found = false;
+    for (const ExactPanelTerm& t : report.terms) {
+      found = found || t.label == label;
+      labels += (labels.empty() ? "" : ", ") + t.label;
+    }
+    if (!found) throw InputError("term-limit: the panel has no term '" + label + "' (its terms: " + labels + ")", "term-limit");
+    if (!(limit > 0) || !std::isfinite(limit) || limit > 100)
+      throw InputError("term-limit: " + label + ": the limit must be in (0, 100]", "term-limit");
+  }
+  report.termLimits = request.termLimits;
   std::vector<NetDesignTerm> terms;
   for (std::size_t i = 0; i < report.terms.size(); ++i) {
     const ExactPanelTerm& t = report.terms[i];
@@ -55,6 +67,7 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
     NetDesignTerm term;
     term.label = t.label;
     term.improve = t.inWedge();
+    if (const auto it = request.termLimits.find(t.label); it != request.termLimits.end()) term.limit = it->second;
     term.energies = request.levels ? cachedProductEnergies(t.specs, 4, levels, request.energiesCache)
                                    : netProductEnergies(t.specs, 4, m, request.energiesCache);
     term.baselineVariance = owenScrambledVariance(baseline, n, term.energies);
@@ -116,6 +129,7 @@ nlohmann::json DofNetDesignReport::toJson() const {
                           {"sobol_variance", sobolVariance[i]}, {"shipped_ratio", shippedRatios[i]},
                           {"start_ratio", result.startScore.ratios[i]}, {"designed_ratio", result.score.ratios[i]}});
   j["extends"] = extends;
+  if (!termLimits.empty()) j["term_limits"] = termLimits;
   j["seconds"] = seconds;
   return j;
 }

@@ -11,6 +11,7 @@
 // (exact_panel.h deepLevelsForNet), or approximately from energies to fewer levels (request.levels).
 #pragma once
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -34,6 +35,10 @@ struct DofNetDesignRequest {
   // must be request.m. `designed`: dofnet's shipped table for m (what a fresh checkout can refine
   // without the reports it was made from). Empty: the seeded starts.
   std::string startReport;
+  // Per panel term (by its label): the ratio that term is scored against instead of the walk's
+  // improve or guard limit (NetDesignTerm::limit). InputError naming `term-limit` for a label
+  // the panel does not have.
+  std::map<std::string, double> termLimits;
 };
 
 
@@ -45,6 +50,7 @@ struct DofNetDesignReport {
   std::vector<double> shippedRatios;        // dofnet's seeded default (defaultMatrixSeed) against it
   std::string shippedLabel;                 // that default's spec
   NetDesignResult result;
+  std::map<std::string, double> termLimits;  // the request's, as scored
   // Whether the design's net extends to 2^(m+1) points keeping its own 2^m as the first half and
   // dofnet's requirements (samplers/net_extension.h): a nested table could grow from it. m < 20.
   bool extends = false;
