@@ -8,6 +8,8 @@
 
 namespace anisamp {
 
+struct NetDesignOptions;  // optimizers/net_design.h
+
 void addSampleCommand(CLI::App& app);
 void addConvertCommand(CLI::App& app);
 void addSpectrumCommand(CLI::App& app);
@@ -40,6 +42,10 @@ void emitPoints(const PointSet& points, const PointOutputOptions& o, const std::
 // A CLI11 check that a number is finite and in [lo, hi] (nan, inf and out-of-range values are
 // a command-line error, exit 2, naming the flag).
 CLI::Validator finiteIn(double lo, double hi);
+
+// --guard-limit, --improve-limit, --sharpness (design-net, design-seq): the exact-variance score
+// of a net design (optimizers/net_design.h scoreNetDesign).
+void addNetScoreOptions(CLI::App& cmd, NetDesignOptions& o);
 
 // --battery-trials (evaluate, optimize): trials of the evaluation battery, 0 for none.
 void addBatteryTrialsOption(CLI::App& cmd, std::size_t& trials);

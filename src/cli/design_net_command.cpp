@@ -12,11 +12,25 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/params.h"
 #include "evaluation/dofnet_design.h"
 #include "io/atomic_file.h"
 #include "io/progress.h"
 
 namespace anisamp {
+
+void addNetScoreOptions(CLI::App& cmd, NetDesignOptions& o) {
+  cmd.add_option("--guard-limit", o.guardLimit,
+                 "the most a guard term (outside the wedge, in focus, XY-, UV-only) may lose against Sobol' (default 1.2)")
+      ->check(finiteIn(1.0, 100.0));
+  cmd.add_option("--improve-limit", o.improveLimit,
+                 "the ratio to Sobol' the in-wedge terms are scored against (default 1: beat it; below 1 asks for a larger "
+                 "win)")
+      ->check(finiteIn(0.01, 1.0));
+  cmd.add_option("--sharpness", o.sharpness,
+                 "of the score's smooth maximum over the terms (default 24; larger: closer to the worst term alone)")
+      ->check(finiteIn(1.0, 10000.0));
+}
 
 void addDesignNetCommand(CLI::App& app) {
   struct Args {
@@ -42,16 +56,7 @@ void addDesignNetCommand(CLI::App& app) {
   cmd->add_option("--seed", a->request.walk.seed, "seed of the walks (default 1)");
   cmd->add_option("--restarts", a->request.walk.restarts, "independent walks, in parallel; the best is kept (default 8)")
       ->check(CLI::Range(1, 1024));
-  cmd->add_option("--guard-limit", a->request.walk.guardLimit,
-                  "the most a guard term (outside the wedge, in focus, XY-, UV-only) may lose against Sobol' (default 1.2)")
-      ->check(finiteIn(1.0, 100.0));
-  cmd->add_option("--improve-limit", a->request.walk.improveLimit,
-                  "the ratio to Sobol' the in-wedge terms are scored against (default 1: beat it; below 1 asks for a larger win, "
-                  "lowered with N for a steeper rate)")
-      ->check(finiteIn(0.01, 1.0));
-  cmd->add_option("--sharpness", a->request.walk.sharpness,
-                  "of the score's smooth maximum over the terms (default 24; larger: closer to the worst term alone)")
-      ->check(finiteIn(1.0, 10000.0));
+  addNetScoreOptions(*cmd, a->request.walk);
   cmd->add_option("--temperature", a->request.walk.temperature, "start temperature of the walk's acceptance (default 0.0005)")
       ->check(finiteIn(0.0, 10.0));
   cmd->add_option("--term-limit", a->termLimits,
@@ -73,13 +78,7 @@ void addDesignNetCommand(CLI::App& app) {
     for (const std::string& spec : a->termLimits) {
       const std::size_t colon = spec.rfind(':');
       double limit = 0;
-      std::size_t used = 0;
-      try {
-        if (colon != std::string::npos) limit = std::stod(spec.substr(colon + 1), &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (colon == std::string::npos || colon == 0 || used == 0 || used != spec.size() - colon - 1)
+      if (colon == std::string::npos || colon == 0 || !parseDouble(spec.substr(colon + 1), limit))
         throw OptionError("--term-limit '" + spec + "': expected LABEL:L, L a number (e.g. 'pixel blob s=0.625:0.6')");
       a->request.termLimits[spec.substr(0, colon)] = limit;
     }

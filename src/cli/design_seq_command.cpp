@@ -60,14 +60,7 @@ void addDesignSeqCommand(CLI::App& app) {
                   "(I, U1, P, P U1), XU and YV (0,2) at every prefix")
       ->check(CLI::IsMember({"sobol-xy", "defocus-pairs"}));
   cmd->add_option("--beam", a->request.beam, "partial sequences kept per size (default 4)")->check(CLI::Range(1, 64));
-  cmd->add_option("--guard-limit", a->request.score.guardLimit,
-                  "the most a guard term may lose against Sobol' (default 1.2)")
-      ->check(finiteIn(1.0, 100.0));
-  cmd->add_option("--improve-limit", a->request.score.improveLimit,
-                  "the ratio to Sobol' the in-wedge terms are scored against (default 1)")
-      ->check(finiteIn(0.01, 1.0));
-  cmd->add_option("--sharpness", a->request.score.sharpness, "of the score's smooth maximum over the terms (default 24)")
-      ->check(finiteIn(1.0, 10000.0));
+  addNetScoreOptions(*cmd, a->request.score);
   cmd->add_option("--energies-cache", a->request.energiesCache, "keep the panel's Haar energies in DIR and reuse them");
   cmd->add_option("-o,--output", a->out, "write the JSON report here (atomically)");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress on standard error");

@@ -10,16 +10,11 @@
 
 namespace anisamp {
 
-namespace {
-
-// Straight from Sobol's first four generator matrices (the net the unrandomized sampler gives).
-std::vector<int64_t> sobolGains(int m, int levels) {
+std::vector<int64_t> sobolPanelGains(int m, int levels) {
   GeneratorMatrices rows;
   for (int j = 0; j < 4; ++j) rows.push_back(sobolGeneratorRows(j, m));
   return netScaledGains(rows, m, levels);
 }
-
-}  // namespace
 
 DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                                        const std::function<void(double, const std::string&)>& progress) {
@@ -42,7 +37,7 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
   report.deep = deep;
   report.terms = exactDefocusPanel();
   const std::size_t n = std::size_t(1) << m;
-  const std::vector<int64_t> baseline = sobolGains(m, extent);
+  const std::vector<int64_t> baseline = sobolPanelGains(m, extent);
   // The seeded default (what `auto` meant before designed tables), not the designed table: a
   // rerun compares against the same thing.
   report.shippedLabel = "dofnet:matrices=" + std::to_string(defaultMatrixSeed(m));

@@ -58,6 +58,10 @@ struct DofNetDesignReport {
   nlohmann::json toJson() const;            // everything above, the matrices as rows of integers
 };
 
+// The baseline of the designs on the panel: the scaled gains (owen_variance.h netScaledGains) of
+// Sobol's first four generator matrices for 2^m points, the net the unrandomized sampler gives.
+std::vector<int64_t> sobolPanelGains(int m, int levels);
+
 // progress(fraction, detail) for a terminal (may be empty).
 DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                                        const std::function<void(double, const std::string&)>& progress = {});

@@ -7,8 +7,8 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "evaluation/dofnet_design.h"
 #include "samplers/dofnet.h"
-#include "samplers/samplers.h"
 
 namespace anisamp {
 
@@ -53,14 +53,10 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
     if (progress) progress(0.2 * double(i) / double(report.terms.size()), "energies: " + report.terms[i].label);
     full.push_back(netProductEnergies(report.terms[i].specs, 4, top, request.energiesCache));
   }
-  GeneratorMatrices sobol;
-  for (int j = 0; j < 4; ++j) sobol.push_back(sobolGeneratorRows(j, top));
   // terms[m]: the panel at 2^m points, Sobol's exact variance as each term's baseline.
   std::vector<std::vector<NetDesignTerm>> terms(std::size_t(top) + 1);
   for (int m = 1; m <= top; ++m) {
-    GeneratorMatrices sobolM = sobol;
-    for (auto& r : sobolM) r.resize(std::size_t(m));
-    const std::vector<int64_t> gains = netScaledGains(sobolM, m, m);
+    const std::vector<int64_t> gains = sobolPanelGains(m, m);
     for (std::size_t i = 0; i < report.terms.size(); ++i) {
       NetDesignTerm t;
       t.label = report.terms[i].label;
@@ -94,10 +90,21 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
   for (int m = 1; m <= top; ++m) {
     const std::size_t perPass = std::size_t(1) << (m - 1);
     const uint64_t perPassMask = perPass - 1;
-    // Every candidate scored at this size, in a fixed order: (score, sequence).
-    std::vector<std::pair<double, DofSequence>> pool;
+    // Every candidate scored at this size, in a fixed order: its score, its beam state and its
+    // new columns (the sequences themselves are built only for the few kept).
+    struct Scored {
+      double score;
+      std::size_t state;
+      std::vector<uint32_t> tuple;
+    };
+    std::vector<Scored> pool;
+    const auto extended = [&](std::size_t state, const std::vector<uint32_t>& tuple) {
+      DofSequence s = beam[state];
+      for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(tuple[std::size_t(q)]);
+      return s;
+    };
     int skipped = 0, scored = 0;
-    for (const DofSequence& state : beam) {
+    for (std::size_t state = 0; state < beam.size(); ++state) {
       // Scores every tuple of new columns in `batch` (one column per designed matrix) on top of
       // `state`, adds the admissible ones to the pool, and returns the index of the best (or
       // batch.size() when none is admissible).
@@ -106,9 +113,7 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
         int batchSkipped = 0;
 #pragma omp parallel for schedule(dynamic, 64) reduction(+ : batchSkipped)
         for (std::size_t c = 0; c < batch.size(); ++c) {
-          DofSequence s = state;
-          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(batch[c][std::size_t(q)]);
-          const GeneratorMatrices rows = dofSequenceMatrices(s, m);
+          const GeneratorMatrices rows = dofSequenceMatrices(extended(state, batch[c]), m);
           if (!admissible(rows, m)) {
             ++batchSkipped;
             continue;
@@ -128,9 +133,7 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
         for (std::size_t c = 0; c < batch.size(); ++c) {
           if (!std::isfinite(score[c])) continue;
           if (best == batch.size() || score[c] < score[best]) best = c;
-          DofSequence s = state;
-          for (int q = 0; q < matrices; ++q) s.columns[std::size_t(q)].push_back(batch[c][std::size_t(q)]);
-          pool.emplace_back(score[c], std::move(s));
+          pool.push_back({score[c], state, batch[c]});
         }
         doneWork += double(batch.size());
         if (progress) progress(0.2 + 0.8 * std::min(1.0, doneWork / totalWork), "2^" + std::to_string(m) + " points");
@@ -165,17 +168,18 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
     }
     candidatesAt[std::size_t(m)] = scored;
     skippedAt[std::size_t(m)] = skipped;
-    std::stable_sort(pool.begin(), pool.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(pool.begin(), pool.end(), [](const Scored& a, const Scored& b) { return a.score < b.score; });
     std::vector<std::pair<double, DofSequence>> next;
     if (sobolForm) {
       const DofSequence s = sobolPrefix(m);
       next.emplace_back(scoreNetDesign(dofSequenceMatrices(s, m), m, terms[std::size_t(m)], request.score).score, s);
     }
-    for (const auto& [score, s] : pool) {
+    for (const Scored& e : pool) {
       if (int(next.size()) >= request.beam + (sobolForm ? 1 : 0)) break;
+      DofSequence s = extended(e.state, e.tuple);
       // A candidate seen in two passes (or Sobol's own) is kept once.
       if (std::any_of(next.begin(), next.end(), [&](const auto& t) { return t.second.columns == s.columns; })) continue;
-      next.emplace_back(score, s);
+      next.emplace_back(e.score, std::move(s));
     }
     if (next.empty())
       throw InputError("design-seq: every candidate at 2^" + std::to_string(m) + " points has a pair of t > " +
@@ -190,14 +194,13 @@ DofSeqDesignReport designDofSequence(const DofSeqDesignRequest& request,
   for (std::size_t q = 1; q < beam.size(); ++q)
     if (bestScore[q] < bestScore[best]) best = q;
   report.sequence = beam[best];
-  const GeneratorMatrices* none = nullptr;
   for (int m = 1; m <= top; ++m) {
     DofSeqPrefix p;
     p.m = m;
     const GeneratorMatrices rows = dofSequenceMatrices(report.sequence, m);
     p.score = scoreNetDesign(rows, m, terms[std::size_t(m)], request.score);
     for (const NetDesignTerm& t : terms[std::size_t(m)]) p.sobolVariance.push_back(t.baselineVariance);
-    const GeneratorMatrices* designed = m >= 2 ? designedDofNetMatrices(m) : none;
+    const GeneratorMatrices* designed = designedDofNetMatrices(m);
     if (designed) {
       const std::vector<int64_t> gains = netScaledGains(*designed, m, m);
       for (const NetDesignTerm& t : terms[std::size_t(m)])
