@@ -9,13 +9,19 @@ writes
   docs/net-design-tables.md          per N: the panel's ratios to Sobol' of the shipped seed,
                                      the start and the design, and the walk's counts
 
-Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--iterations K]
-       [--restarts 8] [--start-seeds 64] [--temperature 0.0005] [--sharpness A] [--force]
+Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--keep 14,15] [--iterations K]
+       [--restarts 8] [--start-seeds S] [--seed W] [--temperature 0.0005] [--sharpness A] [--force]
+
+--keep M,... keeps the shipped tables of those sizes, and their rows and sections of
+net-design-tables.md, as the run before wrote them: a checkout has none of the reports the
+tables were made from (out/ is local), so this is how one size is redesigned without remaking
+the others.
 (repository root, after a build; about 50 minutes for m = 8..13 on 2 cores: the walks at m = 12
 and 13, and the 12- and 13-level energies of the panel's 2D factors, which
 out/net-design/energies keeps for the next run; the walks at m = 14 and 15 took 855 s and 3537 s
 before the Gray-code gains, m = 16 1290 s + 1010 s after them, as two walks, the second refining
-the first: out/net-design/m16-walk0.json, m16-walk1.json, m16.json the last). Rebuild afterwards: the shipped tables are source.
+the first; the m = 16 table shipped since 2026-12-24 is one walk from 256 start seeds, 1149 s). Rebuild
+afterwards: the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
@@ -50,12 +56,26 @@ def sharpness(m, a):
 # at 1.005x Sobol', at m = 16 three in-wedge terms at 1.004-1.019x; one refining walk met the
 # criteria at both (worst 0.969 and 0.995). A second one at m = 16 (seed 3) made 4 improvements
 # and moved no in-wedge ratio: the walk had settled there.
-DEFAULT_REFINE = {13: 1, 16: 1}
+# m = 16 used to take two walks from 64 start seeds (worst in-wedge term 0.995); one walk from 256
+# start seeds with walk seed 5 did better on every summary of the panel (worst 0.964, geometric
+# mean 0.857, guards 1.04 against 1.126; docs/net-design.md): the walk at 65536 settles near its
+# start, so the starts matter more than refining.
+DEFAULT_REFINE = {13: 1}
+DEFAULT_START_SEEDS = {16: 256}
+DEFAULT_SEED = {16: 5}
+
+
+def start_seeds(m, a):
+    return a.start_seeds or DEFAULT_START_SEEDS.get(m, 64)
+
+
+def walk_seed(m, a):
+    return a.seed or DEFAULT_SEED.get(m, 1)
 
 
 def run_walk(m, a, path, seed, start=None):
     """One design-net walk into path (reused unless --force or its settings changed)."""
-    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": a.start_seeds, "seed": seed,
+    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": start_seeds(m, a), "seed": seed,
                 "temperature": a.temperature, "sharpness": sharpness(m, a)}
     if start:
         settings["start"] = os.path.relpath(start, ROOT)
@@ -65,7 +85,7 @@ def run_walk(m, a, path, seed, start=None):
         if report.get("settings") == settings:
             return report
     cmd = [EXE, "design-net", "-n", str(1 << m), "--iterations", str(iterations(m, a)), "--restarts", str(a.restarts),
-           "--start-seeds", str(a.start_seeds), "--seed", str(seed), "--temperature", str(a.temperature),
+           "--start-seeds", str(start_seeds(m, a)), "--seed", str(seed), "--temperature", str(a.temperature),
            "--sharpness", str(sharpness(m, a)), "--energies-cache", os.path.relpath(os.path.join(OUT, "energies"), ROOT),
            "-q", "-o", path + ".run"]
     if start:
@@ -89,13 +109,13 @@ def design(m, a):
     walks, each from the one before; out/net-design/m<M>.json is the last (its wall_seconds the sum)."""
     refine = DEFAULT_REFINE.get(m, 0)
     if refine == 0:
-        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), a.seed)
+        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), walk_seed(m, a))
     path = os.path.join(OUT, f"m{m}-walk0.json")
-    first = report = run_walk(m, a, path, a.seed)
+    first = report = run_walk(m, a, path, walk_seed(m, a))
     seconds = report["wall_seconds"]
     for stage in range(1, refine + 1):
         start, path = path, os.path.join(OUT, f"m{m}-walk{stage}.json")
-        report = run_walk(m, a, path, a.seed + stage, start)
+        report = run_walk(m, a, path, walk_seed(m, a) + stage, start)
         seconds += report["wall_seconds"]
     report = dict(report, wall_seconds=seconds, walks=refine + 1, first_walk={"start": first["start"], "score": first["score"]})
     with open(os.path.join(OUT, f"m{m}.json.tmp"), "w") as f:
@@ -104,7 +124,38 @@ def design(m, a):
     return report
 
 
-def table_source(reports, ship, command):
+def kept_table_blocks(path):
+    """{m: lines} of each table in an earlier dofnet_designed.cpp (its '// N = ' comment to '}},')."""
+    blocks, current = {}, None
+    with open(path) as f:
+        for line in f.read().split("\n"):
+            if line.startswith("      // N = "):
+                current = [line]
+            elif current is not None:
+                current.append(line)
+                if len(current) == 2:
+                    m = int(line.strip().lstrip("{").split(",")[0])
+                if line == "      }},":
+                    blocks[m], current = current, None
+    return blocks
+
+
+def kept_doc_parts(path):
+    """({N: summary row}, {N: section lines}) of an earlier net-design-tables.md."""
+    rows, sections, current = {}, {}, None
+    with open(path) as f:
+        for line in f.read().split("\n"):
+            if line.startswith("#### N = "):
+                current = int(line.split()[3])
+                sections[current] = []
+            if current is not None:
+                sections[current].append(line)
+            elif line.startswith("| ") and line.split("|")[1].strip().isdigit():
+                rows[int(line.split("|")[1])] = line
+    return rows, sections
+
+
+def table_source(reports, kept_blocks, ship, command):
     lines = ["// dofnet's designed generator matrices (samplers/dofnet.h), written by",
              "// scripts/design_dofnet.py from `anisamp design-net` reports; do not edit by hand.",
              f"// {command}",
@@ -113,6 +164,9 @@ def table_source(reports, ship, command):
              "const std::map<int, GeneratorMatrices>& designedTables() {",
              "  static const std::map<int, GeneratorMatrices> tables = {"]
     for m in ship:
+        if m in kept_blocks:
+            lines += kept_blocks[m]
+            continue
         r = reports[m]
         if "first_walk" in r:
             lines.append(f"      // N = {1 << m}: from {r['first_walk']['start']} in {r['walks']} walks, score "
@@ -135,37 +189,57 @@ def table_source(reports, ship, command):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--m", default="8,9,10,11,12,13")
-    ap.add_argument("--ship", default=None, help="sizes (m) whose designs dofnet ships (default: every --m)")
+    ap.add_argument("--m", default="8,9,10,11,12,13", help="sizes (m) to design (or reuse out/net-design/m<M>.json)")
+    ap.add_argument("--keep", default="", help="sizes (m) whose shipped table and docs section stay as they are")
+    ap.add_argument("--ship", default=None, help="sizes (m) whose designs dofnet ships (default: every --m and --keep)")
     ap.add_argument("--iterations", type=int, default=0, help="steps per walk (default: 200000, more at m = 12, 13)")
     ap.add_argument("--restarts", type=int, default=8)
     ap.add_argument("--temperature", type=float, default=0.0005)
     ap.add_argument("--sharpness", type=float, default=0, help="of the score (default: 24, 48 at m = 13)")
-    ap.add_argument("--start-seeds", type=int, default=64)
-    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--start-seeds", type=int, default=0, help="seeded starts searched (default: 64, 256 at m = 16)")
+    ap.add_argument("--seed", type=int, default=0, help="the first walk's seed (default: 1, 5 at m = 16)")
     ap.add_argument("--force", action="store_true")
     a = ap.parse_args()
-    ms = [int(x) for x in a.m.split(",")]
-    ship = [int(x) for x in a.ship.split(",")] if a.ship else ms
+    ms = [int(x) for x in a.m.split(",")] if a.m else []
+    keep = [int(x) for x in a.keep.split(",")] if a.keep else []
+    ship = [int(x) for x in a.ship.split(",")] if a.ship else sorted(ms + keep)
+    if set(ms) & set(keep):
+        sys.exit(f"design_dofnet.py: --m and --keep share {sorted(set(ms) & set(keep))}")
+    kept_blocks = {m: lines for m, lines in kept_table_blocks(TABLE).items() if m in keep}
+    kept_rows, kept_sections = kept_doc_parts(DOC) if keep else ({}, {})
+    for m in keep:
+        missing = [what for what, there in (("src/samplers/dofnet_designed.cpp", m in kept_blocks or m not in ship),
+                                            ("docs/net-design-tables.md", 1 << m in kept_rows and 1 << m in kept_sections))
+                   if not there]
+        if missing:
+            sys.exit(f"design_dofnet.py: --keep {m}: no table for N = {1 << m} in {' or '.join(missing)}")
     os.makedirs(OUT, exist_ok=True)
-    reports = {m: design(m, a) for m in sorted(set(ms + ship))}
-    command = (f"scripts/design_dofnet.py --m {a.m} --ship {','.join(map(str, ship))}"
+    reports = {m: design(m, a) for m in sorted(set(ms + ship) - set(keep))}
+    command = (f"scripts/design_dofnet.py --m {','.join(map(str, ms))} --ship {','.join(map(str, ship))}"
+               + (f" --keep {','.join(map(str, keep))}" if keep else "")
                + (f" --iterations {a.iterations}" if a.iterations else "") + (f" --sharpness {a.sharpness}" if a.sharpness else "")
-               + f" --restarts {a.restarts} --start-seeds {a.start_seeds} --seed {a.seed} --temperature {a.temperature}")
+               + f" --restarts {a.restarts}" + (f" --start-seeds {a.start_seeds}" if a.start_seeds else "")
+               + (f" --seed {a.seed}" if a.seed else "") + f" --temperature {a.temperature}")
     with open(TABLE + ".tmp", "w") as f:
-        f.write(table_source(reports, ship, command))
+        f.write(table_source(reports, kept_blocks, ship, command))
     os.replace(TABLE + ".tmp", TABLE)
     print("wrote " + TABLE, file=sys.stderr)
 
     lines = ["# dofnet's designed matrices, per N (generated)", "",
              f"Generated by `{command}` on {datetime.date.today().isoformat()}, {rates.cpu_model()}, "
-             f"{os.cpu_count()} cores. A cell is the exact Owen-scrambled variance against Owen-scrambled Sobol' "
+             f"{os.cpu_count()} cores" + (f" (the rows and sections of N = {', '.join(str(1 << m) for m in keep)} are kept as the run "
+                                          "before wrote them: `git log docs/net-design-tables.md` says when)" if keep else "")
+             + ". A cell is the exact Owen-scrambled variance against Owen-scrambled Sobol' "
              "(below 1: better); `seeded` is the seed dofnet used before the designs (`matrices=seeded`, what auto was), "
              "`start` the best-scoring seeded search, `designed` the walk's result. In-wedge terms must be below 1, "
              "the others at most 1.2 (issue #11).", ""]
     lines += ["| N | start | in-wedge worst: seeded / designed | in-wedge geometric mean: seeded / designed | "
               "elsewhere worst: seeded / designed | criteria met: seeded / designed |", "|---|---|---|---|---|---|"]
-    for m in ms:
+    shown = sorted(ms + keep)
+    for m in shown:
+        if m in keep:
+            lines.append(kept_rows[1 << m])
+            continue
         r = reports[m]
         inside = [t for t in r["terms"] if t["improve"]]
         others = [t for t in r["terms"] if not t["improve"]]
@@ -178,7 +252,13 @@ def main():
                      f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
                      f"{'yes' if met('shipped_ratio') else 'no'} / {'yes' if met('designed_ratio') else 'no'} |")
     lines.append("")
-    for m in ms:
+    for m in shown:
+        if m in keep:
+            section = kept_sections[1 << m]
+            while section and section[-1] == "":
+                section = section[:-1]
+            lines += section + [""]
+            continue
         r = reports[m]
         walks = ""
         if "first_walk" in r:
