@@ -228,6 +228,52 @@ TEST(OwenVariance, MatchesTheSpreadOfScrambledRealizationsIn4D) {
   }
 }
 
+TEST(OwenVarianceParts, SumToTheVarianceAndSitWhereTheFactorsAndTheNetPutThem) {
+  // The parts are a partition of the variance's terms: they sum to it (kSumTolerance, relative),
+  // none is negative, a part lies only on projections whose axes carry a non-constant factor,
+  // and dofnet's XU and YV, (0,m,2)-nets, have nothing at level sums <= m where Sobol's XU, not
+  // a (0,m,2)-net, has some.
+  const double kSumTolerance = 1e-12;
+  const int m = 8, levels = 9;
+  const std::vector<AxisFactor> factors{{[](double x) { return x < 0.37 ? 1.5 : 0.5; }, {0.37}},
+                                        {[](double) { return 2.0; }, {}},
+                                        {[](double u) { return std::exp(u); }, {}},
+                                        {[](double v) { return std::cos(3 * v); }, {}}};
+  std::vector<HaarEnergies> energies;
+  for (int j = 0; j < 4; ++j) energies.push_back(haarEnergies(factors[std::size_t(j)], j, levels));
+  const ProductEnergies product = productEnergies(energies, 4);
+  std::map<std::string, OwenVarianceParts> bySampler;
+  for (const char* spec : {"sobol", "dofnet"}) {
+    const SharedDigitHistogram h =
+        SharedDigitHistogram::ofDigitalNet(points(std::string(spec) + ":randomize=none", std::size_t(1) << m, 4));
+    const double variance = owenScrambledVariance(h, product);
+    const OwenVarianceParts parts = owenScrambledVarianceParts(h, product);
+    ASSERT_EQ(parts.part.size(), 16u);
+    EXPECT_NEAR(parts.total(), variance, kSumTolerance * variance) << spec;
+    double byProjection = parts.aboveLevels;
+    for (unsigned mask = 0; mask < 16; ++mask) {
+      byProjection += parts.ofProjection(mask);
+      for (double v : parts.part[mask]) EXPECT_GE(v, 0.0) << spec << " mask " << mask;
+      // y's factor is constant: no term has k_y > 0.
+      if (mask & 2u) {
+        EXPECT_EQ(parts.ofProjection(mask), 0.0) << spec << " mask " << mask;
+      }
+    }
+    EXPECT_EQ(parts.ofProjection(0), 0.0) << spec << ": the constant is no part of the variance";
+    EXPECT_NEAR(byProjection, variance, kSumTolerance * variance) << spec;
+    bySampler[spec] = parts;
+  }
+  const unsigned xu = 1u | 4u;
+  double sobolLow = 0;
+  for (int s = 2; s <= m; ++s) {
+    EXPECT_EQ(bySampler["dofnet"].part[xu][std::size_t(s)], 0.0) << "dofnet's XU at level sum " << s;
+    sobolLow += bySampler["sobol"].part[xu][std::size_t(s)];
+  }
+  EXPECT_GT(sobolLow, 0.0) << "Sobol's XU is not a (0,m,2)-net, so some XU term at level sum <= m has a gain";
+  // The gains and energies must agree in extent.
+  EXPECT_THROW(owenScrambledVarianceParts(std::vector<int64_t>(3, 1), 256, product), InputError);
+}
+
 TEST(OwenVariance, PlaneFactorOfASeparableFunctionIsItsTwoAxisFactors) {
   // g(x, u) = a(x) b(u) as one plane factor has the outer product of the axis factors' energies,
   // and the same variance: the 2D quadrature and Haar transform against the 1D ones.
@@ -432,6 +478,39 @@ TEST(GainsCli, SeveralSamplersShareTheEnergiesAndGiveEachOnesOwnVariance) {
   ASSERT_EQ(test::runAnisamp("gains sobol dofnet -n 256 -d 4 --factor xu=gauss:d=2 --factor yv=gauss:d=2 --variance-only", &table), 0);
   EXPECT_NE(table.find("| sobol |"), std::string::npos) << table;
   EXPECT_EQ(table.find("zero through"), std::string::npos) << table;
+}
+
+TEST(GainsCli, BreakdownSplitsEachSamplersVarianceByProjectionAndLevelSum) {
+  // --breakdown: per sampler, the projections' parts and the level sums' parts each add up to
+  // the variance the same call reports (kSumTolerance, relative), in JSON; the Markdown has both
+  // tables; without an integrand it is refused (exit 2).
+  const double kSumTolerance = 1e-9;
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("gains sobol dofnet -n 256 -d 4 --integrand pixel:s=0.625,tex=gauss --breakdown --json -o " +
+                             dir + "/parts.json"), 0);
+  const auto all = nlohmann::json::parse(test::readFile(dir + "/parts.json"));
+  ASSERT_EQ(all.size(), 2u);
+  for (const auto& one : all) {
+    const auto& v = one["owen_scrambled_variance"];
+    const double variance = v["variance"].get<double>();
+    double byProjection = v["parts"]["above_levels"].get<double>(), byLevel = byProjection;
+    ASSERT_EQ(v["parts"]["projections"].size(), 15u);
+    for (const auto& p : v["parts"]["projections"]) {
+      byProjection += p["variance"].get<double>();
+      for (const auto& x : p["by_level_sum"]) byLevel += x.get<double>();
+    }
+    EXPECT_NEAR(byProjection, variance, kSumTolerance * variance) << one["sampler"];
+    EXPECT_NEAR(byLevel, variance, kSumTolerance * variance) << one["sampler"];
+  }
+  std::string table;
+  ASSERT_EQ(test::runAnisamp("gains sobol dofnet -n 256 -d 4 --integrand pixel:s=0.625,tex=gauss --breakdown --variance-only",
+                             &table), 0);
+  EXPECT_NE(table.find("by projection"), std::string::npos) << table;
+  EXPECT_NE(table.find("| xyuv |"), std::string::npos) << table;
+  EXPECT_NE(table.find("By level sum"), std::string::npos) << table;
+  std::string out;
+  EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 4 --breakdown", &out), 2);
+  EXPECT_NE(out.find("--breakdown needs --factor or --integrand"), std::string::npos) << out;
 }
 
 TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {

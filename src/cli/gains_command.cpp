@@ -1,11 +1,14 @@
 // anisamp gains SAMPLER... -n N [-d D] [--pair-sum] [--max-level-sum S]
-//               [--factor AXES=INTEGRAND... | --integrand PIXEL_SPEC] [--levels L] [--strip W] [--energies-cache DIR] [--variance-only] [--json] [-o FILE]
+//               [--factor AXES=INTEGRAND... | --integrand PIXEL_SPEC] [--levels L] [--strip W] [--energies-cache DIR]
+//               [--variance-only] [--breakdown] [--json] [-o FILE]
 // Owen's gain coefficients of base-2 constructions (unrandomized: the command generates each with
 // randomize=none), per projection and total level: where a net's stratification makes the
 // Owen-scrambled variance vanish and how large the gains are above it; with --factor, the exact
-// Owen-scrambled variance of the product of the factors (variance/owen_variance.h). Several
+// Owen-scrambled variance of the product of the factors (variance/owen_variance.h), and with
+// --breakdown where it sits (per projection and level sum: what a design has to lower). Several
 // samplers share one computation of the factors' energies (the costly part), so comparing
 // generator matrices costs little more than one of them.
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -55,6 +58,13 @@ GainedSet gainedSet(const CLI::App& cmd, SamplerFlags flags, const std::string& 
   return g;
 }
 
+std::vector<int> maskAxes(unsigned mask, int d) {
+  std::vector<int> axes;
+  for (int j = 0; j < d; ++j)
+    if (mask >> j & 1) axes.push_back(j);
+  return axes;
+}
+
 void writeGainTables(std::ostringstream& text, const GainedSet& g, const std::vector<GainProfile>& profiles,
                      int maxSum) {
   const int d = g.histogram.dims();
@@ -81,13 +91,59 @@ void writeGainTables(std::ostringstream& text, const GainedSet& g, const std::ve
   text << "\n";
 }
 
+nlohmann::json partsJson(const OwenVarianceParts& parts) {
+  nlohmann::json projections = nlohmann::json::array();
+  for (unsigned mask = 1; mask < parts.part.size(); ++mask)
+    projections.push_back({{"axes", projectionLabel(maskAxes(mask, parts.dims), parts.dims)},
+                           {"variance", parts.ofProjection(mask)}, {"by_level_sum", parts.part[mask]}});
+  return {{"projections", projections}, {"above_levels", parts.aboveLevels}};
+}
+
+// N Var per projection and per level sum, each sampler's share of its own variance beside it;
+// rows where every sampler has none are left out.
+void writeBreakdown(std::ostringstream& text, const std::vector<GainedSet>& sets,
+                    const std::vector<OwenVarianceParts>& parts) {
+  const double n = double(sets[0].points.points());
+  const auto header = [&](const std::string& first) {
+    text << "\n| " << first << " |";
+    for (const GainedSet& g : sets) text << " " << g.spec << ": N Var (share) |";
+    text << "\n|---|";
+    for (std::size_t i = 0; i < sets.size(); ++i) text << "---|";
+    text << "\n";
+  };
+  const auto row = [&](const std::string& label, const std::function<double(const OwenVarianceParts&)>& value) {
+    bool any = false;
+    for (const OwenVarianceParts& p : parts) any = any || value(p) > 0;
+    if (!any) return;
+    text << "| " << label << " |";
+    for (const OwenVarianceParts& p : parts)
+      text << " " << std::setprecision(4) << value(p) * n << " (" << std::setprecision(3) << 100 * value(p) / p.total()
+           << " %) |";
+    text << "\n";
+  };
+  text << "\nWhere the variance is, by projection (the axes where k_j > 0):\n";
+  header("projection");
+  for (unsigned mask = 1; mask < parts[0].part.size(); ++mask)
+    row(projectionLabel(maskAxes(mask, parts[0].dims), parts[0].dims),
+        [mask](const OwenVarianceParts& p) { return p.ofProjection(mask); });
+  row("above the levels", [](const OwenVarianceParts& p) { return p.aboveLevels; });
+  text << "\nBy level sum k_1+...+k_d, over all projections:\n";
+  header("level sum");
+  for (std::size_t s = 1; s < parts[0].part[0].size(); ++s)
+    row(std::to_string(s), [s](const OwenVarianceParts& p) {
+      double sum = 0;
+      for (const auto& byLevel : p.part) sum += byLevel[s];
+      return sum;
+    });
+}
+
 }  // namespace
 
 void addGainsCommand(CLI::App& app) {
   struct Args {
     std::vector<std::string> samplers;
     SamplerFlags sampler;
-    bool pairs = false, json = false, varianceOnly = false;
+    bool pairs = false, json = false, varianceOnly = false, breakdown = false;
     int maxLevelSum = 0, levels = 0, strip = -1;
     std::string energiesCache;
     std::vector<std::string> factors;
@@ -121,6 +177,9 @@ void addGainsCommand(CLI::App& app) {
   cmd->add_option("--energies-cache", a->energiesCache,
                   "keep the factors' energies in DIR and reuse them (a 13-level 2D factor takes tens of seconds)");
   cmd->add_flag("--variance-only", a->varianceOnly, "with --factor: print the variances, not the gain tables");
+  cmd->add_flag("--breakdown", a->breakdown,
+                "with --factor or --integrand: the variance split by projection (the axes where k_j > 0) and by "
+                "level sum k_1+...+k_d, per sampler");
   cmd->add_flag("--json", a->json,
                 "write JSON instead of Markdown: one object per sampler (an array when several are given)");
   cmd->add_option("-o,--output", a->out, "write to FILE (atomically) instead of standard output");
@@ -129,6 +188,8 @@ void addGainsCommand(CLI::App& app) {
     if (a->sampler.sets != 1) throw OptionError("gains: -m: the gains are those of one set, the unrandomized one");
     if (a->varianceOnly && a->factors.empty() && a->integrand.empty())
       throw OptionError("gains: --variance-only needs --factor or --integrand");
+    if (a->breakdown && a->factors.empty() && a->integrand.empty())
+      throw OptionError("gains: --breakdown needs --factor or --integrand");
     if (!a->factors.empty() && !a->integrand.empty())
       throw OptionError("gains: give --factor or --integrand, not both");
     std::vector<GainedSet> sets;
@@ -172,12 +233,14 @@ void addGainsCommand(CLI::App& app) {
     std::ostringstream text;
     nlohmann::json results = nlohmann::json::array();
     std::vector<double> variances;
+    std::vector<OwenVarianceParts> parts;
     for (const GainedSet& g : sets) {
       // The gain tables only where they are written (--variance-only prints none).
       const std::vector<GainProfile> profiles =
           a->json || !a->varianceOnly ? gainProfiles(g.histogram, maxSum) : std::vector<GainProfile>();
       const double variance = withVariance ? owenScrambledVariance(g.histogram, energies) : 0;
       variances.push_back(variance);
+      if (a->breakdown) parts.push_back(owenScrambledVarianceParts(g.histogram, energies));
       const double n = double(g.points.points());
       if (a->json) {
         nlohmann::json j = {{"sampler", g.spec}, {"points", g.points.points()}, {"dims", d},
@@ -189,6 +252,7 @@ void addGainsCommand(CLI::App& app) {
           j["owen_scrambled_variance"] = {{"factors", factorLabels}, {"levels", levels}, {"variance", variance},
                                           {"n_variance", variance * n}, {"variance_of_f", varianceOfF},
                                           {"against_independent_points", variance * n / varianceOfF}};
+        if (a->breakdown) j["owen_scrambled_variance"]["parts"] = partsJson(parts.back());
         results.push_back(j);
       } else if (!a->varianceOnly) {
         writeGainTables(text, g, profiles, maxSum);
@@ -206,6 +270,7 @@ void addGainsCommand(CLI::App& app) {
       for (std::size_t i = 0; i < sets.size(); ++i)
         text << "| " << sets[i].spec << " | " << variances[i] << " | " << variances[i] * n << " | "
              << variances[i] * n / varianceOfF << " | " << variances[i] / variances[0] << " |\n";
+      if (a->breakdown) writeBreakdown(text, sets, parts);
     }
     if (a->out.empty()) std::cout << text.str();
     else writeFileAtomically(a->out, text.str());

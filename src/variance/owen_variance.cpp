@@ -636,32 +636,34 @@ double ProductEnergies::varianceOfF() const {
   return s.value();
 }
 
-double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f) {
+namespace {
+
+void checkSizes(const std::vector<int64_t>& scaledGains, const ProductEnergies& f) {
   if (scaledGains.size() != f.energy.size())
     throw InputError("owenScrambledVariance: " + std::to_string(scaledGains.size()) + " gains for " +
                      std::to_string(f.energy.size()) + " energies (levels differ)");
-  const double n = double(points);
-  CompensatedSum sum;
-  for (std::size_t at = 1; at < scaledGains.size(); ++at) {  // at = 0 is k = 0, the constant
-    if (!f.known.empty() && !f.known[at] && scaledGains[at] != int64_t(points)) {
-      std::string k;
-      std::size_t rest = at;
-      for (int j = 0; j < f.dims; ++j) {
-        k = std::to_string(rest % std::size_t(f.levels + 1)) + (j ? "," : "") + k;
-        rest /= std::size_t(f.levels + 1);
-      }
-      throw InputError("owenScrambledVariance: the gain at levels (" + k + ") is " +
-                       std::to_string(double(scaledGains[at]) / n) +
-                       ", not 1, where the energies are not known: this set's pairs share more digits than the deep "
-                       "strips cover (widen them)");
-    }
-    if (scaledGains[at] != 0) sum.add(double(scaledGains[at]) / n * f.energy[at]);
-  }
-  sum.add(f.aboveLevels);
-  return sum.value() / n;
 }
 
-double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergies& product) {
+// The energies at an unknown k count at gain 1 in aboveLevels, so a gain other than 1 there would
+// be silently wrong: refuse it, naming k.
+void checkUnknownGain(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f,
+                      std::size_t at) {
+  if (f.known.empty() || f.known[at] || scaledGains[at] == int64_t(points)) return;
+  std::string k;
+  std::size_t rest = at;
+  for (int j = 0; j < f.dims; ++j) {
+    k = std::to_string(rest % std::size_t(f.levels + 1)) + (j ? "," : "") + k;
+    rest /= std::size_t(f.levels + 1);
+  }
+  throw InputError("owenScrambledVariance: the gain at levels (" + k + ") is " +
+                   std::to_string(double(scaledGains[at]) / double(points)) +
+                   ", not 1, where the energies are not known: this set's pairs share more digits than the deep "
+                   "strips cover (widen them)");
+}
+
+// The deepest shared digits of h must be below the energies' levels, or the gains above them
+// would be taken as 1.
+void checkLevelsReach(const SharedDigitHistogram& h, const ProductEnergies& product) {
   if (product.dims != h.dims())
     throw InputError("owenScrambledVariance: " + std::to_string(product.dims) + "-dimensional energies for a " +
                      std::to_string(h.dims()) + "-dimensional set");
@@ -671,6 +673,72 @@ double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergie
                                   std::to_string(h.deepestSharedDigits(j)) + " digits; energies to " +
                                   std::to_string(product.levels) + " levels do not reach past them (need " +
                                   std::to_string(h.deepestSharedDigits(j) + 1) + ")");
+}
+
+}  // namespace
+
+double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f) {
+  checkSizes(scaledGains, f);
+  const double n = double(points);
+  CompensatedSum sum;
+  for (std::size_t at = 1; at < scaledGains.size(); ++at) {  // at = 0 is k = 0, the constant
+    checkUnknownGain(scaledGains, points, f, at);
+    if (scaledGains[at] != 0) sum.add(double(scaledGains[at]) / n * f.energy[at]);
+  }
+  sum.add(f.aboveLevels);
+  return sum.value() / n;
+}
+
+OwenVarianceParts owenScrambledVarianceParts(const std::vector<int64_t>& scaledGains, std::size_t points,
+                                             const ProductEnergies& f) {
+  checkSizes(scaledGains, f);
+  const double n = double(points);
+  const std::size_t sums = std::size_t(f.dims * f.levels + 1);
+  std::vector<std::vector<CompensatedSum>> sum(std::size_t(1) << f.dims, std::vector<CompensatedSum>(sums));
+  for (std::size_t at = 1; at < scaledGains.size(); ++at) {
+    checkUnknownGain(scaledGains, points, f, at);
+    if (scaledGains[at] == 0) continue;
+    unsigned mask = 0;
+    std::size_t levelSum = 0, rest = at;
+    for (int j = f.dims - 1; j >= 0; --j) {  // axis 0 slowest
+      const std::size_t k = rest % std::size_t(f.levels + 1);
+      rest /= std::size_t(f.levels + 1);
+      if (k) mask |= 1u << j;
+      levelSum += k;
+    }
+    sum[mask][levelSum].add(double(scaledGains[at]) / n * f.energy[at]);
+  }
+  OwenVarianceParts parts;
+  parts.dims = f.dims;
+  parts.levels = f.levels;
+  parts.part.assign(sum.size(), std::vector<double>(sums, 0.0));
+  for (std::size_t mask = 0; mask < sum.size(); ++mask)
+    for (std::size_t s = 0; s < sums; ++s) parts.part[mask][s] = sum[mask][s].value() / n;
+  parts.aboveLevels = f.aboveLevels / n;
+  return parts;
+}
+
+OwenVarianceParts owenScrambledVarianceParts(const SharedDigitHistogram& h, const ProductEnergies& f) {
+  checkLevelsReach(h, f);
+  return owenScrambledVarianceParts(h.scaledGains(f.levels), h.points(), f);
+}
+
+double OwenVarianceParts::ofProjection(unsigned mask) const {
+  CompensatedSum sum;
+  for (double v : part.at(mask)) sum.add(v);
+  return sum.value();
+}
+
+double OwenVarianceParts::total() const {
+  CompensatedSum sum;
+  for (const auto& byLevel : part)
+    for (double v : byLevel) sum.add(v);
+  sum.add(aboveLevels);
+  return sum.value();
+}
+
+double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergies& product) {
+  checkLevelsReach(h, product);
   return owenScrambledVariance(h.scaledGains(product.levels), h.points(), product);
 }
 

@@ -201,6 +201,22 @@ double owenScrambledVariance(const SharedDigitHistogram& h, const ProductEnergie
 // energies need a wider strip).
 double owenScrambledVariance(const std::vector<int64_t>& scaledGains, std::size_t points, const ProductEnergies& f);
 
+// The same variance split by where its terms sit, to see which projections and levels a set
+// leaves its error in: part[mask][s] = (1/N) sum of Gamma_k energy(k) over the k whose nonzero
+// levels are on the axes of `mask` (bit j: axis j) and whose level sum k_1 + ... + k_d is s
+// (mask 0, the constant, is 0); aboveLevels = (1/N) f.aboveLevels, the part above the energies'
+// levels, at gain 1 and on no single k. Same checks as owenScrambledVariance; the parts sum to it.
+struct OwenVarianceParts {
+  int dims = 0, levels = 0;
+  std::vector<std::vector<double>> part;  // [mask 0 .. 2^dims - 1][level sum 0 .. dims * levels]
+  double aboveLevels = 0;
+  double ofProjection(unsigned mask) const;  // sum over the level sums
+  double total() const;                      // every part and aboveLevels: the variance
+};
+OwenVarianceParts owenScrambledVarianceParts(const std::vector<int64_t>& scaledGains, std::size_t points,
+                                             const ProductEnergies& f);
+OwenVarianceParts owenScrambledVarianceParts(const SharedDigitHistogram& h, const ProductEnergies& f);
+
 // N Gamma_k, k in {0..levels}^d, of the base-2 digital net of the first 2^m points of `rows`
 // (digital_net.h), straight from its matrices: the same integers as
 // SharedDigitHistogram::ofDigitalNet(points).scaledGains(levels), in O(2^m d + (levels+1)^d d)
