@@ -18,6 +18,7 @@
 #include "optimizers/net_design.h"
 #include "core/rng.h"
 #include "evaluation/dofseq_design.h"
+#include "io/atomic_file.h"
 #include "samplers/dofnet.h"
 #include "samplers/dofseq.h"
 #include "samplers/net_extension.h"
@@ -338,6 +339,40 @@ TEST(DesignNetCli, StartRefinesAnEarlierDesignAndIsNeverWorseThanIt) {
   EXPECT_EQ(shipped["start"], "dofnet:matrices=designed");
   EXPECT_EQ(shipped["rows"].get<GeneratorMatrices>(), *designedDofNetMatrices(8));
   EXPECT_TRUE(shipped["score"]["meets_criteria"].get<bool>()) << "the shipped 256-point table meets the criteria";
+}
+
+TEST(DesignNetCli, NetTOneWalksAmongOneMFourNetsOnAnyThreadCount) {
+  // --net-t 1: the starts are searched for, and the walk keeps, a 4D t of 1 (by rank), with
+  // dofnet's pair requirements; the same design on one thread as on two; a start with t = 2 is
+  // refused naming --start (exit 2).
+  for (int m : {6, 10}) {
+    const GeneratorMatrices rows = searchDofNetMatrices(m, 3, false, 1);
+    EXPECT_TRUE(meetsRequirements(rows, dofNetRequirements(m, false), m)) << "m = " << m;
+    EXPECT_LE(digitalNetTValue(rows, {0, 1, 2, 3}, m), 1) << "m = " << m;
+  }
+  std::string out;
+  const std::string dir = test::freshTempDir();
+  const std::string walk = "design-net -n 64 --net-t 1 --iterations 300 --start-seeds 3 -q -o ";
+  ASSERT_EQ(test::runAnisamp(walk + dir + "/one.json", &out, "OMP_NUM_THREADS=1"), 0) << out;
+  ASSERT_EQ(test::runAnisamp(walk + dir + "/two.json", &out, "OMP_NUM_THREADS=2"), 0) << out;
+  const auto one = nlohmann::json::parse(test::readFile(dir + "/one.json"));
+  const auto two = nlohmann::json::parse(test::readFile(dir + "/two.json"));
+  EXPECT_EQ(one["rows"], two["rows"]);
+  EXPECT_EQ(one["start"], two["start"]);
+  EXPECT_EQ(one["net_t"].get<int>(), 1);
+  EXPECT_NE(one["start"].get<std::string>().find("searched for 4D t <= 1"), std::string::npos) << one["start"];
+  const GeneratorMatrices designed = one["rows"].get<GeneratorMatrices>();
+  EXPECT_TRUE(meetsRequirements(designed, dofNetRequirements(6, false, 1), 6));
+  EXPECT_LE(digitalNetTValue(designed, {0, 1, 2, 3}, 6), 1);
+  EXPECT_LE(one["score"]["designed"].get<double>(), one["score"]["start"].get<double>());
+  // A seeded dofnet net with 4D t = 2 as the start of a t = 1 walk.
+  int seed = 1;
+  while (seed < 64 && digitalNetTValue(dofNetMatrices(6, uint64_t(seed)), {0, 1, 2, 3}, 6) < 2) ++seed;
+  ASSERT_LT(seed, 64) << "no seeded net with 4D t = 2 among seeds 1..63 at m = 6";
+  writeFileAtomically(dir + "/t2.json", nlohmann::json{{"m", 6}, {"rows", dofNetMatrices(6, uint64_t(seed))}}.dump());
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --net-t 1 --iterations 0 -q --start " + dir + "/t2.json", &out), 2);
+  EXPECT_NE(out.find("--start: dofnet:matrices=" + dir + "/t2.json is not a (1,m,4)-net"), std::string::npos) << out;
+  EXPECT_EQ(test::runAnisamp("design-net -n 64 --net-t 3 -q", &out), 2) << out;
 }
 
 TEST(NetDesign, SeededIsTheSeedChosenForEachM) {

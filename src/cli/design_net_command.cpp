@@ -1,5 +1,5 @@
 // anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
-//                    [--term-limit LABEL:L ...]
+//                    [--term-limit LABEL:L ...] [--net-t 1|2]
 //                    [--sharpness A] [--temperature T] [--start REPORT.json|designed] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
@@ -62,6 +62,10 @@ void addDesignNetCommand(CLI::App& app) {
   cmd->add_option("--term-limit", a->termLimits,
                   "LABEL:L (repeatable): score the panel term LABEL (as printed, e.g. 'pixel blob s=0.625') against the "
                   "ratio L instead of the improve or guard limit; the criteria do not change");
+  cmd->add_option("--net-t", a->request.netT,
+                  "the whole 4D net's largest t the walk keeps (default 2, dofnet's requirement; 1: (1,m,4)-nets, the "
+                  "starts searched for it, seeds whose search runs out skipped)")
+      ->check(CLI::Range(1, 2));
   cmd->add_option("--start", a->request.startReport,
                   "walk from this design report's matrices (every restart, its own seed) instead of the seeded searches: "
                   "refines an earlier design; `designed`: dofnet's shipped table for N");
@@ -93,13 +97,17 @@ void addDesignNetCommand(CLI::App& app) {
                                            std::to_string(report.deep.strip) + " levels" +
                                            (report.deep.levels > m ? ", cut to " + std::to_string(m) : std::string()) + ")"
                                      : std::string())
+         << (report.netT == 2 ? std::string() : " among (" + std::to_string(report.netT) + ",m,4)-nets")
          << " from " << report.result.start << " (best of " << a->request.walk.restarts
          << " walks: " << report.result.valid << " valid of " << report.result.proposals << " moves, " << report.result.accepted << " accepted); score "
          << std::setprecision(4) << report.result.startScore.score << " -> " << report.result.score.score
          << "; the issue's criteria (beat Sobol' in the wedge, lose <= " << a->request.walk.guardLimit
          << "x elsewhere): " << (report.result.score.meetsCriteria ? "met" : "not met")
          << "; extends to " << 2 * a->n << " points with dofnet's requirements (a nested table could grow from it): "
-         << (report.extends ? "yes" : "no") << "\n\n"
+         << (report.extends ? "yes" : "no");
+    if (!report.skippedStarts.empty())
+      text << "; " << report.skippedStarts.size() << " seeded searches ran out of budget and were skipped";
+    text << "\n\n"
          << "| group | term | Sobol' Var | " << report.shippedLabel << " | start | designed |\n|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < report.terms.size(); ++i)
       text << "| " << report.terms[i].group << " | " << report.terms[i].label << " | " << std::setprecision(4)

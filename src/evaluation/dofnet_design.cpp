@@ -1,6 +1,7 @@
 #include "evaluation/dofnet_design.h"
 
 #include <chrono>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/error.h"
@@ -90,12 +91,41 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                        "start");
     starts.push_back({"dofnet:matrices=" + request.startReport, std::move(rows)});
   } else {
-    for (const bool sobolXY : {false, true})
-      for (int seed = 1; seed <= request.startSeeds; ++seed)
-        starts.push_back({std::string("dofnet:") + (sobolXY ? "xy=sobol," : "") + "matrices=" + std::to_string(seed),
-                          dofNetMatrices(m, uint64_t(seed), sobolXY)});
+    // The searches are independent and each deterministic, so they run in parallel; at netT = 1
+    // some run out of budget (searchDofNetMatrices) and are skipped, in seed order.
+    const int count = 2 * request.startSeeds;
+    std::vector<GeneratorMatrices> found(static_cast<std::size_t>(count));
+    std::vector<uint8_t> ranOut(std::size_t(count), 0);
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < count; ++i) {
+      try {
+        found[std::size_t(i)] = searchDofNetMatrices(m, uint64_t(i % request.startSeeds + 1), i >= request.startSeeds,
+                                                     request.netT);
+      } catch (const std::runtime_error&) {
+        ranOut[std::size_t(i)] = 1;
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      const bool sobolXY = i >= request.startSeeds;
+      const std::string label = std::string("dofnet:") + (sobolXY ? "xy=sobol," : "") +
+                                "matrices=" + std::to_string(i % request.startSeeds + 1) +
+                                (request.netT == 2 ? "" : " (searched for 4D t <= " + std::to_string(request.netT) + ")");
+      if (ranOut[std::size_t(i)]) report.skippedStarts.push_back(label);
+      else starts.push_back({label, std::move(found[std::size_t(i)])});
+    }
+    if (starts.empty())
+      throw InputError("start-seeds: no seeded search of 1.." + std::to_string(request.startSeeds) +
+                           " found a net with 4D t <= " + std::to_string(request.netT) + " at m = " + std::to_string(m),
+                       "start-seeds");
   }
-  report.result = designNet(m, dofNetRequirements(m, false), starts, terms, request.walk,
+  if (request.netT != 2)
+    for (const NetDesignStart& start : starts)
+      if (!meetsRequirements(start.rows, dofNetRequirements(m, false, request.netT), m))
+        throw InputError("start: " + start.label + " is not a (" + std::to_string(request.netT) + ",m,4)-net (net-t " +
+                             std::to_string(request.netT) + " walks only among those)",
+                         "start");
+  report.netT = request.netT;
+  report.result = designNet(m, dofNetRequirements(m, false, request.netT), starts, terms, request.walk,
                             [&](double f, const NetDesignScore& best) {
                               if (progress) progress(0.5 + 0.5 * f, "walk, best score " + std::to_string(best.score));
                             });
@@ -125,6 +155,8 @@ nlohmann::json DofNetDesignReport::toJson() const {
                           {"start_ratio", result.startScore.ratios[i]}, {"designed_ratio", result.score.ratios[i]}});
   j["extends"] = extends;
   if (!termLimits.empty()) j["term_limits"] = termLimits;
+  j["net_t"] = netT;
+  if (!skippedStarts.empty()) j["skipped_starts"] = skippedStarts;
   j["seconds"] = seconds;
   return j;
 }

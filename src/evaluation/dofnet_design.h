@@ -39,6 +39,12 @@ struct DofNetDesignRequest {
   // improve or guard limit (NetDesignTerm::limit). InputError naming `term-limit` for a label
   // the panel does not have.
   std::map<std::string, double> termLimits;
+  // The whole 4D net's largest t the walk keeps (dofNetRequirements netT): 2 is dofnet's own
+  // requirement; 1 walks among (1,m,4)-nets, whose 4D gains vanish one level sum further (the
+  // smooth textures' variance at large N sits just above m - t, docs/net-design.md). The seeded
+  // starts are then searched for t = 1; seeds whose search runs out are skipped, and a start
+  // report must have t = 1 (InputError naming `start` otherwise).
+  int netT = 2;
 };
 
 
@@ -51,6 +57,8 @@ struct DofNetDesignReport {
   std::string shippedLabel;                 // that default's spec
   NetDesignResult result;
   std::map<std::string, double> termLimits;  // the request's, as scored
+  int netT = 2;                              // the request's
+  std::vector<std::string> skippedStarts;    // seeded starts whose search ran out (netT = 1)
   // Whether the design's net extends to 2^(m+1) points keeping its own 2^m as the first half and
   // dofnet's requirements (samplers/net_extension.h): a nested table could grow from it. m < 20.
   bool extends = false;

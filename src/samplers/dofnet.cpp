@@ -29,6 +29,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <mutex>
+#include <stdexcept>
 #include <tuple>
 #include <string>
 
@@ -138,14 +139,22 @@ std::pair<int, GeneratorMatrices> readDofNetDesignReport(const std::string& path
   return {m, rows};
 }
 
-DigitalNetRequirements dofNetRequirements(int m, bool sobolXY) {
+DigitalNetRequirements dofNetRequirements(int m, bool sobolXY, int netT) {
+  if (netT < 1 || netT > 2) throw std::invalid_argument("dofNetRequirements: netT must be 1 or 2");
   DigitalNetRequirements req;
   req.dims = 4;
   req.zeroPairs = {{0, 1}, {2, 3}, {0, 2}, {1, 3}};  // XY, UV, XU, YV
   req.pairT = 1;
-  req.netT = 2;
+  req.netT = netT;
   if (sobolXY) req.fixedRows = {{0, sobolGeneratorRows(0, m)}, {1, sobolGeneratorRows(1, m)}};
   return req;
+}
+
+GeneratorMatrices searchDofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY, int netT) {
+  const DigitalNetRequirements req = dofNetRequirements(m, sobolXY, netT);
+  if (m == 0) return GeneratorMatrices(4);
+  // The XY-fixed search draws from its own stream: its u, v are not the free search's (either netT).
+  return searchDigitalNet(m, req, deriveSeed(matrixSeed, sobolXY ? 0xd0f5 : 0xd0f));
 }
 
 const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY) {
@@ -155,15 +164,7 @@ const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY
   const auto key = std::make_tuple(m, matrixSeed, sobolXY);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
-  const DigitalNetRequirements req = dofNetRequirements(m, sobolXY);
-  GeneratorMatrices rows;
-  if (m == 0) {
-    rows.assign(4, {});
-  } else {
-    // The XY-fixed search draws from its own stream: its u, v are not the free search's.
-    rows = searchDigitalNet(m, req, deriveSeed(matrixSeed, sobolXY ? 0xd0f5 : 0xd0f));
-  }
-  return cache.emplace(key, std::move(rows)).first->second;
+  return cache.emplace(key, searchDofNetMatrices(m, matrixSeed, sobolXY, 2)).first->second;
 }
 
 int defaultMatrixSeed(int m) {

@@ -12,11 +12,18 @@
 namespace anisamp {
 
 // What dofnet's net of 2^m points must be: XY, UV, XU and YV (0,m,2)-nets, XV and YU t <= 1,
-// the whole 4D set t <= 2; sobolXY: x and y are Sobol's first two matrices.
-DigitalNetRequirements dofNetRequirements(int m, bool sobolXY);
+// the whole 4D set t <= netT (2: dofnet's requirement; 1: a (1,m,4)-net, a subset of those
+// nets that `design-net --net-t 1` walks in); sobolXY: x and y are Sobol's first two matrices.
+DigitalNetRequirements dofNetRequirements(int m, bool sobolXY, int netT = 2);
 
-// The matrices of the seeded search (searchDigitalNet with dofNetRequirements): found once per
-// (m, matrix seed, XY choice) and cached. m <= 20.
+// The seeded search (searchDigitalNet with dofNetRequirements(m, sobolXY, netT)), not cached:
+// deterministic in (m, matrix seed, XY choice, netT). Throws std::runtime_error where the
+// search's budget runs out, which netT = 1 meets for some seeds (about 1 in 3 at m = 15, 16; at
+// m = 16 with sobolXY every seed tried), after 10-40 s.
+GeneratorMatrices searchDofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY, int netT);
+
+// searchDofNetMatrices(m, matrixSeed, sobolXY, 2), found once per (m, matrix seed, XY choice)
+// and cached. m <= 20.
 const GeneratorMatrices& dofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY = false);
 
 // dofnet's `matrices` seed when none is given (`auto`) and no designed table exists for m: the
