@@ -10,7 +10,7 @@ writes
                                      the start and the design, and the walk's counts
 
 Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--keep 14,15] [--iterations K]
-       [--restarts 8] [--start-seeds S] [--seed W] [--temperature 0.0005] [--sharpness A] [--force]
+       [--restarts 8] [--start-seeds S] [--seed W] [--net-t 1|2] [--temperature 0.0005] [--sharpness A] [--force]
 
 --keep M,... keeps the shipped tables of those sizes, and their rows and sections of
 net-design-tables.md, as the run before wrote them: a checkout has none of the reports the
@@ -20,7 +20,7 @@ the others.
 and 13, and the 12- and 13-level energies of the panel's 2D factors, which
 out/net-design/energies keeps for the next run; the walks at m = 14 and 15 took 855 s and 3537 s
 before the Gray-code gains, m = 16 1290 s + 1010 s after them, as two walks, the second refining
-the first; the m = 16 table shipped since 2026-12-24 is one walk from 256 start seeds, 1149 s). Rebuild
+the first; since 2026-12-24 the m = 15 and 16 tables are walks among (1,m,4)-nets, 601 s and 775 s). Rebuild
 afterwards: the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
@@ -38,8 +38,10 @@ DOC = os.path.join(ROOT, "docs", "net-design-tables.md")
 # Steps of each walk, and the score's sharpness, per m when not given: larger nets take longer
 # to settle (at m = 12, 200000 steps left a checker pixel at 1.03x Sobol', 600000 reached 0.94x;
 # at m = 13, 400000 steps at sharpness 24 left it at 1.02x and a guard at 1.22x, 800000 at 48
-# gave 1.005x and 1.00x).
-DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 800000, 16: 800000}
+# gave 1.005x and 1.00x). At m = 15, 16 the walks keep a 4D t of 1 (DEFAULT_NET_T below), where
+# about 6 % of the moves are valid and 400000 steps moved the score by 1e-4 at most: the starts
+# decide, and 400000 is plenty.
+DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 400000, 16: 400000}
 DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48, 16: 48}
 
 
@@ -53,16 +55,18 @@ def sharpness(m, a):
 
 # Refining walks after the first, per m: each starts every restart from the previous walk's design
 # with the next seed (`design-net --start`). At m = 13 the first 800000 steps left a checker pixel
-# at 1.005x Sobol', at m = 16 three in-wedge terms at 1.004-1.019x; one refining walk met the
-# criteria at both (worst 0.969 and 0.995). A second one at m = 16 (seed 3) made 4 improvements
-# and moved no in-wedge ratio: the walk had settled there.
-# m = 16 used to take two walks from 64 start seeds (worst in-wedge term 0.995); one walk from 256
-# start seeds with walk seed 5 did better on every summary of the panel (worst 0.964, geometric
-# mean 0.857, guards 1.04 against 1.126; docs/net-design.md): the walk at 65536 settles near its
-# start, so the starts matter more than refining.
+# at 1.005x Sobol'; one refining walk met the criteria (worst 0.969).
 DEFAULT_REFINE = {13: 1}
-DEFAULT_START_SEEDS = {16: 256}
-DEFAULT_SEED = {16: 5}
+# The 4D net's largest t the walk keeps, per m (design-net --net-t; 2 is dofnet's requirement).
+# (1,m,4)-nets move the smooth textures' 4D variance one level sum up (docs/net-design.md,
+# "(1,m,4)-nets"): at m = 15, 16 they score better than every t <= 2 design (at 65536 also than
+# the one from 256 start seeds, docs/designs/dofnet-65536-seeds256.json); at m = 13, 14 they give
+# up the checker pixels (1.2x at 8192, 0.99x at 16384), and the t <= 2 designs score better.
+# Their seeded searches are slower (10-40 s each at m = 15, 16) and a third of the free ones run
+# out (the xy=sobol ones all do at m = 16), so 16 start seeds.
+DEFAULT_NET_T = {15: 1, 16: 1}
+DEFAULT_START_SEEDS = {15: 16, 16: 16}
+DEFAULT_SEED = {}
 
 
 def start_seeds(m, a):
@@ -73,12 +77,18 @@ def walk_seed(m, a):
     return a.seed or DEFAULT_SEED.get(m, 1)
 
 
+def net_t(m, a):
+    return a.net_t or DEFAULT_NET_T.get(m, 2)
+
+
 def run_walk(m, a, path, seed, start=None):
     """One design-net walk into path (reused unless --force or its settings changed)."""
     settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": start_seeds(m, a), "seed": seed,
                 "temperature": a.temperature, "sharpness": sharpness(m, a)}
     if start:
         settings["start"] = os.path.relpath(start, ROOT)
+    if net_t(m, a) != 2:  # absent at 2, so reports made before --net-t keep their settings
+        settings["net_t"] = net_t(m, a)
     if os.path.exists(path) and not a.force:
         with open(path) as f:
             report = json.load(f)
@@ -90,6 +100,8 @@ def run_walk(m, a, path, seed, start=None):
            "-q", "-o", path + ".run"]
     if start:
         cmd += ["--start", os.path.relpath(start, ROOT)]
+    if net_t(m, a) != 2:
+        cmd += ["--net-t", str(net_t(m, a))]
     print("running " + " ".join(cmd[1:]), file=sys.stderr)
     t0 = time.time()
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
@@ -198,6 +210,8 @@ def main():
     ap.add_argument("--sharpness", type=float, default=0, help="of the score (default: 24, 48 at m = 13)")
     ap.add_argument("--start-seeds", type=int, default=0, help="seeded starts searched (default: 64, 256 at m = 16)")
     ap.add_argument("--seed", type=int, default=0, help="the first walk's seed (default: 1, 5 at m = 16)")
+    ap.add_argument("--net-t", type=int, default=0, choices=[1, 2],
+                    help="the 4D net's largest t (design-net --net-t; default 2, dofnet's requirement)")
     ap.add_argument("--force", action="store_true")
     a = ap.parse_args()
     ms = [int(x) for x in a.m.split(",")] if a.m else []
@@ -219,7 +233,8 @@ def main():
                + (f" --keep {','.join(map(str, keep))}" if keep else "")
                + (f" --iterations {a.iterations}" if a.iterations else "") + (f" --sharpness {a.sharpness}" if a.sharpness else "")
                + f" --restarts {a.restarts}" + (f" --start-seeds {a.start_seeds}" if a.start_seeds else "")
-               + (f" --seed {a.seed}" if a.seed else "") + f" --temperature {a.temperature}")
+               + (f" --seed {a.seed}" if a.seed else "") + (f" --net-t {a.net_t}" if a.net_t else "")
+               + f" --temperature {a.temperature}")
     with open(TABLE + ".tmp", "w") as f:
         f.write(table_source(reports, kept_blocks, ship, command))
     os.replace(TABLE + ".tmp", TABLE)
@@ -247,6 +262,8 @@ def main():
         geo = lambda ts, k: math.exp(sum(math.log(t[k]) for t in ts) / len(ts))
         met = lambda k: worst(inside, k) < 1 and worst(others, k) <= 1.2
         start = f"`{r['first_walk']['start']}` ({r['walks']} walks)" if "first_walk" in r else f"`{r['start']}`"
+        if r.get("net_t", 2) != 2:
+            start += f", walked among ({r['net_t']},m,4)-nets"
         lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
                      f"{geo(inside, 'shipped_ratio'):.3g} / {geo(inside, 'designed_ratio'):.3g} | "
                      f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
@@ -267,7 +284,8 @@ def main():
                      f"{fw['score']['designed']:.4g}, criteria {'met' if fw['score']['meets_criteria'] else 'not met'}), "
                      "each next one from the design before it; the last: ")
         lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
-                  walks + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
+                  walks + (f"a walk among ({r['net_t']},m,4)-nets (`--net-t {r['net_t']}`); " if r.get("net_t", 2) != 2 else "")
+                  + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
                   f"start {'yes' if r['score']['start_meets_criteria'] else 'no'}, design "
                   f"{'yes' if r['score']['meets_criteria'] else 'no'}; walk {r['walk']['valid']} valid of "
                   f"{r['walk']['proposals']} moves, {r['walk']['accepted']} accepted; {r['wall_seconds']:.0f} s "

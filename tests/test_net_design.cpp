@@ -439,10 +439,15 @@ TEST(NestedNets, NoShippedDofnetTableExtendsButSobolDoes) {
       pairsOnly.zeroPairs.erase(pairsOnly.zeroPairs.begin() + std::ptrdiff_t(drop));
       EXPECT_TRUE(NetExtensionSpace(table, m + 1, pairsOnly).solvable()) << "three pairs (without " << drop << ") at m = " << m;
     }
+    // The 4D t <= 2 alone: a (1,m,4)-net extends with any new column (the conditions on m - 1
+    // rows are its own, already of full rank); the tables with a 4D t of 2 have no such slack,
+    // and none of them extends.
     DigitalNetRequirements netOnly;
     netOnly.pairT = m + 1;
     netOnly.netT = 2;
-    EXPECT_FALSE(NetExtensionSpace(table, m + 1, netOnly).solvable()) << "4D t <= 2 alone extends at m = " << m;
+    const bool oneNet = digitalNetTValue(table, {0, 1, 2, 3}, m) <= 1;
+    EXPECT_EQ(NetExtensionSpace(table, m + 1, netOnly).solvable(), oneNet)
+        << "4D t <= 2 alone at m = " << m << " (the table's own 4D t " << (oneNet ? "1" : "2") << ")";
   }
   // Sobol's first four dimensions are a sequence: each prefix extends to the next under what
   // every prefix meets (XY (0,2), pairs t <= 2, 4D t <= 3), and Sobol's own next column is one
