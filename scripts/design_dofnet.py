@@ -62,11 +62,10 @@ DEFAULT_REFINE = {13: 1}
 # "(1,m,4)-nets"): at m = 15, 16 they score better than every t <= 2 design (at 65536 also than
 # the one from 256 start seeds, docs/designs/dofnet-65536-seeds256.json); at m = 13, 14 they give
 # up the checker pixels (1.2x at 8192, 0.99x at 16384), and the t <= 2 designs score better.
-# Their seeded searches are slower (10-40 s each at m = 15, 16) and a third of the free ones run
-# out (the xy=sobol ones all do at m = 16), so 16 start seeds.
+# Their seeded searches are slower, and many run out of budget (at m = 16, 9 of 16 free ones and
+# all 16 with xy=sobol; the reports' skipped_starts), so 16 start seeds.
 DEFAULT_NET_T = {15: 1, 16: 1}
 DEFAULT_START_SEEDS = {15: 16, 16: 16}
-DEFAULT_SEED = {}
 
 
 def start_seeds(m, a):
@@ -74,7 +73,7 @@ def start_seeds(m, a):
 
 
 def walk_seed(m, a):
-    return a.seed or DEFAULT_SEED.get(m, 1)
+    return a.seed or 1
 
 
 def net_t(m, a):

@@ -58,13 +58,6 @@ GainedSet gainedSet(const CLI::App& cmd, SamplerFlags flags, const std::string& 
   return g;
 }
 
-std::vector<int> maskAxes(unsigned mask, int d) {
-  std::vector<int> axes;
-  for (int j = 0; j < d; ++j)
-    if (mask >> j & 1) axes.push_back(j);
-  return axes;
-}
-
 void writeGainTables(std::ostringstream& text, const GainedSet& g, const std::vector<GainProfile>& profiles,
                      int maxSum) {
   const int d = g.histogram.dims();
@@ -94,7 +87,7 @@ void writeGainTables(std::ostringstream& text, const GainedSet& g, const std::ve
 nlohmann::json partsJson(const OwenVarianceParts& parts) {
   nlohmann::json projections = nlohmann::json::array();
   for (unsigned mask = 1; mask < parts.part.size(); ++mask)
-    projections.push_back({{"axes", projectionLabel(maskAxes(mask, parts.dims), parts.dims)},
+    projections.push_back({{"axes", projectionLabel(projectionAxes(mask, parts.dims), parts.dims)},
                            {"variance", parts.ofProjection(mask)}, {"by_level_sum", parts.part[mask]}});
   return {{"projections", projections}, {"above_levels", parts.aboveLevels}};
 }
@@ -104,6 +97,8 @@ nlohmann::json partsJson(const OwenVarianceParts& parts) {
 void writeBreakdown(std::ostringstream& text, const std::vector<GainedSet>& sets,
                     const std::vector<OwenVarianceParts>& parts) {
   const double n = double(sets[0].points.points());
+  std::vector<double> totals;
+  for (const OwenVarianceParts& p : parts) totals.push_back(p.total());
   const auto header = [&](const std::string& first) {
     text << "\n| " << first << " |";
     for (const GainedSet& g : sets) text << " " << g.spec << ": N Var (share) |";
@@ -116,15 +111,15 @@ void writeBreakdown(std::ostringstream& text, const std::vector<GainedSet>& sets
     for (const OwenVarianceParts& p : parts) any = any || value(p) > 0;
     if (!any) return;
     text << "| " << label << " |";
-    for (const OwenVarianceParts& p : parts)
-      text << " " << std::setprecision(4) << value(p) * n << " (" << std::setprecision(3) << 100 * value(p) / p.total()
-           << " %) |";
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      text << " " << std::setprecision(4) << value(parts[i]) * n << " (" << std::setprecision(3)
+           << 100 * value(parts[i]) / totals[i] << " %) |";
     text << "\n";
   };
   text << "\nWhere the variance is, by projection (the axes where k_j > 0):\n";
   header("projection");
   for (unsigned mask = 1; mask < parts[0].part.size(); ++mask)
-    row(projectionLabel(maskAxes(mask, parts[0].dims), parts[0].dims),
+    row(projectionLabel(projectionAxes(mask, parts[0].dims), parts[0].dims),
         [mask](const OwenVarianceParts& p) { return p.ofProjection(mask); });
   row("above the levels", [](const OwenVarianceParts& p) { return p.aboveLevels; });
   text << "\nBy level sum k_1+...+k_d, over all projections:\n";

@@ -118,7 +118,9 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                            " found a net with 4D t <= " + std::to_string(request.netT) + " at m = " + std::to_string(m),
                        "start-seeds");
   }
-  if (request.netT != 2)
+  // The seeded starts were searched for netT; a given start (a report, the shipped table) is
+  // checked here so that the refusal names --start (designNet would refuse it too, unnamed).
+  if (request.netT != 2 && !request.startReport.empty())
     for (const NetDesignStart& start : starts)
       if (!meetsRequirements(start.rows, dofNetRequirements(m, false, request.netT), m))
         throw InputError("start: " + start.label + " is not a (" + std::to_string(request.netT) + ",m,4)-net (net-t " +

@@ -18,8 +18,8 @@ DigitalNetRequirements dofNetRequirements(int m, bool sobolXY, int netT = 2);
 
 // The seeded search (searchDigitalNet with dofNetRequirements(m, sobolXY, netT)), not cached:
 // deterministic in (m, matrix seed, XY choice, netT). Throws std::runtime_error where the
-// search's budget runs out, which netT = 1 meets for some seeds (about 1 in 3 at m = 15, 16; at
-// m = 16 with sobolXY every seed tried), after 10-40 s.
+// search's budget runs out, which netT = 1 meets for some seeds (at m = 16, 9 of seeds 1..16
+// free and all 16 with sobolXY; docs/net-design.md).
 GeneratorMatrices searchDofNetMatrices(int m, uint64_t matrixSeed, bool sobolXY, int netT);
 
 // searchDofNetMatrices(m, matrixSeed, sobolXY, 2), found once per (m, matrix seed, XY choice)

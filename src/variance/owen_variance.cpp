@@ -218,6 +218,34 @@ std::vector<int64_t> netScaledGains(const GeneratorMatrices& rows, int m, int le
   return gains;
 }
 
+namespace {
+
+// Where the k at flat index `at` of {0..levels}^d (axis 0 slowest, the layout of scaledGains)
+// sits: its projection (bit j set when k_j > 0) and its level sum k_1 + ... + k_d.
+struct LevelPlace {
+  unsigned mask = 0;
+  int sum = 0;
+};
+LevelPlace levelPlace(std::size_t at, int d, int levels) {
+  LevelPlace place;
+  for (int j = d - 1; j >= 0; --j) {
+    const int k = int(at % std::size_t(levels + 1));
+    at /= std::size_t(levels + 1);
+    if (k > 0) place.mask |= 1u << j;
+    place.sum += k;
+  }
+  return place;
+}
+
+}  // namespace
+
+std::vector<int> projectionAxes(unsigned mask, int d) {
+  std::vector<int> axes;
+  for (int j = 0; j < d; ++j)
+    if (mask >> j & 1) axes.push_back(j);
+  return axes;
+}
+
 std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum) {
   const int d = h.dims();
   if (maxLevelSum < 1 || maxLevelSum > SharedDigitHistogram::kAllDigits)
@@ -225,8 +253,7 @@ std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLeve
   const std::vector<int64_t> gains = h.scaledGains(maxLevelSum);
   std::vector<GainProfile> profiles(std::size_t(1) << d);
   for (int mask = 1; mask < (1 << d); ++mask) {
-    for (int j = 0; j < d; ++j)
-      if (mask >> j & 1) profiles[mask].axes.push_back(j);
+    profiles[mask].axes = projectionAxes(unsigned(mask), d);
     profiles[mask].maxGain.assign(std::size_t(maxLevelSum) + 1, 0.0);
     profiles[mask].meanGain.assign(std::size_t(maxLevelSum) + 1, 0.0);
   }
@@ -234,14 +261,9 @@ std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLeve
   std::vector<int> lowestNonzero(std::size_t(1) << d, maxLevelSum + 1);
   const double n = double(h.points());
   for (std::size_t at = 0; at < gains.size(); ++at) {
-    std::size_t rest = at;
-    int mask = 0, sum = 0;
-    for (int j = d - 1; j >= 0; --j) {
-      const int k = int(rest % std::size_t(maxLevelSum + 1));
-      rest /= std::size_t(maxLevelSum + 1);
-      if (k > 0) mask |= 1 << j;
-      sum += k;
-    }
+    const LevelPlace place = levelPlace(at, d, maxLevelSum);
+    const unsigned mask = place.mask;
+    const int sum = place.sum;
     if (mask == 0 || sum > maxLevelSum) continue;
     GainProfile& p = profiles[mask];
     p.maxGain[sum] = std::max(p.maxGain[sum], double(gains[at]) / n);
@@ -698,15 +720,8 @@ OwenVarianceParts owenScrambledVarianceParts(const std::vector<int64_t>& scaledG
   for (std::size_t at = 1; at < scaledGains.size(); ++at) {
     checkUnknownGain(scaledGains, points, f, at);
     if (scaledGains[at] == 0) continue;
-    unsigned mask = 0;
-    std::size_t levelSum = 0, rest = at;
-    for (int j = f.dims - 1; j >= 0; --j) {  // axis 0 slowest
-      const std::size_t k = rest % std::size_t(f.levels + 1);
-      rest /= std::size_t(f.levels + 1);
-      if (k) mask |= 1u << j;
-      levelSum += k;
-    }
-    sum[mask][levelSum].add(double(scaledGains[at]) / n * f.energy[at]);
+    const LevelPlace place = levelPlace(at, f.dims, f.levels);
+    sum[place.mask][std::size_t(place.sum)].add(double(scaledGains[at]) / n * f.energy[at]);
   }
   OwenVarianceParts parts;
   parts.dims = f.dims;

@@ -87,6 +87,9 @@ struct GainProfile {
 };
 // One profile per non-empty projection (ordered by size, then axes), level sums to maxLevelSum.
 std::vector<GainProfile> gainProfiles(const SharedDigitHistogram& h, int maxLevelSum);
+// The axes of a projection given as a bit mask (bit j: axis j), ascending: how gainProfiles and
+// OwenVarianceParts (below) index projections.
+std::vector<int> projectionAxes(unsigned mask, int d);
 
 // Factors of a product integrand f = prod g, each reading one coordinate or two (a defocus
 // pixel through a square lens with a separable texture is g(x,u) h(y,v)).
