@@ -44,19 +44,16 @@ DOC = os.path.join(ROOT, "docs", "net-design-tables.md")
 DEFAULT_ITERATIONS = {12: 600000, 13: 800000, 14: 800000, 15: 400000, 16: 400000}
 DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48, 16: 48}
 
-
-def iterations(m, a):
-    return a.iterations or DEFAULT_ITERATIONS.get(m, 200000)
-
-
-def sharpness(m, a):
-    return a.sharpness or DEFAULT_SHARPNESS.get(m, 24)
-
-
-# Refining walks after the first, per m: each starts every restart from the previous walk's design
-# with the next seed (`design-net --start`). At m = 13 the first 800000 steps left a checker pixel
-# at 1.005x Sobol'; one refining walk met the criteria (worst 0.969).
-DEFAULT_REFINE = {13: 1}
+# The walks of each design, per m, when not one walk from the seeded searches: each later walk
+# starts every restart from the walk before's design with the next seed (`design-net --start`),
+# and a stage's keys override the per-m defaults below (a command-line value overrides both).
+# At m = 13 the first 800000 steps left a checker pixel at 1.005x Sobol'; one refining walk met
+# the criteria (worst 0.969). At m = 14 a walk among (1,m,4)-nets from 96 start seeds (score
+# -0.0650) and then 800000 steps with t <= 2 (-0.0837 after 200000, -0.1261 after 600000 more)
+# beat every t <= 2 walk from the seeded searches (-0.1164; docs/net-design.md, "(1,m,4)-nets").
+DEFAULT_STAGES = {13: [{}, {}],
+                  14: [{"net_t": 1, "iterations": 100000, "start_seeds": 96},
+                       {"net_t": 2, "iterations": 200000}, {"net_t": 2, "iterations": 600000}]}
 # The 4D net's largest t the walk keeps, per m (design-net --net-t; 2 is dofnet's requirement).
 # (1,m,4)-nets move the smooth textures' 4D variance one level sum up (docs/net-design.md,
 # "(1,m,4)-nets"): at m = 15, 16 they score better than every t <= 2 design (at 65536 also than
@@ -68,39 +65,39 @@ DEFAULT_NET_T = {15: 1, 16: 1}
 DEFAULT_START_SEEDS = {15: 16, 16: 16}
 
 
-def start_seeds(m, a):
-    return a.start_seeds or DEFAULT_START_SEEDS.get(m, 64)
+def stage_setting(m, a, stage, key, per_m, fallback):
+    """A walk setting: the command line's value, else the stage's, else the per-m default, else fallback."""
+    given = getattr(a, key)
+    if given:
+        return given
+    return stage.get(key, per_m.get(m, fallback))
 
 
-def walk_seed(m, a):
-    return a.seed or 1
-
-
-def net_t(m, a):
-    return a.net_t or DEFAULT_NET_T.get(m, 2)
-
-
-def run_walk(m, a, path, seed, start=None):
+def run_walk(m, a, path, seed, stage, start=None):
     """One design-net walk into path (reused unless --force or its settings changed)."""
-    settings = {"iterations": iterations(m, a), "restarts": a.restarts, "start_seeds": start_seeds(m, a), "seed": seed,
-                "temperature": a.temperature, "sharpness": sharpness(m, a)}
+    its = stage_setting(m, a, stage, "iterations", DEFAULT_ITERATIONS, 200000)
+    seeds = stage_setting(m, a, stage, "start_seeds", DEFAULT_START_SEEDS, 64)
+    net_t = stage_setting(m, a, stage, "net_t", DEFAULT_NET_T, 2)
+    sharp = stage_setting(m, a, stage, "sharpness", DEFAULT_SHARPNESS, 24)
+    settings = {"iterations": its, "restarts": a.restarts, "start_seeds": seeds, "seed": seed,
+                "temperature": a.temperature, "sharpness": sharp}
     if start:
         settings["start"] = os.path.relpath(start, ROOT)
-    if net_t(m, a) != 2:  # absent at 2, so reports made before --net-t keep their settings
-        settings["net_t"] = net_t(m, a)
+    if net_t != 2:  # absent at 2, so reports made before --net-t keep their settings
+        settings["net_t"] = net_t
     if os.path.exists(path) and not a.force:
         with open(path) as f:
             report = json.load(f)
         if report.get("settings") == settings:
             return report
-    cmd = [EXE, "design-net", "-n", str(1 << m), "--iterations", str(iterations(m, a)), "--restarts", str(a.restarts),
-           "--start-seeds", str(start_seeds(m, a)), "--seed", str(seed), "--temperature", str(a.temperature),
-           "--sharpness", str(sharpness(m, a)), "--energies-cache", os.path.relpath(os.path.join(OUT, "energies"), ROOT),
+    cmd = [EXE, "design-net", "-n", str(1 << m), "--iterations", str(its), "--restarts", str(a.restarts),
+           "--start-seeds", str(seeds), "--seed", str(seed), "--temperature", str(a.temperature),
+           "--sharpness", str(sharp), "--energies-cache", os.path.relpath(os.path.join(OUT, "energies"), ROOT),
            "-q", "-o", path + ".run"]
     if start:
         cmd += ["--start", os.path.relpath(start, ROOT)]
-    if net_t(m, a) != 2:
-        cmd += ["--net-t", str(net_t(m, a))]
+    if net_t != 2:
+        cmd += ["--net-t", str(net_t)]
     print("running " + " ".join(cmd[1:]), file=sys.stderr)
     t0 = time.time()
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
@@ -116,19 +113,22 @@ def run_walk(m, a, path, seed, start=None):
 
 
 def design(m, a):
-    """The design for 2^m points: one walk from the seeded starts, then DEFAULT_REFINE[m] refining
-    walks, each from the one before; out/net-design/m<M>.json is the last (its wall_seconds the sum)."""
-    refine = DEFAULT_REFINE.get(m, 0)
-    if refine == 0:
-        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), walk_seed(m, a))
+    """The design for 2^m points: the walks of DEFAULT_STAGES[m] (one from the seeded searches
+    where none are given), each from the one before; out/net-design/m<M>.json is the last (its
+    wall_seconds the sum)."""
+    stages = DEFAULT_STAGES.get(m, [{}])
+    seed = a.seed or 1
+    if len(stages) == 1:
+        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), seed, stages[0])
     path = os.path.join(OUT, f"m{m}-walk0.json")
-    first = report = run_walk(m, a, path, walk_seed(m, a))
+    first = report = run_walk(m, a, path, seed, stages[0])
     seconds = report["wall_seconds"]
-    for stage in range(1, refine + 1):
-        start, path = path, os.path.join(OUT, f"m{m}-walk{stage}.json")
-        report = run_walk(m, a, path, walk_seed(m, a) + stage, start)
+    for index in range(1, len(stages)):
+        start, path = path, os.path.join(OUT, f"m{m}-walk{index}.json")
+        report = run_walk(m, a, path, seed + index, stages[index], start)
         seconds += report["wall_seconds"]
-    report = dict(report, wall_seconds=seconds, walks=refine + 1, first_walk={"start": first["start"], "score": first["score"]})
+    report = dict(report, wall_seconds=seconds, walks=len(stages),
+                  first_walk={"start": first["start"], "score": first["score"], "net_t": first.get("net_t", 2)})
     with open(os.path.join(OUT, f"m{m}.json.tmp"), "w") as f:
         json.dump(report, f, indent=1)
     os.replace(os.path.join(OUT, f"m{m}.json.tmp"), os.path.join(OUT, f"m{m}.json"))
@@ -260,7 +260,9 @@ def main():
         worst = lambda ts, k: max(t[k] for t in ts)
         geo = lambda ts, k: math.exp(sum(math.log(t[k]) for t in ts) / len(ts))
         met = lambda k: worst(inside, k) < 1 and worst(others, k) <= 1.2
-        start = f"`{r['first_walk']['start']}` ({r['walks']} walks)" if "first_walk" in r else f"`{r['start']}`"
+        start = f"`{r['first_walk']['start']}` ({r['walks']} walks" + (
+            f", the first among ({r['first_walk']['net_t']},m,4)-nets)" if r["first_walk"].get("net_t", 2) != 2 else ")") \
+            if "first_walk" in r else f"`{r['start']}`"
         if r.get("net_t", 2) != 2:
             start += f", walked among ({r['net_t']},m,4)-nets"
         lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
@@ -279,7 +281,8 @@ def main():
         walks = ""
         if "first_walk" in r:
             fw = r["first_walk"]
-            walks = (f"{r['walks']} walks: the first from {fw['start']} (score {fw['score']['start']:.4g} -> "
+            walks = (f"{r['walks']} walks: the first from {fw['start']}"
+                     + (f" among ({fw['net_t']},m,4)-nets" if fw.get("net_t", 2) != 2 else "") + f" (score {fw['score']['start']:.4g} -> "
                      f"{fw['score']['designed']:.4g}, criteria {'met' if fw['score']['meets_criteria'] else 'not met'}), "
                      "each next one from the design before it; the last: ")
         lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
