@@ -71,6 +71,8 @@ NetDesignResult designNet(int m, const DigitalNetRequirements& req, const std::v
   checkTerms(m, terms, options);
   if (starts.empty()) throw InputError("net design: no start matrices");
   if (options.iterations < 0) throw InputError("net design: iterations must be >= 0");
+  if (!(options.rowAddShare >= 0 && options.rowAddShare <= 1))
+    throw InputError("net design: row-add share " + std::to_string(options.rowAddShare) + " is not in [0, 1]");
   NetDesignResult result;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     if (!meetsRequirements(starts[i].rows, req, m))
@@ -116,9 +118,15 @@ NetDesignResult designNet(int m, const DigitalNetRequirements& req, const std::v
     for (int it = 0; it < options.iterations; ++it) {
       GeneratorMatrices candidate = current;
       const int j = free[rng.below(uint32_t(free.size()))];
-      const int r = int(rng.below(uint32_t(m)));
+      int r = int(rng.below(uint32_t(m)));
+      // The share test draws only when row adds are on, so share 0 walks as before. The last
+      // row has none below it: a row add there adds to a row above instead.
+      const bool rowAdd = options.rowAddShare > 0 && m > 1 && rng.uniform() < options.rowAddShare;
+      if (rowAdd && r == m - 1) r = int(rng.below(uint32_t(m - 1)));
       uint32_t& row = candidate[std::size_t(j)][std::size_t(r)];
-      if (rng.uniform() < options.bitFlipShare) row ^= 1u << rng.below(uint32_t(m));
+      if (rowAdd)
+        row ^= candidate[std::size_t(j)][std::size_t(r + 1 + int(rng.below(uint32_t(m - 1 - r))))];
+      else if (rng.uniform() < options.bitFlipShare) row ^= 1u << rng.below(uint32_t(m));
       else row = rng.next32() & mask;
       ++walk.proposals;
       if (row == current[std::size_t(j)][std::size_t(r)] || !meetsRequirements(candidate, req, m)) continue;

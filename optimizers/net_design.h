@@ -24,7 +24,8 @@
 // lowering them all, so lowering it with N is not a way to a rate.
 //
 // The walk: walk w starts from the (w mod S)-th best-scoring of the S given starts; each step changes one row of
-// one matrix (a random row, or one bit of it), rejects it unless meetsRequirements holds, and
+// one matrix (a random row, or one bit of it, or, a share rowAddShare of the steps, the row plus
+// a lower row of the same matrix), rejects it unless meetsRequirements holds, and
 // accepts it if the score does not rise, or with probability exp(-rise / T) (T falls linearly
 // from `temperature` to 0). `restarts` walks, each with its own seed; the best design any of
 // them saw is returned (the lowest restart index on a tie; the best start when no walk beat
@@ -65,6 +66,13 @@ struct NetDesignOptions {
   double tieWeight = 0.1;
   double temperature = 0.0005;  // most moves leave the score unchanged; rises are ~1e-3
   double bitFlipShare = 0.7;  // moves that flip one bit of a row (the rest redraw the row)
+  // Moves that add row s > r of the same matrix to row r (the bit flips and redraws share the
+  // rest). Why: a net's strata depend on the spans of each matrix's top k rows, and a new row r
+  // changes the spans of every k > r, so at 4D t = 1 almost every redraw or flip of a coarse row
+  // breaks the net and the valid ones are at the finest rows, where the variance hardly moves
+  // (docs/net-design.md, "(1,m,4)-nets"). Adding row s changes only the spans of k = r+1..s (s =
+  // r + 1: one), so coarse levels can move. 0 keeps the walks of the shipped tables step for step.
+  double rowAddShare = 0;
   int restarts = 8;           // independent walks (seeds derived from `seed`, run in parallel); the best is kept
 };
 

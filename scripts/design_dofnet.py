@@ -20,8 +20,8 @@ the others.
 and 13, and the 12- and 13-level energies of the panel's 2D factors, which
 out/net-design/energies keeps for the next run; the walks at m = 14 and 15 took 855 s and 3537 s
 before the Gray-code gains, m = 16 1290 s + 1010 s after them, as two walks, the second refining
-the first; since 2026-12-24 the m = 15 and 16 tables are walks among (1,m,4)-nets, 601 s and 775 s). Rebuild
-afterwards: the shipped tables are source.
+the first; since 2026-12-24 the m = 15 and 16 tables are walks among (1,m,4)-nets, 601 s and 775 s,
+and m = 14 three walks (DEFAULT_STAGES), 2224 s). Rebuild afterwards: the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
@@ -47,11 +47,26 @@ DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48, 16: 48}
 # The walks of each design, per m, when not one walk from the seeded searches: each later walk
 # starts every restart from the walk before's design with the next seed (`design-net --start`),
 # and a stage's keys override the per-m defaults below (a command-line value overrides both).
-# At m = 13 the first 800000 steps left a checker pixel at 1.005x Sobol'; one refining walk met
-# the criteria (worst 0.969). At m = 14 a walk among (1,m,4)-nets from 96 start seeds (score
+# At m = 13 the table before the row adds (below) was two such walks: the first 800000 steps left
+# a checker pixel at 1.005x Sobol'; one refining walk met the criteria (worst 0.969). At m = 14 a walk among (1,m,4)-nets from 96 start seeds (score
 # -0.0650) and then 800000 steps with t <= 2 (-0.0837 after 200000, -0.1261 after 600000 more)
 # beat every t <= 2 walk from the seeded searches (-0.1164; docs/net-design.md, "(1,m,4)-nets").
-DEFAULT_STAGES = {13: [{}, {}],
+# At m = 11, 12, 13 one walk with row adds (`design-net --row-add-share`, half the moves) from the
+# table shipped before (committed as docs/designs/dofnet-N-before-row-adds.json; how that one
+# was made: its section in `git log -p docs/net-design-tables.md`) went further than flips and
+# redraws could: at 2048 score -0.0779 -> -0.0917 with row adds, -0.0787 without (200000 steps,
+# seed 7 both); at 4096 -0.0887 -> -0.1294 in 100000 steps, -0.1011 without; at 8192 -0.0628 ->
+# -0.0848 (in-wedge worst 0.969 -> 0.940, guards 1.069 -> 1.018). At 256, 512 and 1024 the
+# row-add walks scored better only by giving up the blob pixel (0.22 -> 0.43 at 256) or by less
+# than 0.01 (-0.1333 -> -0.1431 at 512, -0.1113 -> -0.1137 at 1024), so those tables stay.
+# A stage's "start" (first stage only) is a committed report to walk from, "seed" its walk seed.
+def before_row_adds(m, iterations):
+    return [{"start": f"docs/designs/dofnet-{1 << m}-before-row-adds.json", "row_add_share": 0.5,
+             "iterations": iterations, "seed": 7}]
+
+
+DEFAULT_STAGES = {11: before_row_adds(11, 200000), 12: before_row_adds(12, 100000),
+                  13: before_row_adds(13, 200000),
                   14: [{"net_t": 1, "iterations": 100000, "start_seeds": 96},
                        {"net_t": 2, "iterations": 200000}, {"net_t": 2, "iterations": 600000}]}
 # The 4D net's largest t the walk keeps, per m (design-net --net-t; 2 is dofnet's requirement).
@@ -79,12 +94,15 @@ def run_walk(m, a, path, seed, stage, start=None):
     seeds = stage_setting(m, a, stage, "start_seeds", DEFAULT_START_SEEDS, 64)
     net_t = stage_setting(m, a, stage, "net_t", DEFAULT_NET_T, 2)
     sharp = stage_setting(m, a, stage, "sharpness", DEFAULT_SHARPNESS, 24)
+    row_adds = stage.get("row_add_share", 0)
     settings = {"iterations": its, "restarts": a.restarts, "start_seeds": seeds, "seed": seed,
                 "temperature": a.temperature, "sharpness": sharp}
     if start:
         settings["start"] = os.path.relpath(start, ROOT)
     if net_t != 2:  # absent at 2, so reports made before --net-t keep their settings
         settings["net_t"] = net_t
+    if row_adds:  # absent at 0, likewise
+        settings["row_add_share"] = row_adds
     if os.path.exists(path) and not a.force:
         with open(path) as f:
             report = json.load(f)
@@ -98,6 +116,8 @@ def run_walk(m, a, path, seed, stage, start=None):
         cmd += ["--start", os.path.relpath(start, ROOT)]
     if net_t != 2:
         cmd += ["--net-t", str(net_t)]
+    if row_adds:
+        cmd += ["--row-add-share", str(row_adds)]
     print("running " + " ".join(cmd[1:]), file=sys.stderr)
     t0 = time.time()
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
@@ -117,15 +137,18 @@ def design(m, a):
     where none are given), each from the one before; out/net-design/m<M>.json is the last (its
     wall_seconds the sum)."""
     stages = DEFAULT_STAGES.get(m, [{}])
-    seed = a.seed or 1
+    # Walk k's seed: --seed + k, else its stage's "seed", else 1 + k.
+    seed_of = lambda k: a.seed + k if a.seed else stages[k].get("seed", 1 + k)
+    # A first stage may start from a committed report (docs/designs/) instead of the seeded searches.
+    first_start = os.path.join(ROOT, stages[0]["start"]) if "start" in stages[0] else None
     if len(stages) == 1:
-        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), seed, stages[0])
+        return run_walk(m, a, os.path.join(OUT, f"m{m}.json"), seed_of(0), stages[0], first_start)
     path = os.path.join(OUT, f"m{m}-walk0.json")
-    first = report = run_walk(m, a, path, seed, stages[0])
+    first = report = run_walk(m, a, path, seed_of(0), stages[0], first_start)
     seconds = report["wall_seconds"]
     for index in range(1, len(stages)):
         start, path = path, os.path.join(OUT, f"m{m}-walk{index}.json")
-        report = run_walk(m, a, path, seed + index, stages[index], start)
+        report = run_walk(m, a, path, seed_of(index), stages[index], start)
         seconds += report["wall_seconds"]
     report = dict(report, wall_seconds=seconds, walks=len(stages),
                   first_walk={"start": first["start"], "score": first["score"], "net_t": first.get("net_t", 2)})
@@ -203,14 +226,14 @@ def main():
     ap.add_argument("--m", default="8,9,10,11,12,13", help="sizes (m) to design (or reuse out/net-design/m<M>.json)")
     ap.add_argument("--keep", default="", help="sizes (m) whose shipped table and docs section stay as they are")
     ap.add_argument("--ship", default=None, help="sizes (m) whose designs dofnet ships (default: every --m and --keep)")
-    ap.add_argument("--iterations", type=int, default=0, help="steps per walk (default: 200000, more at m = 12, 13)")
+    ap.add_argument("--iterations", type=int, default=0, help="steps per walk (default: 200000, more from m = 12: DEFAULT_ITERATIONS, DEFAULT_STAGES)")
     ap.add_argument("--restarts", type=int, default=8)
     ap.add_argument("--temperature", type=float, default=0.0005)
-    ap.add_argument("--sharpness", type=float, default=0, help="of the score (default: 24, 48 at m = 13)")
-    ap.add_argument("--start-seeds", type=int, default=0, help="seeded starts searched (default: 64, 256 at m = 16)")
-    ap.add_argument("--seed", type=int, default=0, help="the first walk's seed (default: 1, 5 at m = 16)")
+    ap.add_argument("--sharpness", type=float, default=0, help="of the score (default: 24, 48 from m = 13)")
+    ap.add_argument("--start-seeds", type=int, default=0, help="seeded starts searched (default: 64; 96 at m = 14, 16 at m = 15, 16)")
+    ap.add_argument("--seed", type=int, default=0, help="the first walk's seed, the next walks' one more each (default: 1)")
     ap.add_argument("--net-t", type=int, default=0, choices=[1, 2],
-                    help="the 4D net's largest t (design-net --net-t; default 2, dofnet's requirement)")
+                    help="the 4D net's largest t (design-net --net-t; default 2, dofnet's requirement; 1 at m = 15, 16 and in m = 14's first walk)")
     ap.add_argument("--force", action="store_true")
     a = ap.parse_args()
     ms = [int(x) for x in a.m.split(",")] if a.m else []
@@ -265,6 +288,8 @@ def main():
             if "first_walk" in r else f"`{r['start']}`"
         if r.get("net_t", 2) != 2:
             start += f", walked among ({r['net_t']},m,4)-nets"
+        if r["walk"].get("row_add_share"):
+            start += f", walked with row adds (`--row-add-share {r['walk']['row_add_share']}`)"
         lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
                      f"{geo(inside, 'shipped_ratio'):.3g} / {geo(inside, 'designed_ratio'):.3g} | "
                      f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
@@ -287,6 +312,8 @@ def main():
                      "each next one from the design before it; the last: ")
         lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
                   walks + (f"a walk among ({r['net_t']},m,4)-nets (`--net-t {r['net_t']}`); " if r.get("net_t", 2) != 2 else "")
+                  + (f"a walk with row adds (`--row-add-share {r['walk']['row_add_share']}`); "
+                     if r["walk"].get("row_add_share") else "")
                   + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
                   f"start {'yes' if r['score']['start_meets_criteria'] else 'no'}, design "
                   f"{'yes' if r['score']['meets_criteria'] else 'no'}; walk {r['walk']['valid']} valid of "

@@ -95,6 +95,7 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "design-net -n 16 --iterations 10 --start-seeds 1 --sharpness VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --temperature VAL -q",
       "design-net -n 16 --iterations 10 --start-seeds 1 --net-t VAL -q",
+      "design-net -n 16 --iterations 10 --start-seeds 1 --row-add-share VAL -q",
       "design-seq -n VAL --beam 1 -q", "design-seq -n 16 --beam VAL -q", "design-seq -n 16 --beam 1 --guard-limit VAL -q",
       "design-seq -n 16 --beam 1 --improve-limit VAL -q", "design-seq -n 16 --beam 1 --sharpness VAL -q"
   };

@@ -8,6 +8,7 @@
 // against one-step extension; dofseq's prefixes, its Sobol' form and its design.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -169,12 +170,18 @@ TEST(NetDesign, ScoreIsTheSmoothMaximumOfTheCriteriaInClosedForm) {
   EXPECT_THROW(scoreNetDesign(rows, m, own, o), InputError);
 }
 
+// dofnet's seeded nets 1..count as walk starts, labelled "seed S".
+std::vector<NetDesignStart> seededStarts(int m, int count) {
+  std::vector<NetDesignStart> starts;
+  for (int seed = 1; seed <= count; ++seed) starts.push_back({"seed " + std::to_string(seed), dofNetMatrices(m, seed)});
+  return starts;
+}
+
 TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterministic) {
   const int m = 7;
   const std::vector<NetDesignTerm> terms = smallPanel(m, m);
   const DigitalNetRequirements req = dofNetRequirements(m, false);
-  std::vector<NetDesignStart> starts;
-  for (int seed = 1; seed <= 3; ++seed) starts.push_back({"seed " + std::to_string(seed), dofNetMatrices(m, seed)});
+  std::vector<NetDesignStart> starts = seededStarts(m, 3);
   NetDesignOptions o;
   o.iterations = 600;
   o.restarts = 3;
@@ -199,6 +206,73 @@ TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterminist
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sobol"), std::string::npos) << e.what();
   }
+}
+
+// Rank over GF(2) of rows given as bit masks (Gaussian elimination on copies).
+int gf2Rank(std::vector<uint32_t> rows) {
+  int rank = 0;
+  for (int bit = 31; bit >= 0; --bit) {
+    const uint32_t b = 1u << bit;
+    auto pivot = std::find_if(rows.begin() + rank, rows.end(), [&](uint32_t r) { return (r & b) != 0; });
+    if (pivot == rows.end()) continue;
+    std::iter_swap(rows.begin() + rank, pivot);
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (int(i) != rank && (rows[i] & b)) rows[i] ^= rows[std::size_t(rank)];
+    ++rank;
+  }
+  return rank;
+}
+
+// Whether rows r..m-1 of two invertible matrices span the same space (their union has rank m - r).
+bool sameLowerSpan(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b, int r, int m) {
+  std::vector<uint32_t> both(a.begin() + r, a.begin() + m);
+  both.insert(both.end(), b.begin() + r, b.begin() + m);
+  return gf2Rank(both) == m - r;
+}
+
+TEST(NetDesign, RowAddMovesKeepEverySpanOfLowerRowsAndTheWalksContract) {
+  // Adding row s > r to row r keeps the span of rows r..m-1 for every r, so a walk of row adds
+  // alone ends at matrices whose lower spans are its start's: what sets the strata of the coarse
+  // levels (the top rows' spans) moves, but only by such adds. A flip or a redraw breaks this.
+  const int m = 7;
+  const std::vector<NetDesignTerm> terms = smallPanel(m, m);
+  const DigitalNetRequirements req = dofNetRequirements(m, false);
+  std::vector<NetDesignStart> starts = seededStarts(m, 3);
+  NetDesignOptions o;
+  o.iterations = 2000;
+  o.restarts = 3;
+  o.rowAddShare = 1;
+  const NetDesignResult a = designNet(m, req, starts, terms, o);
+  EXPECT_GT(a.valid, 0);
+  ASSERT_GT(a.improvements, 0) << "no row-add walk improved on its start: the invariant below would hold trivially";
+  EXPECT_TRUE(meetsRequirements(a.rows, req, m));
+  for (const NetDesignScore& s : a.startScores) EXPECT_LE(a.score.score, s.score) << "worse than a start";
+  const auto from = std::find_if(starts.begin(), starts.end(), [&](const NetDesignStart& s) { return s.label == a.start; });
+  ASSERT_NE(from, starts.end()) << a.start;
+  bool moved = false;
+  for (std::size_t j = 0; j < a.rows.size(); ++j) {
+    moved = moved || a.rows[j] != from->rows[j];
+    for (int r = 0; r < m; ++r)
+      EXPECT_TRUE(sameLowerSpan(from->rows[j], a.rows[j], r, m))
+          << "dimension " << j << ": rows " << r << ".." << m - 1 << " span another space than the start's";
+  }
+  EXPECT_TRUE(moved) << "the improving walk returned its start's matrices";
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const NetDesignResult b = designNet(m, req, starts, terms, o);
+  omp_set_num_threads(threads);
+  EXPECT_EQ(a.rows, b.rows) << "one thread and " << threads << " give different designs";
+  // With flips and redraws too the lower spans move (the control that the check above can fail).
+  o.rowAddShare = 0;
+  const NetDesignResult c = designNet(m, req, starts, terms, o);
+  const auto cFrom = std::find_if(starts.begin(), starts.end(), [&](const NetDesignStart& s) { return s.label == c.start; });
+  ASSERT_NE(cFrom, starts.end());
+  int changedSpans = 0;
+  for (std::size_t j = 0; j < c.rows.size(); ++j)
+    for (int r = 1; r < m; ++r) changedSpans += !sameLowerSpan(cFrom->rows[j], c.rows[j], r, m);
+  EXPECT_GT(changedSpans, 0) << "flips and redraws kept every lower span too";
+  o.rowAddShare = 1.5;
+  EXPECT_THROW(designNet(m, req, starts, terms, o), InputError);
 }
 
 TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
@@ -365,6 +439,12 @@ TEST(DesignNetCli, NetTOneWalksAmongOneMFourNetsOnAnyThreadCount) {
   EXPECT_TRUE(meetsRequirements(designed, dofNetRequirements(6, false, 1), 6));
   EXPECT_LE(digitalNetTValue(designed, {0, 1, 2, 3}, 6), 1);
   EXPECT_LE(one["score"]["designed"].get<double>(), one["score"]["start"].get<double>());
+  // --row-add-share is recorded under walk (absent when 0) and the walk keeps t = 1 with it.
+  EXPECT_FALSE(one["walk"].contains("row_add_share")) << one["walk"];
+  ASSERT_EQ(test::runAnisamp(walk + dir + "/adds.json --row-add-share 0.5", &out), 0) << out;
+  const auto adds = nlohmann::json::parse(test::readFile(dir + "/adds.json"));
+  EXPECT_EQ(adds["walk"]["row_add_share"].get<double>(), 0.5);
+  EXPECT_LE(digitalNetTValue(adds["rows"].get<GeneratorMatrices>(), {0, 1, 2, 3}, 6), 1);
   // A seeded dofnet net with 4D t = 2 as the start of a t = 1 walk.
   int seed = 1;
   while (seed < 64 && digitalNetTValue(dofNetMatrices(6, uint64_t(seed)), {0, 1, 2, 3}, 6) < 2) ++seed;

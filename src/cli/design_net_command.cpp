@@ -1,5 +1,5 @@
 // anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
-//                    [--term-limit LABEL:L ...] [--net-t 1|2]
+//                    [--term-limit LABEL:L ...] [--net-t 1|2] [--row-add-share F]
 //                    [--sharpness A] [--temperature T] [--start REPORT.json|designed] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
@@ -59,6 +59,10 @@ void addDesignNetCommand(CLI::App& app) {
   addNetScoreOptions(*cmd, a->request.walk);
   cmd->add_option("--temperature", a->request.walk.temperature, "start temperature of the walk's acceptance (default 0.0005)")
       ->check(finiteIn(0.0, 10.0));
+  cmd->add_option("--row-add-share", a->request.walk.rowAddShare,
+                  "share of the walk's moves that add a lower row of a matrix to a row, changing only the strata "
+                  "between them (default 0; helps a --net-t 1 walk move its coarse rows)")
+      ->check(finiteIn(0.0, 1.0));
   cmd->add_option("--term-limit", a->termLimits,
                   "LABEL:L (repeatable): score the panel term LABEL (as printed, e.g. 'pixel blob s=0.625') against the "
                   "ratio L instead of the improve or guard limit; the criteria do not change");

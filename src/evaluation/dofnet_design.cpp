@@ -127,6 +127,7 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
                              std::to_string(request.netT) + " walks only among those)",
                          "start");
   report.netT = request.netT;
+  report.rowAddShare = request.walk.rowAddShare;
   report.result = designNet(m, dofNetRequirements(m, false, request.netT), starts, terms, request.walk,
                             [&](double f, const NetDesignScore& best) {
                               if (progress) progress(0.5 + 0.5 * f, "walk, best score " + std::to_string(best.score));
@@ -147,6 +148,7 @@ nlohmann::json DofNetDesignReport::toJson() const {
   j["rows"] = result.rows;
   j["walk"] = {{"proposals", result.proposals}, {"valid", result.valid}, {"accepted", result.accepted},
                {"improvements", result.improvements}};
+  if (rowAddShare > 0) j["walk"]["row_add_share"] = rowAddShare;  // absent at 0, as before the option
   j["score"] = {{"start", result.startScore.score}, {"designed", result.score.score},
                 {"meets_criteria", result.score.meetsCriteria}, {"start_meets_criteria", result.startScore.meetsCriteria}};
   j["shipped"] = shippedLabel;

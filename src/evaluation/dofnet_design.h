@@ -58,6 +58,7 @@ struct DofNetDesignReport {
   NetDesignResult result;
   std::map<std::string, double> termLimits;  // the request's, as scored
   int netT = 2;                              // the request's
+  double rowAddShare = 0;                    // the request's walk's (NetDesignOptions)
   std::vector<std::string> skippedStarts;    // seeded starts whose search ran out (netT = 1)
   // Whether the design's net extends to 2^(m+1) points keeping its own 2^m as the first half and
   // dofnet's requirements (samplers/net_extension.h): a nested table could grow from it. m < 20.
