@@ -16,12 +16,12 @@ Usage: scripts/design_dofnet.py [--m 8,9,10,11,12,13] [--ship 8,9,...] [--keep 1
 net-design-tables.md, as the run before wrote them: a checkout has none of the reports the
 tables were made from (out/ is local), so this is how one size is redesigned without remaking
 the others.
-(repository root, after a build; about 50 minutes for m = 8..13 on 2 cores: the walks at m = 12
-and 13, and the 12- and 13-level energies of the panel's 2D factors, which
-out/net-design/energies keeps for the next run; the walks at m = 14 and 15 took 855 s and 3537 s
-before the Gray-code gains, m = 16 1290 s + 1010 s after them, as two walks, the second refining
-the first; since 2026-12-24 the m = 15 and 16 tables are walks among (1,m,4)-nets, 601 s and 775 s,
-and m = 14 three walks (DEFAULT_STAGES), 2224 s). Rebuild afterwards: the shipped tables are source.
+(repository root, after a build. The 12- and 13-level energies of the panel's 2D factors take
+about 10 minutes the first time; out/net-design/energies keeps them for the next run. The walks
+on 2 cores, 2026-12-24: m = 8..10 22-45 s each from the seeded searches; m = 11, 12, 13 one walk
+with row adds each from a committed start (DEFAULT_STAGES), 208 s, 242 s, 462 s; m = 14 three
+walks, 2224 s; m = 15 and 16 walks among (1,m,4)-nets, 601 s and 775 s.) Rebuild afterwards: the
+shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
