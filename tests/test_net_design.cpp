@@ -275,6 +275,41 @@ TEST(NetDesign, RowAddMovesKeepEverySpanOfLowerRowsAndTheWalksContract) {
   EXPECT_THROW(designNet(m, req, starts, terms, o), InputError);
 }
 
+TEST(NetDesign, EveryZeroMTwoXyNetHasSobolsVarianceOnXyOnlyIntegrands) {
+  // An Owen-scrambled net's gains are set by how many pairs of its points share each
+  // elementary box. In a base-2 (0,m,2)-net a box of 2^-a by 2^-b holds exactly 2^(m-a-b)
+  // points when a + b <= m and at most one when a + b > m, so every such net has the same pair
+  // counts, the same gains and, freshly scrambled, the same variance on anything that reads x
+  // and y alone (the battery's in-focus square-lens and XY-only integrands): a walk cannot lose
+  // or win there. A pair with t >= 1 (dofnet's XV or YU, where one is) differs (the control
+  // that this can fail).
+  const int m = 9, levels = 9;
+  const std::size_t n = std::size_t(1) << m;
+  const ProductEnergies disk =
+      productIntegrand({"xy=disk:d=2,r=0.3", "uv=cosine:k=1;0,a=0,c=1"}, 4, levels).energies(4);
+  const double sobol = owenScrambledVariance(netScaledGains(sobolMatrices(m), m, levels), n, disk);
+  ASSERT_GT(sobol, 0);
+  const double tolerance = 1e-12;  // the same integer gains give the same sum; rounding only
+  int controls = 0;
+  for (const auto& [label, rows] : {std::pair{std::string("designed"), *designedDofNetMatrices(m)},
+                                   std::pair{std::string("seed 3"), dofNetMatrices(m, 3)},
+                                   std::pair{std::string("seed 11"), dofNetMatrices(m, 11)}}) {
+    const double v = owenScrambledVariance(netScaledGains(rows, m, levels), n, disk);
+    EXPECT_NEAR(v / sobol, 1.0, tolerance) << "dofnet " << label << ": its XY (0,m,2)-net has another variance than Sobol's";
+    for (const auto& [a, b] : {std::pair{0, 3}, std::pair{1, 2}}) {
+      if (digitalNetTValue(rows, {a, b}, m) == 0) continue;
+      GeneratorMatrices pair = rows;
+      pair[0] = rows[std::size_t(a)];
+      pair[1] = rows[std::size_t(b)];
+      const double vPair = owenScrambledVariance(netScaledGains(pair, m, levels), n, disk);
+      EXPECT_GT(std::abs(vPair / sobol - 1.0), 1e-3) << "dofnet " << label << ": axes " << a << ", " << b
+                                                     << " (t >= 1) as XY have Sobol's variance too";
+      ++controls;
+    }
+  }
+  EXPECT_GT(controls, 0) << "no XV or YU pair with t >= 1 among the nets tried";
+}
+
 TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
   const std::vector<int> sizes = designedDofNetSizes();
   ASSERT_FALSE(sizes.empty()) << "dofnet ships no designed table";
