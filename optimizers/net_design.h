@@ -68,10 +68,12 @@ struct NetDesignOptions {
   double bitFlipShare = 0.7;  // moves that flip one bit of a row (the rest redraw the row)
   // Moves that add row s > r of the same matrix to row r (the bit flips and redraws share the
   // rest). Why: a net's strata depend on the spans of each matrix's top k rows, and a new row r
-  // changes the spans of every k > r, so at 4D t = 1 almost every redraw or flip of a coarse row
-  // breaks the net and the valid ones are at the finest rows, where the variance hardly moves
-  // (docs/net-design.md, "(1,m,4)-nets"). Adding row s changes only the spans of k = r+1..s (s =
-  // r + 1: one), so coarse levels can move. 0 keeps the walks of the shipped tables step for step.
+  // changes the spans of every k > r, so most redraws or flips of a coarse row break the
+  // requirements and the valid ones are mostly at the fine rows, where the variance hardly moves.
+  // Adding row s changes only the spans of k = r+1..s (s = r + 1: one), so coarse levels can
+  // move: at 2048 and 4096 a walk with half its moves row adds went 17x and 3x as far as one
+  // without (docs/net-design.md, "Row adds"); among (1,m,4)-nets it did not help. 0 keeps the
+  // walks of the tables shipped before the option step for step.
   double rowAddShare = 0;
   int restarts = 8;           // independent walks (seeds derived from `seed`, run in parallel); the best is kept
 };

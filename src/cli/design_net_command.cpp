@@ -61,7 +61,7 @@ void addDesignNetCommand(CLI::App& app) {
       ->check(finiteIn(0.0, 10.0));
   cmd->add_option("--row-add-share", a->request.walk.rowAddShare,
                   "share of the walk's moves that add a lower row of a matrix to a row, changing only the strata "
-                  "between them (default 0; helps a --net-t 1 walk move its coarse rows)")
+                  "between them (default 0; lets a t <= 2 walk move its coarse rows; among (1,m,4)-nets it does not help)")
       ->check(finiteIn(0.0, 1.0));
   cmd->add_option("--term-limit", a->termLimits,
                   "LABEL:L (repeatable): score the panel term LABEL (as printed, e.g. 'pixel blob s=0.625') against the "
