@@ -48,9 +48,10 @@ DEFAULT_SHARPNESS = {13: 48, 14: 48, 15: 48, 16: 48}
 # starts every restart from the walk before's design with the next seed (`design-net --start`),
 # and a stage's keys override the per-m defaults below (a command-line value overrides both).
 # At m = 13 the table before the row adds (below) was two such walks: the first 800000 steps left
-# a checker pixel at 1.005x Sobol'; one refining walk met the criteria (worst 0.969). At m = 14 a walk among (1,m,4)-nets from 96 start seeds (score
-# -0.0650) and then 800000 steps with t <= 2 (-0.0837 after 200000, -0.1261 after 600000 more)
-# beat every t <= 2 walk from the seeded searches (-0.1164; docs/net-design.md, "(1,m,4)-nets").
+# a checker pixel at 1.005x Sobol'; one refining walk met the criteria (worst 0.969). At m = 14
+# a walk among (1,m,4)-nets from 96 start seeds (score -0.0650) and then 800000 steps with
+# t <= 2 (-0.0837 after 200000, -0.1261 after 600000 more) beat every t <= 2 walk from the
+# seeded searches (-0.1164; docs/net-design.md, "(1,m,4)-nets").
 # At m = 11, 12, 13 one walk with row adds (`design-net --row-add-share`, half the moves) from the
 # table shipped before (committed as docs/designs/dofnet-N-before-row-adds.json; how that one
 # was made: its section in `git log -p docs/net-design-tables.md`) went further than flips and
@@ -78,6 +79,11 @@ DEFAULT_STAGES = {11: before_row_adds(11, 200000), 12: before_row_adds(12, 10000
 # all 16 with xy=sobol; the reports' skipped_starts), so 16 start seeds.
 DEFAULT_NET_T = {15: 1, 16: 1}
 DEFAULT_START_SEEDS = {15: 16, 16: 16}
+
+
+def among(net_t, before=" among "):
+    """The docs' words for a walk's 4D t: "" at dofnet's own 2, else e.g. " among (1,m,4)-nets"."""
+    return "" if net_t == 2 else f"{before}({net_t},m,4)-nets"
 
 
 def stage_setting(m, a, stage, key, per_m, fallback):
@@ -283,11 +289,11 @@ def main():
         worst = lambda ts, k: max(t[k] for t in ts)
         geo = lambda ts, k: math.exp(sum(math.log(t[k]) for t in ts) / len(ts))
         met = lambda k: worst(inside, k) < 1 and worst(others, k) <= 1.2
-        start = f"`{r['first_walk']['start']}` ({r['walks']} walks" + (
-            f", the first among ({r['first_walk']['net_t']},m,4)-nets)" if r["first_walk"].get("net_t", 2) != 2 else ")") \
-            if "first_walk" in r else f"`{r['start']}`"
-        if r.get("net_t", 2) != 2:
-            start += f", walked among ({r['net_t']},m,4)-nets"
+        if "first_walk" in r:
+            start = f"`{r['first_walk']['start']}` ({r['walks']} walks{among(r['first_walk'].get('net_t', 2), ', the first among ')})"
+        else:
+            start = f"`{r['start']}`"
+        start += among(r.get("net_t", 2), ", walked among ")
         if r["walk"].get("row_add_share"):
             start += f", walked with row adds (`--row-add-share {r['walk']['row_add_share']}`)"
         lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
@@ -307,11 +313,11 @@ def main():
         if "first_walk" in r:
             fw = r["first_walk"]
             walks = (f"{r['walks']} walks: the first from {fw['start']}"
-                     + (f" among ({fw['net_t']},m,4)-nets" if fw.get("net_t", 2) != 2 else "") + f" (score {fw['score']['start']:.4g} -> "
+                     + among(fw.get("net_t", 2)) + f" (score {fw['score']['start']:.4g} -> "
                      f"{fw['score']['designed']:.4g}, criteria {'met' if fw['score']['meets_criteria'] else 'not met'}), "
                      "each next one from the design before it; the last: ")
         lines += [f"#### N = {1 << m}" + (" (shipped)" if m in ship else " (not shipped)"), "",
-                  walks + (f"a walk among ({r['net_t']},m,4)-nets (`--net-t {r['net_t']}`); " if r.get("net_t", 2) != 2 else "")
+                  walks + (f"a walk{among(r['net_t'])} (`--net-t {r['net_t']}`); " if r.get("net_t", 2) != 2 else "")
                   + (f"a walk with row adds (`--row-add-share {r['walk']['row_add_share']}`); "
                      if r["walk"].get("row_add_share") else "")
                   + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "

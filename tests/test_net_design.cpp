@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <vector>
 
 #include "core/error.h"
@@ -208,6 +209,13 @@ TEST(NetDesign, WalkIsNeverWorseThanItsStartKeepsTheRequirementsAndIsDeterminist
   }
 }
 
+// The start a walk's result says it began from.
+const NetDesignStart& startOf(const std::vector<NetDesignStart>& starts, const NetDesignResult& result) {
+  const auto it = std::find_if(starts.begin(), starts.end(), [&](const NetDesignStart& s) { return s.label == result.start; });
+  if (it == starts.end()) throw std::runtime_error("no start labelled " + result.start);
+  return *it;
+}
+
 // Rank over GF(2) of rows given as bit masks (Gaussian elimination on copies).
 int gf2Rank(std::vector<uint32_t> rows) {
   int rank = 0;
@@ -247,13 +255,12 @@ TEST(NetDesign, RowAddMovesKeepEverySpanOfLowerRowsAndTheWalksContract) {
   ASSERT_GT(a.improvements, 0) << "no row-add walk improved on its start: the invariant below would hold trivially";
   EXPECT_TRUE(meetsRequirements(a.rows, req, m));
   for (const NetDesignScore& s : a.startScores) EXPECT_LE(a.score.score, s.score) << "worse than a start";
-  const auto from = std::find_if(starts.begin(), starts.end(), [&](const NetDesignStart& s) { return s.label == a.start; });
-  ASSERT_NE(from, starts.end()) << a.start;
+  const NetDesignStart& from = startOf(starts, a);
   bool moved = false;
   for (std::size_t j = 0; j < a.rows.size(); ++j) {
-    moved = moved || a.rows[j] != from->rows[j];
+    moved = moved || a.rows[j] != from.rows[j];
     for (int r = 0; r < m; ++r)
-      EXPECT_TRUE(sameLowerSpan(from->rows[j], a.rows[j], r, m))
+      EXPECT_TRUE(sameLowerSpan(from.rows[j], a.rows[j], r, m))
           << "dimension " << j << ": rows " << r << ".." << m - 1 << " span another space than the start's";
   }
   EXPECT_TRUE(moved) << "the improving walk returned its start's matrices";
@@ -265,11 +272,10 @@ TEST(NetDesign, RowAddMovesKeepEverySpanOfLowerRowsAndTheWalksContract) {
   // With flips and redraws too the lower spans move (the control that the check above can fail).
   o.rowAddShare = 0;
   const NetDesignResult c = designNet(m, req, starts, terms, o);
-  const auto cFrom = std::find_if(starts.begin(), starts.end(), [&](const NetDesignStart& s) { return s.label == c.start; });
-  ASSERT_NE(cFrom, starts.end());
+  const NetDesignStart& cFrom = startOf(starts, c);
   int changedSpans = 0;
   for (std::size_t j = 0; j < c.rows.size(); ++j)
-    for (int r = 1; r < m; ++r) changedSpans += !sameLowerSpan(cFrom->rows[j], c.rows[j], r, m);
+    for (int r = 1; r < m; ++r) changedSpans += !sameLowerSpan(cFrom.rows[j], c.rows[j], r, m);
   EXPECT_GT(changedSpans, 0) << "flips and redraws kept every lower span too";
   o.rowAddShare = 1.5;
   EXPECT_THROW(designNet(m, req, starts, terms, o), InputError);
