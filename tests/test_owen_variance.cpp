@@ -324,7 +324,13 @@ TEST(OwenVariance, MatchesScrambledRealizationsOnShearedDefocusFactors) {
 }
 
 const char* const kSeparablePixels[] = {"pixel:s=0.625,tex=checker,tex.scale=5", "pixel:s=0.625,tex=gauss,tex.sigma=0.15",
-                                        "pixel:s=2.875,tex=checker,tex.scale=5", "pixel:s=0,tex=gauss,tex.sigma=0.15"};
+                                        "pixel:s=2.875,tex=checker,tex.scale=5", "pixel:s=0,tex=gauss,tex.sigma=0.15",
+                                        // occluders: a straight edge along each card axis, each side opaque
+                                        "pixel:s=0.25,tex=gauss,tex.sigma=0.15,mask=step,mask.offset=0.45,s1=1",
+                                        "pixel:s=0.25,tex=gauss,tex.sigma=0.15,mask=step,mask.angle=270,mask.offset=-0.6,s1=0.9",
+                                        "pixel:s=-0.3,tex=checker,tex.scale=5,mask=step,mask.angle=90,s1=0.7,front.value=0.5",
+                                        "pixel:s=0.1,tex=checker,tex.scale=3,tex.low=0.2,tex.high=1,mask=step,mask.angle=180,"
+                                        "mask.offset=-0.5,s1=2,front.value=0.6"};
 
 TEST(SeparablePixel, FactorsReproduceTheIntegrandPointwise) {
   // offset + scale g(x,u) h(y,v) against the pixel integrand's own eval (the scene's rays).
@@ -343,7 +349,12 @@ TEST(SeparablePixel, FactorsReproduceTheIntegrandPointwise) {
   }
   EXPECT_THROW(separablePixel("pixel:s=0.625,lens=disk,tex=checker"), InputError);
   EXPECT_THROW(separablePixel("pixel:s=0.625,tex=disk,tex.r=0.3"), InputError);
+  // Occluders that are not one product: a front card off the rest level (checker's is 0.5), an
+  // edge that couples x and y, a mask that is not an edge, a textured front card.
   EXPECT_THROW(separablePixel("pixel:s=0.25,tex=checker,mask=step,s1=1"), InputError);
+  EXPECT_THROW(separablePixel("pixel:s=0.25,tex=gauss,mask=step,mask.angle=20,s1=1"), InputError);
+  EXPECT_THROW(separablePixel("pixel:s=0.25,tex=gauss,mask=disk,s1=1"), InputError);
+  EXPECT_THROW(separablePixel("pixel:s=0.25,tex=gauss,mask=step,s1=1,front=checker"), InputError);
   EXPECT_THROW(separablePixel("lightfield:d=4,tex=gauss"), InputError);
 }
 
@@ -352,7 +363,7 @@ TEST(SeparablePixel, ExactVarianceMatchesScrambledTrialsOfTheBatteryPixel) {
   const double kSigmas = 4.0;
   const std::size_t n = 256, trials = 4000;
   const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("dofnet:randomize=none", n, 4));
-  for (const char* spec : {kSeparablePixels[0], kSeparablePixels[1]}) {
+  for (const char* spec : {kSeparablePixels[0], kSeparablePixels[1], kSeparablePixels[4]}) {
     const SeparablePixel p = separablePixel(spec);
     const std::vector<HaarEnergies> energies{haarEnergies(p.xu, 0, 2, 9), haarEnergies(p.yv, 1, 3, 9)};
     const double exact = p.scale * p.scale * owenScrambledVariance(h, energies);

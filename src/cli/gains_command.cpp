@@ -159,7 +159,8 @@ void addGainsCommand(CLI::App& app) {
                   "AXES=INTEGRAND: a factor of a product integrand, a 1D or 2D integrand read on AXES (x, xu, ...); "
                   "factors covering every axis once give the exact Owen-scrambled variance (repeatable)");
   cmd->add_option("--integrand", a->integrand,
-                  "a battery-style pixel: spec that is a product (lens=square, tex=checker or gauss, no mask): its exact "
+                  "a battery-style pixel: spec that is a product (lens=square, tex=checker or gauss; an occluder only with "
+                  "mask=step at angle 0/90/180/270 and front at the texture's rest level): its exact "
                   "Owen-scrambled variance, from its XU and YV factors");
   cmd->add_option("--levels", a->levels,
                   "Haar levels per axis of the factors' energies (default: one past the sets' deepest shared digit); "

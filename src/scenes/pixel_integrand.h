@@ -24,10 +24,13 @@ std::unique_ptr<Integrand> createSceneIntegrand(const ParamSet& p);
 // `pixel:s=...,lens=...,tex=...`: a one-pixel scene given by its spec (pixel_spec_integrand.cpp).
 std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p);
 // A `pixel:` spec through a square lens whose texture is a product of a function of the card's
-// x and one of its y (checker, gauss), with no mask: f = offset + scale g(x, u) h(y, v), card
-// coordinates (x + s (u - 1/2), y + s (v - 1/2)). Its Owen-scrambled variance is scale^2 times
-// that of g h (variance/owen_variance.h: exact, no trials). InputError naming what is not
-// separable otherwise.
+// x and one of its y (checker, gauss): f = offset + scale g(x, u) h(y, v), card coordinates
+// (x + s (u - 1/2), y + s (v - 1/2)). An occluder stays such a product when its mask is a step
+// whose edge runs along a card axis (angle 0, 90, 180 or 270) and its front card's radiance is
+// the constant `offset` (gauss: low, the default front 0; checker: (low + high) / 2): the mask,
+// read at (x + s1 (u - 1/2)) or (y + s1 (v - 1/2)), then zeroes g or h where it covers. Its
+// Owen-scrambled variance is scale^2 times that of g h (variance/owen_variance.h: exact, no
+// trials). InputError naming what is not separable otherwise.
 struct SeparablePixel {
   double offset = 0, scale = 1;
   PlaneFactor xu, yv;

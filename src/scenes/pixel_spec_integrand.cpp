@@ -41,7 +41,17 @@ double depthOfSlope(double s) { return 1.0 / (1.0 + s); }  // (F/d - 1) A W = s 
 
 }  // namespace
 
-std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p) {
+namespace {
+
+// The one-pixel scene a `pixel:` spec gives (keys checked; the scene parser checks the texture
+// and mask keys), its dimension, and the label describe() returns.
+struct PixelSpecScene {
+  int d = 4;
+  nlohmann::json scene;
+  std::string label;
+};
+
+PixelSpecScene pixelSpecScene(const ParamSet& p) {
   const int d = int(p.getInt("d", 4, 2, 4));
   if (d == 3) throw InputError(p.context() + ": key 'd' must be 2 (pixel) or 4 (pixel and lens)");
   const double s = p.getDouble("s", d == 4 ? 0.5 : 0.0, -0.999, 1e6);
@@ -72,29 +82,32 @@ std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p) {
   }
   nlohmann::json camera = {{"width", 1}, {"height", 1}, {"focus", 1.0}, {"aperture", 1.0}, {"lens", lens}};
   nlohmann::json effects = d == 4 ? nlohmann::json::array({"pixel", "defocus"}) : nlohmann::json::array({"pixel"});
-  const nlohmann::json scene = {{"camera", camera}, {"effects", effects}, {"cards", cards}};
-  auto parsed = std::make_shared<const Scene>(Scene::parse(scene.dump(), p.context()));
+  return {d, {{"camera", camera}, {"effects", effects}, {"cards", cards}}, label.str()};
+}
+
+}  // namespace
+
+std::unique_ptr<Integrand> createPixelSpecIntegrand(const ParamSet& p) {
+  const PixelSpecScene spec = pixelSpecScene(p);
+  auto parsed = std::make_shared<const Scene>(Scene::parse(spec.scene.dump(), p.context()));
   return makePixelIntegrand(parsed, 0, 0, int(p.getInt("grid", 0, 0, 4096)), int(p.getInt("super", 0, 0, 64)),
-                            label.str());
+                            spec.label);
 }
 
 SeparablePixel separablePixel(const std::string& spec) {
   const ComponentSpec c = parseComponentSpec(spec, "integrand");
   const ParamSet& p = c.params;
   const std::string why = "owen variance: " + spec + " is not a separable pixel (a pixel: spec, d=4, lens=square, "
-                          "tex=checker or tex=gauss, no mask): ";
+                          "tex=checker or tex=gauss; a front card only with a step mask whose edge runs along x or y "
+                          "and a constant radiance at the texture's rest level): ";
   if (c.name != "pixel") throw InputError(why + "not a pixel: spec");
-  if (p.getInt("d", 4, 2, 4) != 4) throw InputError(why + "d is not 4");
+  // The scene as the integrand builds it (keys checked there and by the scene parser).
+  const PixelSpecScene built = pixelSpecScene(p);
+  if (built.d != 4) throw InputError(why + "d is not 4");
   if (p.getChoice("lens", "square", {"square", "disk"}) != "square") throw InputError(why + "a disk lens couples x and y");
-  if (p.has("mask")) throw InputError(why + "a masked card is a second depth");
   const double s = p.getDouble("s", 0.5, -0.999, 1e6);
-  // The texture as the scene parser reads it (keys checked there).
-  const nlohmann::json texture = componentJson(p, "tex", "checker");
-  const nlohmann::json scene = {{"camera", {{"width", 1}, {"height", 1}, {"focus", 1.0}, {"aperture", 1.0}}},
-                                {"effects", nlohmann::json::array({"pixel", "defocus"})},
-                                {"cards", nlohmann::json::array({{{"name", "back"}, {"depth", depthOfSlope(s)},
-                                                                  {"texture", texture}}})}};
-  const Texture t = Scene::parse(scene.dump(), p.context()).cards()[0].texture;
+  const Scene scene = Scene::parse(built.scene.dump(), p.context());
+  const Texture& t = scene.cards().back().texture;  // the back card (cards sort by depth)
   SeparablePixel out;
   if (t.kind == TextureKind::Checker) {
     // low where floor(a cx) + floor(a cy) is even: (low + high)/2 + (low - high)/2 sq(cx) sq(cy).
@@ -112,6 +125,28 @@ SeparablePixel separablePixel(const std::string& spec) {
     out.yv.value = [cy, k, s](double y, double v) { const double e = y + s * (v - 0.5) - cy; return std::exp(-e * e * k); };
   } else {
     throw InputError(why + "its texture (" + std::string(t.name()) + ") is not a product of x and y");
+  }
+  if (scene.cards().size() == 2) {
+    // An occluder: f = front where the mask covers, the texture elsewhere. With front = offset,
+    // f = offset + scale (1 - m) g h, still one product when the mask m reads one card axis.
+    const Card& front = scene.cards().front();
+    if (front.mask.kind != MaskKind::Step)
+      throw InputError(why + "its mask (" + std::string(front.mask.name()) + ") is not a straight edge");
+    if (front.texture.kind != TextureKind::Constant || std::abs(front.texture.low - out.offset) > 1e-12 * (1 + std::abs(out.offset)))
+      throw InputError(why + "the front card's radiance is not the constant " + std::to_string(out.offset) +
+                       " (the texture's rest level), so the occluder is a sum of two products");
+    const double s1 = p.getDouble("s1", 1.0, -0.999, 1e6);
+    const Mask mask = front.mask;
+    constexpr double kAxisAligned = 1e-12;  // |sin| or |cos| of the edge's normal angle
+    if (std::abs(std::sin(mask.a)) < kAxisAligned) {  // the edge runs along y: the mask reads the card's x
+      const auto g = out.xu.value;
+      out.xu.value = [g, mask, s1](double x, double u) { return mask.covers(x + s1 * (u - 0.5), 0.0) ? 0.0 : g(x, u); };
+    } else if (std::abs(std::cos(mask.a)) < kAxisAligned) {  // along x: it reads the card's y
+      const auto h = out.yv.value;
+      out.yv.value = [h, mask, s1](double y, double v) { return mask.covers(0.0, y + s1 * (v - 0.5)) ? 0.0 : h(y, v); };
+    } else {
+      throw InputError(why + "the mask's edge (angle " + std::to_string(mask.a * 180 / M_PI) + " degrees) couples x and y");
+    }
   }
   return out;
 }
