@@ -1,5 +1,5 @@
 // anisamp design-net -n N [--levels L] [--iterations K] [--restarts R] [--start-seeds S] [--seed SEED] [--guard-limit G] [--improve-limit L]
-//                    [--term-limit LABEL:L ...] [--net-t 1|2] [--row-add-share F]
+//                    [--term-limit LABEL:L ...] [--net-t 1|2] [--row-add-share F] [--occluder-terms]
 //                    [--sharpness A] [--temperature T] [--start REPORT.json|designed] [--energies-cache DIR] [-o FILE.json]
 // dofnet's generator matrices for N = 2^m points designed by exact Owen-scrambled variance
 // against Owen-scrambled Sobol' on the exact defocus panel (evaluation/dofnet_design.h): prints
@@ -70,6 +70,9 @@ void addDesignNetCommand(CLI::App& app) {
                   "the whole 4D net's largest t the walk keeps (default 2, dofnet's requirement; 1: (1,m,4)-nets, the "
                   "starts searched for it, seeds whose search runs out skipped)")
       ->check(CLI::Range(1, 2));
+  cmd->add_flag("--occluder-terms", a->request.occluders,
+                "score the occluder stand-ins too (a straight edge at s1 = 1 over a checker or blob at s = 0.25, exact "
+                "products), as in-wedge terms; the shipped tables before them were designed without");
   cmd->add_option("--start", a->request.startReport,
                   "walk from this design report's matrices (every restart, its own seed) instead of the seeded searches: "
                   "refines an earlier design; `designed`: dofnet's shipped table for N");

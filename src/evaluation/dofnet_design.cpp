@@ -37,6 +37,8 @@ DofNetDesignReport designDofNetOnPanel(const DofNetDesignRequest& request,
   report.levels = extent;
   report.deep = deep;
   report.terms = exactDefocusPanel();
+  report.occluders = request.occluders;
+  if (request.occluders) report.terms.insert(report.terms.end(), exactOccluderTerms().begin(), exactOccluderTerms().end());
   const std::size_t n = std::size_t(1) << m;
   const std::vector<int64_t> baseline = sobolPanelGains(m, extent);
   // The seeded default (what `auto` meant before designed tables), not the designed table: a
@@ -160,6 +162,7 @@ nlohmann::json DofNetDesignReport::toJson() const {
   j["extends"] = extends;
   if (!termLimits.empty()) j["term_limits"] = termLimits;
   j["net_t"] = netT;
+  if (occluders) j["occluder_terms"] = true;  // absent without, as before the option
   if (!skippedStarts.empty()) j["skipped_starts"] = skippedStarts;
   j["seconds"] = seconds;
   return j;

@@ -45,6 +45,8 @@ struct DofNetDesignRequest {
   // starts are then searched for t = 1; seeds whose search runs out are skipped, and a start
   // report must have t = 1 (InputError naming `start` otherwise).
   int netT = 2;
+  // Score the occluder stand-ins (exact_panel.h exactOccluderTerms) too, as in-wedge terms.
+  bool occluders = false;
 };
 
 
@@ -58,6 +60,7 @@ struct DofNetDesignReport {
   NetDesignResult result;
   std::map<std::string, double> termLimits;  // the request's, as scored
   int netT = 2;                              // the request's
+  bool occluders = false;                    // the request's (the occluder terms are in `terms`)
   double rowAddShare = 0;                    // the request's walk's (NetDesignOptions)
   std::vector<std::string> skippedStarts;    // seeded starts whose search ran out (netT = 1)
   // Whether the design's net extends to 2^(m+1) points keeping its own 2^m as the first half and

@@ -199,7 +199,7 @@ ProductEnergies netProductEnergies(const std::vector<std::string>& specs, int d,
   return all.levels == m ? all : truncatedProductEnergies(all, m);
 }
 
-bool ExactPanelTerm::inWedge() const { return group == "wedge-periodic" || group == "wedge-pixel"; }
+bool ExactPanelTerm::inWedge() const { return group == "wedge-periodic" || group == "wedge-pixel" || group == "occluder"; }
 
 const std::vector<ExactPanelTerm>& exactDefocusPanel() {
   static const std::vector<ExactPanelTerm> panel = [] {
@@ -229,6 +229,17 @@ const std::vector<ExactPanelTerm>& exactDefocusPanel() {
     };
   }();
   return panel;
+}
+
+const std::vector<ExactPanelTerm>& exactOccluderTerms() {
+  static const std::vector<ExactPanelTerm> terms = {
+      {"occluder", "occluder checker s=0.25/1 edge in xu",
+       {"pixel:s=0.25,tex=checker,tex.scale=5,mask=step,mask.offset=0.5,s1=1,front.value=0.5"}},
+      {"occluder", "occluder blob s=0.25/1 edge in xu", {"pixel:s=0.25,tex=gauss,tex.sigma=0.15,mask=step,mask.offset=0.5,s1=1"}},
+      {"occluder", "occluder blob s=0.25/1 edge in yv",
+       {"pixel:s=0.25,tex=gauss,tex.sigma=0.15,mask=step,mask.angle=90,mask.offset=0.4,s1=1"}},
+  };
+  return terms;
 }
 
 }  // namespace anisamp

@@ -4,8 +4,9 @@
 //
 // A product integrand is given as factor specs: "AXES=INTEGRAND" (a 1D or 2D integrand of the
 // registry read on AXES: letters x y u v t or indices "0,2"), or one "pixel:..." spec, a
-// battery-style pixel that is a product (square lens, checker or gauss texture, no mask:
-// scenes/pixel_integrand.h separablePixel), which stands for its XU and YV factors.
+// battery-style pixel that is a product (square lens, checker or gauss texture, at most an
+// occluder with a straight axis-aligned edge: scenes/pixel_integrand.h separablePixel), which
+// stands for its XU and YV factors.
 #pragma once
 #include <functional>
 #include <string>
@@ -59,12 +60,19 @@ struct ExactPanelTerm {
   std::string group;   // the battery group it stands for (battery.h): wedge-periodic, wedge-pixel, ...
   std::string label;
   std::vector<std::string> specs;  // for productIntegrand
-  bool inWedge() const;            // the groups a designed table must win (wedge-periodic, wedge-pixel)
+  bool inWedge() const;            // the groups a designed table must win (wedge-periodic, wedge-pixel, occluder)
 };
 
 // Sheared periodic lightfields made separable (a 1D texture per pair) inside the wedge (s = 0.25
 // to 1), outside it (2.5) and in focus, an XY-only and a UV-only integrand, and the battery's
 // own product pixels that are defocused (checker at s = 0.625, 1, 2.5; blob at 0.625, 0.0625).
 const std::vector<ExactPanelTerm>& exactDefocusPanel();
+
+// The battery's occluders (a front card at s1 = 1 over the back card at s = 0.25) made products
+// (separablePixel): a straight edge along a card axis, the front's radiance the texture's rest
+// level: checker with the edge in XU, blob with the edge in XU and in YV. Group "occluder", in
+// the wedge. Not in exactDefocusPanel, which the shipped tables were designed on; a design adds
+// them on request (DofNetDesignRequest::occluders).
+const std::vector<ExactPanelTerm>& exactOccluderTerms();
 
 }  // namespace anisamp
