@@ -18,10 +18,12 @@ tables were made from (out/ is local), so this is how one size is redesigned wit
 the others.
 (repository root, after a build. The 12- and 13-level energies of the panel's 2D factors take
 about 10 minutes the first time; out/net-design/energies keeps them for the next run. The walks
-on 2 cores, 2026-12-24: m = 8..10 22-45 s each from the seeded searches; m = 11, 12, 13 one walk
+on 2 cores, 2026-12-24: m = 8..10 22-82 s each from the seeded searches; m = 11, 12, 13 one walk
 with row adds each from a committed start (DEFAULT_STAGES), 208 s, 242 s, 462 s; m = 14 three
-walks, 2224 s; m = 15 and 16 walks among (1,m,4)-nets, 601 s and 775 s.) Rebuild afterwards: the
-shipped tables are source.
+walks, 2224 s; m = 15 and 16 walks among (1,m,4)-nets, 601 s and 775 s; then at m = 8..15 the
+occluder walk (two at m = 14), 83-331 s each, 594 s at m = 14. Each size's last report, whose
+rows dofnet ships, is committed as docs/designs/dofnet-N-occluders.json.) Rebuild afterwards:
+the shipped tables are source.
 """
 import argparse, datetime, json, math, os, subprocess, sys, time
 
@@ -66,10 +68,27 @@ def before_row_adds(m, iterations):
              "iterations": iterations, "seed": 7}]
 
 
-DEFAULT_STAGES = {11: before_row_adds(11, 200000), 12: before_row_adds(12, 100000),
-                  13: before_row_adds(13, 200000),
-                  14: [{"net_t": 1, "iterations": 100000, "start_seeds": 96},
-                       {"net_t": 2, "iterations": 200000}, {"net_t": 2, "iterations": 600000}]}
+# At m = 8..15 a last walk scores the occluder stand-ins too (`design-net --occluder-terms`,
+# docs/net-design.md "Occluders"): the tables designed on the panel alone lost to Sobol' on them
+# at 8 of those 9 sizes (up to 1.37x), and nothing else in the panel sees an occluder. At 65536
+# the (1,m,4)-net already beats Sobol' on all three, so that table stays.
+# At m = 11 the walk's default seed (2) left the blob with its edge in YV at 1.007x Sobol'; seed 7
+# met the criteria (worst 0.966). At m = 14 one such walk left the checker occluder at 1.025x
+# (still improving: 144 improvements in 200000 steps), so a second one follows it.
+# At m = 15 a walk among (1,m,4)-nets with the occluder terms moved nothing in 200000 steps (score
+# 0.2120, the blob with its edge in XU at 1.28x), so there, as at every m, the occluder walk keeps
+# t <= 2 (dofnet's requirement), here from the (1,m,4)-net as m = 14's walks do.
+def then_occluders(stages, seed=None):
+    walk = {"occluders": True, "iterations": 200000, "row_add_share": 0.5, "net_t": 2}
+    return stages + [dict(walk, seed=seed) if seed else walk]
+
+
+DEFAULT_STAGES = {8: then_occluders([{}]), 9: then_occluders([{}]), 10: then_occluders([{}]),
+                  11: then_occluders(before_row_adds(11, 200000), seed=7), 12: then_occluders(before_row_adds(12, 100000)),
+                  13: then_occluders(before_row_adds(13, 200000)),
+                  14: then_occluders(then_occluders([{"net_t": 1, "iterations": 100000, "start_seeds": 96},
+                                                     {"net_t": 2, "iterations": 200000}, {"net_t": 2, "iterations": 600000}])),
+                  15: then_occluders([{}])}
 # The 4D net's largest t the walk keeps, per m (design-net --net-t; 2 is dofnet's requirement).
 # (1,m,4)-nets move the smooth textures' 4D variance one level sum up (docs/net-design.md,
 # "(1,m,4)-nets"): at m = 15, 16 they score better than every t <= 2 design (at 65536 also than
@@ -109,6 +128,9 @@ def run_walk(m, a, path, seed, stage, start=None):
         settings["net_t"] = net_t
     if row_adds:  # absent at 0, likewise
         settings["row_add_share"] = row_adds
+    occluders = stage.get("occluders", False)
+    if occluders:  # absent without, likewise
+        settings["occluders"] = True
     if os.path.exists(path) and not a.force:
         with open(path) as f:
             report = json.load(f)
@@ -124,6 +146,8 @@ def run_walk(m, a, path, seed, stage, start=None):
         cmd += ["--net-t", str(net_t)]
     if row_adds:
         cmd += ["--row-add-share", str(row_adds)]
+    if occluders:
+        cmd += ["--occluder-terms"]
     print("running " + " ".join(cmd[1:]), file=sys.stderr)
     t0 = time.time()
     subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
@@ -296,6 +320,8 @@ def main():
         start += among(r.get("net_t", 2), ", walked among ")
         if r["walk"].get("row_add_share"):
             start += f", walked with row adds (`--row-add-share {r['walk']['row_add_share']}`)"
+        if r.get("occluder_terms"):
+            start += ", the last walk with the occluder terms (`--occluder-terms`)"
         lines.append(f"| {1 << m} | {start} | {worst(inside, 'shipped_ratio'):.4g} / {worst(inside, 'designed_ratio'):.4g} | "
                      f"{geo(inside, 'shipped_ratio'):.3g} / {geo(inside, 'designed_ratio'):.3g} | "
                      f"{worst(others, 'shipped_ratio'):.4g} / {worst(others, 'designed_ratio'):.4g} | "
@@ -320,6 +346,7 @@ def main():
                   walks + (f"a walk{among(r['net_t'])} (`--net-t {r['net_t']}`); " if r.get("net_t", 2) != 2 else "")
                   + (f"a walk with row adds (`--row-add-share {r['walk']['row_add_share']}`); "
                      if r["walk"].get("row_add_share") else "")
+                  + ("scored with the occluder terms (`--occluder-terms`); " if r.get("occluder_terms") else "")
                   + f"start {r['start']}; score {r['score']['start']:.4g} -> {r['score']['designed']:.4g}; criteria met: "
                   f"start {'yes' if r['score']['start_meets_criteria'] else 'no'}, design "
                   f"{'yes' if r['score']['meets_criteria'] else 'no'}; walk {r['walk']['valid']} valid of "

@@ -19,7 +19,7 @@ import rates  # noqa: E402  (cpu_model)
 from designed_rates import fit_slope  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-EXE = os.path.join(ROOT, "build", "anisamp")
+EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))  # ANISAMP: another build
 
 # dofnet: the designed tables (matrices=auto where one exists); seeded: the per-m seeds it replaced.
 SAMPLERS = ["sobol", "dofnet", "dofnet:matrices=seeded", "dofnet:xy=sobol"]
@@ -35,7 +35,7 @@ CHECKER, BLOB = "tex=checker,tex.scale=5", "tex=gauss,tex.sigma=0.15"
 # textures is a separable 2D texture, as in the battery's wedge-periodic lightfields but
 # separable so that the exact formula applies), then the battery's own pixels that are products
 # (square lens, checker or Gaussian texture; src/evaluation/battery.cpp, slopes 0.25..1 in the
-# wedge, 2.5 and 0.0625 outside it, 0 in focus).
+# wedge, 2.5 and 0.0625 outside it, 0 in focus), and stand-ins for its occluders.
 INTEGRANDS = [
     ("gauss texture, s = 0.625", ["--factor", "xu=lightfield:tex=gauss,tex.sigma=0.12,s=0.625",
                                   "--factor", "yv=lightfield:tex=gauss,tex.sigma=0.12,s=0.625"]),
@@ -50,6 +50,12 @@ INTEGRANDS = [
     ("battery outside-wedge", ["--integrand", pixel(0.0625, BLOB)]),
     ("battery in-focus", ["--integrand", pixel(0, CHECKER)]),
     ("battery in-focus", ["--integrand", pixel(0, BLOB)]),
+    # The battery's occluders made products: a front card at s1 = 1 with a straight edge along a
+    # card axis over the back card at s = 0.25, the front's radiance the texture's rest level
+    # (checker: 0.5; blob: 0, black) so that f = offset + scale (1 - m) g h (separablePixel).
+    ("occluder stand-in (edge in XU)", ["--integrand", pixel(0.25, CHECKER + ",mask=step,mask.offset=0.5,s1=1,front.value=0.5")]),
+    ("occluder stand-in (edge in XU)", ["--integrand", pixel(0.25, BLOB + ",mask=step,mask.offset=0.5,s1=1")]),
+    ("occluder stand-in (edge in YV)", ["--integrand", pixel(0.25, BLOB + ",mask=step,mask.angle=90,mask.offset=0.4,s1=1")]),
 ]
 
 

@@ -339,10 +339,10 @@ TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
 }
 
 TEST(NetDesign, ShippedTablesMeetTheCriteriaTheyWereDesignedFor) {
-  // On the exact defocus panel against Owen-scrambled Sobol': below 1 in the wedge, at most
-  // 1.2 elsewhere (the designer's criteria; docs/net-design.md). Sizes up to 2^9 (the panel's
-  // energies in about a second; 2^10 takes four times as long, and the larger tables are
-  // measured in docs/net-design-tables.md).
+  // On the exact defocus panel and the occluder stand-ins against Owen-scrambled Sobol': below 1
+  // in the wedge (occluders included), at most 1.2 elsewhere (the designer's criteria;
+  // docs/net-design.md). Sizes up to 2^9 (the energies in about a second; 2^10 takes four times
+  // as long, and the larger tables are measured in docs/net-design-tables.md).
   int checked = 0;
   for (int m : designedDofNetSizes()) {
     if (m > 9) continue;
@@ -350,7 +350,9 @@ TEST(NetDesign, ShippedTablesMeetTheCriteriaTheyWereDesignedFor) {
     const std::vector<int64_t> sobol = netScaledGains(sobolMatrices(m), m, m);
     const std::vector<int64_t> designed = netScaledGains(*designedDofNetMatrices(m), m, m);
     constexpr double kGuardLimit = 1.2;
-    for (const ExactPanelTerm& t : exactDefocusPanel()) {
+    std::vector<ExactPanelTerm> terms = exactDefocusPanel();
+    terms.insert(terms.end(), exactOccluderTerms().begin(), exactOccluderTerms().end());
+    for (const ExactPanelTerm& t : terms) {
       const ProductEnergies e = productIntegrand(t.specs, 4, m).energies(4);
       const double ratio = owenScrambledVariance(designed, std::size_t(1) << m, e) / owenScrambledVariance(sobol, std::size_t(1) << m, e);
       if (t.inWedge()) EXPECT_LT(ratio, 1.0) << "m=" << m << " " << t.label;
@@ -410,6 +412,40 @@ TEST(DesignNetCli, BadSizesAreClearErrorsAndAReportHasTheMatrices) {
   test::writeRaw(dir + "/broken.json", broken.dump());
   EXPECT_EQ(test::runAnisamp("sample dofnet:matrices=" + dir + "/broken.json -n 64 -d 4", &out), 2);
   EXPECT_NE(out.find("key rows does not meet dofnet's requirements"), std::string::npos) << out;
+}
+
+TEST(DesignNetCli, OccluderTermsJoinThePanelInTheWedgeAndAreScoredExactly) {
+  // --occluder-terms appends the occluder stand-ins (exact products) as terms to improve; their
+  // reported ratios are the exact variances of the designed rows against Sobol's, recomputed
+  // here from the energies and the nets' gains.
+  constexpr double kRelative = 1e-9;
+  const int m = 6;
+  std::string out;
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --occluder-terms --iterations 200 --start-seeds 2 -q -o " + dir + "/r.json", &out), 0)
+      << out;
+  const auto j = nlohmann::json::parse(test::readFile(dir + "/r.json"));
+  EXPECT_TRUE(j["occluder_terms"].get<bool>());
+  const auto& panel = exactDefocusPanel();
+  const auto& occluders = exactOccluderTerms();
+  ASSERT_EQ(j["terms"].size(), panel.size() + occluders.size());
+  const GeneratorMatrices rows = j["rows"].get<GeneratorMatrices>();
+  const std::vector<int64_t> designed = netScaledGains(rows, m, m), sobol = netScaledGains(sobolMatrices(m), m, m);
+  for (std::size_t i = 0; i < occluders.size(); ++i) {
+    const auto& term = j["terms"][panel.size() + i];
+    EXPECT_EQ(term["group"], "occluder");
+    EXPECT_EQ(term["label"], occluders[i].label);
+    EXPECT_TRUE(term["improve"].get<bool>()) << occluders[i].label;
+    const ProductEnergies e = productIntegrand(occluders[i].specs, 4, m).energies(4);
+    const double ratio = owenScrambledVariance(designed, std::size_t(1) << m, e) / owenScrambledVariance(sobol, std::size_t(1) << m, e);
+    EXPECT_NEAR(double(term["designed_ratio"]), ratio, kRelative * ratio) << occluders[i].label;
+  }
+  EXPECT_NE(out.find("| occluder | occluder blob s=0.25/1 edge in yv |"), std::string::npos) << out;
+  // Without the flag the report has the panel alone and no occluder_terms key (as before it).
+  ASSERT_EQ(test::runAnisamp("design-net -n 64 --iterations 0 --start-seeds 2 -q -o " + dir + "/plain.json", &out), 0) << out;
+  const auto plain = nlohmann::json::parse(test::readFile(dir + "/plain.json"));
+  EXPECT_EQ(plain["terms"].size(), panel.size());
+  EXPECT_FALSE(plain.contains("occluder_terms"));
 }
 
 TEST(DesignNetCli, StartRefinesAnEarlierDesignAndIsNeverWorseThanIt) {

@@ -8,8 +8,9 @@
 //
 // Where the matrices come from (`matrices`):
 //   designed  the table shipped for m (dofnet_designed.cpp): matrices designed by the exact
-//             Owen-scrambled variance against Sobol' on the exact defocus panel
-//             (`anisamp design-net`, docs/net-design.md); an error for an m without one.
+//             Owen-scrambled variance against Sobol' on the exact defocus panel, and for
+//             m = 8..15 its occluder stand-ins too (`anisamp design-net`, docs/net-design.md);
+//             an error for an m without one.
 //   FILE.json the matrices of a design-net report (its own m only).
 //   K         the seeded search: found at first use for each m (milliseconds up to m = 20)
 //             with seed K, so a table is reproducible from its spec alone.

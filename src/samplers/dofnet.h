@@ -34,7 +34,8 @@ int defaultMatrixSeed(int m);
 constexpr int kFallbackMatrixSeed = 3;
 
 // The matrices designed for 2^m points by exact Owen-scrambled variance against Sobol' on the
-// exact defocus panel (`anisamp design-net`, docs/net-design.md), each meeting
+// exact defocus panel, at m = 8..15 with its occluder stand-ins (`anisamp design-net`,
+// docs/net-design.md), each meeting
 // dofNetRequirements(m, false); nullptr for an m without a designed table.
 const GeneratorMatrices* designedDofNetMatrices(int m);
 // The m that have a designed table, ascending.
