@@ -61,8 +61,12 @@ TEST(DeepEnergies, StripsKnowTheirLevelsAndTheEnergyAddsUp) {
       const int ka = int(at) / 12, kb = int(at) % 12;
       const bool inSquare = ka <= square && kb <= square, inStrip = kb <= deep.strip || ka <= deep.strip;
       EXPECT_EQ(strips.isKnown(at), inSquare || inStrip) << f.name << " (" << ka << ", " << kb << ")";
-      if (inSquare) EXPECT_EQ(strips.energy[at], coarse.energy[std::size_t(ka) * (square + 1) + kb]) << f.name;
-      if (!strips.isKnown(at)) EXPECT_EQ(strips.energy[at], 0.0) << f.name;
+      if (inSquare) {
+        EXPECT_EQ(strips.energy[at], coarse.energy[std::size_t(ka) * (square + 1) + kb]) << f.name;
+      }
+      if (!strips.isKnown(at)) {
+        EXPECT_EQ(strips.energy[at], 0.0) << f.name;
+      }
     }
     const double norm = coarse.projectedSquaredNorm() + coarse.residual;
     const double total = strips.projectedSquaredNorm() + strips.residual;
@@ -139,7 +143,9 @@ TEST(DeepEnergies, NetVarianceFromStripsEqualsTheFullSquaresAndTheApproximationD
       const double exact = owenScrambledVariance(h, full), deepVariance = owenScrambledVariance(h, strips);
       const double approximate = owenScrambledVariance(h.scaledGains(square), h.points(), productEnergies(truncated, 4));
       EXPECT_NEAR(deepVariance, exact, (smooth ? kSmooth : kEdges) * exact) << spec << " " << net;
-      if (smooth) EXPECT_GT(std::abs(approximate / exact - 1), kApproximationOff) << spec << " " << net;
+      if (smooth) {
+        EXPECT_GT(std::abs(approximate / exact - 1), kApproximationOff) << spec << " " << net;
+      }
       std::cout << spec << " " << net << ": 10-level square " << exact << ", strips " << deepVariance << " ("
                 << deepVariance / exact - 1 << "), 7 levels at gain 1 above " << approximate / exact - 1 << "\n";
     }
