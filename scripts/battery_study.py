@@ -121,9 +121,13 @@ def write_doc(args, ns, reports, elapsed, timing):
       "in short, tables (the designed one, padded PMJ02) are Cranley-Patterson rotated per trial, Owen-scrambled "
       "Sobol' is freshly scrambled per trial (as pbrt-v4, Mitsuba 3 and Cycles use it), and `+ warp` rows map each "
       "trial onto the pixel's sheared footprint at the integrand's depth (a renderer with a depth oracle, "
-      "[docs/scenes.md](scenes.md)).\n"
+      "[docs/scenes.md](scenes.md)). Since 2026-12-25 every texture is seen at %d alignments to the pixel "
+      "(translations under an eighth of the pixel, as an image's pixels meet a texture at every offset; "
+      "lens-only integrands stay; variances pooled within alignments: the battery's contract); the runs before "
+      "saw each texture at one alignment, where the in-focus checkerboard's edges sit at multiples of 1/5, which "
+      "costs Owen-scrambled nets and favours rotated tables ([battery-notes.md](battery-notes.md)).\n"
       % (" --quick" if args.quick else "", datetime.date.today().isoformat(), rates.cpu_model(), os.cpu_count(),
-         elapsed, args.trials, args.trials))
+         elapsed, args.trials, args.trials, first.get("alignments", 1)))
     w("Seconds to make each table (`anisamp optimize -n N`, whole command): %s.\n"
       % ", ".join("N = %d: %s" % (n, ("%.0f" % timing["optimize-%d" % n]) if "optimize-%d" % n in timing else "-")
                   for n in ns))

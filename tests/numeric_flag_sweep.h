@@ -29,10 +29,13 @@ inline std::vector<std::string> numericFlagSweep(const std::string& dir, const s
       "scene " + scene + " render --spp VAL -q", "scene " + scene + " render --spp 4 --trials VAL --variance-map " + dir + "/vm -q",
       "scene " + scene + " render --spp 4 --shear oracle --slope-error VAL -q",
       "evaluate " + p + " --trials 10 --battery-trials VAL --baseline-sets 2 -q -o " + dir + "/ev",
+      "evaluate " + p + " --trials 10 --battery-trials 4 --battery-alignments VAL --baseline-sets 2 -q -o " + dir + "/ev",
       "evaluate " + p + " --trials VAL --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
       "evaluate " + p + " --trials 10 --battery-trials 4 --baseline-sets VAL -q -o " + dir + "/ev",
       "evaluate --sampler random -d 2 -n VAL --trials 10 --battery-trials 4 --baseline-sets 2 -q -o " + dir + "/ev",
       "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials VAL -q -o " + dir + "/o.npy --report " + dir + "/rep",
+      "optimize --target blue -d 2 -n 64 --iters 2 --battery-trials 4 --battery-alignments VAL -q -o " + dir + "/o.npy --report " +
+          dir + "/rep",
       "optimize --target blue -d 2 -n 64 --iters 2 --nested VAL -q --no-report" + o,
       "optimize --target blue -d 2 -n 64 --iters 2 --checkpoint-every VAL -q --no-report" + o,
       "variance " + p + " --integrand gauss --kmax-axis VAL", "variance " + p + " --integrand gauss --kmax-plane VAL",

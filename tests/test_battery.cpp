@@ -9,15 +9,21 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "core/error.h"
 #include "core/rng.h"
 #include "integrands/integrand.h"
+#include "samplers/sampler.h"
+#include "scenes/pixel_integrand.h"
 #include "scenes/scene.h"
 #include "evaluation/battery.h"
 #include "test_util.h"
+#include "variance/owen_variance.h"
+
+#include <boost/math/distributions/chi_squared.hpp>
 
 namespace anisamp {
 namespace {
@@ -276,6 +282,7 @@ TEST(Battery, FootprintWarpAppliesToPixelsOnlyAndMakesAOneDepthSmoothPixelTwoDim
   warped.footprintWarp = true;
   BatteryOptions o;
   o.trials = 100;
+  o.alignments = 1;  // the pixel's own integral below is the untranslated one's
   const BatteryResult r = runBattery(integrands, {owen, warped}, n, 4, o);
   EXPECT_EQ(r.rows[1].empirical[1].trials, 0u);  // no warp for the periodic lightfield
   constexpr double kWarpGain = 10.0;
@@ -306,6 +313,7 @@ TEST(Battery, ExactZeroVariancesGiveTiesAndInfiniteRatios) {
   judgedRandom.baseline = false;
   BatteryOptions o;
   o.trials = 20;
+  o.alignments = 1;  // the checkerboard as its spec reads: aligned with the net's intervals
   const BatteryResult r = runBattery(integrands, {owen, judgedOwen, judgedRandom}, n, 4, o);
   EXPECT_EQ(r.rows[0].empirical[0].variance, 0.0);
   ASSERT_EQ(r.judgements.size(), 2u);
@@ -313,6 +321,95 @@ TEST(Battery, ExactZeroVariancesGiveTiesAndInfiniteRatios) {
   EXPECT_EQ(r.judgements[0].verdicts[0].ratio, 1.0);
   EXPECT_EQ(r.judgements[1].verdicts[0].verdict, Verdict::Loss);
   EXPECT_TRUE(std::isinf(r.judgements[1].groups[0].geometricMeanRatio));
+}
+
+TEST(Battery, PooledVarianceIsTheMeanOfTheAlignmentsVariancesWithTrialsMinusGroupsDegreesOfFreedom) {
+  // Trial t in group t mod 2: group 0 holds {0, 2, 4} (variance 4), group 1 {10, 16, 22}
+  // (variance 36): pooled (2 * 4 + 2 * 36) / (6 - 2) = 20, where the plain sample variance of
+  // all six (which counts the groups' different means as noise) is 374 / 5 = 74.8.
+  const std::vector<double> estimates = {0, 10, 2, 16, 4, 22};
+  constexpr double kTolerance = 1e-12;
+  const EmpiricalVariance plain = summarizeEstimates(estimates);
+  const EmpiricalVariance pooled = summarizeEstimates(estimates, 2);
+  EXPECT_NEAR(plain.variance, 74.8, kTolerance);
+  EXPECT_NEAR(pooled.variance, 20.0, kTolerance);
+  EXPECT_NEAR(pooled.mean, 9.0, kTolerance);
+  EXPECT_EQ(pooled.degreesOfFreedom(), 4.0);
+  boost::math::chi_squared chi(4.0);
+  EXPECT_NEAR(pooled.ciLow, 4 * 20.0 / boost::math::quantile(chi, 0.975), kTolerance);
+  EXPECT_NEAR(pooled.ciHigh, 4 * 20.0 / boost::math::quantile(chi, 0.025), kTolerance);
+  EXPECT_THROW(summarizeEstimates(estimates, 4), InputError);  // a group of one trial has no variance
+}
+
+TEST(Battery, AlignmentsAreSmallDistinctTranslationsOfTheCardOrTheTorusAndNoneOfTheLens) {
+  EXPECT_EQ(batteryAlignmentOffset(0, 1), std::make_pair(0.0, 0.0));
+  std::set<std::pair<double, double>> seen;
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto o = batteryAlignmentOffset(k, 8);
+    EXPECT_GE(o.first, 0.0);
+    EXPECT_LT(o.first, 0.125);
+    EXPECT_GE(o.second, 0.0);
+    EXPECT_LT(o.second, 0.125);
+    seen.insert(o);
+  }
+  EXPECT_EQ(seen.size(), 8u);
+  EXPECT_EQ(batteryAlignmentOf("pixel:s=0.5,tex=checker"), BatteryAlignment::Card);
+  EXPECT_EQ(batteryAlignmentOf("lightfield:d=4,tex=disk,s=0.5"), BatteryAlignment::Torus);
+  EXPECT_EQ(batteryAlignmentOf("embed:axes=xy,g=disk"), BatteryAlignment::Torus);
+  EXPECT_EQ(batteryAlignmentOf("embed:axes=uv,g=disk"), BatteryAlignment::None);
+  // Every integrand of the 4D battery maps to one of them, and every card one takes the keys.
+  for (const auto& b : defocusBattery(4))
+    if (batteryAlignmentOf(b.spec) == BatteryAlignment::Card) EXPECT_NO_THROW(makeIntegrand(alignedPixelSpec(b.spec, 0.1, 0.05))) << b.spec;
+  EXPECT_EQ(alignedPixelSpec("pixel:s=0.5,tex=gauss", 0.1, 0.05), "pixel:s=0.5,tex=gauss,tex.dx=0.1,tex.dy=0.05");
+  EXPECT_EQ(alignedPixelSpec("pixel:s=0.25,tex=gauss,mask=step,s1=1", 0.1, 0.05),
+            "pixel:s=0.25,tex=gauss,mask=step,s1=1,tex.dx=0.1,tex.dy=0.05,mask.dx=0.1,mask.dy=0.05");
+  EXPECT_THROW(alignedPixelSpec("pixel:s=0.5,tex=gauss,tex.dx=0.2", 0.1, 0.05), InputError);  // the battery owns them
+  EXPECT_THROW(alignedPixelSpec("lightfield:d=4,tex=disk", 0.1, 0.05), InputError);
+  BatteryOptions o;
+  o.trials = 10;  // fewer than 2 per alignment
+  BatteryEntrant owen;
+  owen.label = "owen";
+  owen.sampler = makeSamplerFromSpec("sobol:randomize=owen");
+  owen.rotate = false;
+  EXPECT_THROW(runBattery({{"in-focus", "pixel:s=0,tex=checker", std::nan("")}}, {owen}, 64, 4, o), InputError);
+}
+
+TEST(Battery, AlignedOwenVarianceIsTheExactMeanOverTheTranslatedCheckerboards) {
+  // The in-focus checkerboard at the battery's 8 alignments: Owen-scrambled Sobol''s pooled
+  // trial variance against the mean of the 8 translated pixels' exact Owen-scrambled variances
+  // (owen_variance.h, from the separable form), within kSigmas standard errors of a pooled
+  // variance (sqrt(2 / (T - K)) of it). The untranslated checkerboard has its edges at k / 5,
+  // which costs a net 1.05-1.2x over the average alignment: the two exact values differ.
+  const std::size_t n = 256, K = 8, trials = 8 * 800;
+  constexpr double kSigmas = 4.0;
+  const std::string spec = "pixel:s=0,tex=checker,tex.scale=5";
+  const PointSet net = generatePointSet(*makeSamplerFromSpec("sobol:randomize=none"), n, 4, 1, 1);
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(net);
+  auto exact = [&](const std::string& s) {
+    const SeparablePixel p = separablePixel(s);
+    return p.scale * p.scale * owenScrambledVariance(h, {haarEnergies(p.xu, 0, 2, 9), haarEnergies(p.yv, 1, 3, 9)});
+  };
+  double mean = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    const auto [dx, dy] = batteryAlignmentOffset(k, K);
+    mean += exact(alignedPixelSpec(spec, dx, dy)) / double(K);
+  }
+  BatteryEntrant owen;
+  owen.label = "owen";
+  owen.sampler = makeSamplerFromSpec("sobol:randomize=owen");
+  owen.rotate = false;
+  BatteryOptions o;
+  o.trials = trials;
+  o.alignments = K;
+  const BatteryResult r = runBattery({{"in-focus", spec, std::nan("")}}, {owen}, n, 4, o);
+  const EmpiricalVariance& e = r.rows[0].empirical[0];
+  EXPECT_EQ(e.groups, K);
+  const double se = mean * std::sqrt(2.0 / e.degreesOfFreedom());
+  EXPECT_NEAR(e.variance, mean, kSigmas * se) << "pooled " << e.variance << ", exact mean " << mean;
+  const double untranslated = exact(spec);
+  EXPECT_GT(std::abs(untranslated - mean), 0.03 * mean) << "untranslated " << untranslated << ", mean " << mean;
+  std::cout << "pooled " << e.variance << " +- " << se << ", exact mean over alignments " << mean << ", untranslated "
+            << untranslated << "\n";
 }
 
 TEST(EvaluateCommand, WritesTheBatteryWithAVerdictPerGroup) {

@@ -330,7 +330,11 @@ const char* const kSeparablePixels[] = {"pixel:s=0.625,tex=checker,tex.scale=5",
                                         "pixel:s=0.25,tex=gauss,tex.sigma=0.15,mask=step,mask.angle=270,mask.offset=-0.6,s1=0.9",
                                         "pixel:s=-0.3,tex=checker,tex.scale=5,mask=step,mask.angle=90,s1=0.7,front.value=0.5",
                                         "pixel:s=0.1,tex=checker,tex.scale=3,tex.low=0.2,tex.high=1,mask=step,mask.angle=180,"
-                                        "mask.offset=-0.5,s1=2,front.value=0.6"};
+                                        "mask.offset=-0.5,s1=2,front.value=0.6",
+                                        // translated on the card (the battery's alignments), texture and mask
+                                        "pixel:s=0.625,tex=checker,tex.scale=5,tex.dx=0.07,tex.dy=-0.03",
+                                        "pixel:s=0.25,tex=gauss,tex.sigma=0.15,tex.dx=0.1,tex.dy=0.05,mask=step,mask.offset=0.45,"
+                                        "mask.dx=0.04,mask.dy=0.02,s1=1"};
 
 TEST(SeparablePixel, FactorsReproduceTheIntegrandPointwise) {
   // offset + scale g(x,u) h(y,v) against the pixel integrand's own eval (the scene's rays).

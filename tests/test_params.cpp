@@ -185,7 +185,7 @@ TEST(DeclaredKeys, EverySceneTextureAndMaskReadsWhatItDeclares) {
     Scene::parse(sceneWith({{"type", "checker"}, {"scales", 4}}, nullptr), "s.json");
     FAIL() << "an unknown texture key passed";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key \"scales\" (it takes: scale, low, high)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown key \"scales\" (it takes: scale, low, high, dx, dy)"), std::string::npos) << e.what();
   }
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/rng.h"
 #include "integrands/integrand.h"
 #include "scenes/oracle.h"
 #include "scenes/pixel_integrand.h"
@@ -73,6 +74,55 @@ TEST(Scenes, LightFieldOfOneCardIsItsTextureAtXPlusSU) {
       const double X = (5 + x) / W, Y = (3 + 0.25) / W;
       EXPECT_EQ(s.radiance(5, 3, smp), tex.eval(X + sl * A * (u - 0.5), Y + sl * A * (0.7 - 0.5)));
     }
+}
+
+// The card of a one-card scene whose texture (and mask) JSON is given.
+Card parsedCard(const std::string& texture, const std::string& mask = "") {
+  const std::string json = R"({"camera": {"width": 1, "height": 1, "focus": 1, "aperture": 0}, "effects": ["pixel"], )"
+                           R"("cards": [{"name": "c", "depth": 1, "texture": )" + texture +
+                           (mask.empty() ? std::string() : R"(, "mask": )" + mask) + "}]}";
+  return Scene::parse(json, "translation").cards().front();
+}
+
+TEST(Scenes, TranslatedTexturesAndMasksMatchTheirClosedForms) {
+  // dx, dy move a pattern on its card: a step's line moves along its normal by dx cos + dy sin,
+  // a disk's centre moves, a checkerboard translated by one square swaps low and high and by two
+  // is itself; a step or disk mask moves the same way. Checked at 20000 random card points.
+  Rng rng(3);
+  const double dx = 0.137, dy = -0.071, angle = 30 * M_PI / 180;
+  const Card step = parsedCard(R"({"type": "step", "angle": 30, "offset": 0.4, "dx": 0.137, "dy": -0.071})");
+  const Card stepMoved = parsedCard(R"({"type": "step", "angle": 30, "offset": )" +
+                                    std::to_string(0.4 + dx * std::cos(angle) + dy * std::sin(angle)) + "}");
+  const Card disk = parsedCard(R"({"type": "disk", "r": 0.3, "dx": 0.137, "dy": -0.071})");
+  const Card diskMoved = parsedCard(R"({"type": "disk", "r": 0.3, "cx": 0.637, "cy": 0.429})");
+  const Card checker = parsedCard(R"({"type": "checker", "scale": 5, "low": 0.2, "high": 0.9})");
+  const Card oneSquare = parsedCard(R"({"type": "checker", "scale": 5, "low": 0.9, "high": 0.2, "dx": 0.2})");
+  const Card twoSquares = parsedCard(R"({"type": "checker", "scale": 5, "low": 0.2, "high": 0.9, "dx": -0.4, "dy": 0.4})");
+  const Card stepMask = parsedCard(R"({"type": "constant"})", R"({"type": "step", "angle": 30, "offset": 0.4, "dx": 0.137, "dy": -0.071})");
+  const Card diskMask = parsedCard(R"({"type": "constant"})", R"({"type": "disk", "r": 0.3, "dx": 0.137, "dy": -0.071})");
+  int mismatches = 0, checkerMismatches = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double x = 2 * rng.uniform() - 0.5, y = 2 * rng.uniform() - 0.5;
+    // Points within 1e-9 of an edge can round either way (the offsets above are decimal).
+    const double toStep = std::abs(x * std::cos(angle) + y * std::sin(angle) - stepMoved.texture.b);
+    const double toDisk = std::abs(std::hypot(x - 0.637, y - 0.429) - 0.3);
+    if (toStep > 1e-9) {
+      mismatches += step.texture.eval(x, y) != stepMoved.texture.eval(x, y);
+      mismatches += stepMask.mask.covers(x, y) != (x * std::cos(angle) + y * std::sin(angle) < stepMoved.texture.b);
+    }
+    if (toDisk > 1e-9) {
+      mismatches += disk.texture.eval(x, y) != diskMoved.texture.eval(x, y);
+      mismatches += diskMask.mask.covers(x, y) != (toDisk > 1e-9 && std::hypot(x - 0.637, y - 0.429) < 0.3);
+    }
+    const double fx = x * 5 - std::floor(x * 5), fy = y * 5 - std::floor(y * 5);
+    if (std::min({fx, 1 - fx, fy, 1 - fy}) > 1e-9) {
+      checkerMismatches += oneSquare.texture.eval(x, y) != checker.texture.eval(x, y);
+      checkerMismatches += twoSquares.texture.eval(x, y) != checker.texture.eval(x, y);
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(checkerMismatches, 0);
+  EXPECT_THROW(parsedCard(R"({"type": "constant", "dx": 0.1})"), InputError);  // a constant has no pattern to move
 }
 
 TEST(Scenes, OracleSlopesForKnownDepths) {

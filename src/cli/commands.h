@@ -48,7 +48,7 @@ CLI::Validator finiteIn(double lo, double hi);
 void addNetScoreOptions(CLI::App& cmd, NetDesignOptions& o);
 
 // --battery-trials (evaluate, optimize): trials of the evaluation battery, 0 for none.
-void addBatteryTrialsOption(CLI::App& cmd, std::size_t& trials);
+void addBatteryOptions(CLI::App& cmd, std::size_t& trials, std::size_t& alignments);
 
 // Farm shards (io/shard_manifest.h): --shard K/S or --set-range A:B of the -m sets.
 struct ShardFlags {

@@ -37,7 +37,7 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--trials", a->options.trials, "empirical trials per sampler and integrand")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(2), kMaxTrials));
-  addBatteryTrialsOption(*cmd, a->options.batteryTrials);
+  addBatteryOptions(*cmd, a->options.batteryTrials, a->options.batteryAlignments);
   cmd->add_option("--baseline-sets", a->options.baselineSets, "realizations of each baseline")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(1), std::size_t(4096)));
@@ -62,11 +62,16 @@ void addEvaluateCommand(CLI::App& app) {
   });
 }
 
-void addBatteryTrialsOption(CLI::App& cmd, std::size_t& trials) {
+void addBatteryOptions(CLI::App& cmd, std::size_t& trials, std::size_t& alignments) {
   cmd.add_option("--battery-trials", trials, "trials of the evaluation battery per row and integrand (0: no battery)")
       ->capture_default_str()
       ->check([](const std::string& v) { return v == "1" ? std::string("must be 0 or at least 2") : std::string(); })
       ->check(CLI::Range(std::size_t(0), kMaxTrials));
+  cmd.add_option("--battery-alignments", alignments,
+                 "the battery sees each texture at this many alignments to the pixel (translations under 1/8 of it; "
+                 "variances pooled over them; 1: as the specs read); at most battery-trials / 2 are used")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t(1), std::size_t(1024)));
 }
 
 }  // namespace anisamp

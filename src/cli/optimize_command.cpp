@@ -45,6 +45,7 @@ struct Args {
   // The report's battery: 100 trials (~0.3 s each at N = 49152 on 2 cores); `evaluate`
   // defaults to 400 for tighter intervals.
   std::size_t batteryTrials = 100;
+  std::size_t batteryAlignments = 8;
   bool keepStrata = false, snapToStart = false, noSnapToStart = false;
   int initBestOf = 0;  // 0: resolveDesignDefaults decides
   int nested = 0;
@@ -181,7 +182,7 @@ void run(Args& a) {
   }
   if (hasOptimizeReport(*job))
     std::cerr << "anisamp: evaluation report (spectra before and after, variance against the baselines): "
-              << writeOptimizeReport(*job, a.batteryTrials, a.quiet) << "\n";
+              << writeOptimizeReport(*job, a.batteryTrials, a.batteryAlignments, a.quiet) << "\n";
   // The main job's runs: out/optimize/latest is the newest finished one.
   const std::string& runDir = job->outputs().runDir;
   if (!runDir.empty() && std::filesystem::path(runDir).parent_path() == kRunsParent) {
@@ -226,7 +227,7 @@ void addOptimizeCommand(CLI::App& app) {
   addHeaderOptions(*cmd, a->write);
   cmd->add_option("--report", a->report, "evaluation report directory ('' for none; default: the run directory)");
   cmd->add_flag("--no-report", a->noReport, "skip the evaluation report");
-  addBatteryTrialsOption(*cmd, a->batteryTrials);
+  addBatteryOptions(*cmd, a->batteryTrials, a->batteryAlignments);
   cmd->add_option("--nested", a->nested,
                   "progressive table: also match the prefixes of N/2, ..., N/2^L points to their own targets")
       ->capture_default_str()

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/params.h"
 #include "core/rng.h"
 #include "samplers/footprint_warp.h"
 #include "samplers/randomization.h"
@@ -33,6 +34,33 @@ uint64_t labelStream(const std::string& label) {
 }
 
 }  // namespace
+
+BatteryAlignment batteryAlignmentOf(const std::string& spec) {
+  const ComponentSpec c = parseComponentSpec(spec, "integrand");
+  if (c.name == "pixel") return BatteryAlignment::Card;
+  if (c.name == "embed" && c.params.getString("axes", "") == "uv") return BatteryAlignment::None;
+  return BatteryAlignment::Torus;
+}
+
+std::pair<double, double> batteryAlignmentOffset(std::size_t k, std::size_t K) {
+  if (K <= 1) return {0.0, 0.0};
+  constexpr double kPlastic = 1.32471795724474602596;  // x^3 = x + 1
+  constexpr double kSpan = 0.125;                       // an eighth of the pixel
+  const double a1 = 1.0 / kPlastic, a2 = 1.0 / (kPlastic * kPlastic);
+  auto frac = [](double x) { return x - std::floor(x); };
+  return {kSpan * frac(0.5 + a1 * double(k)), kSpan * frac(0.5 + a2 * double(k))};
+}
+
+std::string alignedPixelSpec(const std::string& spec, double dx, double dy) {
+  const ComponentSpec c = parseComponentSpec(spec, "integrand");
+  if (c.name != "pixel") throw InputError("evaluation battery: " + spec + " is not a pixel: integrand (no card to translate)");
+  for (const char* key : {"tex.dx", "tex.dy", "mask.dx", "mask.dy"})
+    if (c.params.has(key))
+      throw InputError("evaluation battery: " + spec + " sets " + key + ", which the battery's alignments own");
+  std::string out = spec + ",tex.dx=" + num(dx) + ",tex.dy=" + num(dy);
+  if (c.params.has("mask")) out += ",mask.dx=" + num(dx) + ",mask.dy=" + num(dy);
+  return out;
+}
 
 const std::vector<BatteryGroup>& batteryGroups(int d) {
   static const std::vector<BatteryGroup> groups4 = {
@@ -150,14 +178,31 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
   BatteryResult result;
   result.points = n;
   result.integrands = integrands;
-  std::vector<std::unique_ptr<Integrand>> fs;
-  for (const auto& b : integrands) {
-    fs.push_back(makeIntegrand(b.spec));
-    if (fs.back()->dims() != d)
-      throw InputError("evaluation battery: " + b.spec + " is " + std::to_string(fs.back()->dims()) +
+  const std::size_t K = std::max<std::size_t>(o.alignments, 1);
+  if (K > 1 && o.trials < 2 * K)
+    throw InputError("battery-trials: " + std::to_string(o.trials) + " trials cannot cover " + std::to_string(K) +
+                         " alignments (each needs at least 2 trials)",
+                     "battery-trials");
+  // Per integrand: one integrand per alignment for a card (its translated spec), else one.
+  std::vector<std::vector<std::unique_ptr<Integrand>>> fs(integrands.size());
+  std::vector<BatteryAlignment> alignment;
+  for (std::size_t i = 0; i < integrands.size(); ++i) {
+    const BatteryIntegrand& b = integrands[i];
+    fs[i].push_back(makeIntegrand(b.spec));
+    if (fs[i].back()->dims() != d)
+      throw InputError("evaluation battery: " + b.spec + " is " + std::to_string(fs[i].back()->dims()) +
                        "D, the points are " + std::to_string(d) + "D");
-    result.descriptions.push_back(fs.back()->describe());
+    result.descriptions.push_back(fs[i].back()->describe());
+    alignment.push_back(K > 1 ? batteryAlignmentOf(b.spec) : BatteryAlignment::None);
+    if (alignment.back() == BatteryAlignment::Card) {
+      fs[i].clear();
+      for (std::size_t k = 0; k < K; ++k) {
+        const auto [dx, dy] = batteryAlignmentOffset(k, K);
+        fs[i].push_back(makeIntegrand(alignedPixelSpec(b.spec, dx, dy)));
+      }
+    }
   }
+  const bool anyTorus = std::find(alignment.begin(), alignment.end(), BatteryAlignment::Torus) != alignment.end();
   for (const auto& e : entrants)
     if (e.sets && (e.sets->points() != n || int(e.sets->dims()) != d))
       throw InputError("evaluation battery: " + e.label + " holds " + std::to_string(e.sets->points()) + " points in " +
@@ -181,15 +226,16 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
     std::exception_ptr failure;
 #pragma omp parallel
     {
-      std::vector<double> pts(n * d);
+      std::vector<double> pts(n * d), shifted(anyTorus ? n * d : 0);
       // One warped copy per distinct slope, made once per trial (several integrands share a slope).
       std::vector<std::vector<double>> warped(e.footprintWarp ? slopes.size() : 0, std::vector<double>(n * d));
 #pragma omp for schedule(dynamic, 1)
       for (std::size_t t = 0; t < T; ++t) {
         try {
           const uint64_t s = deriveSeed(seed, t);
+          const std::size_t k = t % K;  // the trial's alignment
           if (e.sets) {
-            const double* src = e.sets->set(t % e.sets->sets());
+            const double* src = e.sets->set((t / K) % e.sets->sets());
             std::copy(src, src + n * d, pts.begin());
             cranleyPattersonShift(pts.data(), n, d, s);
           } else {
@@ -200,11 +246,26 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
             std::copy(pts.begin(), pts.end(), warped[k].begin());
             applyFootprintWarp(warped[k].data(), n, d, slopes[k], slopes[k]);
           }
+          if (anyTorus) {
+            // The torus alignment: the same periodic integrand seen translated by (dx, dy).
+            const auto [dx, dy] = batteryAlignmentOffset(k, K);
+            std::copy(pts.begin(), pts.end(), shifted.begin());
+            for (std::size_t p = 0; p < n; ++p) {
+              double& x = shifted[p * d];
+              double& y = shifted[p * d + 1];
+              x += dx;
+              y += dy;
+              if (x >= 1) x -= 1;
+              if (y >= 1) y -= 1;
+            }
+          }
           for (std::size_t i = 0; i < F; ++i) {
+            const Integrand& f = *fs[i][fs[i].size() == 1 ? 0 : k];
             if (!e.footprintWarp)
-              estimates[i * T + t] = monteCarloEstimate(*fs[i], pts.data(), n, d);
+              estimates[i * T + t] =
+                  monteCarloEstimate(f, (alignment[i] == BatteryAlignment::Torus ? shifted : pts).data(), n, d);
             else if (slopeIndex[i] >= 0)
-              estimates[i * T + t] = monteCarloEstimate(*fs[i], warped[slopeIndex[i]].data(), n, d);
+              estimates[i * T + t] = monteCarloEstimate(f, warped[slopeIndex[i]].data(), n, d);
           }
         } catch (...) {
 #pragma omp critical
@@ -219,8 +280,8 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
         row.empirical.push_back(EmpiricalVariance{});  // trials = 0: not applicable
         continue;
       }
-      row.empirical.push_back(
-          summarizeEstimates(std::vector<double>(estimates.begin() + i * T, estimates.begin() + (i + 1) * T)));
+      row.empirical.push_back(summarizeEstimates(std::vector<double>(estimates.begin() + i * T, estimates.begin() + (i + 1) * T),
+                                                 alignment[i] == BatteryAlignment::None ? 1 : K));
     }
     result.rows.push_back(std::move(row));
     if (o.progress) o.progress(double(ei + 1) / double(entrants.size()));

@@ -14,12 +14,24 @@
 // In 2D: periodic edges, smooth, and non-periodic in-focus pixels.
 //
 // Randomization, as renderers do it: a fixed table (the pattern; PMJ02, of which renderers ship
-// a few precomputed tables) is Cranley-Patterson rotated per trial, set t mod M; a sampler whose
+// a few precomputed tables) is Cranley-Patterson rotated per trial, set (t div K) mod M with K
+// the alignments below (every set meets every alignment); a sampler whose
 // realizations are cheap gets a fresh one per trial with its own randomization (Owen-scrambled
 // Sobol': a new scramble, no rotation; a rotation would cost it up to 2.4x on smooth pixels).
 // An entrant with `footprintWarp` maps each trial's points onto the pixel's sheared footprint
 // (samplers/footprint_warp.h) at the integrand's warp slope: what a renderer with a per-pixel
 // depth oracle does; it applies to the pixel integrands only.
+//
+// Alignments, as a renderer's pixels see a texture: an image's pixels meet a texture at every
+// offset, and Owen-scrambled nets' variance depends on where edges sit against the dyadic grid
+// (edges at multiples of 1/5 cost them 1.1-1.2x per axis over the average), while a rotated
+// table's CP shift moves the pixel's content against the table anyway. So with K alignments
+// (BatteryOptions::alignments) trial t sees alignment t mod K: the integrand translated by
+// batteryAlignmentOffset(t mod K, K) in x and y (batteryAlignmentOf: the card's textures and
+// masks for pixel integrands, the points' x and y on the torus for periodic ones, nothing for
+// lens-only ones), and each variance is pooled within alignments (summarizeEstimates with
+// groups): the mean over the K alignments of each one's variance. K = 1: every integrand as
+// its spec reads (untranslated), the battery before alignments, bit for bit.
 //
 // Trials are independent and seeded per (entrant, trial): results are bit-identical on any
 // thread count.
@@ -51,6 +63,22 @@ struct BatteryGroup {
   std::string wedge;  // where its slopes lie against the target's wedge, in words
 };
 
+// How an integrand is translated for an alignment: Card, a pixel: spec's texture and mask move
+// on their card (keys tex.dx, tex.dy, mask.dx, mask.dy; the pixel box and the lens stay); Torus,
+// a periodic integrand's x and y are shifted mod 1 (the same texture translate on the torus);
+// None, an integrand of u and v alone (embed:axes=uv: the lens aperture is the same in every
+// pixel).
+enum class BatteryAlignment { Card, Torus, None };
+BatteryAlignment batteryAlignmentOf(const std::string& spec);
+// Alignment k of K: (0, 0) when K = 1; else point k of the R2 sequence (Roberts 2018, the
+// plastic number's powers) scaled into [0, 1/8)^2: translations under an eighth of the pixel,
+// which keep each feature where it is in the pixel and spread its edges over every position
+// against the dyadic grids of levels 3 and finer (the levels a net's residual variance lives on
+// at N >= 64).
+std::pair<double, double> batteryAlignmentOffset(std::size_t k, std::size_t K);
+// The spec of a Card integrand translated by (dx, dy) (its texture, and its mask if it has one).
+std::string alignedPixelSpec(const std::string& spec, double dx, double dy);
+
 // The groups in report order, and the integrands for d = 2 or 4 with the wedge's slopes.
 const std::vector<BatteryGroup>& batteryGroups(int d);
 std::vector<BatteryIntegrand> defocusBattery(int d, double slopeMin = 0.25, double slopeMax = 1.0);
@@ -62,7 +90,7 @@ struct BatteryEntrant {
   // name and t); empty: the label. A report names its pattern "pattern" so that the same table
   // gives the same numbers under any file name.
   std::string stream;
-  const PointSet* sets = nullptr;        // fixed table: CP rotation per trial, set t mod M
+  const PointSet* sets = nullptr;        // fixed table: CP rotation per trial, set (t div K) mod M
   std::shared_ptr<const Sampler> sampler;  // else: a fresh realization per trial
   bool rotate = true;                    // CP-rotate the sampler's realization (false for the
                                          // digitally randomized: Sampler::randomizedDigitally())
@@ -80,6 +108,7 @@ PointSet pmj02Tables(std::size_t n, int d, std::size_t sets, uint64_t seed);
 
 struct BatteryOptions {
   std::size_t trials = 400;
+  std::size_t alignments = 8;  // K: trial t sees alignment t mod K (1: untranslated); trials >= 2 K
   uint64_t seed = 1;
   std::function<void(double)> progress;  // fraction done, from the calling thread
 };

@@ -11,7 +11,7 @@ bool hasOptimizeReport(const OptimizeJob& job) {
   return !job.outputs().report.empty() && (d == 2 || d == 4);
 }
 
-std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrials, bool quiet) {
+std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrials, std::size_t batteryAlignments, bool quiet) {
   const OptimizeSettings& s = job.settings();
   EvaluationOptions eo;
   eo.target = s.target;
@@ -20,6 +20,7 @@ std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrial
   eo.quiet = quiet;
   eo.seed = s.seed;
   eo.batteryTrials = batteryTrials;
+  eo.batteryAlignments = batteryAlignments;
   eo.baselineSets = 8;
   eo.trials = 200;
   eo.extraSpectra.push_back({"initial (" + s.init + ")", job.startSets()});

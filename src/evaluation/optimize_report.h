@@ -15,8 +15,8 @@ bool hasOptimizeReport(const OptimizeJob& job);
 
 // Writes the report of a finished job into job.outputs().report and returns the path of its
 // report.md: the start's spectra beside the optimized ones, `batteryTrials` trials of the battery
-// (0: none), and at half `evaluate`'s defaults elsewhere (8 realizations per baseline, 200
+// (0: none) over `batteryAlignments` alignments, and at half `evaluate`'s defaults elsewhere (8 realizations per baseline, 200
 // trials), so that the main job stays near two minutes on 2 cores.
-std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrials, bool quiet);
+std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrials, std::size_t batteryAlignments, bool quiet);
 
 }  // namespace anisamp

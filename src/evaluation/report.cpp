@@ -120,8 +120,12 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
       entrants.push_back(w);
     }
   }
+  // Each alignment needs 2 trials of its own: a quick run with few trials sees fewer alignments
+  // (the report says how many it used).
+  const std::size_t alignments = std::max<std::size_t>(1, std::min(o.batteryAlignments, o.batteryTrials / 2));
   BatteryOptions bo;
   bo.trials = o.batteryTrials;
+  bo.alignments = alignments;
   bo.seed = o.seed;
   bo.progress = progress;
   const BatteryResult r = runBattery(defocusBattery(d, smin, smax), entrants, n, d, bo);
@@ -130,6 +134,11 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
      << "Is " << o.label << " better than what a renderer already uses? N x empirical variance [95% interval] over "
      << o.batteryTrials << " trials on each integrand "
      << (d == 4 ? "a defocus pixel holds (wedge slopes " + fmt(smin) + ".." + fmt(smax) + ")" : std::string("of the 2D battery"))
+     << (alignments > 1
+             ? ", each seen at " + std::to_string(alignments) +
+                   " alignments of its texture to the pixel (translations under 1/8 of the pixel, as an image's pixels "
+                   "meet a texture at every offset; lens-only integrands stay; variances pooled within alignments)"
+             : std::string(", each as its spec reads (one alignment)"))
      << ". Randomization as renderers do it: a fixed table (" << (o.patternSampler.empty() ? o.label + ", and " : std::string())
      << (d == 4 ? "the padded PMJ02 tables, " : "the PMJ02 tables, ") << o.baselineSets
      << " of them) is Cranley-Patterson rotated per trial; "
@@ -171,7 +180,8 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
     rowsJson.push_back({{"label", row.label}, {"baseline", row.baseline}, {"footprint_warp", row.footprintWarp},
                         {"results", results}});
   }
-  summary << "Evaluation battery (" << o.batteryTrials << " trials per integrand and row" << (d == 4 ? ", wedge slopes " + fmt(smin) + ".." + fmt(smax) : "")
+  summary << "Evaluation battery (" << o.batteryTrials << " trials per integrand and row, "
+          << alignments << (alignments == 1 ? " alignment" : " alignments") << (d == 4 ? ", wedge slopes " + fmt(smin) + ".." + fmt(smax) : "")
           << "): is " << o.label << " better than what renderers ship? Per group, wins / ties / losses against the best "
              "baseline (disjoint 95 % intervals), the geometric mean of the variance ratios (below 1: "
           << o.label << " is better), and the group's best and worst integrand with the ratio's 95 % interval (F "
@@ -221,7 +231,7 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
                                      {"ratio_ci95", {s.highest.interval.low, s.highest.interval.high}}}}});
     judgementsJson.push_back({{"label", j.label}, {"verdicts", verdicts}, {"groups", groups}});
   }
-  return {{"points", n}, {"trials", o.batteryTrials}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
+  return {{"points", n}, {"trials", o.batteryTrials}, {"alignments", alignments}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
           {"judgements", judgementsJson}};
 }
 

@@ -25,6 +25,7 @@ struct EvaluationOptions {
   // The evaluation battery (evaluation/battery.h): the pattern, rotated, and with the footprint
   // warp, against renderers' samplers on the integrands a defocus pixel holds; 0 trials: none.
   std::size_t batteryTrials = 400;
+  std::size_t batteryAlignments = 8;  // BatteryOptions::alignments
   // When the pattern is a sampler rather than a table (`evaluate --sampler SPEC`): its spec. The
   // battery then draws a fresh realization per trial (rotated unless its own randomization is
   // digital, owen or xor), the other sections use the realizations given as points.

@@ -433,20 +433,21 @@ PYBIND11_MODULE(anisamp, m) {
      "-s SEED` writes, bit for bit.");
 
   m.def("evaluate", [](const Array& points, const std::string& target, const std::string& dir, std::size_t trials,
-                       std::size_t batteryTrials, uint64_t seed, std::size_t baselineSets) {
+                       std::size_t batteryTrials, uint64_t seed, std::size_t baselineSets, std::size_t batteryAlignments) {
     const PointSet ps = toPointSet(points);
     EvaluationOptions o;
     o.target = target;
     o.dir = dir;
     o.trials = trials;
     o.batteryTrials = batteryTrials;
+    o.batteryAlignments = batteryAlignments;
     o.seed = seed;
     o.baselineSets = baselineSets;
     o.quiet = true;
     py::gil_scoped_release release;
     return writeEvaluationReport(ps, o);
   }, py::arg("points"), py::arg("target") = "", py::arg("dir") = "evaluation", py::arg("trials") = 400,
-     py::arg("battery_trials") = 400, py::arg("seed") = 1, py::arg("baseline_sets") = 16,
+     py::arg("battery_trials") = 400, py::arg("seed") = 1, py::arg("baseline_sets") = 16, py::arg("battery_alignments") = 8,
      "Writes the evaluation report (report.md with its figures, report.json) into dir; returns report.md's path.");
 
   m.def("render", [](const std::string& scene, const std::string& sampler, std::size_t spp, std::size_t trials,

@@ -44,9 +44,13 @@ double depthOfSlope(double s) { return 1.0 / (1.0 + s); }  // (F/d - 1) A W = s 
 namespace {
 
 // The one-pixel scene a `pixel:` spec gives (keys checked; the scene parser checks the texture
-// and mask keys), its dimension, and the label describe() returns.
+// and mask keys), its dimension, the slopes and lens it was built from (so that separablePixel
+// reads the spec once, here), and the label describe() returns.
 struct PixelSpecScene {
   int d = 4;
+  double s = 0;       // the back card's slope
+  double s1 = 0;      // the front card's slope (only with a mask)
+  std::string lens;   // "square" or "disk"
   nlohmann::json scene;
   std::string label;
 };
@@ -63,11 +67,12 @@ PixelSpecScene pixelSpecScene(const ParamSet& p) {
   label << "pixel:d=" << d;
   if (d == 4) label << ",s=" << s << ",lens=" << lens;
   appendComponent(label, "tex", texture);
+  double s1 = 0;
   nlohmann::json cards = nlohmann::json::array();
   cards.push_back({{"name", "back"}, {"depth", depthOfSlope(s)}, {"texture", texture}});
   if (p.has("mask")) {
     if (d == 2) throw InputError(p.context() + ": key 'mask' needs d=4 (an occluder is a second depth)");
-    const double s1 = p.getDouble("s1", 1.0, -0.999, 1e6);
+    s1 = p.getDouble("s1", 1.0, -0.999, 1e6);
     if (!(s1 > s)) throw InputError(p.context() + ": key 's1' must exceed 's': the masked card is in front");
     const nlohmann::json mask = componentJson(p, "mask", "step");
     nlohmann::json front = componentJson(p, "front", "constant");
@@ -82,7 +87,7 @@ PixelSpecScene pixelSpecScene(const ParamSet& p) {
   }
   nlohmann::json camera = {{"width", 1}, {"height", 1}, {"focus", 1.0}, {"aperture", 1.0}, {"lens", lens}};
   nlohmann::json effects = d == 4 ? nlohmann::json::array({"pixel", "defocus"}) : nlohmann::json::array({"pixel"});
-  return {d, {{"camera", camera}, {"effects", effects}, {"cards", cards}}, label.str()};
+  return {d, s, s1, lens, {{"camera", camera}, {"effects", effects}, {"cards", cards}}, label.str()};
 }
 
 }  // namespace
@@ -104,21 +109,21 @@ SeparablePixel separablePixel(const std::string& spec) {
   // The scene as the integrand builds it (keys checked there and by the scene parser).
   const PixelSpecScene built = pixelSpecScene(p);
   if (built.d != 4) throw InputError(why + "d is not 4");
-  if (p.getChoice("lens", "square", {"square", "disk"}) != "square") throw InputError(why + "a disk lens couples x and y");
-  const double s = p.getDouble("s", 0.5, -0.999, 1e6);
+  if (built.lens != "square") throw InputError(why + "a disk lens couples x and y");
+  const double s = built.s;
   const Scene scene = Scene::parse(built.scene.dump(), p.context());
   const Texture& t = scene.cards().back().texture;  // the back card (cards sort by depth)
   SeparablePixel out;
   if (t.kind == TextureKind::Checker) {
     // low where floor(a cx) + floor(a cy) is even: (low + high)/2 + (low - high)/2 sq(cx) sq(cy).
-    const double a = t.a;
+    const double a = t.a, dx = t.dx, dy = t.dy;
     const auto sq = [a](double x) { return (int64_t(std::floor(x * a)) & 1) == 0 ? 1.0 : -1.0; };
     out.offset = 0.5 * (t.low + t.high);
     out.scale = 0.5 * (t.low - t.high);
-    out.xu.value = [sq, s](double x, double u) { return sq(x + s * (u - 0.5)); };
-    out.yv.value = [sq, s](double y, double v) { return sq(y + s * (v - 0.5)); };
+    out.xu.value = [sq, s, dx](double x, double u) { return sq(x + s * (u - 0.5) - dx); };
+    out.yv.value = [sq, s, dy](double y, double v) { return sq(y + s * (v - 0.5) - dy); };
   } else if (t.kind == TextureKind::Gauss) {
-    const double cx = t.a, cy = t.b, k = 0.5 / (t.c * t.c);
+    const double cx = t.a + t.dx, cy = t.b + t.dy, k = 0.5 / (t.c * t.c);
     out.offset = t.low;
     out.scale = t.high - t.low;
     out.xu.value = [cx, k, s](double x, double u) { const double e = x + s * (u - 0.5) - cx; return std::exp(-e * e * k); };
@@ -135,7 +140,7 @@ SeparablePixel separablePixel(const std::string& spec) {
     if (front.texture.kind != TextureKind::Constant || std::abs(front.texture.low - out.offset) > 1e-12 * (1 + std::abs(out.offset)))
       throw InputError(why + "the front card's radiance is not the constant " + std::to_string(out.offset) +
                        " (the texture's rest level), so the occluder is a sum of two products");
-    const double s1 = p.getDouble("s1", 1.0, -0.999, 1e6);
+    const double s1 = built.s1;
     const Mask mask = front.mask;
     constexpr double kAxisAligned = 1e-12;  // |sin| or |cos| of the edge's normal angle
     if (std::abs(std::sin(mask.a)) < kAxisAligned) {  // the edge runs along y: the mask reads the card's x

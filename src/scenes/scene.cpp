@@ -23,18 +23,22 @@ using json = nlohmann::json;
 const ParamDecl kLow{"low", "value", "0", "value where the pattern is off"}, kHigh{"high", "value", "1", "value where it is on"};
 const ParamDecl kAngle{"angle", "degrees", "0", "direction"}, kOffset{"offset", "C", "0.5", "offset along the normal"};
 const ParamDecl kCx{"cx", "X", "0.5", "centre x"}, kCy{"cy", "Y", "0.5", "centre y"};
+// Every patterned texture can be translated on its card: the same pattern at another alignment to
+// the pixel grid (a renderer's pixels see a texture at every alignment; see Texture::dx).
+const ParamDecl kDx{"dx", "X", "0", "translate the pattern by dx along x"}, kDy{"dy", "Y", "0", "translate the pattern by dy along y"};
 
 }  // namespace
 
 const std::vector<SceneComponentEntry>& sceneTextureKinds() {
   static const std::vector<SceneComponentEntry> kinds = {
-      {"step", "half-plane step", {kAngle, kOffset, kLow, kHigh}},
-      {"checker", "checkerboard", {{"scale", "(0,1e9]", "8", "squares per unit"}, kLow, kHigh}},
+      {"step", "half-plane step", {kAngle, kOffset, kLow, kHigh, kDx, kDy}},
+      {"checker", "checkerboard", {{"scale", "(0,1e9]", "8", "squares per unit"}, kLow, kHigh, kDx, kDy}},
       {"stripes", "stripes",
-       {kAngle, {"period", "(0,1e9]", "0.1", "stripe period"}, {"duty", "[0,1]", "0.5", "fraction on"}, kLow, kHigh}},
-      {"disk", "a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}, kLow, kHigh}},
-      {"gauss", "a smooth Gaussian blob", {kCx, kCy, {"sigma", "(0,1e9]", "0.15", "width"}, kLow, kHigh}},
-      {"noise", "smooth value noise", {{"scale", "(0,1e9]", "16", "cells per unit"}, {"seed", "0..1e15", "1", "noise seed"}, kLow, kHigh}},
+       {kAngle, {"period", "(0,1e9]", "0.1", "stripe period"}, {"duty", "[0,1]", "0.5", "fraction on"}, kLow, kHigh, kDx, kDy}},
+      {"disk", "a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}, kLow, kHigh, kDx, kDy}},
+      {"gauss", "a smooth Gaussian blob", {kCx, kCy, {"sigma", "(0,1e9]", "0.15", "width"}, kLow, kHigh, kDx, kDy}},
+      {"noise", "smooth value noise",
+       {{"scale", "(0,1e9]", "16", "cells per unit"}, {"seed", "0..1e15", "1", "noise seed"}, kLow, kHigh, kDx, kDy}},
       {"constant", "one value", {{"value", "value", "1", "the value"}}},
   };
   return kinds;
@@ -42,10 +46,11 @@ const std::vector<SceneComponentEntry>& sceneTextureKinds() {
 
 const std::vector<SceneComponentEntry>& sceneMaskKinds() {
   static const std::vector<SceneComponentEntry> kinds = {
-      {"disk", "opaque inside a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}}},
+      {"disk", "opaque inside a disk", {kCx, kCy, {"r", "[0,1e9]", "0.2", "radius"}, kDx, kDy}},
       {"box", "opaque inside a rectangle",
-       {{"x0", "X", "0.25", "left"}, {"y0", "Y", "0.25", "bottom"}, {"x1", "X", "0.75", "right"}, {"y1", "Y", "0.75", "top"}}},
-      {"step", "opaque on one side of a line", {kAngle, kOffset}},
+       {{"x0", "X", "0.25", "left"}, {"y0", "Y", "0.25", "bottom"}, {"x1", "X", "0.75", "right"}, {"y1", "Y", "0.75", "top"}, kDx,
+        kDy}},
+      {"step", "opaque on one side of a line", {kAngle, kOffset, kDx, kDy}},
   };
   return kinds;
 }
@@ -73,6 +78,8 @@ Texture parseTexture(const json& j, const std::string& where) {
   if (type != "constant") {
     t.low = k.number("low", 0.0);
     t.high = k.number("high", 1.0);
+    t.dx = k.number("dx", 0.0);
+    t.dy = k.number("dy", 0.0);
   }
   if (type == "step") {
     t.kind = TextureKind::Step;
@@ -113,6 +120,8 @@ Mask parseMask(const json& j, const std::string& where) {
   const SceneComponentEntry& kind = findKind(sceneMaskKinds(), j, "mask", where);
   JsonKeys k(j, where, &kind.keys);
   Mask m;
+  m.dx = k.number("dx", 0.0);
+  m.dy = k.number("dy", 0.0);
   if (kind.type == "disk") {
     m.kind = MaskKind::Disk;
     m.a = k.number("cx", 0.5);
@@ -154,6 +163,8 @@ void Texture::prepare() {
 }
 
 double Texture::eval(double x, double y) const {
+  x -= dx;
+  y -= dy;
   switch (kind) {
     case TextureKind::Constant:
       return low;
@@ -186,6 +197,8 @@ void Mask::prepare() {
 }
 
 bool Mask::covers(double x, double y) const {
+  x -= dx;
+  y -= dy;
   switch (kind) {
     case MaskKind::None:
       return true;

@@ -59,6 +59,10 @@ struct Texture {
   TextureKind kind = TextureKind::Constant;
   double a = 0, b = 0, c = 0, d = 0;
   double low = 0, high = 1;
+  // The pattern's translation on the card: eval(cx, cy) is the untranslated pattern at
+  // (cx - dx, cy - dy). The same texture at another alignment to the pixel: Owen-scrambled nets'
+  // variance depends on where edges sit against the dyadic grid, a rotated table's does not.
+  double dx = 0, dy = 0;
   uint64_t seed = 0;
   void prepare();
   double eval(double cx, double cy) const;
@@ -71,6 +75,7 @@ struct Texture {
 struct Mask {
   MaskKind kind = MaskKind::None;  // None: opaque
   double a = 0, b = 0, c = 0, d = 0;
+  double dx = 0, dy = 0;  // the mask's translation on the card, as Texture::dx
   void prepare();
   bool covers(double cx, double cy) const;
   const char* name() const;

@@ -503,22 +503,38 @@ SpectralVariance conesVariance(const SpectralInputs& in, int cones, double shell
   return v;
 }
 
-EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates) {
+EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates, std::size_t groups) {
   EmpiricalVariance e;
   e.trials = estimates.size();
+  e.groups = std::max<std::size_t>(groups, 1);
+  if (e.groups > 1 && e.trials < 2 * e.groups)
+    throw InputError("trials: " + std::to_string(e.trials) + " trials cannot be pooled over " + std::to_string(e.groups) +
+                         " groups (each group needs at least 2)",
+                     "trials");
   const double T = double(e.trials);
   e.mean = compensatedSum(estimates) / T;
-  std::vector<double> dev(estimates.size());
-  for (std::size_t t = 0; t < estimates.size(); ++t) dev[t] = (estimates[t] - e.mean) * (estimates[t] - e.mean);
-  // Second pass on the deviations removes the rounding of the mean (Chan, Golub & LeVeque).
-  double correction = 0;
-  for (double x : estimates) correction += x - e.mean;
-  const double ss = compensatedSum(dev) - correction * correction / T;
-  e.variance = std::max(0.0, ss / (T - 1.0));
-  if (e.trials >= 2) {
-    boost::math::chi_squared chi(T - 1.0);
-    e.ciLow = (T - 1.0) * e.variance / boost::math::quantile(chi, 0.975);
-    e.ciHigh = (T - 1.0) * e.variance / boost::math::quantile(chi, 0.025);
+  // Per group: its mean, then the squared deviations from it, with a second pass that removes
+  // the rounding of the mean (Chan, Golub & LeVeque).
+  double ss = 0;
+  for (std::size_t g = 0; g < e.groups; ++g) {
+    std::vector<double> members;
+    for (std::size_t t = g; t < estimates.size(); t += e.groups) members.push_back(estimates[t]);
+    if (members.empty()) continue;
+    const double mean = compensatedSum(members) / double(members.size());
+    std::vector<double> dev(members.size());
+    double correction = 0;
+    for (std::size_t t = 0; t < members.size(); ++t) {
+      dev[t] = (members[t] - mean) * (members[t] - mean);
+      correction += members[t] - mean;
+    }
+    ss += compensatedSum(dev) - correction * correction / double(members.size());
+  }
+  const double dof = e.degreesOfFreedom();
+  e.variance = dof > 0 ? std::max(0.0, ss / dof) : 0.0;
+  if (dof >= 1) {
+    boost::math::chi_squared chi(dof);
+    e.ciLow = dof * e.variance / boost::math::quantile(chi, 0.975);
+    e.ciHigh = dof * e.variance / boost::math::quantile(chi, 0.025);
   }
   return e;
 }
@@ -581,8 +597,8 @@ VarianceRatio varianceRatio(const EmpiricalVariance& pattern, const EmpiricalVar
     return r;
   }
   r.ratio = pattern.variance / other.variance;
-  if (pattern.trials < 2 || other.trials < 2) return r;
-  boost::math::fisher_f f(double(pattern.trials) - 1.0, double(other.trials) - 1.0);
+  if (pattern.degreesOfFreedom() < 1 || other.degreesOfFreedom() < 1) return r;
+  boost::math::fisher_f f(pattern.degreesOfFreedom(), other.degreesOfFreedom());
   r.low = r.ratio / boost::math::quantile(f, 0.975);
   r.high = r.ratio / boost::math::quantile(f, 0.025);
   return r;

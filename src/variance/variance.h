@@ -148,10 +148,17 @@ struct EmpiricalVariance {
   double variance = 0, ciLow = 0, ciHigh = 0;
   double mean = 0;      // mean estimate (unbiased: close to the integral)
   std::size_t trials = 0;
+  // The trials fell into this many groups, each its own integrand (the battery's alignments:
+  // trial t in group t mod groups): `variance` is then the pooled within-group variance, an
+  // unbiased estimate of the mean of the groups' variances when the groups are equal in size,
+  // with trials - groups degrees of freedom; `mean` is the mean of all estimates.
+  std::size_t groups = 1;
+  double degreesOfFreedom() const { return double(trials) - double(groups); }
 };
 // Mean, sample variance and its chi-square 95 % interval of T independent estimates
-// (compensated sums, a second pass on the deviations).
-EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates);
+// (compensated sums, a second pass on the deviations). With groups > 1, trial t belongs to
+// group t mod groups and the variance is pooled within groups (each needs 2 trials or more).
+EmpiricalVariance summarizeEstimates(const std::vector<double>& estimates, std::size_t groups = 1);
 // (1/N) sum f(x_k) over an n x d block, compensated.
 double monteCarloEstimate(const Integrand& f, const double* pts, std::size_t n, int d);
 
@@ -163,7 +170,7 @@ Verdict compareByIntervals(const EmpiricalVariance& pattern, const EmpiricalVari
 const char* toString(Verdict v);
 
 // The ratio of two empirical variances, pattern / other, and its 95 % interval from the F
-// distribution with (T_pattern - 1, T_other - 1) degrees of freedom: the interval for the ratio
+// distribution with the two degrees of freedom (T - 1 each, T - groups when pooled): the interval for the ratio
 // of the true variances when the estimates are normal and the two samples independent (as the
 // chi-square intervals assume). Both variances 0: ratio 1 and the interval [0, inf]; only
 // `other` 0: ratio inf.
