@@ -477,5 +477,29 @@ TEST(EvaluateCommand, WritesTheBatteryWithAVerdictPerGroup) {
   EXPECT_EQ(2, test::runAnisamp("evaluate " + dir + "/s.npy --battery-trials 1 -q -o " + dir + "/ev1", &out)) << out;
 }
 
+TEST(EvaluateCommand, JudgedSamplersGetTheirOwnVerdictsBesideThePattern) {
+  // `--judge random` beside an Owen-scrambled table: white noise gets its own verdicts (and a
+  // warped row), and loses to the best baseline in every group, as in
+  // Battery.WhiteNoiseLosesToTheBestBaselineInEveryGroupAndNeverWins.
+  const std::string dir = test::freshTempDir();
+  ASSERT_EQ(0, test::runAnisamp("sample sobol --randomize owen -n 256 -d 4 -m 2 -o " + dir + "/s.npy"));
+  std::string out;
+  ASSERT_EQ(0, test::runAnisamp("evaluate " + dir + "/s.npy --judge random --trials 20 --battery-trials 40 --baseline-sets 2 "
+                                "-q -o " + dir + "/ev", &out)) << out;
+  const auto battery = nlohmann::json::parse(test::readFile(dir + "/ev/report.json"))["battery"];
+  std::set<std::string> labels;
+  for (const auto& j : battery["judgements"]) labels.insert(j["label"].get<std::string>());
+  EXPECT_EQ(labels, (std::set<std::string>{dir + "/s.npy", dir + "/s.npy + warp", "random", "random + warp"}));
+  constexpr double kWhiteNoiseRatio = 2.0;  // white noise is N^-1; every baseline beats it (3.2x and up here)
+  for (const auto& j : battery["judgements"])
+    if (j["label"] == "random")
+      for (const auto& g : j["groups"]) {
+        EXPECT_EQ(g["wins"].get<int>(), 0) << g.dump();
+        EXPECT_GT(g["geometric_mean_ratio"].get<double>(), kWhiteNoiseRatio) << g.dump();
+      }
+  EXPECT_EQ(2, test::runAnisamp("evaluate " + dir + "/s.npy --judge nosuch --battery-trials 4 -q -o " + dir + "/ev2", &out));
+  EXPECT_NE(out.find("nosuch"), std::string::npos) << out;
+}
+
 }  // namespace
 }  // namespace anisamp

@@ -41,6 +41,9 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--baseline-sets", a->options.baselineSets, "realizations of each baseline")
       ->capture_default_str()
       ->check(CLI::Range(std::size_t(1), std::size_t(4096)));
+  cmd->add_option("--judge", a->options.judgedSamplers,
+                  "also judge this sampler in the battery, with its own verdicts (repeatable; a fresh realization per "
+                  "trial, rotated unless digitally randomized), e.g. --judge dofnet");
   cmd->add_option("-s,--seed", a->options.seed, "seed of the baselines and trials")->capture_default_str();
   cmd->add_flag("-q,--quiet", a->options.quiet, "no progress bar");
   cmd->callback([a] {

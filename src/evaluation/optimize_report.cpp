@@ -22,6 +22,9 @@ std::string writeOptimizeReport(const OptimizeJob& job, std::size_t batteryTrial
   eo.batteryTrials = batteryTrials;
   eo.batteryAlignments = batteryAlignments;
   eo.baselineSets = 8;
+  // In 4D the design a renderer would scramble per pixel (dofnet's table at this N, the start's
+  // nets) is judged beside the optimized table: the main job shows both.
+  if (job.points().dims() == 4) eo.judgedSamplers = {"dofnet"};
   eo.trials = 200;
   eo.extraSpectra.push_back({"initial (" + s.init + ")", job.startSets()});
   std::ostringstream made;

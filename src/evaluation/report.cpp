@@ -107,6 +107,15 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
     pattern.rotate = !pattern.sampler->randomizedDigitally();
   }
   entrants.push_back(pattern);
+  for (const auto& spec : o.judgedSamplers) {
+    BatteryEntrant judged;
+    judged.label = spec;
+    judged.sampler = makeSamplerFromSpec(spec);
+    judged.sampler->validate(n, d);
+    judged.rotate = !judged.sampler->randomizedDigitally();
+    judged.baseline = false;
+    entrants.push_back(judged);
+  }
   for (auto& b : rendererBaselines(n, d, pmj02)) entrants.push_back(b);
   if (d == 4) {
     // What a renderer with a per-pixel depth oracle does (scenes/oracle.h): warp onto the

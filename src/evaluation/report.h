@@ -30,6 +30,10 @@ struct EvaluationOptions {
   // battery then draws a fresh realization per trial (rotated unless its own randomization is
   // digital, owen or xor), the other sections use the realizations given as points.
   std::string patternSampler;
+  // Samplers judged in the battery beside the pattern (its own verdicts each, a fresh
+  // realization per trial, rotated unless digitally randomized), e.g. the main job's dofnet: the
+  // design a renderer would use scrambled per pixel, next to the optimized table.
+  std::vector<std::string> judgedSamplers;
   // How the points were made, one line under the title (e.g. the optimizer's settings); empty: none.
   std::string provenance;
   // Extra point sets shown as spectra only (e.g. the optimizer's initial sets), with labels.
