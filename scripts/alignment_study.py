@@ -18,7 +18,7 @@ Exact values, no trials:
 Writes docs/alignment-study.md (machine, date, each part's wall time).
 Usage: scripts/alignment_study.py [--quick] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, os, statistics, subprocess, sys, time
+import argparse, datetime, json, os, statistics, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model)
@@ -26,13 +26,16 @@ import rates  # noqa: E402  (cpu_model)
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 CACHE = os.path.join(ROOT, "out", "owen-rates", "energies")
-PLASTIC = 1.32471795724474602596
 
 
-def offsets(k_count):
-    """The battery's alignments (batteryAlignmentOffset): the R2 sequence scaled into [0, 1/8)^2."""
-    a1, a2 = 1 / PLASTIC, 1 / PLASTIC ** 2
-    return [((0.5 + a1 * k) % 1 * 0.125, (0.5 + a2 * k) % 1 * 0.125) for k in range(k_count)]
+def battery_offsets():
+    """The battery's 8 alignments (batteryAlignmentOffset), from the report of a small evaluate run."""
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([EXE, "evaluate", "--sampler", "random", "-n", "64", "-d", "4", "--trials", "2",
+                        "--battery-trials", "16", "--battery-alignments", "8", "--baseline-sets", "1", "-q",
+                        "-o", os.path.join(tmp, "ev")], check=True, capture_output=True)
+        with open(os.path.join(tmp, "ev", "report.json")) as f:
+            return [tuple(o) for o in json.load(f)["battery"]["alignment_offsets"]]
 
 
 def translated(spec, dx, dy):
@@ -68,7 +71,7 @@ def main():
     a = ap.parse_args()
     ns = [1024] if a.quick else [1024, 4096, 16384]
     seeds = [1, 2] if a.quick else [1, 2, 3, 4]
-    al = offsets(8)
+    al = battery_offsets()
     lines = ["# Alignment and table luck: exact variances behind the battery's in-focus and lens-only verdicts (generated)", "",
              f"`scripts/alignment_study.py{' --quick' if a.quick else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. What it means: "

@@ -17,7 +17,7 @@
 #include "core/rng.h"
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
-#include "scenes/pixel_integrand.h"
+#include "evaluation/exact_panel.h"
 #include "scenes/scene.h"
 #include "evaluation/battery.h"
 #include "test_util.h"
@@ -377,7 +377,7 @@ TEST(Battery, AlignmentsAreSmallDistinctTranslationsOfTheCardOrTheTorusAndNoneOf
 TEST(Battery, AlignedOwenVarianceIsTheExactMeanOverTheTranslatedCheckerboards) {
   // The in-focus checkerboard at the battery's 8 alignments: Owen-scrambled Sobol''s pooled
   // trial variance against the mean of the 8 translated pixels' exact Owen-scrambled variances
-  // (owen_variance.h, from the separable form), within kSigmas standard errors of a pooled
+  // (exact_panel.h productIntegrand, the separable form's energies), within kSigmas standard errors of a pooled
   // variance (sqrt(2 / (T - K)) of it). The untranslated checkerboard has its edges at k / 5,
   // which costs a net 1.05-1.2x over the average alignment: the two exact values differ.
   const std::size_t n = 256, K = 8, trials = 8 * 800;
@@ -385,10 +385,7 @@ TEST(Battery, AlignedOwenVarianceIsTheExactMeanOverTheTranslatedCheckerboards) {
   const std::string spec = "pixel:s=0,tex=checker,tex.scale=5";
   const PointSet net = generatePointSet(*makeSamplerFromSpec("sobol:randomize=none"), n, 4, 1, 1);
   const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(net);
-  auto exact = [&](const std::string& s) {
-    const SeparablePixel p = separablePixel(s);
-    return p.scale * p.scale * owenScrambledVariance(h, {haarEnergies(p.xu, 0, 2, 9), haarEnergies(p.yv, 1, 3, 9)});
-  };
+  auto exact = [&](const std::string& s) { return owenScrambledVariance(h, productIntegrand({s}, 4, 9).energies(4)); };
   double mean = 0;
   for (std::size_t k = 0; k < K; ++k) {
     const auto [dx, dy] = batteryAlignmentOffset(k, K);
@@ -422,6 +419,13 @@ TEST(EvaluateCommand, WritesTheBatteryWithAVerdictPerGroup) {
   ASSERT_TRUE(report.contains("battery")) << report.dump().substr(0, 400);
   const auto& battery = report["battery"];
   EXPECT_EQ(battery["trials"], 40);
+  // The alignments it used, with their offsets (what scripts/alignment_study.py reads).
+  ASSERT_EQ(battery["alignment_offsets"].size(), battery["alignments"].get<std::size_t>());
+  for (std::size_t k = 0; k < battery["alignment_offsets"].size(); ++k) {
+    const auto o = batteryAlignmentOffset(k, battery["alignments"].get<std::size_t>());
+    EXPECT_EQ(battery["alignment_offsets"][k][0].get<double>(), o.first);
+    EXPECT_EQ(battery["alignment_offsets"][k][1].get<double>(), o.second);
+  }
   // Judged: the pattern, and the pattern with the footprint warp.
   ASSERT_EQ(battery["judgements"].size(), 2u);
   for (const auto& j : battery["judgements"]) {

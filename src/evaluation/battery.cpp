@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/params.h"
 #include "core/rng.h"
+#include "core/torus.h"
 #include "samplers/footprint_warp.h"
 #include "samplers/randomization.h"
 #include "scenes/pixel_integrand.h"
@@ -142,16 +143,18 @@ PointSet pmj02Tables(std::size_t n, int d, std::size_t sets, uint64_t seed) {
   return generatePointSet(*pmj, n, d, std::max<std::size_t>(sets, 1), seed);
 }
 
+BatteryEntrant samplerEntrant(const std::string& label, const std::string& spec, std::size_t n, int d) {
+  BatteryEntrant e;
+  e.label = label;
+  e.sampler = makeSamplerFromSpec(spec);
+  e.sampler->validate(n, d);
+  e.rotate = !e.sampler->randomizedDigitally();
+  return e;
+}
+
 std::vector<BatteryEntrant> rendererBaselines(std::size_t n, int d, const PointSet& pmj02) {
   std::vector<BatteryEntrant> out;
-  auto fresh = [&](const std::string& label, const std::string& spec) {
-    BatteryEntrant e;
-    e.label = label;
-    e.sampler = makeSamplerFromSpec(spec);
-    e.sampler->validate(n, d);
-    e.rotate = !e.sampler->randomizedDigitally();
-    out.push_back(e);
-  };
+  auto fresh = [&](const std::string& label, const std::string& spec) { out.push_back(samplerEntrant(label, spec, n, d)); };
   fresh("random", "random");
   if (d == 2) {
     fresh("mj", "mj");
@@ -251,12 +254,8 @@ BatteryResult runBattery(const std::vector<BatteryIntegrand>& integrands, const 
             const auto [dx, dy] = batteryAlignmentOffset(k, K);
             std::copy(pts.begin(), pts.end(), shifted.begin());
             for (std::size_t p = 0; p < n; ++p) {
-              double& x = shifted[p * d];
-              double& y = shifted[p * d + 1];
-              x += dx;
-              y += dy;
-              if (x >= 1) x -= 1;
-              if (y >= 1) y -= 1;
+              shifted[p * d] = wrap01(shifted[p * d] + dx);
+              shifted[p * d + 1] = wrap01(shifted[p * d + 1] + dy);
             }
           }
           for (std::size_t i = 0; i < F; ++i) {

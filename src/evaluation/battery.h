@@ -99,6 +99,10 @@ struct BatteryEntrant {
   bool shipped = false;                  // what production renderers ship (PMJ02, Owen-Sobol')
 };
 
+// A sampler as an entrant: a fresh realization of `spec` per trial, CP-rotated unless the
+// sampler randomizes itself digitally (Sampler::randomizedDigitally); checked for n points in d.
+BatteryEntrant samplerEntrant(const std::string& label, const std::string& spec, std::size_t n, int d);
+
 // What renderers ship and what this project builds from the classics, at N (d = 2 or 4):
 // random, padded multi-jitter, xuyv (multi-jitter), PMJ02 (padded in 4D; the tables `pmj02`,
 // rotated, which must outlive the result) and Owen-scrambled Sobol' (a fresh scramble per trial).

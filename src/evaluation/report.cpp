@@ -97,24 +97,18 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
   const std::size_t n = points.points();
   std::vector<BatteryEntrant> entrants;
   BatteryEntrant pattern;
-  pattern.label = o.label;
-  pattern.stream = "pattern";
-  pattern.baseline = false;
   if (o.patternSampler.empty()) {
+    pattern.label = o.label;
     pattern.sets = &points;
   } else {
-    pattern.sampler = makeSamplerFromSpec(o.patternSampler);
-    pattern.rotate = !pattern.sampler->randomizedDigitally();
+    pattern = samplerEntrant(o.label, o.patternSampler, n, d);
   }
+  pattern.stream = "pattern";
+  pattern.baseline = false;
   entrants.push_back(pattern);
   for (const auto& spec : o.judgedSamplers) {
-    BatteryEntrant judged;
-    judged.label = spec;
-    judged.sampler = makeSamplerFromSpec(spec);
-    judged.sampler->validate(n, d);
-    judged.rotate = !judged.sampler->randomizedDigitally();
-    judged.baseline = false;
-    entrants.push_back(judged);
+    entrants.push_back(samplerEntrant(spec, spec, n, d));
+    entrants.back().baseline = false;
   }
   for (auto& b : rendererBaselines(n, d, pmj02)) entrants.push_back(b);
   if (d == 4) {
@@ -240,7 +234,12 @@ nlohmann::json writeBattery(const PointSet& points, const PointSet& pmj02, const
                                      {"ratio_ci95", {s.highest.interval.low, s.highest.interval.high}}}}});
     judgementsJson.push_back({{"label", j.label}, {"verdicts", verdicts}, {"groups", groups}});
   }
-  return {{"points", n}, {"trials", o.batteryTrials}, {"alignments", alignments}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
+  nlohmann::json offsets = nlohmann::json::array();
+  for (std::size_t k = 0; k < alignments; ++k) {
+    const auto [dx, dy] = batteryAlignmentOffset(k, alignments);
+    offsets.push_back({dx, dy});
+  }
+  return {{"points", n}, {"trials", o.batteryTrials}, {"alignments", alignments}, {"alignment_offsets", offsets}, {"slope_min", smin}, {"slope_max", smax}, {"rows", rowsJson},
           {"judgements", judgementsJson}};
 }
 
