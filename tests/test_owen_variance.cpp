@@ -2,6 +2,7 @@
 // against the pair sum, Owen's zero gains of nets against t-values counted box by box, Haar
 // energies against closed forms at fine levels, stratified sampling's closed form, and the
 // formula against the spread of scrambled realizations.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -16,6 +17,7 @@
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "test_util.h"
+#include "variance/digital_shift_variance.h"
 #include "variance/owen_variance.h"
 
 namespace anisamp {
@@ -552,6 +554,136 @@ TEST(GainsCli, FactorsThatDoNotFitTheAxesAreAClearError) {
   // 4^13 cells of doubles (0.5 GiB) against a 100 MB limit: refused before allocating.
   EXPECT_EQ(test::runAnisamp("gains sobol -n 64 -d 2 --factor xy=gauss --levels 13", &out, "ANISAMP_MEMORY_LIMIT_MB=100"), 2);
   EXPECT_NE(out.find("cell integrals (8192 x 8192"), std::string::npos) << out;
+}
+
+// ---- The variance under a random digital shift (variance/digital_shift_variance.h) ----
+
+// Cell means of f on a 2^L grid per axis (1 or 2 axes), by a midpoint rule of `sub` points per
+// cell and axis: independent of the identity's Gauss-Legendre cells.
+std::vector<double> midpointCellMeans(const Integrand& f, int axes, int L, int sub) {
+  const std::size_t side = std::size_t(1) << L, cells = axes == 2 ? side * side : side;
+  std::vector<double> mean(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::size_t a = axes == 2 ? c / side : c, b = axes == 2 ? c % side : 0;
+    double sum = 0;
+    for (int p = 0; p < sub; ++p)
+      for (int q = 0; q < (axes == 2 ? sub : 1); ++q) {
+        const double x[2] = {(double(a) + (p + 0.5) / sub) / double(side), (double(b) + (q + 0.5) / sub) / double(side)};
+        sum += f.eval(x);
+      }
+    mean[c] = sum / (axes == 2 ? double(sub) * sub : double(sub));
+  }
+  return mean;
+}
+
+TEST(DigitalShiftVariance, EqualsTheMeanSquaredErrorOverEveryShiftOfTheCellAverages) {
+  // The identity against brute force: at L levels the cell averages P_L f see only the top L
+  // digits of a shift, so averaging the squared error over all 2^(L |axes|) shifts is the whole
+  // expectation. The identity's value less its resolution term is P_L f's variance.
+  for (int axes : {1, 2}) {
+    // The midpoint cell means' own error, h^2 f'' / 24 at h = 1/65536 (1D) and 1/512 (2D).
+    const double kRelative = axes == 2 ? 5e-5 : 1e-8;
+    const int L = axes == 2 ? 4 : 6;
+    auto f = makeIntegrand(axes == 2 ? "gauss:d=2,sigma=0.2,cx=0.3,cy=0.6" : "gauss:d=1,sigma=0.15,cx=0.37");
+    const DyadicAutocorrelation c = dyadicAutocorrelation(*f, L);
+    PointSet ps = points("random", 10, axes, 1, 3);
+    const DigitalShiftVariance v = digitalShiftVariance(ps, c);
+    const std::vector<double> g = midpointCellMeans(*f, axes, L, axes == 2 ? 32 : 1024);
+    double mean = 0;
+    for (double x : g) mean += x / double(g.size());
+    std::vector<uint32_t> cell(10);
+    for (std::size_t i = 0; i < 10; ++i) {
+      const uint32_t a = uint32_t(ps.at(0, i, 0) * double(1u << L));
+      cell[i] = axes == 2 ? (a << L) | uint32_t(ps.at(0, i, 1) * double(1u << L)) : a;
+    }
+    double brute = 0;
+    for (uint32_t shift = 0; shift < g.size(); ++shift) {
+      double estimate = 0;
+      for (uint32_t ci : cell) estimate += g[ci ^ shift] / 10.0;
+      brute += (estimate - mean) * (estimate - mean) / double(g.size());
+    }
+    const double identity = v.perSet[0] - v.resolution;
+    EXPECT_NEAR(identity, brute, kRelative * brute) << axes << " axes: identity " << identity << ", every shift " << brute;
+    EXPECT_NEAR(c.mean, mean, kRelative * mean) << axes << " axes";
+    EXPECT_GT(v.resolution, 0.0);
+  }
+}
+
+TEST(DigitalShiftVariance, AveragedOverOwenScramblesIsTheOwenScrambledVariance) {
+  // A fixed Owen scramble then a digital shift is an Owen scramble again: the mean over
+  // realizations of each one's digital-shift variance is the exact Owen-scrambled variance.
+  const std::size_t n = 128, sets = 400;
+  auto f = makeIntegrand("gauss:d=2,sigma=0.15,cx=0.5625,cy=0.5625");
+  const DigitalShiftVariance v = digitalShiftVariance(points("sobol:randomize=owen", n, 2, sets, 7), dyadicAutocorrelation(*f));
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("sobol", n, 2));
+  const double owen = owenScrambledVariance(h, {haarEnergies(*f, {0, 1}, 11)});
+  const double allowed = 4 * v.standardError + 2 * v.resolution;
+  EXPECT_NEAR(v.variance, owen, allowed) << "mean of " << sets << " scrambles " << v.variance << " (std. error "
+                                         << v.standardError << "), Owen " << owen;
+  // The scrambles differ: the spread a choice among them works with.
+  const auto [lo, hi] = std::minmax_element(v.perSet.begin(), v.perSet.end());
+  EXPECT_GT(*hi / *lo, 2.0) << "one scramble's variance ranges over " << *lo << " .. " << *hi;
+}
+
+TEST(DigitalShiftVariance, IsTheSameForASetAndEveryDigitalShiftOfIt) {
+  // The identity depends on the set only through x_i XOR x_i': any set XORed by one word per
+  // axis has the same value, and so every realization of owen-xor with one scramble.
+  const double kRelative = 1e-12;
+  auto f = makeIntegrand("embed:axes=uv,d=4,g=disk,g.r=0.3");
+  const DyadicAutocorrelation c = dyadicAutocorrelation(*f, 9);
+  EXPECT_EQ(c.axes, (std::vector<int>{2, 3})) << "an embed on UV reads u and v";
+  PointSet ps = points("random", 200, 4, 1, 11);
+  PointSet shifted = ps;
+  Rng rng(5);
+  for (int j = 0; j < 4; ++j) {
+    const uint32_t word = rng.next32();
+    for (std::size_t i = 0; i < 200; ++i) {
+      const uint32_t digits = uint32_t(uint64_t(ps.at(0, i, j) * 4294967296.0)) ^ word;
+      shifted.at(0, i, j) = double(digits) / 4294967296.0;
+    }
+  }
+  const double a = digitalShiftVariance(ps, c).perSet[0], b = digitalShiftVariance(shifted, c).perSet[0];
+  EXPECT_NEAR(a, b, kRelative * a);
+  const DigitalShiftVariance table = digitalShiftVariance(points("dofnet:randomize=owen-xor,scramble=77", 256, 4, 5, 2), c);
+  for (double x : table.perSet) EXPECT_NEAR(x, table.perSet[0], kRelative * table.perSet[0]);
+  EXPECT_NEAR(table.standardError, 0.0, kRelative * table.perSet[0]);
+}
+
+TEST(DigitalShiftVariance, HardCasesOnePointAConstantAndWhatItCannotTabulate) {
+  auto f = makeIntegrand("gauss:d=2,sigma=0.1");
+  // One point: the estimate is f at a uniform point, its variance Var f (the resolution term is
+  // then all of f - P_L f's energy, exactly).
+  const double varF = f->integralOfSquare() - f->integral() * f->integral();
+  const double one = digitalShiftVariance(points("random", 1, 2), dyadicAutocorrelation(*f, 8)).perSet[0];
+  EXPECT_NEAR(one, varF, 1e-9 * varF) << "one point";
+  // A constant has no variance; a tiny one is not lost against its mean.
+  auto flat = makeIntegrand("cosine:k=1;0,a=1e-7,c=1000");
+  const double tiny = digitalShiftVariance(points("sobol:randomize=owen", 64, 2, 3, 1), dyadicAutocorrelation(*flat, 8)).variance;
+  EXPECT_GE(tiny, 0.0);
+  EXPECT_LT(tiny, 1e-14) << "a ripple of 1e-7 on a mean of 1000, N = 64";
+  // More than two axes of energy, too many points, an axis the points lack: clear errors.
+  EXPECT_THROW(dyadicAutocorrelation(*makeIntegrand("lightfield:d=4,tex=gauss,s=0.5")), InputError);
+  EXPECT_THROW(digitalShiftVariance(PointSet(1, kMaxDigitalShiftPoints + 1, 2), dyadicAutocorrelation(*f, 4)), InputError);
+  EXPECT_THROW(digitalShiftVariance(points("random", 8, 2), dyadicAutocorrelation(*makeIntegrand("embed:axes=uv,d=4,g=disk"), 4)),
+               InputError);
+}
+
+TEST(VarianceCli, XorMethodNamesEachSetsSeedAndOwenXorReproducesThatSet) {
+  // The selection round trip: `--method xor` on K Owen realizations gives each one's variance
+  // and seed; owen-xor with scramble = that seed has that variance on every realization.
+  std::string out;
+  const std::string f = "--integrand embed:axes=uv,d=4,g=gauss,g.sigma=0.1 --method xor --xor-levels 9 --json -q";
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet -n 256 -d 4 -m 6 --seed 3 " + f, &out)) << out;
+  const auto j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["xor"]["per_set"].size(), 6u) << out;
+  const uint64_t seed = j["xor"]["set_seeds"][4].get<uint64_t>();
+  const double value = j["xor"]["per_set"][4].get<double>();
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) +
+                                " -n 256 -d 4 -m 2 --seed 9 " + f, &out)) << out;
+  const auto again = nlohmann::json::parse(out);
+  for (const auto& v : again["xor"]["per_set"]) EXPECT_NEAR(v.get<double>(), value, 1e-12 * value) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 -d 4 --integrand lightfield:d=4,tex=gauss --method xor -q", &out));
+  EXPECT_NE(out.find("depends on 4 axes"), std::string::npos) << out;
 }
 
 }  // namespace

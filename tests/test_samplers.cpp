@@ -368,6 +368,46 @@ TEST(Randomization, OwenCpIsTheOwenScrambledSetShiftedByOneVectorMod1) {
           << "unshifted owen-cp: axes " << axes[0] << axes[1] << ", boxes 2^" << k << " x 2^" << 8 - k;
 }
 
+TEST(Randomization, OwenXorIsOneFixedScrambleXoredByOneWordPerAxis) {
+  // owen-xor with scramble S = the Owen-scrambled set of realization seed S, every coordinate's
+  // 32 digits XORed with one word per axis and realization; realizations differ in that word only.
+  for (const char* name : {"sobol", "dofnet", "dofseq"}) {
+    const uint64_t scramble = 1234;
+    auto owen = makeSampler(name, ParamSet::parse("randomize=owen", "sampler"));
+    auto fixed = makeSampler(name, ParamSet::parse("randomize=owen-xor,scramble=1234", "sampler"));
+    std::vector<double> base(256 * 4), a(256 * 4), b(256 * 4);
+    owen->generate(256, 4, scramble, base.data());
+    fixed->generate(256, 4, 5, a.data());
+    fixed->generate(256, 4, 6, b.data());
+    auto digits = [](double x) { return uint32_t(uint64_t(x * 4294967296.0)); };
+    for (int j = 0; j < 4; ++j) {
+      const uint32_t wordA = digits(a[j]) ^ digits(base[j]), wordB = digits(b[j]) ^ digits(base[j]);
+      EXPECT_NE(wordA, wordB) << name << " dim " << j << ": two realizations, one shift";
+      for (std::size_t p = 0; p < 256; ++p) {
+        ASSERT_EQ(digits(a[p * 4 + j]) ^ digits(base[p * 4 + j]), wordA) << name << " dim " << j << " point " << p;
+        ASSERT_EQ(digits(b[p * 4 + j]) ^ digits(base[p * 4 + j]), wordB) << name << " dim " << j << " point " << p;
+      }
+    }
+    EXPECT_TRUE(fixed->randomizedDigitally()) << name << ": the battery must not rotate it again";
+  }
+  // Its key: scramble=1 by default, refused without owen-xor, a whole number of 64 bits.
+  auto plain = makeSampler("dofnet", ParamSet::parse("randomize=owen-xor", "sampler dofnet"));
+  auto one = makeSampler("dofnet", ParamSet::parse("randomize=owen-xor,scramble=1", "sampler dofnet"));
+  std::vector<double> a(64 * 4), b(64 * 4);
+  plain->generate(64, 4, 9, a.data());
+  one->generate(64, 4, 9, b.data());
+  EXPECT_EQ(a, b) << "the default scramble is 1";
+  EXPECT_NO_THROW(makeSampler("sobol", ParamSet::parse("randomize=owen-xor,scramble=18446744073709551615", "sampler sobol")));
+  for (const char* bad : {"randomize=owen,scramble=3", "randomize=owen-xor,scramble=-3", "randomize=owen-xor,scramble=1.5"}) {
+    try {
+      makeSampler("sobol", ParamSet::parse(bad, "sampler sobol"));
+      ADD_FAILURE() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("scramble"), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
 // Independent reference: digit expansion with exact rational arithmetic in long double.
 long double referenceRadicalInverse(uint64_t i, uint32_t b) {
   long double v = 0, f = 1.0L / b;

@@ -1,5 +1,5 @@
 // anisamp converge --sampler S[,S2...] [-d D] --integrand SPEC[,SPEC2...] --n 64,256,...
-//   [--trials T] [--method exact,empirical] [--randomize cp[,base-cp...]] [--fit-from N]
+//   [--trials T] [--method exact,empirical,xor] [--randomize cp[,base-cp...]] [--fit-from N]
 //   [-o table.csv] [--plot plot.png]
 //   [--json]
 // Sweeps N, computes the variance by the chosen methods, fits the log-log slope with its
@@ -118,7 +118,9 @@ void addConvergeCommand(CLI::App& app) {
             for (auto& x : local)
               if (x.method == method) target = &x;
             if (!target) {
-              local.push_back({s, r.integrand, method, r.randomization, {}, {}, {}, {}, {}});
+              // xor is each set's own digital-shift variance, whatever the run's randomization.
+              local.push_back({s, r.integrand, method, method == "xor" ? std::string("digital shift") : r.randomization,
+                               {}, {}, {}, {}, {}});
               target = &local.back();
             }
             target->n.push_back(double(n));
@@ -132,6 +134,9 @@ void addConvergeCommand(CLI::App& app) {
                               r.pairs.variance + 2 * r.pairs.standardError);
           if (r.hasCones) add("cones" + std::to_string(r.cones.cones), r.cones.variance, r.cones.variance, r.cones.variance);
           if (r.hasEmpirical) add("empirical", r.empirical.variance, r.empirical.ciLow, r.empirical.ciHigh);
+          if (r.hasDigitalShift)
+            add("xor", r.digitalShift.variance, r.digitalShift.variance - 2 * r.digitalShift.standardError,
+                r.digitalShift.variance + 2 * r.digitalShift.standardError);
         }
         for (auto& x : local) {
           std::vector<double> fn, fv;

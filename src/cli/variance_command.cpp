@@ -1,5 +1,5 @@
 // anisamp variance FILE... | --sampler S -n N [-d D] [-m M] --integrand SPEC
-//   [--method exact|cones|empirical|all] [--cones K] [--shell-width W] [--radius K]
+//   [--method exact|cones|pairs|empirical|xor|all] [--cones K] [--shell-width W] [--radius K] [--xor-levels L]
 //   [--trials T] [--randomize cp|base-cp|none] [--json] [--quiet]
 #include <iomanip>
 #include <iostream>
@@ -34,6 +34,11 @@ void printReport(const VarianceReport& r, std::ostream& os) {
        << r.exact.frequencies << " frequencies, " << r.spectrumMethod << ")\n";
     if (!r.exact.converged) os << "  warning: exact: " << r.exact.warning << "\n";
   }
+  if (r.hasDigitalShift)
+    os << "  xor         " << r.digitalShift.variance << "  (std. error " << r.digitalShift.standardError
+       << " over the sets, resolution ~ " << r.digitalShift.resolution << "; digital-shift identity on each set, "
+       << r.digitalShift.levels << " levels per axis)\n";
+  if (r.hasDigitalShift && !r.digitalShift.warning.empty()) os << "  warning: xor: " << r.digitalShift.warning << "\n";
   if (r.hasPairs && r.pairs.autocovariance == "closed form")
     os << "  pairs       " << r.pairs.variance << "  (std. error " << r.pairs.standardError
        << ", pair sum with no truncation, " << r.pairs.pairs << " pairs per set)\n";

@@ -9,9 +9,10 @@ namespace anisamp {
 void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--integrand", r.integrand, "integrand spec NAME:KEY=V,... or a .json file");
   cmd.add_option("--method", r.methods,
-                 "exact, cones, pairs, empirical or all (comma list allowed; all includes pairs "
+                 "exact, cones, pairs, empirical, xor or all (comma list allowed; all includes pairs "
                  "where the integrand has a closed-form autocovariance; pairs alone also takes the "
-                 "others, through a grid table of the autocovariance)")
+                 "others, through a grid table of the autocovariance; xor: each set's exact variance "
+                 "under a random digital shift, for integrands of one or two axes, never in all)")
       ->capture_default_str();
   cmd.add_option("--cones", r.cones, "cones K of the anisotropic formula (4D: K^3 cones)")
       ->check(CLI::Range(1, 256))
@@ -37,6 +38,10 @@ void addVarianceRequestFlags(CLI::App& cmd, VarianceRequest& r) {
   cmd.add_option("--pairs-grid", r.pairsGrid,
                  "lags per axis of the autocovariance table for pairs on integrands without a closed form "
                  "(0: 2048 in 2D, 48 in 4D)")
+      ->capture_default_str();
+  cmd.add_option("--xor-levels", r.digitalShiftLevels,
+                 "xor: dyadic cells per axis of the integrand's table, as levels (0: 20 for one axis, 11 for two)")
+      ->check(CLI::Range(0, 26))
       ->capture_default_str();
   cmd.add_option("--trials", r.trials, "empirical trials T")
       ->check(CLI::Range(std::size_t(2), std::size_t(1) << 26))

@@ -8,21 +8,23 @@
 
 namespace anisamp {
 
-bool parseDouble(const std::string& text, double& out) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  auto [ptr, ec] = std::from_chars(begin, end, out);
-  return ec == std::errc() && ptr == end && begin != end && std::isfinite(out);
-}
+namespace {
 
-bool parseInt64(const std::string& text, int64_t& out) {
+// The whole text one number of type T (a leading '+' allowed), nothing else.
+template <typename T>
+bool parseWhole(const std::string& text, T& out) {
   const char* begin = text.data();
   const char* end = begin + text.size();
   if (begin != end && *begin == '+') ++begin;
   auto [ptr, ec] = std::from_chars(begin, end, out);
   return ec == std::errc() && ptr == end && begin != end;
 }
+
+}  // namespace
+
+bool parseDouble(const std::string& text, double& out) { return parseWhole(text, out) && std::isfinite(out); }
+bool parseInt64(const std::string& text, int64_t& out) { return parseWhole(text, out); }
+bool parseUint64(const std::string& text, uint64_t& out) { return parseWhole(text, out); }
 
 std::string describeParams(const ParamDecls& decls) {
   std::string out;

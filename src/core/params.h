@@ -111,6 +111,7 @@ std::vector<std::string> splitSpecList(const std::string& list);
 // one finite number. Return false otherwise.
 bool parseDouble(const std::string& text, double& out);
 bool parseInt64(const std::string& text, int64_t& out);
+bool parseUint64(const std::string& text, uint64_t& out);  // 0 .. 2^64 - 1 (seeds)
 // `v` as text that parses back to exactly v (17 significant digits where needed).
 std::string exactNumberText(double v);
 

@@ -26,7 +26,9 @@
 // searches all four. N = 2^m gives the net; any other N takes the
 // first N points of the net of the next power of two (not a net: use powers of two).
 // randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
-// net is meant to be used), owen-cp (owen, then one shift: randomization.h), xor, cp or none. m <= 20 (N <= 1048576).
+// net is meant to be used), owen-cp (owen, then one shift: randomization.h), owen-xor with
+// scramble=SEED (one fixed scramble XORed per realization), xor, cp or none. m <= 20
+// (N <= 1048576).
 #include <map>
 #include <nlohmann/json.hpp>
 #include <mutex>
@@ -65,14 +67,14 @@ int ceilLog2(std::size_t n) {
 
 class DofNetSampler final : public Sampler {
  public:
-  DofNetSampler(Randomization r, int64_t matrixSeed, bool sobolXY)
+  DofNetSampler(DigitalRandomization r, int64_t matrixSeed, bool sobolXY)
       : randomization_(r), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
   // Matrices from a design report: only its 2^m points (or a prefix of them).
-  DofNetSampler(Randomization r, std::string path, int m, GeneratorMatrices rows)
+  DofNetSampler(DigitalRandomization r, std::string path, int m, GeneratorMatrices rows)
       : randomization_(r), matrixSeed_(kFileMatrices), sobolXY_(false), file_(std::move(path)), fileM_(m),
         fileRows_(std::move(rows)) {}
   bool randomizedDigitally() const override {
-    return scramblesDigits(randomization_);
+    return scramblesDigits(randomization_.kind);
   }
   std::string name() const override { return "dofnet"; }
   DimensionRange dimensions() const override { return {4, 4}; }
@@ -110,7 +112,7 @@ class DofNetSampler final : public Sampler {
     return dofNetMatrices(m, chosen ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
   }
 
-  Randomization randomization_;
+  DigitalRandomization randomization_;
   int64_t matrixSeed_;  // or kAutoMatrixSeed, kDesignedMatrices, kFileMatrices
   bool sobolXY_;
   std::string file_;  // kFileMatrices: the report, its m and matrices
@@ -179,7 +181,7 @@ int defaultMatrixSeed(int m) {
 }
 
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
-  const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen", "owen-cp"});
+  const DigitalRandomization r = readDigitalRandomization(p, "owen");
   const std::string matrices = p.getString("matrices", "auto");
   const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
   const bool file = matrices.size() > 5 && matrices.compare(matrices.size() - 5, 5, ".json") == 0;

@@ -1,7 +1,7 @@
 // dofseq's matrices (dofseq.h) and the sampler that draws its first N points, Owen-scrambled.
 //
 // Parameters: columns = sobol (default: sobolDofSequence, Owen-scrambled Sobol' in this form, to
-// 2^20 points) or FILE.json (a design-seq report); randomize = owen (default), owen-cp, xor, cp or none.
+// 2^20 points) or FILE.json (a design-seq report); randomize = owen (default), owen-cp, owen-xor (with scramble), xor, cp or none.
 // N up to 2^maxLog2 of the sequence; any N is the first N points (a net when N is a power of
 // two: U1, U2 and P are upper triangular, so the rows past k add nothing to the first 2^k).
 // No designed sequence ships: none that design-seq found beats Sobol' (docs/net-design.md).
@@ -30,12 +30,12 @@ std::vector<uint32_t> multiply(const std::vector<uint32_t>& a, const std::vector
 
 class DofSeqSampler final : public Sampler {
  public:
-  DofSeqSampler(Randomization r, DofSequence seq, std::string source)
+  DofSeqSampler(DigitalRandomization r, DofSequence seq, std::string source)
       : randomization_(r), seq_(std::move(seq)), source_(std::move(source)) {}
   std::string name() const override { return "dofseq"; }
   DimensionRange dimensions() const override { return {4, 4}; }
   bool randomizedDigitally() const override {
-    return scramblesDigits(randomization_);
+    return scramblesDigits(randomization_.kind);
   }
   void validate(std::size_t n, int d) const override {
     Sampler::validate(n, d);
@@ -53,7 +53,7 @@ class DofSeqSampler final : public Sampler {
   }
 
  private:
-  Randomization randomization_;
+  DigitalRandomization randomization_;
   DofSequence seq_;
   std::string source_;
 };
@@ -148,7 +148,7 @@ DofSequence readDofSequenceReport(const std::string& path) {
 }
 
 std::unique_ptr<Sampler> createDofSeqSampler(const ParamSet& p) {
-  const Randomization r = readRandomization(p, "owen", {"none", "cp", "xor", "owen", "owen-cp"});
+  const DigitalRandomization r = readDigitalRandomization(p, "owen");
   const std::string columns = p.getString("columns", "sobol");
   if (columns == "sobol") return std::make_unique<DofSeqSampler>(r, sobolDofSequence(kMaxSobolLog2), columns);
   if (columns.size() > 5 && columns.compare(columns.size() - 5, 5, ".json") == 0)

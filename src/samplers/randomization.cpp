@@ -16,6 +16,7 @@ std::string toString(Randomization r) {
     case Randomization::DigitPermutation: return "perm";
     case Randomization::Owen: return "owen";
     case Randomization::OwenShifted: return "owen-cp";
+    case Randomization::OwenDigitalShift: return "owen-xor";
   }
   return "none";
 }
@@ -28,12 +29,26 @@ Randomization readRandomization(const ParamSet& params, const std::string& fallb
   if (v == "perm") return Randomization::DigitPermutation;
   if (v == "owen") return Randomization::Owen;
   if (v == "owen-cp") return Randomization::OwenShifted;
+  if (v == "owen-xor") return Randomization::OwenDigitalShift;
   return Randomization::None;
+}
+
+DigitalRandomization readDigitalRandomization(const ParamSet& params, const std::string& fallback) {
+  DigitalRandomization r;
+  r.kind = readRandomization(params, fallback, {"none", "cp", "xor", "owen", "owen-cp", "owen-xor"});
+  if (r.kind == Randomization::OwenDigitalShift) {
+    const std::string text = params.getString("scramble", "1");
+    if (!parseUint64(text, r.scramble))
+      throw InputError("scramble '" + text + "': expected a whole number 0 .. 2^64 - 1 (a realization's seed)", "scramble");
+  } else if (params.has("scramble")) {
+    throw InputError("scramble: only randomize=owen-xor has a fixed scramble", "scramble");
+  }
+  return r;
 }
 
 bool scramblesDigits(Randomization r) {
   return r == Randomization::DigitalShift || r == Randomization::DigitPermutation || r == Randomization::Owen ||
-         r == Randomization::OwenShifted;
+         r == Randomization::OwenShifted || r == Randomization::OwenDigitalShift;
 }
 
 uint32_t owenScramble32(uint32_t v, uint64_t seed) {

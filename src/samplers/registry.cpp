@@ -9,6 +9,10 @@ const std::vector<SamplerEntry>& samplerRegistry() {
   auto randomize = [](const std::string& values, const std::string& fallback) {
     return ParamDecl{"randomize", values, fallback, "randomization", true};
   };
+  // The digital samplers' randomizations (samplers/randomization.h readDigitalRandomization).
+  const std::string digital = "none|cp|xor|owen|owen-cp|owen-xor";
+  const ParamDecl scramble{"scramble", "0..2^64-1", "1",
+                           "owen-xor: seed of the fixed Owen scramble every realization XORs (docs/scramble-selection.md)", false};
   static const std::vector<SamplerEntry> entries = {
       {"random", "1..64", "any", "white noise", {}, createRandomSampler},
       {"jitter", "1..64", "m^d", "one uniform point per cell of an m^d grid", {}, createJitterSampler},
@@ -31,10 +35,10 @@ const std::vector<SamplerEntry>& samplerRegistry() {
       {"halton", "1..32", "any", "radical inverses in the first d primes", {randomize("none|cp|perm|owen", "none")},
        createHaltonSampler},
       {"sobol", "1..1024", "any (2^m for nets)", "Sobol' (Joe-Kuo directions), Gray-code order",
-       {randomize("none|cp|xor|owen|owen-cp", "none")}, createSobolSampler},
+       {randomize(digital, "none"), scramble}, createSobolSampler},
       {"dofnet", "4", "any (2^m are nets, m <= 20)",
        "digital net with XY, UV, XU, YV all (0,m,2)-nets, 4D t <= 2 (generator-matrix search)",
-       {randomize("none|cp|xor|owen|owen-cp", "owen"),
+       {randomize(digital, "owen"), scramble,
         {"matrices", "auto, designed, seeded, FILE.json, 0..", "auto",
          "seed of the generator-matrix search; designed: the table designed by exact variance for m = log2 N "
          "(docs/net-design.md); seeded: the seed chosen for m; FILE.json: the matrices of an `anisamp design-net` "
@@ -45,7 +49,7 @@ const std::vector<SamplerEntry>& samplerRegistry() {
       {"dofseq", "4", "any up to the sequence's 2^m (2^k prefixes are nets)",
        "nested 4D digital sequence (x, y, u, v) = (I, P, U1, U2) or (I, U1, P, P U1), columns chosen per prefix by "
        "exact variance (`anisamp design-seq`, docs/net-design.md \"Nested tables\")",
-       {randomize("none|cp|xor|owen|owen-cp", "owen"),
+       {randomize(digital, "owen"), scramble,
         {"columns", "sobol, FILE.json", "sobol",
          "sobol: Sobol's first four dimensions in this form (the same exact variance); FILE.json: the columns of an "
          "`anisamp design-seq` report",

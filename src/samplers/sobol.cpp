@@ -3,8 +3,9 @@
 // Kuo's own generator, so the unscrambled points equal the published sequence (point 0 is the
 // origin). 32-bit digits; up to kSobolMaxDimensions dimensions.
 // randomize: none (default), cp (Cranley-Patterson shift), xor (random digital shift), owen
-// (nested uniform scrambling, hash-based; see randomization.h) or owen-cp (owen, then one shift). Scrambled points get random
-// digits below 2^-32 as well.
+// (nested uniform scrambling, hash-based; see randomization.h), owen-cp (owen, then one shift)
+// or owen-xor with scramble=SEED (one fixed scramble, XORed per realization). Scrambled points
+// get random digits below 2^-32 as well.
 #include <boost/random/sobol.hpp>
 #include <mutex>
 
@@ -47,9 +48,9 @@ const std::vector<std::array<uint32_t, kBits>>& directionNumbers() {
 
 class SobolSampler final : public Sampler {
  public:
-  explicit SobolSampler(Randomization r) : randomization_(r) { directionNumbers(); }
+  explicit SobolSampler(DigitalRandomization r) : randomization_(r) { directionNumbers(); }
   bool randomizedDigitally() const override {
-    return scramblesDigits(randomization_);
+    return scramblesDigits(randomization_.kind);
   }
   std::string name() const override { return "sobol"; }
   DimensionRange dimensions() const override { return {1, kSobolMaxDimensions}; }
@@ -59,7 +60,7 @@ class SobolSampler final : public Sampler {
   }
 
  private:
-  Randomization randomization_;
+  DigitalRandomization randomization_;
 };
 }  // namespace
 
@@ -83,7 +84,7 @@ std::vector<uint32_t> sobolGeneratorRows(int dim, int m) {
 
 std::unique_ptr<Sampler> createSobolSampler(const ParamSet& p) {
   return std::make_unique<SobolSampler>(
-      readRandomization(p, "none", {"none", "cp", "xor", "owen", "owen-cp"}));
+      readDigitalRandomization(p, "none"));
 }
 
 }  // namespace anisamp

@@ -405,7 +405,7 @@ std::vector<double> stripEnergies(const PlaneFactor& g, int fineLevels, int stri
 
 }  // namespace
 
-HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
+CellIntegrals cellIntegrals(const AxisFactor& factor, int levels) {
   if (levels < 0 || levels > 26) throw InputError("owen variance: a 1D factor's energies go to 26 levels, not " + std::to_string(levels));
   using Gauss = boost::math::quadrature::gauss<double, 16>;
   const std::size_t boxes = std::size_t(1) << levels;
@@ -413,7 +413,8 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
   requireMemory(boxes, sizeof(double), "a 1D factor's cell integrals (" + std::to_string(levels) + " levels)");
   std::vector<double> breaks = factor.breakpoints;
   std::sort(breaks.begin(), breaks.end());
-  std::vector<double> integral(boxes);
+  CellIntegrals c;
+  c.integral.resize(boxes);
   CompensatedSum residual;
   for (std::size_t b = 0; b < boxes; ++b) {
     const double lo = double(b) * h, hi = double(b + 1) * h;
@@ -430,24 +431,17 @@ HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
       start = *it;
     }
     piece(start, hi);
-    integral[b] = centre * h + offset;
+    c.integral[b] = centre * h + offset;
     residual.add(std::max(0.0, squared - offset * offset / h));
   }
-  HaarEnergies e;
-  e.axes = {axis};
-  e.levels = levels;
-  e.residual = residual.value();
-  haarAlongAxis(integral, {boxes}, 0);
-  e.mean = integral[0];
-  e.energy = blockEnergies(integral, levels);
-  return e;
+  c.residual = residual.value();
+  return c;
 }
 
-HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels) {
+CellIntegrals cellIntegrals(const PlaneFactor& factor, int levels) {
   if (levels < 0 || levels > kPlaneSquareLevels)
     throw InputError("owen variance: a 2D factor's square grid goes to " + std::to_string(kPlaneSquareLevels) +
                      " levels per axis (4^levels cells; past them, deep strips), not " + std::to_string(levels));
-  if (axisA == axisB) throw InputError("haarEnergies: a plane factor needs two different axes");
   static const GaussRule4 rule;
   const std::vector<double>& node = rule.node;
   const std::vector<double>& weight = rule.weight;
@@ -456,7 +450,9 @@ HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int l
   requireMemory(side * side, sizeof(double),
                 "a 2D factor's cell integrals (" + std::to_string(side) + " x " + std::to_string(side) + ", " +
                     std::to_string(levels) + " levels)");
-  std::vector<double> integral(side * side), rowResidual(side);
+  CellIntegrals c;
+  c.integral.resize(side * side);
+  std::vector<double> rowResidual(side);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ia = 0; ia < std::ptrdiff_t(side); ++ia) {
     CompensatedSum rowSum;
@@ -471,21 +467,41 @@ HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int l
           offset += w * e;
           squared += w * e * e;
         }
-      integral[std::size_t(ia) * side + ib] = centre * h * h + offset;
+      c.integral[std::size_t(ia) * side + ib] = centre * h * h + offset;
       rowSum.add(std::max(0.0, squared - offset * offset / (h * h)));
     }
     rowResidual[std::size_t(ia)] = rowSum.value();
   }
+  CompensatedSum residual;
+  for (double r : rowResidual) residual.add(r);  // rows in order: the same sum on any thread count
+  c.residual = residual.value();
+  return c;
+}
+
+HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels) {
+  CellIntegrals c = cellIntegrals(factor, levels);
+  HaarEnergies e;
+  e.axes = {axis};
+  e.levels = levels;
+  e.residual = c.residual;
+  haarAlongAxis(c.integral, {std::size_t(1) << levels}, 0);
+  e.mean = c.integral[0];
+  e.energy = blockEnergies(c.integral, levels);
+  return e;
+}
+
+HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels) {
+  if (axisA == axisB) throw InputError("haarEnergies: a plane factor needs two different axes");
+  CellIntegrals c = cellIntegrals(factor, levels);
+  const std::size_t side = std::size_t(1) << levels;
   HaarEnergies e;
   e.axes = {axisA, axisB};
   e.levels = levels;
-  CompensatedSum residual;
-  for (double r : rowResidual) residual.add(r);  // rows in order: the same sum on any thread count
-  e.residual = residual.value();
-  haarAlongAxis(integral, {side, side}, 0);
-  haarAlongAxis(integral, {side, side}, 1);
-  e.mean = integral[0];
-  e.energy = blockEnergies(integral, levels, levels);
+  e.residual = c.residual;
+  haarAlongAxis(c.integral, {side, side}, 0);
+  haarAlongAxis(c.integral, {side, side}, 1);
+  e.mean = c.integral[0];
+  e.energy = blockEnergies(c.integral, levels, levels);
   return e;
 }
 

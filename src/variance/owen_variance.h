@@ -146,6 +146,16 @@ struct HaarEnergies {
   // energy at level k on an axis of a 1D factor.
   double operator[](int k) const { return energy[std::size_t(k)]; }
 };
+// The integrals of a factor over its 2^levels cells per axis (2D: side x side, axis a slowest),
+// by the quadrature described above, and `residual` = ||g - P_levels g||^2, the energy inside the
+// cells: what haarEnergies transforms, and the digital-shift variance (digital_shift_variance.h)
+// autocorrelates. Levels: 1D <= 26, 2D <= kPlaneSquareLevels; InputError otherwise.
+struct CellIntegrals {
+  std::vector<double> integral;
+  double residual = 0;
+};
+CellIntegrals cellIntegrals(const AxisFactor& factor, int levels);
+CellIntegrals cellIntegrals(const PlaneFactor& factor, int levels);
 HaarEnergies haarEnergies(const AxisFactor& factor, int axis, int levels);
 HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels);
 

@@ -7,6 +7,7 @@
 #include "core/rng.h"
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
+#include "variance/digital_shift_variance.h"
 
 namespace anisamp {
 
@@ -14,6 +15,7 @@ namespace {
 
 struct Methods {
   bool exact = false, cones = false, empirical = false, pairs = false, pairsIfAvailable = false;
+  bool digitalShift = false;  // "xor": never part of "all" (it is another randomization's variance)
 };
 
 Methods parseMethods(const std::string& text) {
@@ -26,7 +28,8 @@ Methods parseMethods(const std::string& text) {
     else if (item == "pairs") m.pairs = true;
     else if (item == "cones") m.cones = true;
     else if (item == "empirical") m.empirical = true;
-    else throw InputError("method: '" + item + "' is not one of exact, cones, pairs, empirical, all", "method");
+    else if (item == "xor") m.digitalShift = true;
+    else throw InputError("method: '" + item + "' is not one of exact, cones, pairs, empirical, xor, all", "method");
   }
   return m;
 }
@@ -43,6 +46,10 @@ SpectrumOptions spectrumOptions(const VarianceRequest& r, const std::function<vo
 
 void spectral(VarianceReport& rep, const Methods& m, const PointSet& sets, const Integrand& f,
               const VarianceRequest& r, const std::function<void(double)>& progress) {
+  if (m.digitalShift) {
+    rep.digitalShift = digitalShiftVariance(sets, dyadicAutocorrelation(f, r.digitalShiftLevels));
+    rep.hasDigitalShift = true;
+  }
   if (m.pairs || (m.pairsIfAvailable && f.hasAutocovariance())) {
     PairVarianceOptions po;
     po.grid.grid = r.pairsGrid;
@@ -114,8 +121,9 @@ VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, st
   rep.integral = f->integral();
   rep.randomization = digital ? r.randomize + (sheared ? " (base, before the shear)" : " (digital, in the sampler)")
                               : toString(rnd);
-  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) {
+  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable || m.digitalShift) {
     rep.sets = sets;
+    for (std::size_t k = 0; k < sets; ++k) rep.setSeeds.push_back(deriveSeed(seed, k));
     if (rnd == VarianceRandomization::BaseCranleyPatterson) {
       // Randomize-then-warp: the base set's spectrum against h = f o shear.
       const std::vector<double> slopes = params.getDoubles("shear", {0.0});
@@ -165,7 +173,7 @@ VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source
   rep.randomization = toString(rnd);
   rep.sets = sets.sets();
   rep.identity = "exact: CP identity over the file's sets";
-  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable) spectral(rep, m, sets, *f, r, progress);
+  if (m.exact || m.cones || m.pairs || m.pairsIfAvailable || m.digitalShift) spectral(rep, m, sets, *f, r, progress);
   if (m.empirical) {
     rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, kFileTrialSeed, rnd);
     rep.hasEmpirical = true;
@@ -197,6 +205,11 @@ nlohmann::json toJson(const VarianceReport& r) {
     j["cones"] = {{"variance", r.cones.variance}, {"cones", r.cones.cones}, {"shell_width", r.shellWidth}};
     j["isotropic"] = {{"variance", r.isotropic.variance}, {"cones", 1}};
   }
+  if (r.hasDigitalShift)
+    j["xor"] = {{"variance", r.digitalShift.variance}, {"standard_error", r.digitalShift.standardError},
+                {"resolution", r.digitalShift.resolution}, {"levels", r.digitalShift.levels},
+                {"per_set", r.digitalShift.perSet}, {"warning", r.digitalShift.warning}};
+  if (r.hasDigitalShift && !r.setSeeds.empty()) j["xor"]["set_seeds"] = r.setSeeds;
   if (r.hasEmpirical)
     j["empirical"] = {{"variance", r.empirical.variance}, {"ci95", {r.empirical.ciLow, r.empirical.ciHigh}},
                       {"trials", r.empirical.trials}, {"mean_estimate", r.empirical.mean}};

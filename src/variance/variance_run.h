@@ -10,6 +10,9 @@
 //   xor, owen  digital scrambling given to the sampler (its `randomize` key, the base's for
 //            sheared): before any warp, trials scrambled rather than rotated;
 //   none     the sampler's output as it is.
+// Method xor is each set's own variance under a random digital shift (digital_shift_variance.h),
+// whatever the randomization above: the sets as generated are the fixed tables a renderer would
+// XOR per pixel (e.g. --param randomize=owen, -m K: K fixed scrambles, one value each).
 // Errors name keys ("randomize", "method"), not flags. JSON: toJson, the form `variance --json`
 // prints.
 #pragma once
@@ -20,6 +23,7 @@
 
 #include "core/params.h"
 #include "core/point_set.h"
+#include "variance/digital_shift_variance.h"
 #include "variance/pair_variance.h"
 #include "variance/variance.h"
 
@@ -38,6 +42,7 @@ struct VarianceRequest {
   std::string spectrumMethod = "auto";
   double eps = 1e-6;
   int pairsGrid = 0;  // lags per axis of the pair sum's table for integrands without a closed form
+  int digitalShiftLevels = 0;  // xor: levels per axis of the dyadic autocorrelation table (0: its default)
 };
 
 struct VarianceReport {
@@ -45,7 +50,11 @@ struct VarianceReport {
   std::size_t points = 0, sets = 0;
   int dims = 0;
   double integral = 0, shellWidth = 1;
-  bool hasExact = false, hasCones = false, hasEmpirical = false, hasPairs = false;
+  bool hasExact = false, hasCones = false, hasEmpirical = false, hasPairs = false, hasDigitalShift = false;
+  DigitalShiftVariance digitalShift;
+  // Sampler runs: each set's realization seed (set k of seed s has deriveSeed(s, k)), so that a
+  // set the xor method picks can be named again, e.g. as owen-xor's scramble=SEED.
+  std::vector<uint64_t> setSeeds;
   SpectralVariance exact, cones, isotropic;
   PairVariance pairs;
   bool hasDifference = false;  // exact and pairs on the same sets
