@@ -1,0 +1,167 @@
+#!/usr/bin/env python3
+"""One Owen scramble chosen for dofnet, then XORed per pixel (`randomize=owen-xor,scramble=S`):
+what choosing the scramble buys on the evaluation battery's smooth XY-only and UV-only terms,
+where goal 3(c) of issue #11 failed, exactly, and what it costs elsewhere, on trials.
+
+1. Exact (`anisamp variance --method xor`: each set's variance under a random digital shift,
+   variance/digital_shift_variance.h): K Owen realizations of dofnet (seed 1, sets 0..K-1) on
+   the selection panel (smooth terms: the lens Gaussian on UV, centred as the battery has it;
+   the smooth in-focus pixel and the XY-only Gaussian at the battery's 8 alignments) and on guard
+   terms (the lens disk, the in-focus disk edge at 2 alignments). The realizations' mean is the
+   Owen-scrambled variance (checked against `anisamp gains`, which every (0,m,2)-net shares); the
+   chosen scramble is the realization with the least geometric mean over the panel's terms
+   (each term's value divided by its mean over the K) among those no worse than that mean on
+   any guard term (all of them, if none is). The tables have 2^11 cells per axis, exact for nets
+   of N <= 2048 (variance/digital_shift_variance.h); at N = 4096 the ranking is approximate and
+   the chosen scramble's values come from trials (20000 per term and alignment) instead.
+2. Trials: `anisamp evaluate --sampler dofnet --judge dofnet:randomize=owen-xor,scramble=S`, the
+   battery's groups (8 alignments) against the best baseline, Owen's dofnet beside it.
+
+Writes docs/scramble-selection.md (machine, date, wall time).
+Usage: scripts/scramble_selection.py [--quick] [--candidates K] [-o FILE.md]   (repository root, after a build)
+"""
+import argparse, datetime, json, math, os, statistics, subprocess, sys, tempfile, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rates  # noqa: E402  (cpu_model, write_generated_doc)
+from alignment_study import EXE, battery_offsets, run_json  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LEVELS = 11        # dyadic levels per axis of the 2D tables: exact for nets of N <= 2^(LEVELS - 1)
+CHECK_TRIALS = 20000
+
+
+def xy_pixel(tex, dx, dy):
+    return f"embed:axes=xy,d=4,g=pixel,g.{tex},g.tex.dx={dx:.9f},g.tex.dy={dy:.9f}"
+
+
+def xy_gauss(dx, dy):
+    return f"embed:axes=xy,d=4,g=gauss,g.sigma=0.1,g.cx={0.5 + dx:.9f},g.cy={0.5 + dy:.9f}"
+
+
+def terms(al):
+    """(name, role, [specs]): a term's value is the mean over its specs (alignments)."""
+    return [("lens Gaussian (uv-only, sigma 0.1)", "panel", ["embed:axes=uv,d=4,g=gauss,g.sigma=0.1"]),
+            ("smooth in-focus pixel (tex=gauss,tex.sigma=0.15)", "panel",
+             [xy_pixel("tex=gauss,g.tex.sigma=0.15", dx, dy) for dx, dy in al]),
+            ("xy-only Gaussian (sigma 0.1)", "panel", [xy_gauss(dx, dy) for dx, dy in al]),
+            ("lens disk (uv-only, r 0.3)", "guard", ["embed:axes=uv,d=4,g=disk,g.r=0.3"]),
+            ("in-focus disk edge (tex=disk,tex.r=0.3)", "guard",
+             [xy_pixel("tex=disk,g.tex.r=0.3", dx, dy) for dx, dy in al[:2]])]
+
+
+def xor_values(sampler, n, sets, spec, levels):
+    j = run_json(["variance", "--sampler", sampler, "-n", str(n), "-d", "4", "-m", str(sets), "--seed", "1",
+                  "--integrand", spec, "--method", "xor", "--xor-levels", str(levels), "-q", "--json"])
+    return [n * v for v in j["xor"]["per_set"]], j["xor"]["set_seeds"], n * j["xor"]["resolution"]
+
+
+def trials_value(sampler, n, spec):
+    """N Var of the sampler on fresh realizations (its own randomization) and the 95 % half-width."""
+    j = run_json(["variance", "--sampler", sampler, "-n", str(n), "-d", "4", "--integrand", spec, "--method", "empirical",
+                  "--trials", str(CHECK_TRIALS), "--randomize", "none", "-q", "--json"])
+    e = j["empirical"]
+    return n * e["variance"], n * 0.5 * (e["ci95"][1] - e["ci95"][0])
+
+
+def owen_exact(n, spec):
+    """Every Owen-scrambled (0,m,2)-net's N Var on a 2D term read on XY or UV (`gains`, exact)."""
+    g = spec.split(",g=", 1)[1]
+    name, _, keys = g.partition(",")
+    keys = ",".join(k[2:] for k in keys.split(",") if k.startswith("g."))
+    inner = f"{name}:d=2,{keys}" if name != "pixel" else f"pixel:d=2,{keys}"
+    o = run_json(["gains", "sobol", "-n", str(n), "-d", "2", "--factor", "xy=" + inner, "--variance-only", "--json"])
+    return (o[0] if isinstance(o, list) else o)["owen_scrambled_variance"]["n_variance"]
+
+
+def battery(n, scramble, trials):
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n), "-d", "4", "--judge",
+                        f"dofnet:randomize=owen-xor,scramble={scramble}", "--target", "dof-wedge", "--trials", "20", "--battery-trials",
+                        str(trials), "--baseline-sets", "8", "-q", "-o", os.path.join(tmp, "ev")],
+                       check=True, capture_output=True)
+        with open(os.path.join(tmp, "ev", "report.json")) as f:
+            return json.load(f)["battery"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="N = 256 and 1024, 32 candidates, 100 battery trials")
+    ap.add_argument("--candidates", type=int, default=128, help="Owen realizations to choose from (default 128)")
+    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-selection.md"))
+    a = ap.parse_args()
+    ns = [256, 1024] if a.quick else [256, 1024, 4096]
+    k = 32 if a.quick else a.candidates
+    candidates_at = lambda n: k if n <= 1024 else max(2, k // 2)
+    trials = 100 if a.quick else 200
+    al = battery_offsets()
+    start = time.time()
+    lines = ["# One Owen scramble chosen, then XORed per pixel: dofnet's smooth XY and UV terms (generated)", "",
+             f"`scripts/scramble_selection.py{' --quick' if a.quick else f' --candidates {k}'}`; machine: "
+             f"{rates.cpu_model()}, {os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. "
+             "What it means: [battery-notes.md](battery-notes.md), \"A chosen scramble\".", "",
+             f"## 1. Exact: {k} Owen realizations of dofnet, each under a random digital shift", "",
+             "| N | candidates | term | role | Owen (gains) | realizations: mean (95 %) | 10 / 50 / 90 % | chosen scramble | "
+             "chosen / Owen | resolution / value, or trials' 95 % half-width / value |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    chosen = {}
+    for n in ns:
+        t0 = time.time()
+        values, resolution, seeds = {}, {}, None
+        for name, role, specs in terms(al):
+            per_spec = []
+            for spec in specs:
+                v, seeds, res = xor_values("dofnet", n, candidates_at(n), spec, LEVELS)
+                per_spec.append(v)
+                resolution[name] = max(resolution.get(name, 0.0), res)
+            values[name] = [statistics.mean(col) for col in zip(*per_spec)]
+        panel = [name for name, role, _ in terms(al) if role == "panel"]
+        guards = [name for name, role, _ in terms(al) if role == "guard"]
+        means = {name: statistics.mean(v) for name, v in values.items()}
+        kn = candidates_at(n)
+        score = [sum(math.log(values[t][c] / means[t]) for t in panel) / len(panel) for c in range(kn)]
+        allowed = [c for c in range(kn) if all(values[t][c] <= means[t] for t in guards)] or list(range(kn))
+        best = min(allowed, key=lambda c: score[c])
+        chosen[n] = seeds[best]
+        for name, role, specs in terms(al):
+            v = values[name]
+            owen = statistics.mean(owen_exact(n, s) for s in specs)
+            if n <= 1 << (LEVELS - 1):
+                value, res = v[best], resolution[name]
+            else:
+                checks = [trials_value(f"dofnet:randomize=owen-xor,scramble={seeds[best]}", n, s) for s in specs]
+                value = statistics.mean(c[0] for c in checks)
+                res = statistics.mean(c[1] for c in checks) / len(checks) ** 0.5
+            half = 2 * statistics.stdev(v) / len(v) ** 0.5
+            q = sorted(v)
+            quant = " / ".join(f"{q[min(len(q) - 1, int(p * len(q)))]:.3g}" for p in (0.1, 0.5, 0.9))
+            lines.append(f"| {n} | {kn} | {name} | {role} | {owen:.4g} | {means[name]:.4g} ({half:.2g}) | {quant} | {value:.4g} | "
+                         f"{value / owen:.2f} | {res / value:.3f} |")
+        print(f"N = {n}: exact part in {time.time() - t0:.0f} s, scramble {chosen[n]}", file=sys.stderr)
+    lines += ["", "Chosen scrambles (`dofnet:randomize=owen-xor,scramble=S`): " +
+              ", ".join(f"N = {n}: {s}" for n, s in chosen.items()) + ".", "",
+              f"## 2. The battery: dofnet (Owen) and the chosen scramble XORed, {trials} trials per integrand", "",
+              "Per group: wins / ties / losses against the best baseline, and the geometric mean of the variance "
+              "ratios (below 1: better than every baseline).", "",
+              "| group | " + " | ".join(f"N = {n}: owen | owen-xor" for n in ns) + " |",
+              "|---|" + "---|---|" * len(ns)]
+    rows = {}
+    for n in ns:
+        t0 = time.time()
+        b = battery(n, chosen[n], trials)
+        for judged in b["judgements"]:
+            if judged["label"].endswith("+ warp"):
+                continue  # the footprint-warped rows: a depth oracle's, not the table's
+            kind = "owen-xor" if "owen-xor" in judged["label"] else "owen"
+            for g in judged["groups"]:
+                cell = f"{g['wins']} / {g['ties']} / {g['losses']} ({g['geometric_mean_ratio']:.3g})"
+                rows.setdefault(g["group"], {})[(n, kind)] = cell
+        print(f"N = {n}: battery in {time.time() - t0:.0f} s", file=sys.stderr)
+    for group, cells in rows.items():
+        lines.append(f"| {group} | " + " | ".join(cells.get((n, kind), "-") for n in ns for kind in ("owen", "owen-xor")) + " |")
+    lines += ["", f"({time.time() - start:.0f} s of measurements.)", ""]
+    rates.write_generated_doc(a.output, lines)
+
+
+if __name__ == "__main__":
+    main()
