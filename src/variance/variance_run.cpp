@@ -146,6 +146,10 @@ VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, st
   } else {
     rep.identity = "empirical only";
   }
+  if (m.digitalShift && !m.exact && !m.cones && !m.pairs && !m.pairsIfAvailable && !m.empirical) {
+    rep.randomization = "the sampler's own, then a random digital shift of each set";
+    rep.identity = "xor: the digital-shift identity on each set as generated";
+  }
   if (m.empirical) {
     rep.empirical = empiricalVariance(*sampler, n, d, *f, r.trials, empiricalTrialSeed(seed),
                                       rnd == VarianceRandomization::CranleyPatterson
@@ -172,7 +176,9 @@ VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source
   rep.integral = f->integral();
   rep.randomization = toString(rnd);
   rep.sets = sets.sets();
-  rep.identity = "exact: CP identity over the file's sets";
+  const bool xorOnly = m.digitalShift && !m.exact && !m.cones && !m.pairs && !m.pairsIfAvailable && !m.empirical;
+  if (xorOnly) rep.randomization = "a random digital shift of each set";
+  rep.identity = xorOnly ? "xor: the digital-shift identity on each set" : "exact: CP identity over the file's sets";
   if (m.exact || m.cones || m.pairs || m.pairsIfAvailable || m.digitalShift) spectral(rep, m, sets, *f, r, progress);
   if (m.empirical) {
     rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, kFileTrialSeed, rnd);
