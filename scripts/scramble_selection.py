@@ -16,9 +16,14 @@ where goal 3(c) of issue #11 failed, exactly, and what it costs elsewhere, on tr
    the chosen scramble's values come from trials (20000 per term and alignment) instead.
 2. Trials: `anisamp evaluate --sampler dofnet --judge dofnet:randomize=owen-xor,scramble=S`, the
    battery's groups (8 alignments) against the best baseline, Owen's dofnet beside it.
+3. The in-wedge price, on trials (N <= 1024): the panel's best 8 candidates (guards kept) judged
+   in one battery run (seed 101); the one with the least geometric mean over the four in-wedge
+   groups is judged again on fresh trials (seed 202), so that the verdict is not the choice's noise.
+
+Part 1's exact values are kept in out/scramble-selection/exact.json between runs (--reuse).
 
 Writes docs/scramble-selection.md (machine, date, wall time).
-Usage: scripts/scramble_selection.py [--quick] [--candidates K] [-o FILE.md]   (repository root, after a build)
+Usage: scripts/scramble_selection.py [--quick] [--candidates K] [--reuse] [-o FILE.md]   (repository root, after a build)
 """
 import argparse, datetime, json, math, os, statistics, subprocess, sys, tempfile, time
 
@@ -74,22 +79,40 @@ def owen_exact(n, spec):
     return (o[0] if isinstance(o, list) else o)["owen_scrambled_variance"]["n_variance"]
 
 
-def battery(n, scramble, trials):
+IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
+
+
+def battery(n, scrambles, trials, seed=1):
+    """The battery's report with dofnet (Owen) as the sampler and each scramble's owen-xor judged."""
+    judges = []
+    for sc in scrambles:
+        judges += ["--judge", f"dofnet:randomize=owen-xor,scramble={sc}"]
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n), "-d", "4", "--judge",
-                        f"dofnet:randomize=owen-xor,scramble={scramble}", "--target", "dof-wedge", "--trials", "20", "--battery-trials",
-                        str(trials), "--baseline-sets", "8", "-q", "-o", os.path.join(tmp, "ev")],
-                       check=True, capture_output=True)
+        subprocess.run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n), "-d", "4"] + judges +
+                       ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets", "8",
+                        "--seed", str(seed), "-q", "-o", os.path.join(tmp, "ev")], check=True, capture_output=True)
         with open(os.path.join(tmp, "ev", "report.json")) as f:
             return json.load(f)["battery"]
+
+
+def group_means(judged):
+    return {g["group"]: g["geometric_mean_ratio"] for g in judged["groups"]}
+
+
+def geo(values):
+    return math.exp(sum(math.log(v) for v in values) / len(values))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="N = 256 and 1024, 32 candidates, 100 battery trials")
     ap.add_argument("--candidates", type=int, default=128, help="Owen realizations to choose from (default 128)")
+    ap.add_argument("--reuse", action="store_true", help="reuse part 1's exact values from out/scramble-selection")
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-selection.md"))
     a = ap.parse_args()
+    os.makedirs(os.path.join(ROOT, "out", "scramble-selection"), exist_ok=True)
+    cache_path = os.path.join(ROOT, "out", "scramble-selection", "exact-quick.json" if a.quick else "exact.json")
+    cache = rates.load_json_cache(cache_path, a.reuse)
     ns = [256, 1024] if a.quick else [256, 1024, 4096]
     k = 32 if a.quick else a.candidates
     candidates_at = lambda n: k if n <= 1024 else max(2, k // 2)
@@ -104,17 +127,22 @@ def main():
              "| N | candidates | term | role | Owen (gains) | realizations: mean (95 %) | 10 / 50 / 90 % | chosen scramble | "
              "chosen / Owen | resolution / value, or trials' 95 % half-width / value |",
              "|---|---|---|---|---|---|---|---|---|---|"]
-    chosen = {}
+    chosen, top = {}, {}
     for n in ns:
         t0 = time.time()
-        values, resolution, seeds = {}, {}, None
-        for name, role, specs in terms(al):
-            per_spec = []
-            for spec in specs:
-                v, seeds, res = xor_values("dofnet", n, candidates_at(n), spec, LEVELS)
-                per_spec.append(v)
-                resolution[name] = max(resolution.get(name, 0.0), res)
-            values[name] = [statistics.mean(col) for col in zip(*per_spec)]
+        key = f"{n} {candidates_at(n)}"
+        if key not in cache:
+            values, resolution, seeds = {}, {}, None
+            for name, role, specs in terms(al):
+                per_spec = []
+                for spec in specs:
+                    v, seeds, res = xor_values("dofnet", n, candidates_at(n), spec, LEVELS)
+                    per_spec.append(v)
+                    resolution[name] = max(resolution.get(name, 0.0), res)
+                values[name] = [statistics.mean(col) for col in zip(*per_spec)]
+            cache[key] = {"values": values, "resolution": resolution, "seeds": seeds, "checks": {}}
+            rates.save_json_cache(cache_path, cache)
+        values, resolution, seeds = cache[key]["values"], cache[key]["resolution"], cache[key]["seeds"]
         panel = [name for name, role, _ in terms(al) if role == "panel"]
         guards = [name for name, role, _ in terms(al) if role == "guard"]
         means = {name: statistics.mean(v) for name, v in values.items()}
@@ -123,13 +151,18 @@ def main():
         allowed = [c for c in range(kn) if all(values[t][c] <= means[t] for t in guards)] or list(range(kn))
         best = min(allowed, key=lambda c: score[c])
         chosen[n] = seeds[best]
+        top[n] = [seeds[c] for c in sorted(allowed, key=lambda c: score[c])[:8]]
         for name, role, specs in terms(al):
             v = values[name]
             owen = statistics.mean(owen_exact(n, s) for s in specs)
             if n <= 1 << (LEVELS - 1):
                 value, res = v[best], resolution[name]
             else:
-                checks = [trials_value(f"dofnet:randomize=owen-xor,scramble={seeds[best]}", n, s) for s in specs]
+                if name not in cache[key]["checks"]:
+                    cache[key]["checks"][name] = [trials_value(f"dofnet:randomize=owen-xor,scramble={seeds[best]}", n, s)
+                                                  for s in specs]
+                    rates.save_json_cache(cache_path, cache)
+                checks = cache[key]["checks"][name]
                 value = statistics.mean(c[0] for c in checks)
                 res = statistics.mean(c[1] for c in checks) / len(checks) ** 0.5
             half = 2 * statistics.stdev(v) / len(v) ** 0.5
@@ -148,7 +181,7 @@ def main():
     rows = {}
     for n in ns:
         t0 = time.time()
-        b = battery(n, chosen[n], trials)
+        b = battery(n, [chosen[n]], trials)
         for judged in b["judgements"]:
             if judged["label"].endswith("+ warp"):
                 continue  # the footprint-warped rows: a depth oracle's, not the table's
@@ -159,6 +192,29 @@ def main():
         print(f"N = {n}: battery in {time.time() - t0:.0f} s", file=sys.stderr)
     for group, cells in rows.items():
         lines.append(f"| {group} | " + " | ".join(cells.get((n, kind), "-") for n in ns for kind in ("owen", "owen-xor")) + " |")
+    small = [n for n in ns if n <= 1024]
+    lines += ["", f"## 3. The in-wedge price: the panel's best 8 scrambles judged on the in-wedge groups ({trials} trials)", "",
+              "Group means against the best baseline (below 1: better than every baseline). Choice: seed 101, the "
+              "least geometric mean over the four in-wedge groups; verdict: the chosen one again on fresh trials "
+              "(seed 202), dofnet (Owen) beside it on the same trials.", "",
+              "| N | scramble | rank on the panel | " + " | ".join(IN_WEDGE) + " | in-focus | xy-only | uv-only | "
+              "in-wedge mean |", "|---|---|---|" + "---|" * (len(IN_WEDGE) + 4)]
+    for n in small:
+        t0 = time.time()
+        trial = battery(n, top[n], trials, seed=101)
+        judged = {j["label"].split("scramble=")[1]: group_means(j) for j in trial["judgements"]
+                  if "owen-xor" in j["label"] and not j["label"].endswith("+ warp")}
+        pick = min(top[n], key=lambda sc: geo([judged[str(sc)][g] for g in IN_WEDGE]))
+        fresh = battery(n, [pick], trials, seed=202)
+        rows3 = {("owen-xor" if "owen-xor" in j["label"] else "owen"): group_means(j) for j in fresh["judgements"]
+                 if not j["label"].endswith("+ warp")}
+        for kind, label in (("owen", "dofnet (Owen)"), ("owen-xor", str(pick))):
+            gm = rows3[kind]
+            rank = top[n].index(pick) + 1 if kind == "owen-xor" else "-"
+            lines.append(f"| {n} | {label} | {rank} | " + " | ".join(f"{gm[g]:.3g}" for g in IN_WEDGE) + " | " +
+                         " | ".join(f"{gm[g]:.3g}" for g in ("in-focus", "xy-only", "uv-only")) +
+                         f" | {geo([gm[g] for g in IN_WEDGE]):.3g} |")
+        print(f"N = {n}: in-wedge check in {time.time() - t0:.0f} s", file=sys.stderr)
     lines += ["", f"({time.time() - start:.0f} s of measurements.)", ""]
     rates.write_generated_doc(a.output, lines)
 
