@@ -2,6 +2,9 @@
 // tending to exact, randomize-then-warp, known rates, and the numerically hard cases.
 #include <cmath>
 #include <random>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "integrands/integrand.h"
@@ -253,6 +256,25 @@ TEST(VarianceCli, ReportsEveryMethodAndRejectsBadInput) {
   EXPECT_EQ(test::readFile(dir + "/o.csv"), test::readFile(dir + "/l.csv"));
   EXPECT_EQ(2, test::runAnisamp("converge --sampler jitter --integrand disk -n 64 -q", &out));
   EXPECT_NE(out.find("at least two point counts"), std::string::npos) << out;
+}
+
+TEST(VarianceCli, ConvergeXorIsVariancesXorAtEachN) {
+  // converge --method xor fits the same per-N values that variance --method xor gives on the
+  // same sampler, seed and sets, labelled as a digital shift.
+  std::string out;
+  const std::string common = " --integrand box:w=0.2,h=0.3 --method xor -m 4 --json -q";
+  ASSERT_EQ(0, test::runAnisamp("converge --sampler sobol:randomize=owen -n 64,256" + common, &out)) << out;
+  const auto series = nlohmann::json::parse(out);
+  ASSERT_EQ(series.size(), 1u) << out;
+  EXPECT_EQ(series[0]["method"], "xor");
+  EXPECT_EQ(series[0]["randomization"], "digital shift");
+  for (const auto& point : series[0]["points"]) {
+    const int n = int(point["n"].get<double>());
+    std::string one;
+    ASSERT_EQ(0, test::runAnisamp("variance --sampler sobol:randomize=owen -d 2 -n " + std::to_string(n) + common, &one)) << one;
+    const double expected = nlohmann::json::parse(one)["xor"]["variance"].get<double>();
+    EXPECT_NEAR(point["variance"].get<double>(), expected, 1e-12 * expected) << "N = " << n;
+  }
 }
 
 TEST(Verdict, DisjointIntervalsDecideOverlappingOnesTie) {
