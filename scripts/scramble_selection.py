@@ -30,29 +30,34 @@ import argparse, datetime, json, math, os, statistics, subprocess, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, write_generated_doc)
 from alignment_study import EXE, battery_offsets, run_json  # noqa: E402
+from lens_study import owen  # noqa: E402  (every Owen-scrambled (0,m,2)-net on a 2D term, exact)
+from owen_seed_search import geo  # noqa: E402
+from table_draws import quantile  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LEVELS = 11        # dyadic levels per axis of the 2D tables: exact for nets of N <= 2^(LEVELS - 1)
 CHECK_TRIALS = 20000
 
 
-def xy_pixel(tex, dx, dy):
-    return f"embed:axes=xy,d=4,g=pixel,g.{tex},g.tex.dx={dx:.9f},g.tex.dy={dy:.9f}"
-
-
-def xy_gauss(dx, dy):
-    return f"embed:axes=xy,d=4,g=gauss,g.sigma=0.1,g.cx={0.5 + dx:.9f},g.cy={0.5 + dy:.9f}"
+def embed(axes, spec):
+    """A 2D term read on two axes of the 4D points: `embed:axes=..,d=4,g=NAME,g.KEY=V,...` (the
+    term's own d key goes: the embedding fixes it)."""
+    name, _, keys = spec.partition(":")
+    inner = "".join(f",g.{k}" for k in keys.split(",") if k and not k.startswith("d="))
+    return f"embed:axes={axes},d=4,g={name}{inner}"
 
 
 def terms(al):
-    """(name, role, [specs]): a term's value is the mean over its specs (alignments)."""
-    return [("lens Gaussian (uv-only, sigma 0.1)", "panel", ["embed:axes=uv,d=4,g=gauss,g.sigma=0.1"]),
-            ("smooth in-focus pixel (tex=gauss,tex.sigma=0.15)", "panel",
-             [xy_pixel("tex=gauss,g.tex.sigma=0.15", dx, dy) for dx, dy in al]),
-            ("xy-only Gaussian (sigma 0.1)", "panel", [xy_gauss(dx, dy) for dx, dy in al]),
-            ("lens disk (uv-only, r 0.3)", "guard", ["embed:axes=uv,d=4,g=disk,g.r=0.3"]),
-            ("in-focus disk edge (tex=disk,tex.r=0.3)", "guard",
-             [xy_pixel("tex=disk,g.tex.r=0.3", dx, dy) for dx, dy in al[:2]])]
+    """(name, role, axes, [2D specs]): a term's value is the mean over its specs (alignments)."""
+    pixel = lambda tex, dx, dy: f"pixel:d=2,{tex},tex.dx={dx:.9f},tex.dy={dy:.9f}"
+    gauss = lambda dx, dy: f"gauss:sigma=0.1,cx={0.5 + dx:.9f},cy={0.5 + dy:.9f}"
+    return [("lens Gaussian (uv-only, sigma 0.1)", "panel", "uv", ["gauss:sigma=0.1"]),
+            ("smooth in-focus pixel (tex=gauss,tex.sigma=0.15)", "panel", "xy",
+             [pixel("tex=gauss,tex.sigma=0.15", dx, dy) for dx, dy in al]),
+            ("xy-only Gaussian (sigma 0.1)", "panel", "xy", [gauss(dx, dy) for dx, dy in al]),
+            ("lens disk (uv-only, r 0.3)", "guard", "uv", ["disk:r=0.3"]),
+            ("in-focus disk edge (tex=disk,tex.r=0.3)", "guard", "xy",
+             [pixel("tex=disk,tex.r=0.3", dx, dy) for dx, dy in al[:2]])]
 
 
 def xor_values(sampler, n, sets, spec, levels):
@@ -67,16 +72,6 @@ def trials_value(sampler, n, spec):
                   "--trials", str(CHECK_TRIALS), "--randomize", "none", "-q", "--json"])
     e = j["empirical"]
     return n * e["variance"], n * 0.5 * (e["ci95"][1] - e["ci95"][0])
-
-
-def owen_exact(n, spec):
-    """Every Owen-scrambled (0,m,2)-net's N Var on a 2D term read on XY or UV (`gains`, exact)."""
-    g = spec.split(",g=", 1)[1]
-    name, _, keys = g.partition(",")
-    keys = ",".join(k[2:] for k in keys.split(",") if k.startswith("g."))
-    inner = f"{name}:d=2,{keys}" if name != "pixel" else f"pixel:d=2,{keys}"
-    o = run_json(["gains", "sobol", "-n", str(n), "-d", "2", "--factor", "xy=" + inner, "--variance-only", "--json"])
-    return (o[0] if isinstance(o, list) else o)["owen_scrambled_variance"]["n_variance"]
 
 
 IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
@@ -97,10 +92,6 @@ def battery(n, scrambles, trials, seed=1):
 
 def group_means(judged):
     return {g["group"]: g["geometric_mean_ratio"] for g in judged["groups"]}
-
-
-def geo(values):
-    return math.exp(sum(math.log(v) for v in values) / len(values))
 
 
 def main():
@@ -133,18 +124,18 @@ def main():
         key = f"{n} {candidates_at(n)}"
         if key not in cache:
             values, resolution, seeds = {}, {}, None
-            for name, role, specs in terms(al):
+            for name, role, axes, specs in terms(al):
                 per_spec = []
                 for spec in specs:
-                    v, seeds, res = xor_values("dofnet", n, candidates_at(n), spec, LEVELS)
+                    v, seeds, res = xor_values("dofnet", n, candidates_at(n), embed(axes, spec), LEVELS)
                     per_spec.append(v)
                     resolution[name] = max(resolution.get(name, 0.0), res)
                 values[name] = [statistics.mean(col) for col in zip(*per_spec)]
             cache[key] = {"values": values, "resolution": resolution, "seeds": seeds, "checks": {}}
             rates.save_json_cache(cache_path, cache)
         values, resolution, seeds = cache[key]["values"], cache[key]["resolution"], cache[key]["seeds"]
-        panel = [name for name, role, _ in terms(al) if role == "panel"]
-        guards = [name for name, role, _ in terms(al) if role == "guard"]
+        panel = [name for name, role, _, _ in terms(al) if role == "panel"]
+        guards = [name for name, role, _, _ in terms(al) if role == "guard"]
         means = {name: statistics.mean(v) for name, v in values.items()}
         kn = candidates_at(n)
         score = [sum(math.log(values[t][c] / means[t]) for t in panel) / len(panel) for c in range(kn)]
@@ -152,24 +143,23 @@ def main():
         best = min(allowed, key=lambda c: score[c])
         chosen[n] = seeds[best]
         top[n] = [seeds[c] for c in sorted(allowed, key=lambda c: score[c])[:8]]
-        for name, role, specs in terms(al):
+        for name, role, axes, specs in terms(al):
             v = values[name]
-            owen = statistics.mean(owen_exact(n, s) for s in specs)
+            owen_value = statistics.mean(owen(n, s) for s in specs)
             if n <= 1 << (LEVELS - 1):
                 value, res = v[best], resolution[name]
             else:
                 if name not in cache[key]["checks"]:
-                    cache[key]["checks"][name] = [trials_value(f"dofnet:randomize=owen-xor,scramble={seeds[best]}", n, s)
-                                                  for s in specs]
+                    cache[key]["checks"][name] = [trials_value(f"dofnet:randomize=owen-xor,scramble={seeds[best]}", n,
+                                                               embed(axes, s)) for s in specs]
                     rates.save_json_cache(cache_path, cache)
                 checks = cache[key]["checks"][name]
                 value = statistics.mean(c[0] for c in checks)
                 res = statistics.mean(c[1] for c in checks) / len(checks) ** 0.5
             half = 2 * statistics.stdev(v) / len(v) ** 0.5
-            q = sorted(v)
-            quant = " / ".join(f"{q[min(len(q) - 1, int(p * len(q)))]:.3g}" for p in (0.1, 0.5, 0.9))
-            lines.append(f"| {n} | {kn} | {name} | {role} | {owen:.4g} | {means[name]:.4g} ({half:.2g}) | {quant} | {value:.4g} | "
-                         f"{value / owen:.2f} | {res / value:.3f} |")
+            quant = " / ".join(f"{quantile(v, p):.3g}" for p in (0.1, 0.5, 0.9))
+            lines.append(f"| {n} | {kn} | {name} | {role} | {owen_value:.4g} | {means[name]:.4g} ({half:.2g}) | {quant} | "
+                         f"{value:.4g} | {value / owen_value:.2f} | {res / value:.3f} |")
         print(f"N = {n}: exact part in {time.time() - t0:.0f} s, scramble {chosen[n]}", file=sys.stderr)
     lines += ["", "Chosen scrambles (`dofnet:randomize=owen-xor,scramble=S`): " +
               ", ".join(f"N = {n}: {s}" for n, s in chosen.items()) + ".", "",

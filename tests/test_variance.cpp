@@ -10,6 +10,7 @@
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "variance/variance.h"
+#include "variance/variance_run.h"
 #include "test_util.h"
 
 namespace anisamp {
@@ -267,7 +268,7 @@ TEST(VarianceCli, ConvergeXorIsVariancesXorAtEachN) {
   const auto series = nlohmann::json::parse(out);
   ASSERT_EQ(series.size(), 1u) << out;
   EXPECT_EQ(series[0]["method"], "xor");
-  EXPECT_EQ(series[0]["randomization"], "digital shift");
+  EXPECT_EQ(series[0]["randomization"], kDigitalShiftOfEachSet);
   for (const auto& point : series[0]["points"]) {
     const int n = int(point["n"].get<double>());
     std::string one;

@@ -119,7 +119,7 @@ void addConvergeCommand(CLI::App& app) {
               if (x.method == method) target = &x;
             if (!target) {
               // xor is each set's own digital-shift variance, whatever the run's randomization.
-              local.push_back({s, r.integrand, method, method == "xor" ? std::string("digital shift") : r.randomization,
+              local.push_back({s, r.integrand, method, method == "xor" ? std::string(kDigitalShiftOfEachSet) : r.randomization,
                                {}, {}, {}, {}, {}});
               target = &local.back();
             }

@@ -61,6 +61,9 @@ uint32_t owenScramble32(uint32_t v, uint64_t seed);
 // A 32-bit binary fraction as a double in [0,1); `fill` in [0,1) supplies the digits below
 // 2^-32 (random for scrambled sequences, 0 otherwise). Never returns 1.0.
 double binaryFractionAsDouble(uint32_t v, double fill);
+// The other way: the top 32 binary digits of x in [0,1), floor(x 2^32) (what the exact Owen and
+// digital-shift variances read of a coordinate).
+inline uint32_t binaryDigits32(double x) { return uint32_t(uint64_t(x * 4294967296.0)); }
 
 // Applies one Cranley-Patterson shift, drawn from `seed`, to n points of dimension d in place.
 void cranleyPattersonShift(double* points, std::size_t n, int d, uint64_t seed);

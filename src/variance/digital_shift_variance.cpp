@@ -3,8 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "core/error.h"
 #include "core/compensated_sum.h"
+#include "core/error.h"
+#include "samplers/randomization.h"
 #include "variance/owen_variance.h"
 
 namespace anisamp {
@@ -117,8 +118,8 @@ DigitalShiftVariance digitalShiftVariance(const PointSet& sets, const DyadicAuto
     const double* p = sets.set(s);
     // Each point's cell index on the table's axes: the top L digits per axis, first axis high.
     for (std::size_t i = 0; i < n; ++i) {
-      uint32_t index = uint32_t(uint64_t(p[i * d + std::size_t(c.axes[0])] * 4294967296.0)) >> shift;
-      if (plane) index = (index << L) | (uint32_t(uint64_t(p[i * d + std::size_t(c.axes[1])] * 4294967296.0)) >> shift);
+      uint32_t index = binaryDigits32(p[i * d + std::size_t(c.axes[0])]) >> shift;
+      if (plane) index = (index << L) | (binaryDigits32(p[i * d + std::size_t(c.axes[1])]) >> shift);
       cell[i] = index;
     }
     // sum_{i,i'} C(x_i XOR x_i') = n C(0) + 2 sum_{i < i'}; one compensated sum per row, the

@@ -18,10 +18,9 @@
 // contributes when the sets' digits past L are as random as independent points' (an Owen
 // scramble's are, on average; owen_variance.h treats the levels past its table alike). That
 // added part is reported as `resolution`, the size of the estimate's error. Measured (64 Owen
-// realizations of Sobol', a 2D Gaussian of sigma 0.15, N = 1024, against the same sets on
-// 2^20-cell tables of its two 1D factors): the pair sum alone fell short by 0.68 / 0.99 / 1.02
-// times the added part at L = 9 / 10 / 11; with it added the values are 3.4 % / 0.03 % / 0.01 %
-// off. The added part grows against the value with N (N Var falls, N residual / N does not),
+// realizations of Sobol', `gauss:d=2,sigma=0.15,cx=0.5625,cy=0.5625`, N = 1024, against the
+// same sets at L = 12): the pair sum alone fell short by 0.68 / 0.99 / 1.02 times the added
+// part at L = 9 / 10 / 11; with it added the values are 3.4 % / 0.03 % / 0.01 % off. The added part grows against the value with N (N Var falls, N residual / N does not),
 // and for a net of N = 2^m points it is a fair estimate only while L > m: a (0,m,2)-net weighs
 // the levels up to m per axis unlike independent points. A set chosen among Owen scrambles at
 // N = 4096 had 5.49e-7 at L = 10 and 6.50e-7 at L = 12, against 6.55e-7 [6.42, 6.68] from
@@ -49,7 +48,9 @@ struct DyadicAutocorrelation {
   std::vector<int> axes;      // the axes of f it reads (1 or 2), ascending
   int levels = 0;             // L, per axis
   double mean = 0;            // int P_L f = int f
-  std::vector<double> table;  // C of P_L f at the 2^(L |axes|) cells of z (first axis slowest)
+  // C of P_L f less mean^2 (mean-free, so that small variances do not cancel against the mean's
+  // square) at the 2^(L |axes|) cells of z, first axis slowest.
+  std::vector<double> table;
   double residual = 0;        // ||f - P_L f||^2
 };
 

@@ -9,6 +9,7 @@
 #include "core/compensated_sum.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
+#include "samplers/randomization.h"
 
 namespace anisamp {
 
@@ -22,7 +23,7 @@ std::vector<uint32_t> binaryDigits(const PointSet& points) {
   const int d = int(points.dims());
   std::vector<uint32_t> digits(n * std::size_t(d));
   for (std::size_t i = 0; i < n; ++i)
-    for (int j = 0; j < d; ++j) digits[i * d + j] = uint32_t(uint64_t(points.at(0, i, j) * 4294967296.0));
+    for (int j = 0; j < d; ++j) digits[i * d + j] = binaryDigits32(points.at(0, i, j));
   return digits;
 }
 

@@ -16,6 +16,8 @@ namespace {
 struct Methods {
   bool exact = false, cones = false, empirical = false, pairs = false, pairsIfAvailable = false;
   bool digitalShift = false;  // "xor": never part of "all" (it is another randomization's variance)
+  // xor and nothing else: the run's own randomization then measures nothing.
+  bool onlyDigitalShift() const { return digitalShift && !exact && !cones && !pairs && !pairsIfAvailable && !empirical; }
 };
 
 Methods parseMethods(const std::string& text) {
@@ -146,8 +148,8 @@ VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, st
   } else {
     rep.identity = "empirical only";
   }
-  if (m.digitalShift && !m.exact && !m.cones && !m.pairs && !m.pairsIfAvailable && !m.empirical) {
-    rep.randomization = "the sampler's own, then a random digital shift of each set";
+  if (m.onlyDigitalShift()) {
+    rep.randomization = kDigitalShiftOfEachSet;
     rep.identity = "xor: the digital-shift identity on each set as generated";
   }
   if (m.empirical) {
@@ -176,9 +178,8 @@ VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source
   rep.integral = f->integral();
   rep.randomization = toString(rnd);
   rep.sets = sets.sets();
-  const bool xorOnly = m.digitalShift && !m.exact && !m.cones && !m.pairs && !m.pairsIfAvailable && !m.empirical;
-  if (xorOnly) rep.randomization = "a random digital shift of each set";
-  rep.identity = xorOnly ? "xor: the digital-shift identity on each set" : "exact: CP identity over the file's sets";
+  if (m.onlyDigitalShift()) rep.randomization = kDigitalShiftOfEachSet;
+  rep.identity = m.onlyDigitalShift() ? "xor: the digital-shift identity on each set" : "exact: CP identity over the file's sets";
   if (m.exact || m.cones || m.pairs || m.pairsIfAvailable || m.digitalShift) spectral(rep, m, sets, *f, r, progress);
   if (m.empirical) {
     rep.empirical = empiricalVarianceOfSets(sets, *f, r.trials, kFileTrialSeed, rnd);

@@ -12,7 +12,8 @@
 //   none     the sampler's output as it is.
 // Method xor is each set's own variance under a random digital shift (digital_shift_variance.h),
 // whatever the randomization above: the sets as generated are the fixed tables a renderer would
-// XOR per pixel (e.g. --param randomize=owen, -m K: K fixed scrambles, one value each).
+// XOR per pixel (e.g. --param randomize=owen, -m K: K fixed scrambles, one value each). A run of
+// xor alone reports kDigitalShiftOfEachSet as its randomization, and so does converge's xor series.
 // Errors name keys ("randomize", "method"), not flags. JSON: toJson, the form `variance --json`
 // prints.
 #pragma once
@@ -28,6 +29,9 @@
 #include "variance/variance.h"
 
 namespace anisamp {
+
+// The randomization the xor method measures, whatever the run's own.
+inline constexpr const char* kDigitalShiftOfEachSet = "the sets as generated, each under a random digital shift";
 
 struct VarianceRequest {
   std::string integrand;
