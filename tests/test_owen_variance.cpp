@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "evaluation/exact_panel.h"
 #include "integrands/integrand.h"
 #include "samplers/sampler.h"
 #include "test_util.h"
@@ -666,6 +667,109 @@ TEST(DigitalShiftVariance, HardCasesOnePointAConstantAndWhatItCannotTabulate) {
   EXPECT_THROW(digitalShiftVariance(PointSet(1, kMaxDigitalShiftPoints + 1, 2), dyadicAutocorrelation(*f, 4)), InputError);
   EXPECT_THROW(digitalShiftVariance(points("random", 8, 2), dyadicAutocorrelation(*makeIntegrand("embed:axes=uv,d=4,g=disk"), 4)),
                InputError);
+}
+
+TEST(DigitalShiftVariance, OfAProductEqualsTheMeanSquaredErrorOverEveryShiftOf4DCellAverages) {
+  // Two 2D factors on XU and YV: the product's cell averages on 2^L cells per axis see the top L
+  // digits of a 4D shift, so the mean squared error over all 2^(4L) shifts is the whole
+  // expectation; the identity builds it from the two factors' tables alone.
+  // The midpoint cell means' own error, h^2 f'' / 24 at h = 1/512 with sigma = 0.08 (~3e-5).
+  const double kRelative = 1e-4;
+  const int L = 3;
+  auto g1 = makeIntegrand("gauss:d=2,sigma=0.2,cx=0.3,cy=0.6");
+  auto g2 = makeIntegrand("gauss:d=2,sx=0.08,sy=0.2,angle=30,cx=0.4,cy=0.55");  // smooth: no quadrature error at edges
+  DyadicProduct product;
+  product.factors.push_back(dyadicAutocorrelation(PlaneFactor{[&](double a, double b) {
+                                                    const double x[2] = {a, b};
+                                                    return g1->eval(x);
+                                                  }},
+                                                  0, 2, L));
+  product.factors.push_back(dyadicAutocorrelation(PlaneFactor{[&](double a, double b) {
+                                                    const double x[2] = {a, b};
+                                                    return g2->eval(x);
+                                                  }},
+                                                  1, 3, L));
+  product.scale2 = 2.5;
+  const std::size_t n = 7;
+  PointSet ps = points("random", n, 4, 1, 5);
+  const DigitalShiftVariance v = digitalShiftVariance(ps, product);
+  const std::vector<double> m1 = midpointCellMeans(*g1, 2, L, 64), m2 = midpointCellMeans(*g2, 2, L, 64);
+  const uint32_t side = 1u << L;
+  const auto cellOf = [&](std::size_t i, int a, int b) {
+    return (uint32_t(ps.at(0, i, a) * side) << L) | uint32_t(ps.at(0, i, b) * side);
+  };
+  double mean = 0;
+  for (double a : m1)
+    for (double b : m2) mean += a * b / double(m1.size() * m2.size());
+  double brute = 0;
+  for (uint32_t s1 = 0; s1 < m1.size(); ++s1)
+    for (uint32_t s2 = 0; s2 < m2.size(); ++s2) {
+      double estimate = 0;
+      for (std::size_t i = 0; i < n; ++i) estimate += m1[cellOf(i, 0, 2) ^ s1] * m2[cellOf(i, 1, 3) ^ s2] / double(n);
+      brute += product.scale2 * (estimate - mean) * (estimate - mean) / double(m1.size() * m2.size());
+    }
+  const double identity = v.perSet[0] - v.resolution;
+  EXPECT_NEAR(identity, brute, kRelative * brute) << "identity " << identity << ", every 4D shift " << brute;
+  EXPECT_NEAR(product.mean(), mean, kRelative * mean);
+  EXPECT_GT(v.resolution, 0.0);
+}
+
+TEST(DigitalShiftVariance, AProductWithAConstantFactorIsItsOtherFactorAndLosesNoTinyVariance) {
+  // f = g(x, y) * 1000 on (u, v): 1000^2 times g's own variance, though the pair terms' products
+  // are 1e12 large against a variance part of 1e-15 of them (the factor-by-factor sum keeps it).
+  // The constant's table is zero to rounding (1e-16 of its square), which the product weighs by
+  // 1e6; the difference of products would instead lose all of it (1e12 x 1e-16 = 1e-4 against 5e-8).
+  const double kRelative = 1e-7;
+  auto ripple = makeIntegrand("cosine:k=1;0,a=1e-4,c=1000");
+  const std::vector<std::string> specs = {"xy=cosine:k=1;0,a=1e-4,c=1000", "uv=cosine:k=0;0,a=0,c=1000"};
+  const DyadicProduct product = dyadicProduct(specs, 4, 8);
+  const PointSet ps = points("sobol:randomize=owen", 64, 4, 3, 2);
+  const DigitalShiftVariance v = digitalShiftVariance(ps, product);
+  const DigitalShiftVariance alone = digitalShiftVariance(ps, dyadicAutocorrelation(*ripple, 8));
+  ASSERT_EQ(v.perSet.size(), alone.perSet.size());
+  for (std::size_t s = 0; s < v.perSet.size(); ++s) {
+    EXPECT_GT(alone.perSet[s], 0.0);
+    EXPECT_NEAR(v.perSet[s], 1e6 * alone.perSet[s], kRelative * 1e6 * alone.perSet[s]) << "set " << s;
+  }
+  EXPECT_NEAR(product.mean(), 1e6, 1e-9 * 1e6);
+}
+
+TEST(DigitalShiftVariance, OfAPixelAveragedOverOwenScramblesIsItsExactOwenScrambledVariance) {
+  // The product path against the Owen formula's own (owen_variance.h, gains): a battery pixel
+  // made of its XU and YV factors, scale included, averaged over 1500 Owen scrambles of dofnet.
+  const std::vector<std::string> specs = {"pixel:s=0.625,tex=gauss,tex.sigma=0.15"};
+  const std::size_t n = 64, sets = 1500;
+  const DigitalShiftVariance v = digitalShiftVariance(points("dofnet:randomize=owen", n, 4, sets, 3), dyadicProduct(specs, 4, 9));
+  const SharedDigitHistogram h = SharedDigitHistogram::ofDigitalNet(points("dofnet:randomize=none", n, 4));
+  const double owen = owenScrambledVariance(h, productIntegrand(specs, 4, 9).energies(4));
+  const double allowed = 4 * v.standardError + 2 * v.resolution;
+  EXPECT_NEAR(v.variance, owen, allowed) << "mean of " << sets << " scrambles " << v.variance << " (std. error "
+                                         << v.standardError << "), Owen " << owen;
+}
+
+TEST(VarianceCli, FactorGivesAProductsXorVariancePerSetAndRefusesWhatItCannotMeasure) {
+  std::string out;
+  const std::string product = " --factor xu=lightfield:tex=gauss,s=0.5 --factor yv=lightfield:tex=box,s=0.5 --xor-levels 8 -q";
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet -n 128 -m 3 --json" + product, &out)) << out;
+  const auto j = nlohmann::json::parse(out);
+  ASSERT_EQ(j["xor"]["per_set"].size(), 3u) << out;
+  ASSERT_EQ(j["xor"]["set_seeds"].size(), 3u) << out;
+  EXPECT_NE(j["integrand"].get<std::string>().find(" x "), std::string::npos) << "both factors named: " << out;
+  EXPECT_EQ(j["dims"].get<int>(), 4) << out;
+  // One fixed scramble, XORed: the same value on every realization.
+  const uint64_t seed = j["xor"]["set_seeds"][1].get<uint64_t>();
+  const double value = j["xor"]["per_set"][1].get<double>();
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) +
+                                " -n 128 -m 2 --seed 4 --json" + product, &out)) << out;
+  for (const auto& x : nlohmann::json::parse(out)["xor"]["per_set"]) EXPECT_NEAR(x.get<double>(), value, 1e-12 * value) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --integrand lightfield:d=4 --method xor" + product, &out));
+  EXPECT_NE(out.find("not both"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --method exact" + product, &out));
+  EXPECT_NE(out.find("--method xor alone"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --factor xu=lightfield:tex=gauss -q", &out));
+  EXPECT_NE(out.find("no factor reads axis 1"), std::string::npos) << out;
+  EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --factor xu=gauss:d=1 --factor yv=gauss -q", &out));
+  EXPECT_NE(out.find("1-dimensional, read on 2 axes"), std::string::npos) << out;
 }
 
 TEST(VarianceCli, XorMethodNamesEachSetsSeedAndOwenXorReproducesThatSet) {

@@ -1,4 +1,4 @@
-// anisamp variance FILE... | --sampler S -n N [-d D] [-m M] --integrand SPEC
+// anisamp variance FILE... | --sampler S -n N [-d D] [-m M] --integrand SPEC | --factor AXES=INTEGRAND... | --factor pixel:...
 //   [--method exact|cones|pairs|empirical|xor|all] [--cones K] [--shell-width W] [--radius K] [--xor-levels L]
 //   [--trials T] [--randomize cp|base-cp|none] [--json] [--quiet]
 #include <iomanip>
@@ -66,6 +66,7 @@ void addVarianceCommand(CLI::App& app) {
     std::vector<std::string> inputs;
     SamplerFlags sampler;
     VarianceRequest request;
+    std::vector<std::string> factors;
     bool json = false, quiet = false, listIntegrands = false;
   };
   auto a = std::make_shared<Args>();
@@ -75,6 +76,10 @@ void addVarianceCommand(CLI::App& app) {
   a->sampler.sets = 16;  // realizations behind E[P_S] (the help shows what runs)
   addSamplerFlags(*cmd, a->sampler, false);
   addVarianceRequestFlags(*cmd, a->request);
+  cmd->add_option("--factor", a->factors,
+                  "instead of --integrand, a product integrand by --method xor: AXES=INTEGRAND, a 1D or 2D integrand "
+                  "read on AXES (x, xu, ...), the factors covering every axis once; or one battery-style product "
+                  "pixel:... spec, its XU and YV factors (repeatable)");
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress bar");
   cmd->add_flag("--list-integrands", a->listIntegrands, "list the integrands: name, dimensions, description, keys");
@@ -83,9 +88,12 @@ void addVarianceCommand(CLI::App& app) {
       printIntegrandList(std::cout);
       return;
     }
-    if (a->request.integrand.empty()) throw InputError("variance: --integrand SPEC is required");
+    if (a->request.integrand.empty() && a->factors.empty())
+      throw InputError("variance: --integrand SPEC (or --factor) is required");
     ProgressBar bar("variance", a->quiet || a->json);
-    VarianceReport r = !a->inputs.empty()
+    VarianceReport r = !a->factors.empty()
+                           ? runDigitalShiftOfProduct(*cmd, a->sampler, a->inputs, a->factors, a->request, bar)
+                       : !a->inputs.empty()
                            ? runVarianceOnFiles(a->inputs, a->request, bar)
                            : runVarianceOnSampler(*cmd, a->sampler, a->sampler.n, a->request, bar);
     bar.finish();

@@ -2,7 +2,9 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "evaluation/exact_panel.h"
 #include "io/point_io.h"
+#include "samplers/sampler.h"
 
 namespace anisamp {
 
@@ -60,6 +62,32 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
   if (n == 0) throw OptionError("variance: -n (number of points) is required with --sampler");
   return runVarianceOnSampler(samplerName(flags), samplerParams(cmd, flags), n, flags.dims, flags.sets, flags.seed,
                               request, [&bar](double f) { bar.update(f); });
+}
+
+VarianceReport runDigitalShiftOfProduct(const CLI::App& cmd, const SamplerFlags& flags,
+                                        const std::vector<std::string>& files, const std::vector<std::string>& factors,
+                                        const VarianceRequest& request, ProgressBar& bar) {
+  if (!request.integrand.empty()) throw OptionError("variance: give --integrand or --factor, not both");
+  if (cmd.count("--method") && request.methods != "xor")
+    throw OptionError("variance: --factor is measured by --method xor alone (a product's tables are dyadic), not '" +
+                      request.methods + "'");
+  PointSet sets;
+  for (const auto& path : files) sets.append(readPointSet(path), path);
+  if (files.empty() && flags.n == 0) throw OptionError("variance: -n (number of points) is required with --sampler");
+  const std::string name = samplerName(flags);
+  const ParamSet params = samplerParams(cmd, flags);
+  const int d = !files.empty() ? int(sets.dims())
+                : flags.dims  ? flags.dims
+                              : makeSampler(name, params)->defaultDimension();
+  // Bad specs fail before a minute of tables.
+  std::string label;
+  for (const std::string& f : productIntegrandLabels(factors, d)) label += (label.empty() ? "" : " x ") + f;
+  const DyadicProduct product =
+      dyadicProduct(factors, d, request.digitalShiftLevels, [&bar](double f, const std::string&) { bar.update(0.9 * f); });
+  if (!files.empty())
+    return runDigitalShiftOnSets(sets, files.size() == 1 ? files[0] : std::to_string(files.size()) + " files", product, label);
+  return runDigitalShiftOnSampler(name, params, flags.n, flags.dims, flags.sets, flags.seed, request.randomize, product, label,
+                                  [&bar](double f) { bar.update(0.9 + 0.1 * f); });
 }
 
 VarianceReport runVarianceOnFiles(const std::vector<std::string>& files, const VarianceRequest& request,

@@ -20,4 +20,11 @@ VarianceReport runVarianceOnSampler(const CLI::App& cmd, const SamplerFlags& fla
 VarianceReport runVarianceOnFiles(const std::vector<std::string>& files,
                                   const VarianceRequest& request, ProgressBar& bar);
 
+// --factor SPEC...: the product integrand of those factor specs (evaluation/exact_panel.h
+// dyadicProduct) by the xor method alone, on the files' sets when `files` is not empty, else on
+// the sampler the flags give.
+VarianceReport runDigitalShiftOfProduct(const CLI::App& cmd, const SamplerFlags& flags,
+                                        const std::vector<std::string>& files, const std::vector<std::string>& factors,
+                                        const VarianceRequest& request, ProgressBar& bar);
+
 }  // namespace anisamp

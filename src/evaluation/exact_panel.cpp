@@ -44,15 +44,18 @@ ProductEnergies ProductIntegrand::energies(int d) const {
 
 namespace {
 
-// The specs read, checked and labelled; their energies too when `energies`.
-ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int levels,
-                             const std::function<void(double, const std::string&)>& progress, const DeepLevels& deep,
-                             bool energies) {
+// What a product's specs are read into: a pixel's two plane factors, or a registry integrand
+// on its axes (`text` its spec, for sharing one computation between factors that repeat it).
+struct FactorReader {
+  std::function<void(const SeparablePixel&)> pixel;
+  std::function<void(const std::vector<int>& axes, const Integrand& g, const std::string& text)> factor;
+};
+
+// The specs read, checked and labelled, each factor handed to `read` (none when empty).
+ProductIntegrand readProduct(const std::vector<std::string>& specs, int d,
+                             const std::function<void(double, const std::string&)>& progress, const FactorReader& read) {
   if (specs.empty()) throw InputError("product integrand: no factors given");
   ProductIntegrand p;
-  // Energies depend on the integrand, not on the axes it is read on: a texture pair such as
-  // xu=T, yv=T is integrated once (its 13-level square is most of a panel term's time).
-  std::map<std::string, std::size_t> computed;  // integrand text -> index in p.factors
   for (const std::string& spec : specs) {
     if (progress) progress(double(p.labels.size()) / double(specs.size()), spec);
     if (spec.rfind("pixel:", 0) == 0) {
@@ -60,10 +63,7 @@ ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int l
         throw InputError("product integrand: " + spec + " covers all four axes; give it alone, not with other factors");
       if (d != 4) throw InputError("product integrand: " + spec + " is 4D (x, y, u, v), not " + std::to_string(d) + "D");
       const SeparablePixel pixel = separablePixel(spec);
-      if (energies) {
-        p.factors.push_back(haarEnergies(pixel.xu, 0, 2, levels, deep));
-        p.factors.push_back(haarEnergies(pixel.yv, 1, 3, levels, deep));
-      }
+      if (read.pixel) read.pixel(pixel);
       p.scale2 = pixel.scale * pixel.scale;
       p.labels.push_back(spec);
       continue;
@@ -73,32 +73,88 @@ ProductIntegrand readProduct(const std::vector<std::string>& specs, int d, int l
       throw InputError("factor '" + spec + "': expected AXES=INTEGRAND (e.g. xu=lightfield:tex=gauss,s=0.5) or pixel:...");
     const std::vector<int> axes = factorAxes(spec.substr(0, eq), d, spec);
     const auto integrand = makeIntegrand(spec.substr(eq + 1));
-    if (energies) {
-      const std::string text = spec.substr(eq + 1);
-      const auto same = computed.find(text);
-      if (same != computed.end() && p.factors[same->second].axes.size() == axes.size()) {
-        HaarEnergies copy = p.factors[same->second];
-        copy.axes = axes;
-        p.factors.push_back(std::move(copy));
-      } else {
-        computed[text] = p.factors.size();
-        p.factors.push_back(haarEnergies(*integrand, axes, levels, deep));
-      }
-    }
+    if (read.factor) read.factor(axes, *integrand, spec.substr(eq + 1));
     p.labels.push_back(projectionLabel(axes, d) + "=" + integrand->describe());
   }
   return p;
 }
 
+// A factor whose integrand an earlier factor of the same arity already computed: that one's
+// result on the new axes (a texture pair such as xu=T, yv=T is integrated once; its fine
+// square is most of a panel term's time). Integrals depend on the integrand, not its axes.
+template <typename Result>
+struct RepeatedFactors {
+  std::map<std::string, std::size_t> computed;  // integrand text -> index of its first result
+  template <typename Compute>
+  void add(std::vector<Result>& results, const std::vector<int>& axes, const std::string& text, Compute compute) {
+    const auto same = computed.find(text);
+    if (same != computed.end() && results[same->second].axes.size() == axes.size()) {
+      Result copy = results[same->second];
+      copy.axes = axes;
+      results.push_back(std::move(copy));
+    } else {
+      computed[text] = results.size();
+      results.push_back(compute());
+    }
+  }
+};
+
 }  // namespace
 
 ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
                                   const std::function<void(double, const std::string&)>& progress, const DeepLevels& deep) {
-  return readProduct(specs, d, levels, progress, deep, true);
+  std::vector<HaarEnergies> factors;
+  RepeatedFactors<HaarEnergies> repeated;
+  FactorReader read;
+  read.pixel = [&](const SeparablePixel& pixel) {
+    factors.push_back(haarEnergies(pixel.xu, 0, 2, levels, deep));
+    factors.push_back(haarEnergies(pixel.yv, 1, 3, levels, deep));
+  };
+  read.factor = [&](const std::vector<int>& axes, const Integrand& g, const std::string& text) {
+    repeated.add(factors, axes, text, [&] { return haarEnergies(g, axes, levels, deep); });
+  };
+  ProductIntegrand p = readProduct(specs, d, progress, read);
+  p.factors = std::move(factors);
+  return p;
 }
 
 std::vector<std::string> productIntegrandLabels(const std::vector<std::string>& specs, int d) {
-  return readProduct(specs, d, 0, {}, {}, false).labels;
+  return readProduct(specs, d, {}, {}).labels;
+}
+
+DyadicProduct dyadicProduct(const std::vector<std::string>& specs, int d, int levels,
+                            const std::function<void(double, const std::string&)>& progress) {
+  DyadicProduct product;
+  RepeatedFactors<DyadicAutocorrelation> repeated;
+  FactorReader read;
+  read.pixel = [&](const SeparablePixel& pixel) {
+    product.factors.push_back(dyadicAutocorrelation(pixel.xu, 0, 2, levels));
+    product.factors.push_back(dyadicAutocorrelation(pixel.yv, 1, 3, levels));
+  };
+  read.factor = [&](const std::vector<int>& axes, const Integrand& g, const std::string& text) {
+    if (g.dims() != int(axes.size()))
+      throw InputError("factor " + projectionLabel(axes, d) + "=" + text + ": " + std::to_string(g.dims()) +
+                       "-dimensional, read on " + std::to_string(axes.size()) + " axes");
+    repeated.add(product.factors, axes, text, [&] {
+      if (axes.size() == 1) return dyadicAutocorrelation(AxisFactor{[&g](double a) { return g.eval(&a); }, {}}, axes[0], levels);
+      return dyadicAutocorrelation(PlaneFactor{[&g](double a, double b) {
+                                     const double x[2] = {a, b};
+                                     return g.eval(x);
+                                   }},
+                                   axes[0], axes[1], levels);
+    });
+  };
+  product.scale2 = readProduct(specs, d, progress, read).scale2;
+  // The factors' axes partition the dimensions: a missing axis is a spec error, not a constant.
+  unsigned used = 0;
+  for (const DyadicAutocorrelation& c : product.factors)
+    for (int a : c.axes) {
+      if (used & (1u << a)) throw InputError("product integrand: two factors read axis " + std::to_string(a) + ": not a partition");
+      used |= 1u << a;
+    }
+  for (int a = 0; a < d; ++a)
+    if (!(used & (1u << a))) throw InputError("product integrand: no factor reads axis " + std::to_string(a));
+  return product;
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "variance/digital_shift_variance.h"
 #include "variance/owen_variance.h"
 
 namespace anisamp {
@@ -32,6 +33,14 @@ struct ProductIntegrand {
 ProductIntegrand productIntegrand(const std::vector<std::string>& specs, int d, int levels,
                                   const std::function<void(double, const std::string&)>& progress = {},
                                   const DeepLevels& deep = {});
+
+// The same specs as dyadic autocorrelation tables (variance/digital_shift_variance.h), to
+// `levels` per axis (0: 20 for 1D factors, 11 for 2D; 2D at most 13): the product's variance
+// under a random digital shift of fixed sets. A 2D factor at 13 levels is 2^26 cells (0.5 GB, a
+// minute of integration); a texture read twice (xu=T, yv=T) is integrated once. InputError
+// naming the spec on a bad one, and when the factors' axes do not partition 0..d-1.
+DyadicProduct dyadicProduct(const std::vector<std::string>& specs, int d, int levels = 0,
+                            const std::function<void(double, const std::string&)>& progress = {});
 
 // The labels productIntegrand gives, the specs checked the same way, without the energies.
 std::vector<std::string> productIntegrandLabels(const std::vector<std::string>& specs, int d);

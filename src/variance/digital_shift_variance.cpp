@@ -1,6 +1,8 @@
 #include "variance/digital_shift_variance.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <string>
 
 #include "core/compensated_sum.h"
@@ -44,44 +46,24 @@ std::vector<int> axesOfEnergy(const Integrand& f) {
   return axes;
 }
 
-DyadicAutocorrelation dyadicAutocorrelation(const Integrand& f, int levels) {
-  DyadicAutocorrelation c;
-  c.axes = axesOfEnergy(f);
-  if (c.axes.size() > 2)
-    throw InputError("digital-shift variance: " + f.describe() + " depends on " + std::to_string(c.axes.size()) +
-                     " axes; its dyadic autocorrelation is tabulated on one or two (a 2D integrand, or an embed of one)");
-  const bool plane = c.axes.size() == 2;
-  c.levels = levels > 0 ? levels : plane ? kDigitalShiftLevels2D : kDigitalShiftLevels1D;
-  if (c.levels > (plane ? kPlaneSquareLevels : 26))
-    throw InputError("digital-shift variance: " + std::to_string(c.levels) + " levels per axis is more than the " +
+namespace {
+
+int checkedLevels(int levels, bool plane, const std::string& what) {
+  const int L = levels > 0 ? levels : plane ? kDigitalShiftLevels2D : kDigitalShiftLevels1D;
+  if (L > (plane ? kPlaneSquareLevels : 26))
+    throw InputError("digital-shift variance: " + what + ": " + std::to_string(L) + " levels per axis is more than the " +
                      std::to_string(plane ? kPlaneSquareLevels : 26) + " a " + (plane ? "2D" : "1D") + " table takes");
-  // f read on its axes; it is constant along the others, which sit at 0.5.
-  const int d = f.dims();
-  const std::vector<int> axes = c.axes;
-  CellIntegrals cells;
-  if (plane) {
-    cells = cellIntegrals(PlaneFactor{[&f, d, axes](double a, double b) {
-                            double x[8];
-                            for (int j = 0; j < d; ++j) x[j] = 0.5;
-                            x[axes[0]] = a;
-                            x[axes[1]] = b;
-                            return f.eval(x);
-                          }},
-                          c.levels);
-  } else {
-    cells = cellIntegrals(AxisFactor{[&f, d, axes](double a) {
-                            double x[8];
-                            for (int j = 0; j < d; ++j) x[j] = 0.5;
-                            x[axes[0]] = a;
-                            return f.eval(x);
-                          },
-                                     {}},
-                          c.levels);
-  }
+  return L;
+}
+
+// The table from the cell integrals: cell means g_c; Walsh coefficients G = WHT(g) / M;
+// C - mean^2 = WHT(G^2 without G_0): the mean's square taken out before the pairs are summed,
+// so tiny variances do not cancel against it.
+DyadicAutocorrelation fromCells(CellIntegrals cells, std::vector<int> axes, int levels) {
+  DyadicAutocorrelation c;
+  c.axes = std::move(axes);
+  c.levels = levels;
   c.residual = cells.residual;
-  // Cell means g_c; Walsh coefficients G = WHT(g) / M; C - mean^2 = WHT(G^2 without G_0): the
-  // mean's square taken out before the pairs are summed, so tiny variances do not cancel
-  // against it.
   std::vector<double>& g = cells.integral;
   const double M = double(g.size());
   for (double& v : g) v *= M;
@@ -94,47 +76,147 @@ DyadicAutocorrelation dyadicAutocorrelation(const Integrand& f, int levels) {
   return c;
 }
 
+}  // namespace
+
+DyadicAutocorrelation dyadicAutocorrelation(const Integrand& f, int levels) {
+  const std::vector<int> axes = axesOfEnergy(f);
+  if (axes.size() > 2)
+    throw InputError("digital-shift variance: " + f.describe() + " depends on " + std::to_string(axes.size()) +
+                     " axes; its dyadic autocorrelation is tabulated on one or two (a 2D integrand, or an embed of one)");
+  // f read on its axes; it is constant along the others, which sit at 0.5.
+  const int d = f.dims();
+  if (axes.size() == 2)
+    return dyadicAutocorrelation(PlaneFactor{[&f, d, axes](double a, double b) {
+                                   double x[8];
+                                   for (int j = 0; j < d; ++j) x[j] = 0.5;
+                                   x[axes[0]] = a;
+                                   x[axes[1]] = b;
+                                   return f.eval(x);
+                                 }},
+                                 axes[0], axes[1], checkedLevels(levels, true, f.describe()));
+  return dyadicAutocorrelation(AxisFactor{[&f, d, axes](double a) {
+                                 double x[8];
+                                 for (int j = 0; j < d; ++j) x[j] = 0.5;
+                                 x[axes[0]] = a;
+                                 return f.eval(x);
+                               },
+                                          {}},
+                               axes[0], checkedLevels(levels, false, f.describe()));
+}
+
+DyadicAutocorrelation dyadicAutocorrelation(const AxisFactor& g, int axis, int levels) {
+  const int L = checkedLevels(levels, false, "a 1D factor");
+  return fromCells(cellIntegrals(g, L), {axis}, L);
+}
+
+DyadicAutocorrelation dyadicAutocorrelation(const PlaneFactor& g, int axisA, int axisB, int levels) {
+  if (axisA == axisB) throw InputError("digital-shift variance: a 2D factor read twice on axis " + std::to_string(axisA));
+  const int L = checkedLevels(levels, true, "a 2D factor");
+  return fromCells(cellIntegrals(g, L), {axisA, axisB}, L);
+}
+
+namespace {
+
+// prod_k (a_k + b_k) - prod_k a_k, term by term (A <- A (a + b) + B b, B <- B a): no
+// cancellation between the products when the b_k are small against the a_k.
+template <typename Terms>
+double productExcess(std::size_t count, Terms terms) {
+  double A = 0, B = 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto [a, b] = terms(k);
+    A = A * (a + b) + B * b;
+    B *= a;
+  }
+  return A;
+}
+
+}  // namespace
+
+double DyadicProduct::mean() const {
+  double m = 1;
+  for (const DyadicAutocorrelation& g : factors) m *= g.mean;
+  return m;
+}
+
+double DyadicProduct::residual() const {
+  // ||g||^2 = ||P_L g||^2 + residual, ||P_L g||^2 = mean^2 + C'(0).
+  return productExcess(factors.size(), [this](std::size_t k) {
+    const DyadicAutocorrelation& g = factors[k];
+    return std::pair<double, double>{g.mean * g.mean + g.table[0], g.residual};
+  });
+}
+
 DigitalShiftVariance digitalShiftVariance(const PointSet& sets, const DyadicAutocorrelation& c) {
+  return digitalShiftVariance(sets, DyadicProduct{{c}, 1.0});
+}
+
+DigitalShiftVariance digitalShiftVariance(const PointSet& sets, const DyadicProduct& f) {
   const std::size_t n = sets.points(), d = sets.dims();
   if (n == 0) throw InputError("digital-shift variance: no points");
+  if (f.factors.empty()) throw InputError("digital-shift variance: a product of no factors");
   if (n > kMaxDigitalShiftPoints)
     throw InputError("digital-shift variance: " + std::to_string(n) + " points is more than the pair sum takes (" +
                      std::to_string(kMaxDigitalShiftPoints) + ")");
-  for (int a : c.axes)
-    if (a < 0 || std::size_t(a) >= d)
-      throw InputError("digital-shift variance: the integrand reads axis " + std::to_string(a) + " of " + std::to_string(d) + "D points");
-  const int L = c.levels, shift = 32 - L;
-  const bool plane = c.axes.size() == 2;
+  unsigned used = 0;
+  int L = 32;
+  for (const DyadicAutocorrelation& c : f.factors) {
+    for (int a : c.axes) {
+      if (a < 0 || std::size_t(a) >= d)
+        throw InputError("digital-shift variance: the integrand reads axis " + std::to_string(a) + " of " + std::to_string(d) +
+                         "D points");
+      if (used & (1u << a)) throw InputError("digital-shift variance: two factors of the product read axis " + std::to_string(a));
+      used |= 1u << a;
+    }
+    L = std::min(L, c.levels);
+  }
+  const std::size_t K = f.factors.size();
   DigitalShiftVariance out;
   out.levels = L;
-  out.resolution = c.residual / double(n);
+  out.resolution = f.scale2 * f.residual() / double(n);
   if (n > (std::size_t(1) << (L - 1)))
     out.warning = std::to_string(n) + " points on a table of 2^" + std::to_string(L) +
                   " cells per axis: the part past the table is an estimate, not exact (a net of N points needs "
                   "2^L > N, --xor-levels)";
-  std::vector<uint32_t> cell(n);
+  std::vector<double> meanSquare(K);
+  for (std::size_t k = 0; k < K; ++k) meanSquare[k] = f.factors[k].mean * f.factors[k].mean;
+  // cell[i * K + k]: point i's cell on factor k's axes, the top L_k digits per axis, first axis high.
+  std::vector<uint32_t> cell(n * K);
   std::vector<double> rows(n);
   for (std::size_t s = 0; s < sets.sets(); ++s) {
     const double* p = sets.set(s);
-    // Each point's cell index on the table's axes: the top L digits per axis, first axis high.
-    for (std::size_t i = 0; i < n; ++i) {
-      uint32_t index = binaryDigits32(p[i * d + std::size_t(c.axes[0])]) >> shift;
-      if (plane) index = (index << L) | (binaryDigits32(p[i * d + std::size_t(c.axes[1])]) >> shift);
-      cell[i] = index;
-    }
-    // sum_{i,i'} C(x_i XOR x_i') = n C(0) + 2 sum_{i < i'}; one compensated sum per row, the
-    // rows added in order.
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < K; ++k) {
+        const DyadicAutocorrelation& c = f.factors[k];
+        const int shift = 32 - c.levels;
+        uint32_t index = 0;
+        for (int a : c.axes) index = (index << c.levels) | (binaryDigits32(p[i * d + std::size_t(a)]) >> shift);
+        cell[i * K + k] = index;
+      }
+    // The pair term prod_k (m_k^2 + C'_k) - prod_k m_k^2 at x_i XOR x_j (the header's identity).
+    const auto pairTerm = [&](std::size_t i, std::size_t j) {
+      return productExcess(K, [&](std::size_t k) {
+        return std::pair<double, double>{meanSquare[k], f.factors[k].table[cell[i * K + k] ^ cell[j * K + k]]};
+      });
+    };
+    // sum_{i,i'} = sum_i (i, i) + 2 sum_{i < i'}; one compensated sum per row, the rows added in order.
 #pragma omp parallel for schedule(dynamic, 16)
     for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
       CompensatedSum row;
-      const uint32_t ci = cell[std::size_t(i)];
-      for (std::size_t j = std::size_t(i) + 1; j < n; ++j) row.add(c.table[ci ^ cell[j]]);
-      rows[std::size_t(i)] = row.value();
+      const std::size_t a = std::size_t(i);
+      if (K == 1) {
+        // One factor: the term is C' itself (no products to form).
+        const std::vector<double>& table = f.factors[0].table;
+        const uint32_t ci = cell[a];
+        for (std::size_t j = a + 1; j < n; ++j) row.add(table[ci ^ cell[j]]);
+      } else {
+        for (std::size_t j = a + 1; j < n; ++j) row.add(pairTerm(a, j));
+      }
+      rows[a] = row.value();
     }
     CompensatedSum total;
     for (double r : rows) total.add(2.0 * r);
-    total.add(double(n) * c.table[0]);
-    out.perSet.push_back(total.value() / (double(n) * double(n)) + out.resolution);
+    total.add(double(n) * pairTerm(0, 0));
+    out.perSet.push_back(f.scale2 * total.value() / (double(n) * double(n)) + out.resolution);
   }
   CompensatedSum mean;
   for (double v : out.perSet) mean.add(v);

@@ -28,6 +28,14 @@
 // f may depend on at most two axes: the axes where its energy lies (Integrand::energyOnSupport),
 // e.g. a 2D integrand, or an `embed` of one in 4D (a texture in focus on XY, a lens term on UV);
 // a table on those axes has 2^(L |axes|) cells. The pair sum is O(N^2) per set.
+//
+// Products. A product f = prod_k g_k of factors on disjoint axes (a defocus pixel's XU and YV
+// factors, exact_panel.h) has C_f(z) = prod_k C_k(z on g_k's axes): the 4D variance from 2D
+// tables. With C'_k = C_k - m_k^2 the mean-free tables, the pair sum takes
+//   prod_k (m_k^2 + C'_k) - prod_k m_k^2   (two factors: m_1^2 C'_2 + m_2^2 C'_1 + C'_1 C'_2),
+// built factor by factor as A <- A (m^2 + C') + B C', B <- B m^2, so no two large terms cancel.
+// P_L of a product is the product of the P_L g_k, so its residual is prod ||g_k||^2 -
+// prod ||P_L g_k||^2, built the same way.
 #pragma once
 #include <cstddef>
 #include <string>
@@ -35,6 +43,7 @@
 
 #include "core/point_set.h"
 #include "integrands/integrand.h"
+#include "variance/owen_variance.h"
 
 namespace anisamp {
 
@@ -45,7 +54,7 @@ constexpr int kDigitalShiftLevels2D = 11;
 constexpr std::size_t kMaxDigitalShiftPoints = 65536;
 
 struct DyadicAutocorrelation {
-  std::vector<int> axes;      // the axes of f it reads (1 or 2), ascending
+  std::vector<int> axes;      // the axes of f it reads (1 or 2), in the table's order (first slowest)
   int levels = 0;             // L, per axis
   double mean = 0;            // int P_L f = int f
   // C of P_L f less mean^2 (mean-free, so that small variances do not cancel against the mean's
@@ -61,12 +70,25 @@ std::vector<int> axesOfEnergy(const Integrand& f);
 // levels = 0: the default above for its number of axes. 1D: 16-point Gauss-Legendre per cell;
 // 2D: 4 x 4 per cell (owen_variance.h cellIntegrals).
 DyadicAutocorrelation dyadicAutocorrelation(const Integrand& f, int levels = 0);
+// A factor of a product read on `axes` (1 or 2; InputError for a repeated axis): the same table,
+// from the factor's cell integrals (owen_variance.h); levels as above (0: the default).
+DyadicAutocorrelation dyadicAutocorrelation(const AxisFactor& g, int axis, int levels = 0);
+DyadicAutocorrelation dyadicAutocorrelation(const PlaneFactor& g, int axisA, int axisB, int levels = 0);
+
+// f = prod_k g_k on disjoint axes, times a constant: Var of f's estimate is scale2 times the
+// product's (a pixel's (high - low)^2 / 4, exact_panel.h; constants added to f change nothing).
+struct DyadicProduct {
+  std::vector<DyadicAutocorrelation> factors;
+  double scale2 = 1;
+  double mean() const;      // int of the product, without the scale
+  double residual() const;  // ||prod g_k - prod P_L g_k||^2, without the scale
+};
 
 struct DigitalShiftVariance {
   double variance = 0;       // the mean over the sets of each set's variance
   double standardError = 0;  // of that mean over the sets (0 for one set)
   double resolution = 0;     // residual / N: the part each set's value adds for f - P_L f (above), its error's size
-  int levels = 0;
+  int levels = 0;              // the least of the factors' levels
   std::vector<double> perSet;  // each set's variance, in set order
   std::string warning;         // non-empty when N > 2^(L - 1): the grid is coarser than the set's strata
 };
@@ -75,5 +97,7 @@ struct DigitalShiftVariance {
 // axes of the sets). N <= kMaxDigitalShiftPoints, InputError otherwise. Threads over pairs;
 // the same result on any thread count (the sums are taken in a fixed order).
 DigitalShiftVariance digitalShiftVariance(const PointSet& sets, const DyadicAutocorrelation& c);
+// The same for a product: its factors' axes disjoint axes of the sets (InputError otherwise).
+DigitalShiftVariance digitalShiftVariance(const PointSet& sets, const DyadicProduct& f);
 
 }  // namespace anisamp

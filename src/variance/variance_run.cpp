@@ -188,6 +188,44 @@ VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source
   return rep;
 }
 
+namespace {
+
+VarianceReport digitalShiftReport(const PointSet& sets, const std::string& source, const DyadicProduct& f,
+                                  const std::string& label) {
+  VarianceReport rep;
+  rep.source = source;
+  rep.integrand = label;
+  rep.points = sets.points();
+  rep.dims = int(sets.dims());
+  rep.sets = sets.sets();
+  rep.integral = f.mean();
+  rep.randomization = kDigitalShiftOfEachSet;
+  rep.identity = "xor: the digital-shift identity on each set, the product's tables";
+  rep.digitalShift = digitalShiftVariance(sets, f);
+  rep.hasDigitalShift = true;
+  return rep;
+}
+
+}  // namespace
+
+VarianceReport runDigitalShiftOnSampler(const std::string& name, ParamSet params, std::size_t n, int d, std::size_t sets,
+                                        uint64_t seed, const std::string& randomize, const DyadicProduct& f,
+                                        const std::string& label, const std::function<void(double)>& progress) {
+  if (n == 0) throw InputError("variance: the number of points must be at least 1");
+  if (randomize == "xor" || randomize == "owen") params.set("randomize", randomize);
+  auto sampler = makeSampler(name, params);
+  const PointSet ps = generatePointSet(*sampler, n, d ? d : sampler->defaultDimension(), sets, seed);
+  VarianceReport rep = digitalShiftReport(ps, "sampler " + name, f, label);
+  for (std::size_t k = 0; k < sets; ++k) rep.setSeeds.push_back(deriveSeed(seed, k));
+  if (progress) progress(1.0);
+  return rep;
+}
+
+VarianceReport runDigitalShiftOnSets(const PointSet& sets, const std::string& source, const DyadicProduct& f,
+                                     const std::string& label) {
+  return digitalShiftReport(sets, source, f, label);
+}
+
 nlohmann::json toJson(const VarianceReport& r) {
   nlohmann::json j = {{"source", r.source}, {"integrand", r.integrand}, {"points", r.points},
                       {"dims", r.dims}, {"sets", r.sets}, {"randomization", r.randomization},

@@ -77,6 +77,17 @@ VarianceReport runVarianceOnSampler(const std::string& name, ParamSet params, st
 VarianceReport runVarianceOnSets(const PointSet& sets, const std::string& source, const VarianceRequest& request,
                                  const std::function<void(double)>& progress);
 
+// The xor method on a product integrand, given as its tables (digital_shift_variance.h
+// DyadicProduct; the CLI builds them from factor specs, evaluation/exact_panel.h) and named
+// `label`: each set's variance under a random digital shift, no other method. The sampler's
+// sets as generated (`randomize` xor or owen is given to the sampler as its key, as above; any
+// other randomization is not the xor method's), or fixed sets.
+VarianceReport runDigitalShiftOnSampler(const std::string& name, ParamSet params, std::size_t n, int d, std::size_t sets,
+                                        uint64_t seed, const std::string& randomize, const DyadicProduct& f,
+                                        const std::string& label, const std::function<void(double)>& progress);
+VarianceReport runDigitalShiftOnSets(const PointSet& sets, const std::string& source, const DyadicProduct& f,
+                                     const std::string& label);
+
 nlohmann::json toJson(const VarianceReport& r);
 
 }  // namespace anisamp
