@@ -17,17 +17,17 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-EXE = os.path.join(ROOT, "build", "anisamp")
+EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 
 
-def exact_panel():
+def exact_panel(occluders=False):
     """(group, label, specs) of the exact defocus panel (src/evaluation/exact_panel.cpp), read from
     a design-net report (a 4-point design with no walk: milliseconds); both wedge groups are
-    "in-wedge" here, the terms a net must win."""
+    "in-wedge" here, the terms a net must win, and so are the occluder stand-ins with `occluders`."""
     with tempfile.TemporaryDirectory() as tmp:
         report = os.path.join(tmp, "panel.json")
-        subprocess.run([EXE, "design-net", "-n", "4", "--iterations", "0", "--start-seeds", "1", "-q", "-o", report],
-                       check=True, capture_output=True)
+        subprocess.run([EXE, "design-net", "-n", "4", "--iterations", "0", "--start-seeds", "1", "-q", "-o", report] +
+                       (["--occluder-terms"] if occluders else []), check=True, capture_output=True)
         with open(report) as f:
             terms = json.load(f)["terms"]
     return [("in-wedge" if t["improve"] else t["group"], t["label"], t["specs"]) for t in terms]

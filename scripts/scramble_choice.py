@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""dofnet's fixed scramble chosen on exact values alone, in the wedge and out of it, then XORed per
+pixel (`randomize=owen-xor,scramble=S`): the exact counterpart of scripts/scramble_selection.py's
+part 3, which judged the in-wedge side on trials.
+
+1. Exact (`anisamp variance --method xor`, docs/variance.md section 4): K Owen realizations of
+   dofnet (seed 1, sets 0..K-1: the candidates scramble_selection.py draws) on
+   - the exact defocus panel and the occluder stand-ins (src/evaluation/exact_panel.cpp), 4D
+     products whose variance comes from their XU and YV factors' tables (`--factor`);
+   - the terms of scramble_selection.py, each read as a product too: the smooth lens Gaussian,
+     smooth in-focus pixel and XY-only Gaussian (where goal 3(c) failed against PMJ02: a
+     periodized isotropic Gaussian is the product of 1D ones, the in-focus pixel the s = 0 product
+     pixel) and the guard, the in-focus disk edge (a 2D factor on XY), at the battery's
+     alignments (scramble_selection's lens disk guard is the panel's "disk on uv").
+   Tables of 2^L cells per axis, L = max(11, m + 1) for N = 2^m: exact for nets (2^(L-1) >= N).
+   The rule, fixed before the values were seen: each value is divided by its term's mean over the
+   K realizations (the Owen-scrambled variance); a candidate is allowed when every term outside
+   the wedge (panel and guards) is at most GUARD_LIMIT of its mean and each smooth 2D term at most
+   SMOOTH_LIMIT (PMJ02 as a sampler has 1/1.34 .. 1/1.08 of Owen's variance there,
+   docs/table-draws.md, so SMOOTH_LIMIT keeps those cells within goal 3(c)'s 20 %); among the
+   allowed, the least geometric mean over the in-wedge stand-ins wins.
+2. Trials on fresh seeds: `anisamp evaluate --sampler dofnet --judge dofnet:randomize=owen-xor,
+   scramble=S` (seed 202), the battery's groups against the best baseline, Owen's dofnet beside it
+   on the same trials. The battery's integrands are not the stand-ins: this is the choice's test.
+
+Exact values are kept in out/scramble-choice/exact.json (--reuse).
+Writes docs/scramble-choice.md (machine, date, wall time).
+Usage: scripts/scramble_choice.py [--candidates K] [--n 256,1024] [--trials T] [--reuse] [-o FILE.md]
+"""
+import argparse, datetime, math, os, statistics, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
+from alignment_study import battery_offsets, run_json  # noqa: E402
+from owen_seed_search import exact_panel, geo  # noqa: E402
+from scramble_selection import IN_WEDGE, battery, group_means  # noqa: E402
+from table_draws import quantile  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CONSTANT = "cosine:k=0,a=0,c=1"  # a 1D factor of 1
+GUARD_LIMIT = 1.1
+SMOOTH_LIMIT = 0.75
+ENERGIES = os.path.join(ROOT, "out", "owen-rates", "energies")
+
+
+def levels(n):
+    """Dyadic levels per axis of the tables: a net of N = 2^m points needs 2^(L-1) >= N."""
+    return max(11, n.bit_length())
+
+
+def smooth_terms(al):
+    """(name, role, [factor specs per alignment]): scramble_selection.py's terms as products."""
+    gauss = lambda axis, c: f"{axis}=gauss:d=1,sigma=0.1,cx={c % 1.0:.9f}"
+    pixel = lambda tex, dx, dy: f"{tex},tex.dx={dx:.9f},tex.dy={dy:.9f}"
+    return [("lens Gaussian (uv-only, sigma 0.1)", "panel",
+             [[f"x={CONSTANT}", f"y={CONSTANT}", gauss("u", 0.5), gauss("v", 0.5)]]),
+            ("smooth in-focus pixel (tex=gauss,tex.sigma=0.15)", "panel",
+             [["pixel:s=0," + pixel("tex=gauss,tex.sigma=0.15", dx, dy)] for dx, dy in al]),
+            ("xy-only Gaussian (sigma 0.1)", "panel",
+             [[gauss("x", 0.5 + dx), gauss("y", 0.5 + dy), f"u={CONSTANT}", f"v={CONSTANT}"] for dx, dy in al]),
+            ("in-focus disk edge (tex=disk,tex.r=0.3)", "guard",
+             [["xy=pixel:d=2," + pixel("tex=disk,tex.r=0.3", dx, dy), f"u={CONSTANT}", f"v={CONSTANT}"] for dx, dy in al[:2]])]
+
+
+def product_values(n, k, specs):
+    """N Var of each of K Owen realizations of dofnet under a random digital shift, a 4D product."""
+    args = ["variance", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4", "-m", str(k), "--seed", "1", "--method", "xor",
+            "--xor-levels", str(levels(n)), "-q", "--json"]
+    for f in specs:
+        args += ["--factor", f]
+    j = run_json(args)
+    return [n * v for v in j["xor"]["per_set"]], j["xor"]["set_seeds"], n * j["xor"]["resolution"]
+
+
+def owen_products(n, specs):
+    """N Var of Owen-scrambled dofnet and Sobol' on a 4D product (exact, `gains`)."""
+    args = ["gains", "dofnet", "sobol", "-n", str(n), "-d", "4", "--variance-only", "--json", "--energies-cache", ENERGIES]
+    for f in specs:
+        args += ["--integrand", f] if f.startswith("pixel:") else ["--factor", f]
+    return {r["sampler"]: n * r["owen_scrambled_variance"]["variance"] for r in run_json(args)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--candidates", type=int, default=128, help="Owen realizations to choose from (default 128)")
+    ap.add_argument("--n", default="256,1024", help="point counts, powers of two up to 4096 (2D tables of 2^13 cells per axis)")
+    ap.add_argument("--trials", type=int, default=200, help="battery trials per integrand in part 2 (default 200)")
+    ap.add_argument("--compare", default="",
+                    help="comma-separated scramble seeds among the candidates to show beside the chosen one (e.g. "
+                         "scramble_selection.py part 3's picks)")
+    ap.add_argument("--reuse", action="store_true", help="reuse part 1's exact values from out/scramble-choice")
+    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-choice.md"))
+    a = ap.parse_args()
+    ns = [int(x) for x in a.n.split(",")]
+    if any(n > 4096 or n & (n - 1) for n in ns):
+        sys.exit("scramble_choice: --n takes powers of two up to 4096 (2D tables of at most 2^13 cells per axis)")
+    os.makedirs(os.path.join(ROOT, "out", "scramble-choice"), exist_ok=True)
+    cache_path = os.path.join(ROOT, "out", "scramble-choice", "exact.json")
+    cache = rates.load_json_cache(cache_path, a.reuse)
+    k = a.candidates
+    al = battery_offsets()
+    products = exact_panel(occluders=True)
+    two_d = smooth_terms(al)
+    start = time.time()
+    lines = ["# dofnet's fixed scramble chosen on exact values, in the wedge and out of it (generated)", "",
+             f"`scripts/scramble_choice.py --candidates {k} --n {a.n} --trials {a.trials}"
+             f"{' --compare ' + a.compare if a.compare else ''}`; machine: {rates.cpu_model()}, "
+             f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. The rule and what it "
+             "means: [battery-notes.md](battery-notes.md), \"A scramble chosen exactly\".", ""]
+    picks = {}
+    for n in ns:
+        t0 = time.time()
+        key = f"{n} {k}"
+        if key not in cache:
+            entry = {"values": {}, "resolution": {}, "owen": {}, "seeds": None}
+            for group, label, specs in products:
+                v, entry["seeds"], res = product_values(n, k, specs)
+                entry["values"][label], entry["resolution"][label] = v, res
+                entry["owen"][label] = owen_products(n, specs)
+                print(f"N = {n}: {label} ({time.time() - t0:.0f} s)", file=sys.stderr)
+            for name, role, aligned in two_d:
+                per_spec = []
+                for specs in aligned:
+                    v, entry["seeds"], res = product_values(n, k, specs)
+                    per_spec.append(v)
+                    entry["resolution"][name] = max(entry["resolution"].get(name, 0.0), res)
+                entry["values"][name] = [statistics.mean(col) for col in zip(*per_spec)]
+                print(f"N = {n}: {name} ({time.time() - t0:.0f} s)", file=sys.stderr)
+            entry["seconds"] = time.time() - t0
+            cache[key] = entry
+            rates.save_json_cache(cache_path, cache)
+        entry = cache[key]
+        values, seeds = entry["values"], entry["seeds"]
+        mean = {t: statistics.mean(v) for t, v in values.items()}
+        ratio = lambda t, c: values[t][c] / mean[t]
+        inside = [label for group, label, _ in products if group == "in-wedge"]
+        outside = [label for group, label, _ in products if group != "in-wedge"] + \
+                  [name for name, role, _ in two_d if role == "guard"]
+        smooth = [name for name, role, _ in two_d if role == "panel"]
+        allowed = [c for c in range(k) if all(ratio(t, c) <= GUARD_LIMIT for t in outside) and
+                   all(ratio(t, c) <= SMOOTH_LIMIT for t in smooth)]
+        score = lambda c: geo([ratio(t, c) for t in inside])
+        # Where none is allowed: the least score times how far each limit is exceeded.
+        excess = lambda c: math.prod([max(1.0, ratio(t, c) / GUARD_LIMIT) for t in outside] +
+                                     [max(1.0, ratio(t, c) / SMOOTH_LIMIT) for t in smooth])
+        best = min(allowed, key=score) if allowed else min(range(k), key=lambda c: score(c) * excess(c))
+        picks[n] = seeds[best]
+        lines += [f"## N = {n}: {k} candidates, {len(allowed)} allowed", ""]
+        if not allowed:
+            lines += [f"No candidate meets every limit: the one with the least score times its excess over the limits "
+                      f"({excess(best):.3f}) is shown.", ""]
+        ranked = sorted(range(k), key=score)
+        worst = lambda c: max(ratio(t, c) for t in outside)
+        smooth_worst = lambda c: max(ratio(t, c) for t in smooth)
+        compared = [int(x) for x in a.compare.split(",") if x]
+        shown = [("chosen", best)] + [("compared", seeds.index(sd)) for sd in compared if sd in seeds]
+        lines += ["| scramble | in-wedge geometric mean / Owen's | worst outside the wedge / Owen's | "
+                  "worst smooth 2D term / Owen's | allowed |", "|---|---|---|---|---|"]
+        lines += [f"| {what}: {seeds[c]} | {score(c):.3f} | {worst(c):.2f} | {smooth_worst(c):.2f} | "
+                  f"{'yes' if c in allowed else 'no'} |" for what, c in shown]
+        lines.append("")
+        lines += [f"Chosen: `dofnet:randomize=owen-xor,scramble={seeds[best]}` (in-wedge geometric mean "
+                  f"{score(best):.3f} of Owen's; the least of all {k}, allowed or not, {score(ranked[0]):.3f}; the "
+                  f"median {score(ranked[k // 2]):.3f}).", "",
+                  "| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations: mean | 10 / 50 / 90 % | "
+                  "chosen | chosen / Owen's dofnet | chosen / Owen-Sobol' | resolution / value |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for group, label, _ in products:
+            v, o = values[label], entry["owen"][label]
+            q = " / ".join(f"{quantile(v, p):.3g}" for p in (0.1, 0.5, 0.9))
+            lines.append(f"| {group} | {label} | {o['sobol']:.4g} | {o['dofnet']:.4g} | {mean[label]:.4g} | {q} | "
+                         f"{v[best]:.4g} | {v[best] / o['dofnet']:.2f} | {v[best] / o['sobol']:.2f} | "
+                         f"{entry['resolution'][label] / v[best]:.3f} |")
+        for name, role, _ in two_d:
+            v = values[name]
+            q = " / ".join(f"{quantile(v, p):.3g}" for p in (0.1, 0.5, 0.9))
+            kind = "2D, smooth" if role == "panel" else "2D, guard"
+            lines.append(f"| {kind} | {name} | - | - | {mean[name]:.4g} | {q} | {v[best]:.4g} | "
+                         f"{v[best] / mean[name]:.2f} (of the mean) | - | {entry['resolution'][name] / v[best]:.3f} |")
+        lines.append("")
+        print(f"N = {n}: exact part in {time.time() - t0:.0f} s, scramble {picks[n]}", file=sys.stderr)
+    chosen = ns
+    lines += [f"## Trials: the battery on fresh seeds (202), {a.trials} trials per integrand", "",
+              "Group means against the best baseline (below 1: better than every baseline); wins / ties / losses.", "",
+              "| N | sampler | " + " | ".join(IN_WEDGE) + " | outside-wedge | in-focus | xy-only | uv-only | in-wedge mean |",
+              "|---|---|" + "---|" * (len(IN_WEDGE) + 5)]
+    others = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
+    for n in chosen:
+        t0 = time.time()
+        fresh = battery(n, [picks[n]], a.trials, seed=202)
+        for j in fresh["judgements"]:
+            if j["label"].endswith("+ warp"):
+                continue
+            groups = {g["group"]: g for g in j["groups"]}
+            gm = group_means(j)
+            label = f"owen-xor, scramble={picks[n]}" if "owen-xor" in j["label"] else "dofnet (Owen)"
+            cell = lambda g: f"{gm[g]:.3g} ({groups[g]['wins']}/{groups[g]['ties']}/{groups[g]['losses']})"
+            lines.append(f"| {n} | {label} | " + " | ".join(cell(g) for g in IN_WEDGE + others) +
+                         f" | {geo([gm[g] for g in IN_WEDGE]):.3g} |")
+        print(f"N = {n}: battery in {time.time() - t0:.0f} s", file=sys.stderr)
+    exact_seconds = sum(cache[f"{n} {k}"].get("seconds", 0.0) for n in ns)
+    lines += ["", f"(Exact part {exact_seconds:.0f} s when measured, trials {time.time() - start:.0f} s in this run.)", ""]
+    rates.write_generated_doc(a.output, lines)
+
+
+if __name__ == "__main__":
+    main()
