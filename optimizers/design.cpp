@@ -6,7 +6,7 @@
 
 namespace anisamp {
 
-std::string defaultDesignStart(int d) { return d == 2 ? "cmj" : d == 4 ? "dofnet" : "sobol:randomize=owen"; }
+std::string defaultDesignStart(int d) { return d == 2 ? "cmj" : d == 4 ? "dofnet:randomize=owen" : "sobol:randomize=owen"; }
 
 bool isPointFileStart(const std::string& init) {
   return init.find('.') != std::string::npos && init.find(':') == std::string::npos;

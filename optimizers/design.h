@@ -23,7 +23,10 @@ constexpr std::size_t kDesignPoints = 16384;
 // Realizations the default 4D start is chosen from.
 constexpr int kDesignBestOf = 16;
 
-// The default start sampler of a d-dimensional design: cmj (2D), dofnet (4D), Owen-scrambled
+// The default start sampler of a d-dimensional design: cmj (2D), dofnet Owen-scrambled afresh
+// (4D: `dofnet:randomize=owen`, not dofnet's default, which at N = 256..1024 is one chosen
+// scramble XORed per realization: the best of kDesignBestOf starts is a choice among independent
+// scrambles, and XOR shifts of one table would give it nothing else to choose), Owen-scrambled
 // Sobol' (otherwise).
 std::string defaultDesignStart(int d);
 

@@ -36,7 +36,12 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="keep tables and reports already in --out-dir")
     ap.add_argument("--out-dir", default=os.path.join(ROOT, "out", "battery-study"))
     ap.add_argument("-o", default=os.path.join(ROOT, "docs", "battery.md"))
+    ap.add_argument("--refresh-notes", action="store_true",
+                    help="measure nothing: re-append docs/battery-notes.md to the page -o names, its tables kept")
     args = ap.parse_args()
+    if args.refresh_notes:
+        rates.refresh_generated_notes(args.o, "battery-notes.md")
+        return
     ns = [n for n in NS if n <= 4096] if args.quick else NS
     os.makedirs(args.out_dir, exist_ok=True)
     start = time.time()

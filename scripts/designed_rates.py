@@ -31,7 +31,7 @@ DESIGNS = [("optimized from Owen-Sobol'", "sobol:randomize=owen"), ("optimized f
 BASELINES = [("sobol (owen)", ["--sampler", "sobol", "--randomize", "owen"]),
              ("padded (pmj02 pairs)", ["--sampler", "padded", "--pairs", "pmj02"]),
              ("xuyv (mj)", ["--sampler", "xuyv", "--xu", "mj", "--yv", "mj"]),
-             ("dofnet (owen)", ["--sampler", "dofnet"])]
+             ("dofnet (owen)", ["--sampler", "dofnet:randomize=owen"])]
 SHEARED = "sheared Owen-Sobol' at the pixel's slope"  # needs the depth: not a table
 
 

@@ -69,8 +69,8 @@ def main():
     band_target(band_file)
     variants = [("preset, eps 1e-3", "dof-wedge", "1e-3", []), ("preset, eps 1e-5", "dof-wedge", "1e-5", []),
                 ("XY, UV weighted 4x + boost, eps 1e-5", target_file, "1e-5", []),
-                ("from dofnet, free", "dof-wedge", "1e-3", ["--init", "dofnet"]),
-                ("from dofnet, --keep-strata", "dof-wedge", "1e-3", ["--init", "dofnet", "--keep-strata"]),
+                ("from dofnet, free", "dof-wedge", "1e-3", ["--init", "dofnet:randomize=owen"]),
+                ("from dofnet, --keep-strata", "dof-wedge", "1e-3", ["--init", "dofnet:randomize=owen", "--keep-strata"]),
                 ("depth band s in [0.55, 0.7], judged on its band", band_file, "1e-3", [])]
     start = time.time()
     total_seconds = 0.0  # optimize + evaluate of every variant, as recorded when computed

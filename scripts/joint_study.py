@@ -97,7 +97,7 @@ def main():
                 cmd = [EXE, "convert", os.path.join(args.out_dir, "table-%d-%d.npy" % (extra, n)), "--snap-to",
                        os.path.join(args.out_dir, "table-%d-%d.npy" % (START, n)), "-o", table]
             else:
-                cmd = [EXE, "optimize", "-n", str(n), "--target", target_arg, "--init", "dofnet", "-o", table,
+                cmd = [EXE, "optimize", "-n", str(n), "--target", target_arg, "--init", "dofnet:randomize=owen", "-o", table,
                        "--no-report", "-q"] + extra
             made[(k, n)] = rates.timed_run(cmd, table + ".seconds", args.reuse, table)
             ev = os.path.join(args.out_dir, "evaluation-%d-%d" % (k, n))

@@ -64,7 +64,7 @@ def battery_groups(n):
     """Group means of dofnet and dofnet:randomize=owen-cp against the best baseline at N."""
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "ev")
-        subprocess.run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n), "-d", "4", "--judge",
+        subprocess.run([EXE, "evaluate", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4", "--judge",
                         "dofnet:randomize=owen-cp", "--target", "dof-wedge", "--trials", "20", "--battery-trials", "200",
                         "--baseline-sets", "8", "-q", "-o", out], check=True, capture_output=True)
         with open(os.path.join(out, "report.json")) as f:
@@ -138,7 +138,7 @@ def main():
     for g in GROUPS:
         cells = []
         for n in battery_ns:
-            for label in ["dofnet", "dofnet:randomize=owen-cp"]:
+            for label in ["dofnet:randomize=owen", "dofnet:randomize=owen-cp"]:
                 w, t, l, r = results[n][label][g]
                 cells.append(f"{w} / {t} / {l} ({r:.3g})")
         lines.append(f"| {g} | " + " | ".join(cells) + " |")

@@ -69,9 +69,9 @@ def main():
     integrand = "lightfield:d=4,tex=disk,tex.r=0.3,s=0.5"
     fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
     for label, spec in (("random", "random"), ("padded jitter", "padded:pairs=jitter"),
-                        ("Owen-scrambled Sobol'", "sobol:randomize=owen"), ("dofnet (Owen)", "dofnet")):
+                        ("Owen-scrambled Sobol'", "sobol:randomize=owen"), ("dofnet (Owen)", "dofnet:randomize=owen")):
         v = [anisamp.empirical_variance(spec, integrand, m, 4, trials=trials, seed=1, randomize="none"
-                                        if "owen" in spec or spec == "dofnet" else "cp") for m in sizes]
+                                        if "owen" in spec else "cp") for m in sizes]
         var = np.array([x["variance"] for x in v])
         low = np.array([x["ci95"][0] for x in v])
         high = np.array([x["ci95"][1] for x in v])

@@ -88,6 +88,21 @@ def write_generated_doc(path, lines, notes_name=None):
     print("wrote " + path, file=sys.stderr)
 
 
+def refresh_generated_notes(path, notes_name):
+    """Re-appends docs/NOTES_NAME to a generated page, its measured part kept as it is: the part
+    before the notes' first line (what write_generated_doc put there), for notes edited after the
+    measurements. Exits with a message when the page holds no copy of the notes' first line."""
+    notes = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "docs", notes_name)
+    with open(notes) as f:
+        first = f.readline().rstrip("\n")
+    with open(path) as f:
+        text = f.read()
+    at = text.find("\n" + first + "\n")
+    if at < 0:
+        sys.exit(f"{path}: no copy of {notes_name} (its first line, {first!r}) to replace")
+    write_generated_doc(path, text[:at].rstrip("\n").split("\n"), notes_name)
+
+
 def timed_run(cmd, sidecar, reuse, product):
     """Runs cmd (checked, output captured) unless `reuse` and both `product` and `sidecar` exist;
     returns the seconds it took, kept in the sidecar file so that a --reuse run reports the time

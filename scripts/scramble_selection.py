@@ -83,7 +83,7 @@ def battery(n, scrambles, trials, seed=1):
     for sc in scrambles:
         judges += ["--judge", f"dofnet:randomize=owen-xor,scramble={sc}"]
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([EXE, "evaluate", "--sampler", "dofnet", "-n", str(n), "-d", "4"] + judges +
+        subprocess.run([EXE, "evaluate", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4"] + judges +
                        ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets", "8",
                         "--seed", str(seed), "-q", "-o", os.path.join(tmp, "ev")], check=True, capture_output=True)
         with open(os.path.join(tmp, "ev", "report.json")) as f:
@@ -127,7 +127,7 @@ def main():
             for name, role, axes, specs in terms(al):
                 per_spec = []
                 for spec in specs:
-                    v, seeds, res = xor_values("dofnet", n, candidates_at(n), embed(axes, spec), LEVELS)
+                    v, seeds, res = xor_values("dofnet:randomize=owen", n, candidates_at(n), embed(axes, spec), LEVELS)
                     per_spec.append(v)
                     resolution[name] = max(resolution.get(name, 0.0), res)
                 values[name] = [statistics.mean(col) for col in zip(*per_spec)]

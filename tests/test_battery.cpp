@@ -192,7 +192,7 @@ TEST(Battery, DigitallyRandomizedSamplersAreNotRotated) {
   // smooth pixel at N = 4096): the battery asks the sampler.
   EXPECT_TRUE(makeSamplerFromSpec("sobol:randomize=owen")->randomizedDigitally());
   EXPECT_TRUE(makeSamplerFromSpec("sobol:randomize=xor")->randomizedDigitally());
-  EXPECT_TRUE(makeSamplerFromSpec("dofnet")->randomizedDigitally());  // Owen by default
+  EXPECT_TRUE(makeSamplerFromSpec("dofnet")->randomizedDigitally());  // Owen, or the chosen scramble XORed, by default
   EXPECT_TRUE(makeSamplerFromSpec("halton:randomize=perm")->randomizedDigitally());
   EXPECT_FALSE(makeSamplerFromSpec("sobol:randomize=cp")->randomizedDigitally());
   EXPECT_FALSE(makeSamplerFromSpec("sobol")->randomizedDigitally());

@@ -27,6 +27,7 @@
 #include "samplers/sampler.h"
 #include "samplers/samplers.h"
 #include "test_util.h"
+#include "variance/digital_shift_variance.h"
 #include "variance/owen_variance.h"
 
 namespace anisamp {
@@ -314,6 +315,40 @@ TEST(NetDesign, EveryZeroMTwoXyNetHasSobolsVarianceOnXyOnlyIntegrands) {
     }
   }
   EXPECT_GT(controls, 0) << "no XV or YU pair with t >= 1 among the nets tried";
+}
+
+TEST(NetDesign, ChosenScrambleMeetsTheRuleItWasChosenByOnTheExactPanel) {
+  // The scramble shipped for N = 256 (dofnet's default there, XORed per realization) against the
+  // exact Owen-scrambled variance of the same matrices, term by term on the exact panel and its
+  // occluders: the rule it was chosen by (docs/scramble-choice.md) held against the mean of 2048
+  // scrambles; here, independently, against Owen's exact value, with tables of 2^9 cells per
+  // axis (exact for nets of 256 points) and energies to 9 levels.
+  const double kInWedgeMean = 0.8;   // chosen at 0.667 of the scrambles' mean
+  const double kElsewhere = 1.15;    // the rule's 1.1, and the 2048 scrambles' mean against Owen's (within ~3 %)
+  const int m = 8, levels = 9;
+  const std::size_t n = std::size_t(1) << m;
+  uint64_t seed = 0;
+  ASSERT_TRUE(chosenDofNetScramble(m, seed));
+  const PointSet table = generatePointSet(*makeSamplerFromSpec("dofnet"), n, 4, 1, 3);
+  const SharedDigitHistogram h =
+      SharedDigitHistogram::ofDigitalNet(generatePointSet(*makeSamplerFromSpec("dofnet:randomize=none"), n, 4, 1, 1));
+  std::vector<ExactPanelTerm> terms = exactDefocusPanel();
+  terms.insert(terms.end(), exactOccluderTerms().begin(), exactOccluderTerms().end());
+  double logSum = 0;
+  int inside = 0;
+  for (const ExactPanelTerm& t : terms) {
+    const double chosen = digitalShiftVariance(table, dyadicProduct(t.specs, 4, levels)).perSet[0];
+    const double owen = owenScrambledVariance(h, productIntegrand(t.specs, 4, levels).energies(4));
+    if (t.inWedge()) {
+      logSum += std::log(chosen / owen);
+      ++inside;
+    } else {
+      EXPECT_LE(chosen, kElsewhere * owen) << t.label << ": chosen " << chosen << ", Owen " << owen;
+    }
+  }
+  ASSERT_GT(inside, 0);
+  const double mean = std::exp(logSum / inside);
+  EXPECT_LT(mean, kInWedgeMean) << "in-wedge geometric mean of chosen / Owen over " << inside << " terms: " << mean;
 }
 
 TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {

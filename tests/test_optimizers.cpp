@@ -514,7 +514,7 @@ TEST(Design, LibraryTablesEqualTheMainJobsBitForBit) {
   ASSERT_EQ(cli.data().size(), lib.data().size());
   EXPECT_TRUE(cli.data() == lib.data());
   const DesignStart s = resolveDesignStart(4, "", 0, -1, OptimizeMethod::Lbfgs, 0, false);
-  EXPECT_EQ(s.init, "dofnet");
+  EXPECT_EQ(s.init, "dofnet:randomize=owen");
   EXPECT_EQ(s.bestOf, kDesignBestOf);
   EXPECT_TRUE(s.snapToStart);
   // A random start is not a net: nothing to snap back to.

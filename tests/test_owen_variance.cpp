@@ -777,7 +777,7 @@ TEST(VarianceCli, XorMethodNamesEachSetsSeedAndOwenXorReproducesThatSet) {
   // and seed; owen-xor with scramble = that seed has that variance on every realization.
   std::string out;
   const std::string f = "--integrand embed:axes=uv,d=4,g=gauss,g.sigma=0.1 --method xor --xor-levels 9 --json -q";
-  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet -n 256 -d 4 -m 6 --seed 3 " + f, &out)) << out;
+  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen -n 256 -d 4 -m 6 --seed 3 " + f, &out)) << out;
   const auto j = nlohmann::json::parse(out);
   ASSERT_EQ(j["xor"]["per_set"].size(), 6u) << out;
   const uint64_t seed = j["xor"]["set_seeds"][4].get<uint64_t>();

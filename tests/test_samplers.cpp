@@ -11,6 +11,7 @@
 #include "core/torus.h"
 #include "core/rng.h"
 #include "samplers/digital_net.h"
+#include "samplers/dofnet.h"
 #include "samplers/footprint_warp.h"
 #include "samplers/samplers.h"
 #include "samplers/strata.h"
@@ -194,7 +195,7 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   // pixel needs are (0,m,2)-nets, the other two (1,m,2)-nets, and the 4D set a (2,m,4)-net (so
   // not the degenerate reuse of two matrices, whose 4D t is m - 1), for every m to 12, unscrambled
   // and Owen-scrambled.
-  for (const char* rnd : {"none", "owen"})
+  for (const char* rnd : {"none", "owen", "auto"})  // auto: the chosen scramble XORed at m = 8, 9, 10
     for (int m = 1; m <= 12; ++m) {
       PointSet ps = make("dofnet", std::size_t(1) << m, 4, 1, 3, std::string("randomize=") + rnd);
       const std::string what = std::string(rnd) + " m=" + std::to_string(m);
@@ -232,6 +233,42 @@ TEST(DofNet, AutoMatricesIsTheSeedChosenForEachMWithoutADesignedTable) {
     ADD_FAILURE() << "matrices=three was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), "matrices") << e.what();
+  }
+}
+
+// randomize=auto (the default): at each m with a chosen scramble, owen-xor with that scramble (the
+// same points, bit for bit, realization by realization), one fixed table XORed per realization;
+// at every other m, and with matrices the scramble was not chosen on, Owen afresh.
+TEST(DofNet, AutoRandomizeIsTheChosenScrambleXoredWhereOneExistsElseOwen) {
+  const std::vector<int> sizes = chosenDofNetScrambleSizes();
+  ASSERT_FALSE(sizes.empty()) << "dofnet ships no chosen scramble";
+  for (int m : sizes) {
+    const std::size_t n = std::size_t(1) << m;
+    uint64_t seed = 0;
+    ASSERT_TRUE(chosenDofNetScramble(m, seed));
+    const PointSet chosen = make("dofnet", n, 4, 3, 5, "randomize=owen-xor,scramble=" + std::to_string(seed));
+    EXPECT_TRUE(make("dofnet", n, 4, 3, 5).data() == chosen.data()) << "m=" << m;
+    EXPECT_TRUE(make("dofnet", n, 4, 3, 5, "randomize=owen-xor,scramble=chosen").data() == chosen.data()) << "m=" << m;
+    EXPECT_FALSE(make("dofnet", n, 4, 3, 5, "randomize=owen").data() == chosen.data()) << "m=" << m;
+    EXPECT_TRUE(make("dofnet", n, 4, 3, 5, "matrices=3").data() == make("dofnet", n, 4, 3, 5, "matrices=3,randomize=owen").data())
+        << "m=" << m << ": a scramble chosen on the designed matrices is not used with others";
+  }
+  for (int m : {6, 7, 11, 12}) {
+    if (std::find(sizes.begin(), sizes.end(), m) != sizes.end()) continue;
+    const std::size_t n = std::size_t(1) << m;
+    EXPECT_TRUE(make("dofnet", n, 4, 3, 5).data() == make("dofnet", n, 4, 3, 5, "randomize=owen").data()) << "m=" << m;
+    try {
+      make("dofnet", n, 4, 1, 5, "randomize=owen-xor,scramble=chosen");
+      ADD_FAILURE() << "scramble=chosen accepted at m=" << m;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "scramble") << e.what();
+    }
+  }
+  try {
+    makeSamplerFromSpec("dofnet:scramble=7");
+    ADD_FAILURE() << "randomize=auto took a scramble";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "scramble") << e.what();
   }
 }
 

@@ -25,9 +25,13 @@
 // in-focus or XY-only integrand sees exactly what it sees with Sobol'; `xy=search` (default)
 // searches all four. N = 2^m gives the net; any other N takes the
 // first N points of the net of the next power of two (not a net: use powers of two).
-// randomize: owen (default: nested uniform scrambling keeps every t-value, and it is how the
-// net is meant to be used), owen-cp (owen, then one shift: randomization.h), owen-xor with
-// scramble=SEED (one fixed scramble XORed per realization), xor, cp or none. m <= 20
+// randomize: auto (default) is owen-xor with the chosen scramble where the designed matrices
+// have one for m (N = 256, 512, 1024: one Owen scramble chosen by exact variance among 2048,
+// XORed afresh per realization, dofnet_scrambles.cpp, docs/scramble-choice.md), else owen
+// (nested uniform scrambling keeps every t-value, and it is how the net is meant to be used);
+// owen-cp (owen, then one shift: randomization.h), owen-xor with scramble=SEED (one fixed
+// scramble XORed per realization) or scramble=chosen (the chosen one, an error where there is
+// none), xor, cp or none. Either way each realization keeps every net of the matrices. m <= 20
 // (N <= 1048576).
 #include <map>
 #include <nlohmann/json.hpp>
@@ -65,13 +69,18 @@ int ceilLog2(std::size_t n) {
   return m;
 }
 
+// How the scramble is picked: as given; auto (the default), the chosen scramble XORed
+// (owen-xor) where the designed matrices have one for m, else Owen; chosen (owen-xor with
+// scramble=chosen), the chosen scramble or an error.
+enum class ScramblePick { Given, Auto, Chosen };
+
 class DofNetSampler final : public Sampler {
  public:
-  DofNetSampler(DigitalRandomization r, int64_t matrixSeed, bool sobolXY)
-      : randomization_(r), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
+  DofNetSampler(DigitalRandomization r, ScramblePick pick, int64_t matrixSeed, bool sobolXY)
+      : randomization_(r), pick_(pick), matrixSeed_(matrixSeed), sobolXY_(sobolXY) {}
   // Matrices from a design report: only its 2^m points (or a prefix of them).
-  DofNetSampler(DigitalRandomization r, std::string path, int m, GeneratorMatrices rows)
-      : randomization_(r), matrixSeed_(kFileMatrices), sobolXY_(false), file_(std::move(path)), fileM_(m),
+  DofNetSampler(DigitalRandomization r, ScramblePick pick, std::string path, int m, GeneratorMatrices rows)
+      : randomization_(r), pick_(pick), matrixSeed_(kFileMatrices), sobolXY_(false), file_(std::move(path)), fileM_(m),
         fileRows_(std::move(rows)) {}
   bool randomizedDigitally() const override {
     return scramblesDigits(randomization_.kind);
@@ -87,6 +96,14 @@ class DofNetSampler final : public Sampler {
       throw InputError("sampler dofnet: matrices=" + file_ + " is a net of 2^" + std::to_string(fileM_) + " points; " +
                            std::to_string(n) + " points need m = " + std::to_string(ceilLog2(n)),
                        "matrices");
+    uint64_t chosen = 0;
+    if (pick_ == ScramblePick::Chosen && !(usesDesignedMatrices(ceilLog2(n)) && chosenDofNetScramble(ceilLog2(n), chosen))) {
+      std::string sizes;
+      for (int m : chosenDofNetScrambleSizes()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(std::size_t(1) << m);
+      throw InputError("sampler dofnet: scramble=chosen has no scramble for " + std::to_string(n) + " points with these "
+                           "matrices (chosen for the designed matrices at " + sizes + " points)",
+                       "scramble");
+    }
     if (matrixSeed_ == kDesignedMatrices && !designedDofNetMatrices(ceilLog2(n))) {
       std::string sizes;
       for (int m : designedDofNetSizes()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(std::size_t(1) << m);
@@ -98,7 +115,7 @@ class DofNetSampler final : public Sampler {
   void generate(std::size_t n, int d, uint64_t seed, double* out) const override {
     const int m = ceilLog2(n);
     const GeneratorMatrices& rows = matricesFor(m);
-    writeDigitalPoints(n, d, seed, randomization_,
+    writeDigitalPoints(n, d, seed, randomizationFor(m),
                        [&](std::size_t k, int j) { return digitalNetCoordinate(rows, j, uint32_t(k)); }, out);
   }
 
@@ -112,7 +129,19 @@ class DofNetSampler final : public Sampler {
     return dofNetMatrices(m, chosen ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
   }
 
-  DigitalRandomization randomization_;
+  // The chosen scrambles belong to the designed matrices they were chosen on.
+  bool usesDesignedMatrices(int m) const {
+    return !sobolXY_ && (matrixSeed_ == kDesignedMatrices || (matrixSeed_ == kAutoMatrixSeed && designedDofNetMatrices(m)));
+  }
+  DigitalRandomization randomizationFor(int m) const {
+    uint64_t chosen = 0;
+    if (pick_ != ScramblePick::Given && usesDesignedMatrices(m) && chosenDofNetScramble(m, chosen))
+      return {Randomization::OwenDigitalShift, chosen};
+    return randomization_;
+  }
+
+  DigitalRandomization randomization_;  // Auto: owen, where no scramble is chosen
+  ScramblePick pick_;
   int64_t matrixSeed_;  // or kAutoMatrixSeed, kDesignedMatrices, kFileMatrices
   bool sobolXY_;
   std::string file_;  // kFileMatrices: the report, its m and matrices
@@ -181,14 +210,34 @@ int defaultMatrixSeed(int m) {
 }
 
 std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
-  const DigitalRandomization r = readDigitalRandomization(p, "owen");
+  // auto and scramble=chosen are dofnet's own; the rest is every digital sampler's reading, of
+  // the two keys as resolved here.
+  const std::string randomize =
+      p.getChoice("randomize", "auto", {"auto", "none", "cp", "xor", "owen", "owen-cp", "owen-xor"});
+  const bool scrambleGiven = p.has("scramble");
+  const std::string scramble = p.getString("scramble", "1");
+  ParamSet given("sampler dofnet");
+  given.set("randomize", randomize == "auto" ? "owen" : randomize);
+  ScramblePick pick = ScramblePick::Given;
+  if (randomize == "auto") {
+    if (scrambleGiven)
+      throw InputError("scramble: randomize=auto picks the scramble (the chosen one XORed where dofnet has one, else "
+                       "Owen); give randomize=owen-xor to name one",
+                       "scramble");
+    pick = ScramblePick::Auto;
+  } else if (scrambleGiven) {
+    // Read as a seed (owen-xor) or refused (any other randomization); the chosen one replaces it.
+    given.set("scramble", scramble == "chosen" && randomize == "owen-xor" ? "1" : scramble);
+    if (scramble == "chosen" && randomize == "owen-xor") pick = ScramblePick::Chosen;
+  }
+  const DigitalRandomization r = readDigitalRandomization(given, "owen");
   const std::string matrices = p.getString("matrices", "auto");
   const std::string xy = p.getChoice("xy", "search", {"search", "sobol"});
   const bool file = matrices.size() > 5 && matrices.compare(matrices.size() - 5, 5, ".json") == 0;
   if (file) {
     if (xy == "sobol") throw InputError("matrices=" + matrices + ": a design report gives all four matrices; drop xy=sobol", "matrices");
     auto [m, rows] = readDofNetDesignReport(matrices);
-    return std::make_unique<DofNetSampler>(r, matrices, m, std::move(rows));
+    return std::make_unique<DofNetSampler>(r, pick, matrices, m, std::move(rows));
   }
   int64_t seed = matrices == "designed" ? kDesignedMatrices : matrices == "seeded" ? kSeededMatrices : kAutoMatrixSeed;
   if (matrices != "auto" && matrices != "designed" && matrices != "seeded" && (!parseInt64(matrices, seed) || seed < 0))
@@ -197,7 +246,7 @@ std::unique_ptr<Sampler> createDofNetSampler(const ParamSet& p) {
                      "matrices");
   if (xy == "sobol" && seed == kDesignedMatrices)
     throw InputError("matrices=designed: the designed tables search x and y too; drop xy=sobol", "matrices");
-  return std::make_unique<DofNetSampler>(r, seed, xy == "sobol");
+  return std::make_unique<DofNetSampler>(r, pick, seed, xy == "sobol");
 }
 
 }  // namespace anisamp

@@ -41,6 +41,13 @@ const GeneratorMatrices* designedDofNetMatrices(int m);
 // The m that have a designed table, ascending.
 std::vector<int> designedDofNetSizes();
 
+// The Owen scramble chosen for the designed matrices at 2^m points (dofnet_scrambles.cpp,
+// docs/scramble-choice.md): its realization seed, for randomize=owen-xor (what dofnet's default
+// randomize=auto uses where one exists); false for an m without one.
+bool chosenDofNetScramble(int m, uint64_t& seed);
+// The m that have a chosen scramble, ascending.
+std::vector<int> chosenDofNetScrambleSizes();
+
 // A design-net report (`anisamp design-net -o FILE.json`, what `matrices=FILE.json` reads): its m
 // and its rows cut to m, checked against dofNetRequirements(m, false); InputError naming the
 // file and the key (`rows`, `m`) otherwise.

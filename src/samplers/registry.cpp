@@ -38,7 +38,14 @@ const std::vector<SamplerEntry>& samplerRegistry() {
        {randomize(digital, "none"), scramble}, createSobolSampler},
       {"dofnet", "4", "any (2^m are nets, m <= 20)",
        "digital net with XY, UV, XU, YV all (0,m,2)-nets, 4D t <= 2 (generator-matrix search)",
-       {randomize(digital, "owen"), scramble,
+       {{"randomize", "auto|" + digital, "auto",
+         "randomization; auto: owen-xor with the scramble chosen for the designed matrices where one exists "
+         "(N = 256, 512, 1024: docs/scramble-choice.md), else owen",
+         true},
+        {"scramble", "0..2^64-1, chosen", "1",
+         "owen-xor: seed of the fixed Owen scramble every realization XORs (docs/scramble-selection.md); chosen: "
+         "the one chosen for m (docs/scramble-choice.md)",
+         false},
         {"matrices", "auto, designed, seeded, FILE.json, 0..", "auto",
          "seed of the generator-matrix search; designed: the table designed by exact variance for m = log2 N "
          "(docs/net-design.md); seeded: the seed chosen for m; FILE.json: the matrices of an `anisamp design-net` "
