@@ -129,7 +129,7 @@ TEST(ProjectionSnapCli, DefaultsSnapOnlyANetStartAndTheCheckpointRecordsIt) {
   EXPECT_TRUE(netSnapped) << "the default dofnet start is not snapped";
   EXPECT_NE(netCk.find("\"snap_to_start\":true"), std::string::npos);
   EXPECT_NE(netCk.find("\"init_best_of\":16"), std::string::npos);
-  EXPECT_NE(netCk.find("\"init\":\"dofnet\""), std::string::npos);
+  EXPECT_NE(netCk.find("\"init\":\"dofnet:randomize=owen\""), std::string::npos);
   EXPECT_FALSE(run("--no-snap-to-start", "off").first);
   auto [randomSnapped, randomCk] = run("--init random", "random");
   EXPECT_FALSE(randomSnapped) << "a random start is snapped";
