@@ -25,7 +25,7 @@ part 3, which judged the in-wedge side on trials.
 
 Exact values are kept in out/scramble-choice/exact.json (--reuse).
 Writes docs/scramble-choice.md (machine, date, wall time).
-Usage: scripts/scramble_choice.py [--candidates K] [--n 256,1024] [--trials T] [--reuse] [-o FILE.md]
+Usage: scripts/scramble_choice.py [--candidates K] [--n 256,512,1024,2048] [--trials T] [--reuse] [-o FILE.md]
 """
 import argparse, datetime, math, os, statistics, sys, time
 
@@ -82,8 +82,9 @@ def owen_products(n, specs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--candidates", type=int, default=128, help="Owen realizations to choose from (default 128)")
-    ap.add_argument("--n", default="256,1024", help="point counts, powers of two up to 4096 (2D tables of 2^13 cells per axis)")
+    ap.add_argument("--candidates", type=int, default=2048,
+                    help="Owen realizations to choose from at each N (default 2048)")
+    ap.add_argument("--n", default="256,512,1024,2048", help="point counts, powers of two up to 4096 (2D tables of 2^13 cells per axis)")
     ap.add_argument("--trials", type=int, default=200, help="battery trials per integrand in part 2 (default 200)")
     ap.add_argument("--compare", default="",
                     help="comma-separated scramble seeds among the candidates to show beside the chosen one (e.g. "
@@ -97,19 +98,21 @@ def main():
     os.makedirs(os.path.join(ROOT, "out", "scramble-choice"), exist_ok=True)
     cache_path = os.path.join(ROOT, "out", "scramble-choice", "exact.json")
     cache = rates.load_json_cache(cache_path, a.reuse)
-    k = a.candidates
+    # The same number at every N: with a quarter of them at 2048 (512) only 2 were allowed and
+    # the chosen one's in-wedge mean was 0.96 of Owen's (measured, 2026-12-25).
+    candidates_at = lambda n: a.candidates
     al = battery_offsets()
     products = exact_panel(occluders=True)
     two_d = smooth_terms(al)
-    start = time.time()
     lines = ["# dofnet's fixed scramble chosen on exact values, in the wedge and out of it (generated)", "",
-             f"`scripts/scramble_choice.py --candidates {k} --n {a.n} --trials {a.trials}"
+             f"`scripts/scramble_choice.py --candidates {a.candidates} --n {a.n} --trials {a.trials}"
              f"{' --compare ' + a.compare if a.compare else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. The rule and what it "
              "means: [battery-notes.md](battery-notes.md), \"A scramble chosen exactly\".", ""]
     picks = {}
     for n in ns:
         t0 = time.time()
+        k = candidates_at(n)
         key = f"{n} {k}"
         if key not in cache:
             entry = {"values": {}, "resolution": {}, "owen": {}, "seeds": None}
@@ -185,6 +188,7 @@ def main():
               "| N | sampler | " + " | ".join(IN_WEDGE) + " | outside-wedge | in-focus | xy-only | uv-only | in-wedge mean |",
               "|---|---|" + "---|" * (len(IN_WEDGE) + 5)]
     others = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
+    trials_start = time.time()
     for n in chosen:
         t0 = time.time()
         fresh = battery(n, [picks[n]], a.trials, seed=202)
@@ -198,8 +202,8 @@ def main():
             lines.append(f"| {n} | {label} | " + " | ".join(cell(g) for g in IN_WEDGE + others) +
                          f" | {geo([gm[g] for g in IN_WEDGE]):.3g} |")
         print(f"N = {n}: battery in {time.time() - t0:.0f} s", file=sys.stderr)
-    exact_seconds = sum(cache[f"{n} {k}"].get("seconds", 0.0) for n in ns)
-    lines += ["", f"(Exact part {exact_seconds:.0f} s when measured, trials {time.time() - start:.0f} s in this run.)", ""]
+    exact_seconds = sum(cache[f"{n} {candidates_at(n)}"].get("seconds", 0.0) for n in ns)
+    lines += ["", f"(Exact part {exact_seconds:.0f} s when measured, trials {time.time() - trials_start:.0f} s in this run.)", ""]
     rates.write_generated_doc(a.output, lines)
 
 
