@@ -25,7 +25,8 @@ part 3, which judged the in-wedge side on trials.
 
 Exact values are kept in out/scramble-choice/exact.json (--reuse).
 Writes docs/scramble-choice.md (machine, date, wall time).
-Usage: scripts/scramble_choice.py [--candidates K] [--n 256,512,1024,2048] [--trials T] [--reuse] [-o FILE.md]
+Usage: scripts/scramble_choice.py [--candidates K] [--n 256,512,1024,2048] [--trials T] [--trial-seed S] [--compare SEEDS]
+                                  [--reuse] [-o FILE.md]
 """
 import argparse, datetime, math, os, statistics, sys, time
 
@@ -89,6 +90,7 @@ def main():
     ap.add_argument("--compare", default="",
                     help="comma-separated scramble seeds among the candidates to show beside the chosen one (e.g. "
                          "scramble_selection.py part 3's picks)")
+    ap.add_argument("--trial-seed", type=int, default=202, help="seed of part 2's battery trials (default 202)")
     ap.add_argument("--reuse", action="store_true", help="reuse part 1's exact values from out/scramble-choice")
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-choice.md"))
     a = ap.parse_args()
@@ -106,7 +108,7 @@ def main():
     two_d = smooth_terms(al)
     lines = ["# dofnet's fixed scramble chosen on exact values, in the wedge and out of it (generated)", "",
              f"`scripts/scramble_choice.py --candidates {a.candidates} --n {a.n} --trials {a.trials}"
-             f"{' --compare ' + a.compare if a.compare else ''}`; machine: {rates.cpu_model()}, "
+             f"{' --compare ' + a.compare if a.compare else ''}{f' --trial-seed {a.trial_seed}' if a.trial_seed != 202 else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. The rule and what it "
              "means: [battery-notes.md](battery-notes.md), \"A scramble chosen exactly\".", ""]
     picks = {}
@@ -183,7 +185,7 @@ def main():
         lines.append("")
         print(f"N = {n}: exact part in {time.time() - t0:.0f} s, scramble {picks[n]}", file=sys.stderr)
     chosen = ns
-    lines += [f"## Trials: the battery on fresh seeds (202), {a.trials} trials per integrand", "",
+    lines += [f"## Trials: the battery on fresh seeds ({a.trial_seed}), {a.trials} trials per integrand", "",
               "Group means against the best baseline (below 1: better than every baseline); wins / ties / losses.", "",
               "| N | sampler | " + " | ".join(IN_WEDGE) + " | outside-wedge | in-focus | xy-only | uv-only | in-wedge mean |",
               "|---|---|" + "---|" * (len(IN_WEDGE) + 5)]
@@ -191,7 +193,7 @@ def main():
     trials_start = time.time()
     for n in chosen:
         t0 = time.time()
-        fresh = battery(n, [picks[n]], a.trials, seed=202)
+        fresh = battery(n, [picks[n]], a.trials, seed=a.trial_seed)
         for j in fresh["judgements"]:
             if j["label"].endswith("+ warp"):
                 continue
