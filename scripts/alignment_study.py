@@ -47,9 +47,13 @@ def run_json(args):
 
 
 def owen(samplers, n, spec):
-    """N Var of each Owen-scrambled sampler on a product pixel (exact)."""
-    out = run_json(["gains"] + samplers + ["-n", str(n), "-d", "4", "--integrand", spec, "--variance-only", "--json",
-                                           "--energies-cache", CACHE])
+    """N Var of each Owen-scrambled sampler on a 4D product (exact): a product pixel spec, or a list
+    of factor specs (AXES=INTEGRAND, or one pixel: spec)."""
+    factors = []
+    for f in [spec] if isinstance(spec, str) else spec:
+        factors += ["--integrand", f] if f.startswith("pixel:") else ["--factor", f]
+    out = run_json(["gains"] + samplers + ["-n", str(n), "-d", "4"] + factors + ["--variance-only", "--json",
+                                                                                 "--energies-cache", CACHE])
     out = out if isinstance(out, list) else [out]
     return {r["sampler"]: n * r["owen_scrambled_variance"]["variance"] for r in out}
 

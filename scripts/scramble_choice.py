@@ -32,7 +32,7 @@ import argparse, datetime, math, os, statistics, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
-from alignment_study import battery_offsets, run_json  # noqa: E402
+from alignment_study import battery_offsets, owen, run_json  # noqa: E402
 from owen_seed_search import exact_panel, geo  # noqa: E402
 from scramble_selection import IN_WEDGE, battery, group_means  # noqa: E402
 from table_draws import quantile  # noqa: E402
@@ -41,7 +41,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONSTANT = "cosine:k=0,a=0,c=1"  # a 1D factor of 1
 GUARD_LIMIT = 1.1
 SMOOTH_LIMIT = 0.75
-ENERGIES = os.path.join(ROOT, "out", "owen-rates", "energies")
 
 
 def levels(n):
@@ -71,14 +70,6 @@ def product_values(n, k, specs):
         args += ["--factor", f]
     j = run_json(args)
     return [n * v for v in j["xor"]["per_set"]], j["xor"]["set_seeds"], n * j["xor"]["resolution"]
-
-
-def owen_products(n, specs):
-    """N Var of Owen-scrambled dofnet and Sobol' on a 4D product (exact, `gains`)."""
-    args = ["gains", "dofnet", "sobol", "-n", str(n), "-d", "4", "--variance-only", "--json", "--energies-cache", ENERGIES]
-    for f in specs:
-        args += ["--integrand", f] if f.startswith("pixel:") else ["--factor", f]
-    return {r["sampler"]: n * r["owen_scrambled_variance"]["variance"] for r in run_json(args)}
 
 
 def main():
@@ -121,7 +112,7 @@ def main():
             for group, label, specs in products:
                 v, entry["seeds"], res = product_values(n, k, specs)
                 entry["values"][label], entry["resolution"][label] = v, res
-                entry["owen"][label] = owen_products(n, specs)
+                entry["owen"][label] = owen(["dofnet", "sobol"], n, specs)  # exact, `gains`
                 print(f"N = {n}: {label} ({time.time() - t0:.0f} s)", file=sys.stderr)
             for name, role, aligned in two_d:
                 per_spec = []

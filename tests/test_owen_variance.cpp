@@ -747,21 +747,35 @@ TEST(DigitalShiftVariance, OfAPixelAveragedOverOwenScramblesIsItsExactOwenScramb
                                          << v.standardError << "), Owen " << owen;
 }
 
+// The selection round trip: `first` (a `variance ... --method xor --json` run of `sets` sets)
+// names set k's seed, and `again(seed)` (owen-xor with scramble = that seed) has set k's value on
+// every realization. Returns the first run's report.
+nlohmann::json expectXorSetReproducedByItsSeed(const std::string& first, std::size_t sets, std::size_t k,
+                                               const std::function<std::string(uint64_t)>& again) {
+  const double kRelative = 1e-12;
+  std::string out;
+  EXPECT_EQ(0, test::runAnisamp(first, &out)) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["xor"]["per_set"].size(), sets) << out;
+  EXPECT_EQ(j["xor"]["set_seeds"].size(), sets) << out;
+  if (j["xor"]["per_set"].size() <= k || j["xor"]["set_seeds"].size() <= k) return j;
+  const uint64_t seed = j["xor"]["set_seeds"][k].get<uint64_t>();
+  const double value = j["xor"]["per_set"][k].get<double>();
+  EXPECT_EQ(0, test::runAnisamp(again(seed), &out)) << out;
+  for (const auto& x : nlohmann::json::parse(out)["xor"]["per_set"]) EXPECT_NEAR(x.get<double>(), value, kRelative * value) << out;
+  return j;
+}
+
 TEST(VarianceCli, FactorGivesAProductsXorVariancePerSetAndRefusesWhatItCannotMeasure) {
   std::string out;
   const std::string product = " --factor xu=lightfield:tex=gauss,s=0.5 --factor yv=lightfield:tex=box,s=0.5 --xor-levels 8 -q";
-  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet -n 128 -m 3 --json" + product, &out)) << out;
-  const auto j = nlohmann::json::parse(out);
-  ASSERT_EQ(j["xor"]["per_set"].size(), 3u) << out;
-  ASSERT_EQ(j["xor"]["set_seeds"].size(), 3u) << out;
-  EXPECT_NE(j["integrand"].get<std::string>().find(" x "), std::string::npos) << "both factors named: " << out;
-  EXPECT_EQ(j["dims"].get<int>(), 4) << out;
   // One fixed scramble, XORed: the same value on every realization.
-  const uint64_t seed = j["xor"]["set_seeds"][1].get<uint64_t>();
-  const double value = j["xor"]["per_set"][1].get<double>();
-  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) +
-                                " -n 128 -m 2 --seed 4 --json" + product, &out)) << out;
-  for (const auto& x : nlohmann::json::parse(out)["xor"]["per_set"]) EXPECT_NEAR(x.get<double>(), value, 1e-12 * value) << out;
+  const auto j = expectXorSetReproducedByItsSeed("variance --sampler dofnet -n 128 -m 3 --json" + product, 3, 1, [&](uint64_t seed) {
+    return "variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) + " -n 128 -m 2 --seed 4 --json" +
+           product;
+  });
+  EXPECT_NE(j["integrand"].get<std::string>().find(" x "), std::string::npos) << "both factors named: " << j.dump();
+  EXPECT_EQ(j["dims"].get<int>(), 4) << j.dump();
   EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --integrand lightfield:d=4 --method xor" + product, &out));
   EXPECT_NE(out.find("not both"), std::string::npos) << out;
   EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 --method exact" + product, &out));
@@ -777,15 +791,9 @@ TEST(VarianceCli, XorMethodNamesEachSetsSeedAndOwenXorReproducesThatSet) {
   // and seed; owen-xor with scramble = that seed has that variance on every realization.
   std::string out;
   const std::string f = "--integrand embed:axes=uv,d=4,g=gauss,g.sigma=0.1 --method xor --xor-levels 9 --json -q";
-  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen -n 256 -d 4 -m 6 --seed 3 " + f, &out)) << out;
-  const auto j = nlohmann::json::parse(out);
-  ASSERT_EQ(j["xor"]["per_set"].size(), 6u) << out;
-  const uint64_t seed = j["xor"]["set_seeds"][4].get<uint64_t>();
-  const double value = j["xor"]["per_set"][4].get<double>();
-  ASSERT_EQ(0, test::runAnisamp("variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) +
-                                " -n 256 -d 4 -m 2 --seed 9 " + f, &out)) << out;
-  const auto again = nlohmann::json::parse(out);
-  for (const auto& v : again["xor"]["per_set"]) EXPECT_NEAR(v.get<double>(), value, 1e-12 * value) << out;
+  expectXorSetReproducedByItsSeed("variance --sampler dofnet:randomize=owen -n 256 -d 4 -m 6 --seed 3 " + f, 6, 4, [&](uint64_t seed) {
+    return "variance --sampler dofnet:randomize=owen-xor,scramble=" + std::to_string(seed) + " -n 256 -d 4 -m 2 --seed 9 " + f;
+  });
   EXPECT_EQ(2, test::runAnisamp("variance --sampler dofnet -n 64 -d 4 --integrand lightfield:d=4,tex=gauss --method xor -q", &out));
   EXPECT_NE(out.find("depends on 4 axes"), std::string::npos) << out;
 }

@@ -86,7 +86,7 @@ VarianceReport runDigitalShiftOfProduct(const CLI::App& cmd, const SamplerFlags&
       dyadicProduct(factors, d, request.digitalShiftLevels, [&bar](double f, const std::string&) { bar.update(0.9 * f); });
   if (!files.empty())
     return runDigitalShiftOnSets(sets, files.size() == 1 ? files[0] : std::to_string(files.size()) + " files", product, label);
-  return runDigitalShiftOnSampler(name, params, flags.n, flags.dims, flags.sets, flags.seed, request.randomize, product, label,
+  return runDigitalShiftOnSampler(name, params, flags.n, d, flags.sets, flags.seed, request.randomize, product, label,
                                   [&bar](double f) { bar.update(0.9 + 0.1 * f); });
 }
 

@@ -132,17 +132,7 @@ DyadicProduct dyadicProduct(const std::vector<std::string>& specs, int d, int le
     product.factors.push_back(dyadicAutocorrelation(pixel.yv, 1, 3, levels));
   };
   read.factor = [&](const std::vector<int>& axes, const Integrand& g, const std::string& text) {
-    if (g.dims() != int(axes.size()))
-      throw InputError("factor " + projectionLabel(axes, d) + "=" + text + ": " + std::to_string(g.dims()) +
-                       "-dimensional, read on " + std::to_string(axes.size()) + " axes");
-    repeated.add(product.factors, axes, text, [&] {
-      if (axes.size() == 1) return dyadicAutocorrelation(AxisFactor{[&g](double a) { return g.eval(&a); }, {}}, axes[0], levels);
-      return dyadicAutocorrelation(PlaneFactor{[&g](double a, double b) {
-                                     const double x[2] = {a, b};
-                                     return g.eval(x);
-                                   }},
-                                   axes[0], axes[1], levels);
-    });
+    repeated.add(product.factors, axes, text, [&] { return dyadicAutocorrelation(g, axes, levels); });
   };
   product.scale2 = readProduct(specs, d, progress, read).scale2;
   // The factors' axes partition the dimensions: a missing axis is a spec error, not a constant.

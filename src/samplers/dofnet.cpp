@@ -97,7 +97,7 @@ class DofNetSampler final : public Sampler {
                            std::to_string(n) + " points need m = " + std::to_string(ceilLog2(n)),
                        "matrices");
     uint64_t chosen = 0;
-    if (pick_ == ScramblePick::Chosen && !(usesDesignedMatrices(ceilLog2(n)) && chosenDofNetScramble(ceilLog2(n), chosen))) {
+    if (pick_ == ScramblePick::Chosen && !chosenScrambleFor(ceilLog2(n), chosen)) {
       std::string sizes;
       for (int m : chosenDofNetScrambleSizes()) sizes += (sizes.empty() ? "" : ", ") + std::to_string(std::size_t(1) << m);
       throw InputError("sampler dofnet: scramble=chosen has no scramble for " + std::to_string(n) + " points with these "
@@ -129,14 +129,15 @@ class DofNetSampler final : public Sampler {
     return dofNetMatrices(m, chosen ? uint64_t(defaultMatrixSeed(m)) : uint64_t(matrixSeed_), sobolXY_);
   }
 
-  // The chosen scrambles belong to the designed matrices they were chosen on.
-  bool usesDesignedMatrices(int m) const {
-    return !sobolXY_ && (matrixSeed_ == kDesignedMatrices || (matrixSeed_ == kAutoMatrixSeed && designedDofNetMatrices(m)));
+  // The scramble chosen for m, if one is and these are the designed matrices it was chosen on.
+  bool chosenScrambleFor(int m, uint64_t& seed) const {
+    const bool designed =
+        !sobolXY_ && (matrixSeed_ == kDesignedMatrices || (matrixSeed_ == kAutoMatrixSeed && designedDofNetMatrices(m)));
+    return designed && chosenDofNetScramble(m, seed);
   }
   DigitalRandomization randomizationFor(int m) const {
     uint64_t chosen = 0;
-    if (pick_ != ScramblePick::Given && usesDesignedMatrices(m) && chosenDofNetScramble(m, chosen))
-      return {Randomization::OwenDigitalShift, chosen};
+    if (pick_ != ScramblePick::Given && chosenScrambleFor(m, chosen)) return {Randomization::OwenDigitalShift, chosen};
     return randomization_;
   }
 

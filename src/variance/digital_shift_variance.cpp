@@ -115,6 +115,12 @@ DyadicAutocorrelation dyadicAutocorrelation(const PlaneFactor& g, int axisA, int
   return fromCells(cellIntegrals(g, L), {axisA, axisB}, L);
 }
 
+DyadicAutocorrelation dyadicAutocorrelation(const Integrand& factor, const std::vector<int>& axes, int levels) {
+  checkIntegrandFactor(factor, axes);
+  if (axes.size() == 1) return dyadicAutocorrelation(integrandAxisFactor(factor), axes[0], levels);
+  return dyadicAutocorrelation(integrandPlaneFactor(factor), axes[0], axes[1], levels);
+}
+
 namespace {
 
 // prod_k (a_k + b_k) - prod_k a_k, term by term (A <- A (a + b) + B b, B <- B a): no

@@ -74,6 +74,8 @@ DyadicAutocorrelation dyadicAutocorrelation(const Integrand& f, int levels = 0);
 // from the factor's cell integrals (owen_variance.h); levels as above (0: the default).
 DyadicAutocorrelation dyadicAutocorrelation(const AxisFactor& g, int axis, int levels = 0);
 DyadicAutocorrelation dyadicAutocorrelation(const PlaneFactor& g, int axisA, int axisB, int levels = 0);
+// A 1D or 2D registry integrand as the factor on `axes` (checkIntegrandFactor, owen_variance.h).
+DyadicAutocorrelation dyadicAutocorrelation(const Integrand& factor, const std::vector<int>& axes, int levels);
 
 // f = prod_k g_k on disjoint axes, times a constant: Var of f's estimate is scale2 times the
 // product's (a pixel's (high - low)^2 / 4, exact_panel.h; constants added to f change nothing).

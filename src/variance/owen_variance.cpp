@@ -556,23 +556,30 @@ HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes,
   if (!deep.enabled()) return haarEnergies(factor, axes, levels);
   if (factor.dims() == 1 && axes.size() == 1) return haarEnergies(factor, axes, deep.levels);
   if (factor.dims() != int(axes.size()) || axes.size() != 2) return haarEnergies(factor, axes, levels);  // its error
-  return haarEnergies(PlaneFactor{[&](double a, double b) {
-                        const double x[2] = {a, b};
-                        return factor.eval(x);
-                      }},
-                      axes[0], axes[1], levels, deep);
+  return haarEnergies(integrandPlaneFactor(factor), axes[0], axes[1], levels, deep);
+}
+
+void checkIntegrandFactor(const Integrand& factor, const std::vector<int>& axes) {
+  if (factor.dims() != int(axes.size()) || axes.empty() || axes.size() > 2)
+    throw InputError("factor " + factor.describe() + " is " + std::to_string(factor.dims()) + "-dimensional, read on " +
+                     std::to_string(axes.size()) + " axes (a factor reads 1 or 2)");
+}
+
+AxisFactor integrandAxisFactor(const Integrand& factor) {
+  return AxisFactor{[&factor](double x) { return factor.eval(&x); }, {}};
+}
+
+PlaneFactor integrandPlaneFactor(const Integrand& factor) {
+  return PlaneFactor{[&factor](double a, double b) {
+    const double x[2] = {a, b};
+    return factor.eval(x);
+  }};
 }
 
 HaarEnergies haarEnergies(const Integrand& factor, const std::vector<int>& axes, int levels) {
-  if (factor.dims() != int(axes.size()) || axes.empty() || axes.size() > 2)
-    throw InputError("owen variance: factor " + factor.describe() + " is " + std::to_string(factor.dims()) +
-                     "-dimensional, read on " + std::to_string(axes.size()) + " axes (a factor reads 1 or 2)");
-  if (axes.size() == 1) return haarEnergies(AxisFactor{[&](double x) { return factor.eval(&x); }, {}}, axes[0], levels);
-  return haarEnergies(PlaneFactor{[&](double a, double b) {
-                        const double x[2] = {a, b};
-                        return factor.eval(x);
-                      }},
-                      axes[0], axes[1], levels);
+  checkIntegrandFactor(factor, axes);
+  if (axes.size() == 1) return haarEnergies(integrandAxisFactor(factor), axes[0], levels);
+  return haarEnergies(integrandPlaneFactor(factor), axes[0], axes[1], levels);
 }
 
 ProductEnergies productEnergies(const std::vector<HaarEnergies>& energies, int d) {

@@ -171,6 +171,13 @@ struct DeepLevels {
 // The square to `levels` (<= 13) and the strips of `deep`; the result's extent is deep.levels,
 // with `known` set on the square and the strips. InputError on limits broken.
 HaarEnergies haarEnergies(const PlaneFactor& factor, int axisA, int axisB, int levels, const DeepLevels& deep);
+// A registry integrand read as a factor: InputError naming it unless dims() == axes.size() and
+// that is 1 or 2; its coordinates 0, 1 are then read as axes[0], axes[1]. The factors call
+// `factor`, which must outlive them. Shared by the Owen energies and the dyadic tables
+// (digital_shift_variance.h).
+void checkIntegrandFactor(const Integrand& factor, const std::vector<int>& axes);
+AxisFactor integrandAxisFactor(const Integrand& factor);
+PlaneFactor integrandPlaneFactor(const Integrand& factor);
 // An integrand of the registry with dims() == axes.size() (1 or 2) as the factor on `axes`
 // (its coordinates 0, 1 read as axes[0], axes[1]); InputError otherwise. No breakpoints: a 1D
 // integrand's jumps are integrated like the 2D factor's edges.
