@@ -15,16 +15,24 @@ part 3, which judged the in-wedge side on trials.
    Tables of 2^L cells per axis, L = max(11, m + 1) for N = 2^m: exact for nets (2^(L-1) >= N).
    The rule, fixed before the values were seen: each value is divided by its term's mean over the
    K realizations (the Owen-scrambled variance); a candidate is allowed when every term outside
-   the wedge (panel and guards) is at most GUARD_LIMIT of its mean and each smooth 2D term at most
+   the wedge (panel and guards) is at most GUARD_LIMIT of its mean, every in-wedge term too (added
+   after N = 2048, below), and each smooth 2D term at most
    SMOOTH_LIMIT (PMJ02 as a sampler has 1/1.34 .. 1/1.08 of Owen's variance there,
    docs/table-draws.md, so SMOOTH_LIMIT keeps those cells within goal 3(c)'s 20 %); among the
-   allowed, the least geometric mean over the in-wedge stand-ins wins.
+   allowed, the least geometric mean over the in-wedge stand-ins wins. The in-wedge cap came from
+   N = 2048: the geometric mean alone chose a scramble 1.32x Owen's on the smooth in-wedge
+   lightfield (gauss s = 0.625), and on the battery's trials it lost there and tied Owen's dofnet
+   inside the wedge. Under the cap the choices at 256 / 512 / 1024 are the same scrambles, and at
+   2048 no candidate is allowed (docs/scramble-choice.md).
 2. Trials on fresh seeds: `anisamp evaluate --sampler dofnet --judge dofnet:randomize=owen-xor,
    scramble=S` (seed 202), the battery's groups against the best baseline, Owen's dofnet beside it
    on the same trials. The battery's integrands are not the stand-ins: this is the choice's test.
 
 Exact values are kept in out/scramble-choice/exact.json (--reuse).
 Writes docs/scramble-choice.md (machine, date, wall time).
+Where no candidate is allowed, the least in-wedge mean times the excess over the limits is shown
+(and judged on the trials like the others): at N = 2048 that one is what dofnet ships
+(src/samplers/dofnet_scrambles.cpp says why).
 Usage: scripts/scramble_choice.py [--candidates K] [--n 256,512,1024,2048] [--trials T] [--trial-seed S] [--compare SEEDS]
                                   [--reuse] [-o FILE.md]
 """
@@ -133,11 +141,11 @@ def main():
         outside = [label for group, label, _ in products if group != "in-wedge"] + \
                   [name for name, role, _ in two_d if role == "guard"]
         smooth = [name for name, role, _ in two_d if role == "panel"]
-        allowed = [c for c in range(k) if all(ratio(t, c) <= GUARD_LIMIT for t in outside) and
+        allowed = [c for c in range(k) if all(ratio(t, c) <= GUARD_LIMIT for t in outside + inside) and
                    all(ratio(t, c) <= SMOOTH_LIMIT for t in smooth)]
         score = lambda c: geo([ratio(t, c) for t in inside])
         # Where none is allowed: the least score times how far each limit is exceeded.
-        excess = lambda c: math.prod([max(1.0, ratio(t, c) / GUARD_LIMIT) for t in outside] +
+        excess = lambda c: math.prod([max(1.0, ratio(t, c) / GUARD_LIMIT) for t in outside + inside] +
                                      [max(1.0, ratio(t, c) / SMOOTH_LIMIT) for t in smooth])
         best = min(allowed, key=score) if allowed else min(range(k), key=lambda c: score(c) * excess(c))
         picks[n] = seeds[best]
@@ -147,15 +155,17 @@ def main():
                       f"({excess(best):.3f}) is shown.", ""]
         ranked = sorted(range(k), key=score)
         worst = lambda c: max(ratio(t, c) for t in outside)
+        worst_inside = lambda c: max(ratio(t, c) for t in inside)
         smooth_worst = lambda c: max(ratio(t, c) for t in smooth)
         compared = [int(x) for x in a.compare.split(",") if x]
         shown = [("chosen", best)] + [("compared", seeds.index(sd)) for sd in compared if sd in seeds]
-        lines += ["| scramble | in-wedge geometric mean / Owen's | worst outside the wedge / Owen's | "
-                  "worst smooth 2D term / Owen's | allowed |", "|---|---|---|---|---|"]
-        lines += [f"| {what}: {seeds[c]} | {score(c):.3f} | {worst(c):.2f} | {smooth_worst(c):.2f} | "
+        lines += ["| scramble | in-wedge geometric mean / Owen's | worst in the wedge / Owen's | worst outside the wedge / Owen's | "
+                  "worst smooth 2D term / Owen's | allowed |", "|---|---|---|---|---|---|"]
+        lines += [f"| {what}: {seeds[c]} | {score(c):.3f} | {worst_inside(c):.2f} | {worst(c):.2f} | {smooth_worst(c):.2f} | "
                   f"{'yes' if c in allowed else 'no'} |" for what, c in shown]
         lines.append("")
-        lines += [f"Chosen: `dofnet:randomize=owen-xor,scramble={seeds[best]}` (in-wedge geometric mean "
+        what_it_is = "Chosen" if allowed else "Chosen by the fallback (none allowed; whether it ships is the trials' call)"
+        lines += [f"{what_it_is}: `dofnet:randomize=owen-xor,scramble={seeds[best]}` (in-wedge geometric mean "
                   f"{score(best):.3f} of Owen's; the least of all {k}, allowed or not, {score(ranked[0]):.3f}; the "
                   f"median {score(ranked[k // 2]):.3f}).", "",
                   "| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations: mean | 10 / 50 / 90 % | "

@@ -324,7 +324,7 @@ TEST(NetDesign, ChosenScrambleMeetsTheRuleItWasChosenByOnTheExactPanel) {
   // scrambles; here, independently, against Owen's exact value, with tables of 2^9 cells per
   // axis (exact for nets of 256 points) and energies to 9 levels.
   const double kInWedgeMean = 0.8;   // chosen at 0.667 of the scrambles' mean
-  const double kElsewhere = 1.15;    // the rule's 1.1, and the 2048 scrambles' mean against Owen's (within ~3 %)
+  const double kEachTerm = 1.15;     // the rule's 1.1 on every term, and the 2048 scrambles' mean against Owen's (within ~3 %)
   const int m = 8, levels = 9;
   const std::size_t n = std::size_t(1) << m;
   uint64_t seed = 0;
@@ -339,11 +339,10 @@ TEST(NetDesign, ChosenScrambleMeetsTheRuleItWasChosenByOnTheExactPanel) {
   for (const ExactPanelTerm& t : terms) {
     const double chosen = digitalShiftVariance(table, dyadicProduct(t.specs, 4, levels)).perSet[0];
     const double owen = owenScrambledVariance(h, productIntegrand(t.specs, 4, levels).energies(4));
+    EXPECT_LE(chosen, kEachTerm * owen) << t.label << ": chosen " << chosen << ", Owen " << owen << " (limit " << kEachTerm << ")";
     if (t.inWedge()) {
       logSum += std::log(chosen / owen);
       ++inside;
-    } else {
-      EXPECT_LE(chosen, kElsewhere * owen) << t.label << ": chosen " << chosen << ", Owen " << owen;
     }
   }
   ASSERT_GT(inside, 0);

@@ -195,7 +195,7 @@ TEST(DofNet, XyUvXuYvAreZeroMTwoNetsAndTheWholeSetHasTAtMostTwo) {
   // pixel needs are (0,m,2)-nets, the other two (1,m,2)-nets, and the 4D set a (2,m,4)-net (so
   // not the degenerate reuse of two matrices, whose 4D t is m - 1), for every m to 12, unscrambled
   // and Owen-scrambled.
-  for (const char* rnd : {"none", "owen", "auto"})  // auto: the chosen scramble XORed at m = 8, 9, 10
+  for (const char* rnd : {"none", "owen", "auto"})  // auto: the chosen scramble XORed at m = 8..11
     for (int m = 1; m <= 12; ++m) {
       PointSet ps = make("dofnet", std::size_t(1) << m, 4, 1, 3, std::string("randomize=") + rnd);
       const std::string what = std::string(rnd) + " m=" + std::to_string(m);
