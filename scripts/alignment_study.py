@@ -28,14 +28,20 @@ EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 CACHE = os.path.join(ROOT, "out", "owen-rates", "energies")
 
 
-def battery_offsets():
-    """The battery's 8 alignments (batteryAlignmentOffset), from the report of a small evaluate run."""
+def small_battery_report():
+    """The battery part of a small evaluate run's report (64 random points, 16 trials): what the
+    battery holds (its integrands, groups and alignments) without measuring anything that matters."""
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([EXE, "evaluate", "--sampler", "random", "-n", "64", "-d", "4", "--trials", "2",
                         "--battery-trials", "16", "--battery-alignments", "8", "--baseline-sets", "1", "-q",
                         "-o", os.path.join(tmp, "ev")], check=True, capture_output=True)
         with open(os.path.join(tmp, "ev", "report.json")) as f:
-            return [tuple(o) for o in json.load(f)["battery"]["alignment_offsets"]]
+            return json.load(f)["battery"]
+
+
+def battery_offsets():
+    """The battery's 8 alignments (batteryAlignmentOffset)."""
+    return [tuple(o) for o in small_battery_report()["alignment_offsets"]]
 
 
 def translated(spec, dx, dy):

@@ -1,43 +1,40 @@
 #!/usr/bin/env python3
-"""The battery's in-wedge integrands at every power of two from 256 to 65536, odd m included, with
-more trials than the battery: does Owen-scrambled dofnet beat Owen-scrambled Sobol' at every N,
-and converge as fast, where the exact identity cannot say (curved edges, disk lenses, occluders:
-not products)?
+"""The evaluation battery at every power of two from 256 to 65536, odd m included, with more trials
+than docs/battery.md: does dofnet beat what renderers ship inside the wedge at every N (goal
+3(a)), converge as fast there (3(b)), and stay within 20 % of it elsewhere (3(c))?
 
-The battery (docs/battery.md) runs 200 trials at N = 4^k alone: a ratio of two variances from 200
-trials has a 95 % interval of about x/ 1.3, so gains of 10-20 % read as ties, and odd m (2048,
-8192, 32768) are not seen. Here each N gets T(N) trials per sampler (1000 up to 4096, then 1000 *
-4096 / N, at least 250), the variances' 95 % intervals from `anisamp variance --method empirical`,
-the ratio's interval from the two (independent) intervals on the log scale, and the slope of log
-Var on log N over all nine N by least squares with its standard error.
+docs/battery.md runs 200 trials at N = 4^k alone: a ratio of two variances from 200 trials has a
+95 % interval of about x/ 1.3, so gains of 10-20 % read as ties, and odd m (2048, 8192, 32768)
+are not seen. Here each N is the battery itself (`anisamp evaluate --sampler dofnet:randomize=owen
+--judge dofnet`, its integrands, alignments, baselines and verdicts: src/evaluation/battery.h)
+with T(N) trials per row and integrand (1000 up to 4096, then 1000 * 4096 / N, at least 250).
+Judged: Owen-scrambled dofnet and, at the N where dofnet's default XORs a chosen scramble (256,
+512, 1024, 2048: src/samplers/dofnet_scrambles.cpp), that default; against the battery's best
+baseline per integrand (Owen-scrambled Sobol' 4D with a fresh scramble per trial, PMJ02 padded to
+4D as 8 tables rotated per trial, padded multi-jitter, xuyv, random). Slopes of log Var on log N
+over all nine N by least squares, with their standard errors, in the wedge.
 
-Samplers, as a renderer would draw them per pixel: Owen-scrambled Sobol' 4D (`sobol`, fresh
-scramble per trial), Owen-scrambled dofnet (`dofnet:randomize=owen`) and, at the N where dofnet's
-default XORs a chosen scramble (256, 512, 1024: src/samplers/dofnet_scrambles.cpp), that default
-(`dofnet`). The integrands are the battery's own (src/evaluation/battery.cpp, read from a small
-`anisamp evaluate` run) in the in-wedge groups, each at the battery's one spec (the battery also
-translates textures to 8 alignments and pools them: for slopes one alignment is enough, and
-docs/alignment-study.md part 2: alignment moved dofnet / Owen-Sobol' on the product pixels by at most 4 %); the product
-pixels among them have exact values at every N in docs/net-design-rates.md.
-
-Values are kept in out/wedge-rates/values.json as they come (a rerun resumes; --fresh measures
-again). Writes docs/wedge-rates.md (machine, date, wall time).
-Usage: scripts/wedge_rates.py [--quick] [--fresh] [-o FILE.md]   (repository root, after a build)
+Each N's report is kept in out/battery-rates/evaluation-N-tT (a rerun resumes; --fresh measures
+again). Writes docs/battery-rates.md (machine, date, seconds of measuring).
+Usage: scripts/battery_rates.py [--quick] [--fresh] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, math, os, statistics, subprocess, sys, tempfile, time
+import argparse, datetime, json, os, statistics, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
 from designed_rates import fit_slope  # noqa: E402
+from owen_seed_search import geo  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
+ELSEWHERE = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
 NS = [2 ** m for m in range(8, 17)]
-CHOSEN_NS = [256, 512, 1024]  # dofnet's default is a chosen scramble XORed here, Owen elsewhere
-SAMPLERS = [("sobol (Owen)", ["--sampler", "sobol", "--randomize", "owen"]),
-            ("dofnet (Owen)", ["--sampler", "dofnet:randomize=owen", "--randomize", "none"]),
-            ("dofnet (default)", ["--sampler", "dofnet", "--randomize", "none"])]
+CHOSEN_NS = [256, 512, 1024, 2048]  # dofnet's default is a chosen scramble XORed here (dofnet_scrambles.cpp), Owen elsewhere
+DOFNET, DEFAULT = "dofnet:randomize=owen", "dofnet"  # the judged rows' labels
+NAMES = {DOFNET: "dofnet (Owen)", DEFAULT: "dofnet (default)"}
+SOBOL, PMJ02 = "sobol (owen)", "padded (pmj02 tables)"
+LIMIT_ELSEWHERE = 1.2  # goal 3(c): lose by no more than 20 % outside the wedge
 
 
 def trials_at(n, quick):
@@ -45,130 +42,119 @@ def trials_at(n, quick):
     return max(base // 4, min(base, base * 4096 // n))
 
 
-def battery_integrands():
-    """(group, spec) of the battery's in-wedge integrands, in the battery's order."""
-    with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([EXE, "evaluate", "--sampler", "random", "-n", "64", "-d", "4", "--trials", "2",
-                        "--battery-trials", "16", "--baseline-sets", "1", "-q", "-o", os.path.join(tmp, "ev")],
-                       check=True, capture_output=True)
-        with open(os.path.join(tmp, "ev", "report.json")) as f:
-            rows = json.load(f)["battery"]["rows"]
-    return [(r["group"], r["spec"]) for r in rows[0]["results"] if r["group"] in IN_WEDGE]
+def battery_at(n, trials, out_dir, reuse, timing):
+    """The battery's report at N with T trials: dofnet (Owen) as the sampler, the default judged beside it where it differs."""
+    ev = os.path.join(out_dir, f"evaluation-{n}-t{trials}")
+    key = os.path.basename(ev)
+    if not (reuse and os.path.exists(os.path.join(ev, "report.json"))):
+        judges = ["--judge", DEFAULT] if n in CHOSEN_NS else []
+        t0 = time.time()
+        subprocess.run([EXE, "evaluate", "--sampler", DOFNET, "-n", str(n), "-d", "4"] + judges +
+                       ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets", "8",
+                        "-q", "-o", ev], check=True, capture_output=True)
+        timing[key] = time.time() - t0
+    with open(os.path.join(ev, "report.json")) as f:
+        return json.load(f)["battery"]
 
 
-def empirical(source, n, spec, trials):
-    """N Var and its 95 % interval (times N) from T trials of a sampler at N points."""
-    out = subprocess.run([EXE, "variance"] + source + ["-n", str(n), "-d", "4", "-m", "1", "--integrand", spec,
-                                                       "--method", "empirical", "--trials", str(trials), "-q", "--json"],
-                         check=True, capture_output=True, text=True).stdout
-    e = json.loads(out)["empirical"]
-    return [n * e["variance"], n * e["ci95"][0], n * e["ci95"][1]]
+def judgement(battery, label):
+    """The battery's judgement of a judged row (footprint warps aside), or None."""
+    return next((j for j in battery["judgements"] if j["label"] == label), None)
 
 
-def ratio_interval(a, b):
-    """a / b with a 95 % interval from the two values' own (log-scale half-widths added in quadrature)."""
-    ha = (math.log(a[2]) - math.log(a[1])) / 2
-    hb = (math.log(b[2]) - math.log(b[1])) / 2
-    r = a[0] / b[0]
-    h = math.hypot(ha, hb)
-    return r, r * math.exp(-h), r * math.exp(h)
-
-
-def verdict(r):
-    return "win" if r[2] < 1 else "loss" if r[1] > 1 else "tie"
+def row_values(battery, label):
+    """spec -> (group, N Var, its 95 % interval times N) of one row."""
+    row = next(r for r in battery["rows"] if r["label"] == label)
+    n = battery["points"]
+    return {r["spec"]: (r["group"], r["n_times_empirical"], [n * c for c in r["ci95"]]) for r in row["results"]}
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--quick", action="store_true", help="N up to 4096, 200 trials, two integrands per group")
-    ap.add_argument("--fresh", action="store_true", help="measure everything again (default: resume from the cache)")
-    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "wedge-rates.md"))
+    ap.add_argument("--quick", action="store_true", help="N up to 4096, 200 trials")
+    ap.add_argument("--fresh", action="store_true", help="measure everything again (default: resume from out/battery-rates)")
+    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "battery-rates.md"))
     a = ap.parse_args()
     ns = [n for n in NS if not a.quick or n <= 4096]
-    os.makedirs(os.path.join(ROOT, "out", "wedge-rates"), exist_ok=True)
-    cache_path = os.path.join(ROOT, "out", "wedge-rates", "values-quick.json" if a.quick else "values.json")
-    cache = rates.load_json_cache(cache_path, not a.fresh)
-    integrands = battery_integrands()
-    if a.quick:
-        integrands = [x for g in IN_WEDGE for x in [i for i in integrands if i[0] == g][:2]]
-    start = time.time()
-    values = {}  # (spec, sampler label, n) -> [N Var, lo, hi]
-    jobs = [(g, spec, label, src, n) for g, spec in integrands for label, src in SAMPLERS for n in ns
-            if label != "dofnet (default)" or n in CHOSEN_NS]
-    for k, (g, spec, label, src, n) in enumerate(jobs):
-        key = f"{spec}|{label}|{n}|{trials_at(n, a.quick)}"
-        if key not in cache:
-            cache[key] = empirical(src, n, spec, trials_at(n, a.quick))
-            rates.save_json_cache(cache_path, cache)
-        values[(spec, label, n)] = cache[key]
-        if sys.stderr.isatty():
-            print(f"\r{k + 1}/{len(jobs)} ({time.time() - start:.0f} s)", end="", file=sys.stderr, flush=True)
-    if sys.stderr.isatty():
-        print(file=sys.stderr)
-    seconds = time.time() - start
-
-    sob, dof, dft = (s[0] for s in SAMPLERS)
-    lines = ["# The in-wedge battery integrands at every N from 256 to 65536: dofnet against Owen-Sobol' (generated)", "",
-             f"`scripts/wedge_rates.py{' --quick' if a.quick else ''}`; machine: {rates.cpu_model()}, {os.cpu_count()} cores, "
-             f"{datetime.date.today().isoformat()}; {seconds:.0f} s for the values not already in out/wedge-rates. "
-             "N Var from T trials per sampler and N (T = " + ", ".join(f"{trials_at(n, a.quick)} at {n}" for n in ns) +
-             "), fresh realizations per trial: Owen-scrambled Sobol' 4D and Owen-scrambled dofnet (`dofnet:randomize=owen`), "
-             f"and dofnet's default (`dofnet`: a chosen scramble XORed per trial at {', '.join(map(str, CHOSEN_NS))}, Owen "
-             "elsewhere). Ratios to Owen-Sobol' with 95 % intervals from the two values' own; a win or loss where "
-             "the interval excludes 1. Slopes: log Var on log N over every N, +- the fit's standard error. "
-             "What it means: [battery-notes.md](battery-notes.md), \"Every N, odd m included\".", ""]
-    # Per N: in-wedge geometric mean of the ratios and the verdict counts.
-    lines += ["## Per N: dofnet / Owen-Sobol' over the in-wedge integrands", "",
-              "| N | trials | dofnet (Owen): geometric mean ratio | wins / ties / losses | dofnet (default): geometric mean ratio | wins / ties / losses |",
-              "|---|---|---|---|---|---|"]
+    out_dir = os.path.join(ROOT, "out", "battery-rates")
+    os.makedirs(out_dir, exist_ok=True)
+    timing_path = os.path.join(out_dir, "timing.json")
+    timing = rates.load_json_cache(timing_path, not a.fresh)
+    reports = {}
     for n in ns:
-        cells = []
-        for label in (dof, dft):
-            if label == dft and n not in CHOSEN_NS:
-                cells += ["(= Owen)", "-"]
+        reports[n] = battery_at(n, trials_at(n, a.quick), out_dir, not a.fresh, timing)
+        rates.save_json_cache(timing_path, timing)
+        print(f"N = {n} done", file=sys.stderr)
+    seconds = sum(timing.get(f"evaluation-{n}-t{trials_at(n, a.quick)}", 0.0) for n in ns)
+
+    def cell(group):
+        return f"{group['geometric_mean_ratio']:.3g} ({group['wins']}/{group['ties']}/{group['losses']})"
+
+    lines = ["# The battery at every N from 256 to 65536, with more trials: dofnet against what renderers ship (generated)", "",
+             f"`scripts/battery_rates.py{' --quick' if a.quick else ''}`; machine: {rates.cpu_model()}, {os.cpu_count()} cores, "
+             f"{datetime.date.today().isoformat()}; {seconds:.0f} s of measuring (the runs that filled out/battery-rates). "
+             "Each N: `anisamp evaluate --sampler dofnet:randomize=owen --judge dofnet -n N --target dof-wedge --battery-trials "
+             "T --baseline-sets 8` (the judge only where the default differs), T = " +
+             ", ".join(f"{trials_at(n, a.quick)} at {n}" for n in ns) + " trials per row and integrand, 8 alignments. Cells: the "
+             "group's geometric mean of judged / best baseline (below 1 is better) and wins / ties / losses (disjoint 95 % "
+             "intervals), as in [battery.md](battery.md). What it means: [battery-notes.md](battery-notes.md), \"Every N, odd m "
+             "included\".", ""]
+    for label in (DOFNET, DEFAULT):
+        lines += [f"## {NAMES[label]}", "",
+                  "| N | trials | " + " | ".join(IN_WEDGE) + " | in-wedge: wins / ties / losses | " + " | ".join(ELSEWHERE) + " |",
+                  "|---|---|" + "---|" * (len(IN_WEDGE) + 1 + len(ELSEWHERE))]
+        for n in ns:
+            j = judgement(reports[n], label)
+            if j is None:
                 continue
-            rs = [ratio_interval(values[(spec, label, n)], values[(spec, sob, n)]) for _, spec in integrands]
-            v = [verdict(r) for r in rs]
-            cells += [f"{math.exp(statistics.mean(math.log(r[0]) for r in rs)):.3f}",
-                      f"{v.count('win')} / {v.count('tie')} / {v.count('loss')}"]
-        lines.append(f"| {n} | {trials_at(n, a.quick)} | " + " | ".join(cells) + " |")
-    lines.append("")
-    # Slopes per integrand.
-    lines += ["## Slopes over every N", "",
-              "| group | integrand | Owen-Sobol' | dofnet (Owen) | dofnet - Owen-Sobol' | ratio at 256 | ratio at "
-              f"{ns[-1]} |", "|---|---|---|---|---|---|---|"]
-    diffs = []
-    for g, spec in integrands:
-        bs, es = fit_slope(ns, [values[(spec, sob, n)][0] / n for n in ns])  # of Var, not N Var
-        bd, ed = fit_slope(ns, [values[(spec, dof, n)][0] / n for n in ns])
-        diffs.append(bd - bs)
-        r0 = ratio_interval(values[(spec, dof, ns[0])], values[(spec, sob, ns[0])])
-        r1 = ratio_interval(values[(spec, dof, ns[-1])], values[(spec, sob, ns[-1])])
-        lines.append(f"| {g} | `{spec}` | {bs:.2f} +- {es:.2f} | {bd:.2f} +- {ed:.2f} | {bd - bs:+.2f} +- "
-                     f"{math.hypot(es, ed):.2f} | {r0[0]:.2f} [{r0[1]:.2f}, {r0[2]:.2f}] | {r1[0]:.2f} [{r1[1]:.2f}, {r1[2]:.2f}] |")
-    lines += ["", f"Median slope difference (dofnet - Owen-Sobol'; negative: dofnet converges faster): "
-                  f"{statistics.median(diffs):+.3f}; mean {statistics.mean(diffs):+.3f}.", ""]
-    # The values.
-    lines += ["## N Var per integrand", ""]
-    for g, spec in integrands:
-        lines += [f"### {g}: `{spec}`", "", "| sampler | " + " | ".join(f"N = {n}" for n in ns) + " |",
-                  "|---|" + "---|" * len(ns)]
-        for label, _ in SAMPLERS:
-            cells = []
-            for n in ns:
-                v = values.get((spec, label, n))
-                cells.append(f"{v[0]:.4g} [{v[1]:.3g}, {v[2]:.3g}]" if v else "-")
-            lines.append(f"| {label} | " + " | ".join(cells) + " |")
-        for label in (dof, dft):
-            cells = []
-            for n in ns:
-                if (spec, label, n) not in values:
-                    cells.append("-")
-                    continue
-                r = ratio_interval(values[(spec, label, n)], values[(spec, sob, n)])
-                cells.append(f"{r[0]:.2f} ({verdict(r)})")
-            lines.append(f"| {label} / Owen-Sobol' | " + " | ".join(cells) + " |")
+            groups = {g["group"]: g for g in j["groups"]}
+            w = [sum(groups[g][k] for g in IN_WEDGE) for k in ("wins", "ties", "losses")]
+            lines.append(f"| {n} | {trials_at(n, a.quick)} | " + " | ".join(cell(groups[g]) for g in IN_WEDGE) +
+                         f" | {w[0]} / {w[1]} / {w[2]} | " + " | ".join(cell(groups[g]) for g in ELSEWHERE) + " |")
         lines.append("")
+    # Goal 3(c): the worst integrand of each group outside the wedge, with its interval.
+    lines += ["## Outside the wedge: each group's worst integrand", "",
+              f"judged / best baseline with its 95 % interval; **bold** where the interval lies wholly above {LIMIT_ELSEWHERE} "
+              "(goal 3(c) fails on the trials), with the integrand named below the table.", ""]
+    for label in (DOFNET, DEFAULT):
+        lines += [f"**{NAMES[label]}**", "", "| N | " + " | ".join(ELSEWHERE) + " |", "|---|" + "---|" * len(ELSEWHERE)]
+        failing = []
+        for n in ns:
+            j = judgement(reports[n], label)
+            if j is None:
+                continue
+            groups = {g["group"]: g for g in j["groups"]}
+            cells = []
+            for g in ELSEWHERE:
+                h = groups[g]["highest"]
+                c = f"{h['ratio']:.2f} [{h['ratio_ci95'][0]:.2f}, {h['ratio_ci95'][1]:.2f}]"
+                if h["ratio_ci95"][0] > LIMIT_ELSEWHERE:
+                    c = f"**{c}**"
+                    failing.append(f"N = {n}, {g}: `{h['integrand']}`")
+                cells.append(c)
+            lines.append(f"| {n} | " + " | ".join(cells) + " |")
+        lines += [""] + ([f"Past {LIMIT_ELSEWHERE} on the trials: " + "; ".join(failing) + "."] if failing else
+                         [f"No integrand's interval lies wholly past {LIMIT_ELSEWHERE}."]) + [""]
+    # Goal 3(b): slopes in the wedge.
+    lines += ["## Slopes over every N, in the wedge", "",
+              "Of log Var on log N over the nine N, against Owen-Sobol', the usual best baseline in the wedge (PMJ02's tables "
+              "converge at about -1 there; the verdicts above take whichever baseline is best per integrand).", "",
+              "| group | integrand | Owen-Sobol' | PMJ02 tables | dofnet (Owen) | dofnet - Owen-Sobol' |", "|---|---|---|---|---|---|"]
+    vals = {n: {lab: row_values(reports[n], lab) for lab in (SOBOL, PMJ02, DOFNET)} for n in ns}
+    diffs = []
+    for spec, (group, _, _) in vals[ns[0]][SOBOL].items():
+        if group not in IN_WEDGE:
+            continue
+        fits = [fit_slope(ns, [vals[n][lab][spec][1] / n for n in ns]) for lab in (SOBOL, PMJ02, DOFNET)]
+        diffs.append((fits[2][0] - fits[0][0], (fits[0][1] ** 2 + fits[2][1] ** 2) ** 0.5))
+        lines.append(f"| {group} | `{spec}` | " + " | ".join(f"{b:.2f} +- {e:.2f}" for b, e in fits) +
+                     f" | {diffs[-1][0]:+.2f} +- {diffs[-1][1]:.2f} |")
+    d = [x for x, _ in diffs]
+    slower = sum(1 for x, e in diffs if x > 2 * e)
+    faster = sum(1 for x, e in diffs if x < -2 * e)
+    lines += ["", f"Slope difference dofnet - Owen-Sobol' (negative: dofnet converges faster): median {statistics.median(d):+.3f}, "
+                  f"mean {statistics.mean(d):+.3f}; beyond two standard errors slower on {slower} and faster on {faster} of "
+                  f"{len(d)}.", ""]
     rates.write_generated_doc(a.output, lines)
 
 
