@@ -20,7 +20,7 @@ collection of 4 tables (4 draws of the D, the size the studies above used) would
 more than 20 % (the issue's bound): the chance that the earlier verdicts were a draw, not the sampler.
 
 Writes docs/table-draws.md (machine, date, wall time).
-Usage: scripts/table_draws.py [--draws D] [--quick] [-o FILE.md]   (repository root, after a build)
+Usage: scripts/table_draws.py [--draws D] [--n 256,1024,4096] [--quick] [-o FILE.md]   (repository root, after a build)
 """
 import argparse, concurrent.futures, datetime, os, random, statistics, sys, time
 
@@ -61,12 +61,15 @@ def false_loss_chance(owen_value, draws, rng):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--draws", type=int, default=256, help="tables per kind and cell (default 256; 128 at N = 4096)")
+    ap.add_argument("--draws", type=int, default=256,
+                    help="tables per kind and cell (default 256; half at N = 4096, a quarter past it)")
+    ap.add_argument("--n", default="256,1024,4096", help="point counts (default 256,1024,4096; one set's exact CP "
+                                                         "variance takes about 10 s at 16384 on 2 cores)")
     ap.add_argument("--quick", action="store_true", help="N = 256 and 1024, 64 draws")
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "table-draws.md"))
     a = ap.parse_args()
-    ns = [256, 1024] if a.quick else [256, 1024, 4096]
-    draws_at = (lambda n: 64) if a.quick else (lambda n: a.draws if n < 4096 else max(2, a.draws // 2))
+    ns = [256, 1024] if a.quick else [int(x) for x in a.n.split(",")]
+    draws_at = (lambda n: 64) if a.quick else (lambda n: a.draws if n < 4096 else max(2, a.draws // (2 if n == 4096 else 4)))
     al = battery_offsets()
     terms = {"lens Gaussian (gauss:d=2,sigma=0.1)": lambda k: "gauss:d=2,sigma=0.1",
              "smooth in-focus pixel (tex=gauss,tex.sigma=0.15)":
@@ -74,7 +77,8 @@ def main():
     rng = random.Random(1)
     start = time.time()
     lines = ["# PMJ02 as a sampler, not four tables: the smooth terms where 3(c) failed (generated)", "",
-             f"`scripts/table_draws.py{' --quick' if a.quick else f' --draws {a.draws}'}`; machine: {rates.cpu_model()}, "
+             f"`scripts/table_draws.py{' --quick' if a.quick else f' --draws {a.draws}'}"
+             f"{f' --n {a.n}' if a.n != '256,1024,4096' and not a.quick else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout, exact (remainder bounds below "
              "1 % of each value where the row does not say). Tables: one fixed 2D set per seed, Cranley-Patterson rotated (its exact CP variance); "
              "in-focus pixel: draw k at the battery's alignment k mod 8, Owen averaged over the 8. What it means: "
