@@ -39,6 +39,25 @@ def small_battery_report():
             return json.load(f)["battery"]
 
 
+def dofnet_battery(n, judges, trials, seed=1, out=None):
+    """The battery part of `anisamp evaluate --sampler dofnet:randomize=owen -n N --judge J...` with
+    the studies' settings (target dof-wedge, 20 trials for the prediction, 8 baseline sets, T
+    battery trials, `seed`): Owen's dofnet and each judged sampler against the baselines. The report
+    goes to the folder `out` (kept) or a temporary one."""
+    def run(folder):
+        args = [EXE, "evaluate", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4"]
+        for j in judges:
+            args += ["--judge", j]
+        subprocess.run(args + ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets",
+                               "8", "--seed", str(seed), "-q", "-o", folder], check=True, capture_output=True)
+        with open(os.path.join(folder, "report.json")) as f:
+            return json.load(f)["battery"]
+    if out:
+        return run(out)
+    with tempfile.TemporaryDirectory() as tmp:
+        return run(os.path.join(tmp, "ev"))
+
+
 def battery_offsets():
     """The battery's 8 alignments (batteryAlignmentOffset)."""
     return [tuple(o) for o in small_battery_report()["alignment_offsets"]]

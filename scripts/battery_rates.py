@@ -18,15 +18,14 @@ Each N's report is kept in out/battery-rates/evaluation-N-tT (a rerun resumes; -
 again). Writes docs/battery-rates.md (machine, date, seconds of measuring).
 Usage: scripts/battery_rates.py [--quick] [--fresh] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, os, statistics, subprocess, sys, time
+import argparse, datetime, json, os, statistics, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
+from alignment_study import dofnet_battery  # noqa: E402
 from designed_rates import fit_slope  # noqa: E402
-from owen_seed_search import geo  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-EXE = os.environ.get("ANISAMP", os.path.join(ROOT, "build", "anisamp"))
 IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
 ELSEWHERE = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
 NS = [2 ** m for m in range(8, 17)]
@@ -47,12 +46,10 @@ def battery_at(n, trials, out_dir, reuse, timing):
     ev = os.path.join(out_dir, f"evaluation-{n}-t{trials}")
     key = os.path.basename(ev)
     if not (reuse and os.path.exists(os.path.join(ev, "report.json"))):
-        judges = ["--judge", DEFAULT] if n in CHOSEN_NS else []
         t0 = time.time()
-        subprocess.run([EXE, "evaluate", "--sampler", DOFNET, "-n", str(n), "-d", "4"] + judges +
-                       ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets", "8",
-                        "-q", "-o", ev], check=True, capture_output=True)
+        battery = dofnet_battery(n, [DEFAULT] if n in CHOSEN_NS else [], trials, out=ev)
         timing[key] = time.time() - t0
+        return battery
     with open(os.path.join(ev, "report.json")) as f:
         return json.load(f)["battery"]
 
@@ -63,10 +60,9 @@ def judgement(battery, label):
 
 
 def row_values(battery, label):
-    """spec -> (group, N Var, its 95 % interval times N) of one row."""
+    """spec -> (group, N Var) of one row."""
     row = next(r for r in battery["rows"] if r["label"] == label)
-    n = battery["points"]
-    return {r["spec"]: (r["group"], r["n_times_empirical"], [n * c for c in r["ci95"]]) for r in row["results"]}
+    return {r["spec"]: (r["group"], r["n_times_empirical"]) for r in row["results"]}
 
 
 def main():
@@ -142,7 +138,7 @@ def main():
               "| group | integrand | Owen-Sobol' | PMJ02 tables | dofnet (Owen) | dofnet - Owen-Sobol' |", "|---|---|---|---|---|---|"]
     vals = {n: {lab: row_values(reports[n], lab) for lab in (SOBOL, PMJ02, DOFNET)} for n in ns}
     diffs = []
-    for spec, (group, _, _) in vals[ns[0]][SOBOL].items():
+    for spec, (group, _) in vals[ns[0]][SOBOL].items():
         if group not in IN_WEDGE:
             continue
         fits = [fit_slope(ns, [vals[n][lab][spec][1] / n for n in ns]) for lab in (SOBOL, PMJ02, DOFNET)]

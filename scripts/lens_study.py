@@ -19,7 +19,7 @@ pixels.
 Measurements are kept in out/lens-study/results.json (--reuse keeps them). Writes docs/lens-study.md.
 Usage: scripts/lens_study.py [--quick] [--reuse] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, os, statistics, subprocess, sys, tempfile, time
+import argparse, datetime, os, statistics, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, JSON cache)
@@ -62,13 +62,7 @@ def pmj02_cp(n, seed, term):
 
 def battery_groups(n):
     """Group means of dofnet and dofnet:randomize=owen-cp against the best baseline at N."""
-    with tempfile.TemporaryDirectory() as tmp:
-        out = os.path.join(tmp, "ev")
-        subprocess.run([EXE, "evaluate", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4", "--judge",
-                        "dofnet:randomize=owen-cp", "--target", "dof-wedge", "--trials", "20", "--battery-trials", "200",
-                        "--baseline-sets", "8", "-q", "-o", out], check=True, capture_output=True)
-        with open(os.path.join(out, "report.json")) as f:
-            judgements = json.load(f)["battery"]["judgements"]
+    judgements = alignment_study.dofnet_battery(n, ["dofnet:randomize=owen-cp"], 200)["judgements"]
     return {j["label"]: {g["group"]: [g["wins"], g["ties"], g["losses"], g["geometric_mean_ratio"]] for g in j["groups"]}
             for j in judgements}
 

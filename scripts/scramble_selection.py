@@ -25,11 +25,11 @@ Part 1's exact values are kept in out/scramble-selection/exact.json between runs
 Writes docs/scramble-selection.md (machine, date, wall time).
 Usage: scripts/scramble_selection.py [--quick] [--candidates K] [--reuse] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, math, os, statistics, subprocess, sys, tempfile, time
+import argparse, datetime, math, os, statistics, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, write_generated_doc)
-from alignment_study import EXE, battery_offsets, run_json  # noqa: E402
+from alignment_study import battery_offsets, dofnet_battery, run_json  # noqa: E402
 from lens_study import owen  # noqa: E402  (every Owen-scrambled (0,m,2)-net on a 2D term, exact)
 from owen_seed_search import geo  # noqa: E402
 from table_draws import quantile  # noqa: E402
@@ -79,15 +79,7 @@ IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
 
 def battery(n, scrambles, trials, seed=1):
     """The battery's report with dofnet (Owen) as the sampler and each scramble's owen-xor judged."""
-    judges = []
-    for sc in scrambles:
-        judges += ["--judge", f"dofnet:randomize=owen-xor,scramble={sc}"]
-    with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([EXE, "evaluate", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4"] + judges +
-                       ["--target", "dof-wedge", "--trials", "20", "--battery-trials", str(trials), "--baseline-sets", "8",
-                        "--seed", str(seed), "-q", "-o", os.path.join(tmp, "ev")], check=True, capture_output=True)
-        with open(os.path.join(tmp, "ev", "report.json")) as f:
-            return json.load(f)["battery"]
+    return dofnet_battery(n, [f"dofnet:randomize=owen-xor,scramble={sc}" for sc in scrambles], trials, seed)
 
 
 def group_means(judged):
