@@ -8,8 +8,8 @@ docs/battery.md runs 200 trials at N = 4^k alone: a ratio of two variances from 
 are not seen. Here each N is the battery itself (`anisamp evaluate --sampler dofnet:randomize=owen
 --judge dofnet`, its integrands, alignments, baselines and verdicts: src/evaluation/battery.h)
 with T(N) trials per row and integrand (1000 up to 4096, then 1000 * 4096 / N, at least 250).
-Judged: Owen-scrambled dofnet and, at the N where dofnet's default XORs a chosen scramble (256,
-512, 1024, 2048: src/samplers/dofnet_scrambles.cpp), that default; against the battery's best
+Judged: Owen-scrambled dofnet and, at the N where dofnet's default XORs a chosen scramble (256
+.. 4096: src/samplers/dofnet_scrambles.cpp), that default; against the battery's best
 baseline per integrand (Owen-scrambled Sobol' 4D with a fresh scramble per trial, PMJ02 padded to
 4D as 8 tables rotated per trial, padded multi-jitter, xuyv, random). Slopes of log Var on log N
 over all nine N by least squares, with their standard errors, in the wedge.
@@ -29,7 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
 ELSEWHERE = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
 NS = [2 ** m for m in range(8, 17)]
-CHOSEN_NS = [256, 512, 1024, 2048]  # dofnet's default is a chosen scramble XORed here (dofnet_scrambles.cpp), Owen elsewhere
+CHOSEN_NS = [256, 512, 1024, 2048, 4096]  # dofnet's default is a chosen scramble XORed here (dofnet_scrambles.cpp), Owen elsewhere
 DOFNET, DEFAULT = "dofnet:randomize=owen", "dofnet"  # the judged rows' labels
 NAMES = {DOFNET: "dofnet (Owen)", DEFAULT: "dofnet (default)"}
 SOBOL, PMJ02 = "sobol (owen)", "padded (pmj02 tables)"
@@ -135,22 +135,34 @@ def main():
     lines += ["## Slopes over every N, in the wedge", "",
               "Of log Var on log N over the nine N, against Owen-Sobol', the usual best baseline in the wedge (PMJ02's tables "
               "converge at about -1 there; the verdicts above take whichever baseline is best per integrand).", "",
-              "| group | integrand | Owen-Sobol' | PMJ02 tables | dofnet (Owen) | dofnet - Owen-Sobol' |", "|---|---|---|---|---|---|"]
+              "| group | integrand | Owen-Sobol' | PMJ02 tables | dofnet (Owen) | dofnet - Owen-Sobol' | dofnet (default) | "
+              "default - Owen-Sobol' |", "|---|---|---|---|---|---|---|---|"]
+    # The default is the chosen scramble where one is shipped and Owen's dofnet elsewhere: its
+    # curve mixes the two, as a renderer that takes the default at every N gets.
     vals = {n: {lab: row_values(reports[n], lab) for lab in (SOBOL, PMJ02, DOFNET)} for n in ns}
-    diffs = []
+    for n in ns:
+        vals[n][DEFAULT] = row_values(reports[n], DEFAULT) if n in CHOSEN_NS else vals[n][DOFNET]
+    diffs = {DOFNET: [], DEFAULT: []}
     for spec, (group, _) in vals[ns[0]][SOBOL].items():
         if group not in IN_WEDGE:
             continue
-        fits = [fit_slope(ns, [vals[n][lab][spec][1] / n for n in ns]) for lab in (SOBOL, PMJ02, DOFNET)]
-        diffs.append((fits[2][0] - fits[0][0], (fits[0][1] ** 2 + fits[2][1] ** 2) ** 0.5))
-        lines.append(f"| {group} | `{spec}` | " + " | ".join(f"{b:.2f} +- {e:.2f}" for b, e in fits) +
-                     f" | {diffs[-1][0]:+.2f} +- {diffs[-1][1]:.2f} |")
-    d = [x for x, _ in diffs]
-    slower = sum(1 for x, e in diffs if x > 2 * e)
-    faster = sum(1 for x, e in diffs if x < -2 * e)
-    lines += ["", f"Slope difference dofnet - Owen-Sobol' (negative: dofnet converges faster): median {statistics.median(d):+.3f}, "
-                  f"mean {statistics.mean(d):+.3f}; beyond two standard errors slower on {slower} and faster on {faster} of "
-                  f"{len(d)}.", ""]
+        fits = {lab: fit_slope(ns, [vals[n][lab][spec][1] / n for n in ns]) for lab in (SOBOL, PMJ02, DOFNET, DEFAULT)}
+        cells = []
+        for lab in (DOFNET, DEFAULT):
+            diffs[lab].append((fits[lab][0] - fits[SOBOL][0], (fits[SOBOL][1] ** 2 + fits[lab][1] ** 2) ** 0.5))
+            cells += [f"{fits[lab][0]:.2f} +- {fits[lab][1]:.2f}", f"{diffs[lab][-1][0]:+.2f} +- {diffs[lab][-1][1]:.2f}"]
+        lines.append(f"| {group} | `{spec}` | " + " | ".join(f"{b:.2f} +- {e:.2f}" for b, e in (fits[SOBOL], fits[PMJ02])) +
+                     " | " + " | ".join(cells) + " |")
+    lines.append("")
+    for lab in (DOFNET, DEFAULT):
+        d = [x for x, _ in diffs[lab]]
+        slower = sum(1 for x, e in diffs[lab] if x > 2 * e)
+        faster = sum(1 for x, e in diffs[lab] if x < -2 * e)
+        lines.append(f"Slope difference {NAMES[lab]} - Owen-Sobol' (negative: faster): median {statistics.median(d):+.3f}, "
+                     f"mean {statistics.mean(d):+.3f}; beyond two standard errors slower on {slower} and faster on {faster} "
+                     f"of {len(d)}.")
+    lines += ["", "The default's leads at the N with a chosen scramble (up to 4096) are constants that its fit reads as a "
+              "shallower slope: past them it is Owen's dofnet.", ""]
     rates.write_generated_doc(a.output, lines)
 
 

@@ -13,6 +13,10 @@ part 3, which judged the in-wedge side on trials.
      pixel) and the guard, the in-focus disk edge (a 2D factor on XY), at the battery's
      alignments (scramble_selection's lens disk guard is the panel's "disk on uv").
    Tables of 2^L cells per axis, L = max(11, m + 1) for N = 2^m: exact for nets (2^(L-1) >= N).
+   From N = 4096 (SCREEN_FROM) the 2D terms are computed for every candidate and the panel for the
+   SCREEN (128) of least excess over the 2D terms' limits only, each panel term read against its
+   exact Owen value (`gains`) instead of the candidates' mean: at 4096 the 2D terms took 70 min and
+   the panel 14 min for 2048 candidates on 2 cores (the whole panel for all would be ~3 h).
    The rule, fixed before the values were seen: each value is divided by its term's mean over the
    K realizations (the Owen-scrambled variance); a candidate is allowed when every term outside
    the wedge (panel and guards) is at most GUARD_LIMIT of its mean, every in-wedge term too (added
@@ -29,18 +33,19 @@ part 3, which judged the in-wedge side on trials.
    on the same trials. The battery's integrands are not the stand-ins: this is the choice's test.
 
 Exact values are kept in out/scramble-choice/exact.json (--reuse).
-Writes docs/scramble-choice.md (machine, date, wall time).
+Writes docs/scramble-choice.md (machine, date, wall time); N = 4096 is docs/scramble-choice-4096.md
+(`--n 4096 --trials 1000 -o docs/scramble-choice-4096.md`).
 Where no candidate is allowed, the least in-wedge mean times the excess over the limits is shown
 (and judged on the trials like the others): at N = 2048 that one is what dofnet ships
 (src/samplers/dofnet_scrambles.cpp says why).
 Usage: scripts/scramble_choice.py [--candidates K] [--n 256,512,1024,2048] [--trials T] [--trial-seed S] [--compare SEEDS]
                                   [--reuse] [-o FILE.md]
 """
-import argparse, datetime, math, os, statistics, sys, time
+import argparse, datetime, math, os, statistics, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
-from alignment_study import battery_offsets, owen, run_json  # noqa: E402
+from alignment_study import EXE, battery_offsets, owen, run_json  # noqa: E402
 from owen_seed_search import exact_panel, geo  # noqa: E402
 from scramble_selection import IN_WEDGE, battery, group_means  # noqa: E402
 from table_draws import quantile  # noqa: E402
@@ -49,6 +54,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONSTANT = "cosine:k=0,a=0,c=1"  # a 1D factor of 1
 GUARD_LIMIT = 1.1
 SMOOTH_LIMIT = 0.75
+# From N = 4096 the panel's 2D tables (2^26 cells) make it ~0.25 s per candidate and term, an
+# hour or more for every candidate: it is computed for the SCREEN candidates of least excess over
+# the 2D terms' limits alone (those are ~0.1 s). Exact for the rule where at most SCREEN meet
+# them (61 of 2048 did at N = 2048), so an allowed one is never screened out.
+SCREEN = 128
+SCREEN_FROM = 4096
 
 
 def levels(n):
@@ -70,14 +81,37 @@ def smooth_terms(al):
              [["xy=pixel:d=2," + pixel("tex=disk,tex.r=0.3", dx, dy), f"u={CONSTANT}", f"v={CONSTANT}"] for dx, dy in al[:2]])]
 
 
-def product_values(n, k, specs):
-    """N Var of each of K Owen realizations of dofnet under a random digital shift, a 4D product."""
-    args = ["variance", "--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4", "-m", str(k), "--seed", "1", "--method", "xor",
-            "--xor-levels", str(levels(n)), "-q", "--json"]
+def product_values(n, k, specs, files=None):
+    """N Var of each of K Owen realizations of dofnet under a random digital shift, a 4D product;
+    with `files`, of the sets in those point-set files instead (the screened candidates)."""
+    source = files if files else ["--sampler", "dofnet:randomize=owen", "-n", str(n), "-d", "4", "-m", str(k), "--seed", "1"]
+    args = ["variance"] + source + ["--method", "xor", "--xor-levels", str(levels(n)), "-q", "--json"]
     for f in specs:
         args += ["--factor", f]
     j = run_json(args)
-    return [n * v for v in j["xor"]["per_set"]], j["xor"]["set_seeds"], n * j["xor"]["resolution"]
+    return [n * v for v in j["xor"]["per_set"]], j["xor"].get("set_seeds"), n * j["xor"]["resolution"]
+
+
+def screened(values, two_d, k, count):
+    """The `count` candidates of least excess over the 2D terms' limits (smooth terms SMOOTH_LIMIT,
+    the guard GUARD_LIMIT, each of its mean over all K), then of least smooth geometric mean."""
+    mean = {name: statistics.mean(values[name]) for name, _, _ in two_d}
+    limit = {name: SMOOTH_LIMIT if role == "panel" else GUARD_LIMIT for name, role, _ in two_d}
+    excess = lambda c: math.prod(max(1.0, values[t][c] / mean[t] / limit[t]) for t in mean)
+    smooth = lambda c: geo([values[name][c] / mean[name] for name, role, _ in two_d if role == "panel"])
+    return sorted(range(k), key=lambda c: (excess(c), smooth(c)))[:count]
+
+
+def screened_files(n, scrambles, folder):
+    """One point-set file per scramble: `owen-xor,scramble=S` is that Owen realization under a
+    digital shift, and the xor method's value does not depend on the shift."""
+    files = []
+    for sc in scrambles:
+        path = os.path.join(folder, f"scramble-{sc}.npy")
+        subprocess.run([EXE, "sample", f"dofnet:randomize=owen-xor,scramble={sc}", "-n", str(n), "-d", "4", "-m", "1",
+                        "-o", path], check=True, capture_output=True)
+        files.append(path)
+    return files
 
 
 def main():
@@ -90,6 +124,9 @@ def main():
                     help="comma-separated scramble seeds among the candidates to show beside the chosen one (e.g. "
                          "scramble_selection.py part 3's picks)")
     ap.add_argument("--trial-seed", type=int, default=202, help="seed of part 2's battery trials (default 202)")
+    ap.add_argument("--screen", type=int, default=None,
+                    help=f"compute the panel for this many candidates, screened on the 2D terms (default: {SCREEN} from "
+                         f"N = {SCREEN_FROM}, all below; 0: all)")
     ap.add_argument("--reuse", action="store_true", help="reuse part 1's exact values from out/scramble-choice")
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-choice.md"))
     a = ap.parse_args()
@@ -107,21 +144,17 @@ def main():
     two_d = smooth_terms(al)
     lines = ["# dofnet's fixed scramble chosen on exact values, in the wedge and out of it (generated)", "",
              f"`scripts/scramble_choice.py --candidates {a.candidates} --n {a.n} --trials {a.trials}"
-             f"{' --compare ' + a.compare if a.compare else ''}{f' --trial-seed {a.trial_seed}' if a.trial_seed != 202 else ''}`; machine: {rates.cpu_model()}, "
+             f"{' --compare ' + a.compare if a.compare else ''}{f' --screen {a.screen}' if a.screen is not None else ''}{f' --trial-seed {a.trial_seed}' if a.trial_seed != 202 else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout. The rule and what it "
              "means: [battery-notes.md](battery-notes.md), \"A scramble chosen exactly\".", ""]
-    picks = {}
+    picks, keys = {}, {}
     for n in ns:
         t0 = time.time()
         k = candidates_at(n)
-        key = f"{n} {k}"
+        screen = a.screen if a.screen is not None else (SCREEN if n >= SCREEN_FROM else 0)
+        key = keys[n] = f"{n} {k}" + (f" screen {screen}" if screen else "")
         if key not in cache:
-            entry = {"values": {}, "resolution": {}, "owen": {}, "seeds": None}
-            for group, label, specs in products:
-                v, entry["seeds"], res = product_values(n, k, specs)
-                entry["values"][label], entry["resolution"][label] = v, res
-                entry["owen"][label] = owen(["dofnet", "sobol"], n, specs)  # exact, `gains`
-                print(f"N = {n}: {label} ({time.time() - t0:.0f} s)", file=sys.stderr)
+            entry = {"values": {}, "resolution": {}, "owen": {}, "seeds": None, "screened": None}
             for name, role, aligned in two_d:
                 per_spec = []
                 for specs in aligned:
@@ -130,30 +163,57 @@ def main():
                     entry["resolution"][name] = max(entry["resolution"].get(name, 0.0), res)
                 entry["values"][name] = [statistics.mean(col) for col in zip(*per_spec)]
                 print(f"N = {n}: {name} ({time.time() - t0:.0f} s)", file=sys.stderr)
+            files = None
+            with tempfile.TemporaryDirectory() as folder:
+                if screen:
+                    entry["screened"] = screened(entry["values"], two_d, k, screen)
+                    files = screened_files(n, [entry["seeds"][c] for c in entry["screened"]], folder)
+                for group, label, specs in products:
+                    v, seeds, res = product_values(n, k, specs, files)
+                    entry["seeds"] = entry["seeds"] or seeds
+                    entry["values"][label], entry["resolution"][label] = v, res
+                    entry["owen"][label] = owen(["dofnet", "sobol"], n, specs)  # exact, `gains`
+                    print(f"N = {n}: {label} ({time.time() - t0:.0f} s)", file=sys.stderr)
             entry["seconds"] = time.time() - t0
             cache[key] = entry
             rates.save_json_cache(cache_path, cache)
         entry = cache[key]
-        values, seeds = entry["values"], entry["seeds"]
-        mean = {t: statistics.mean(v) for t, v in values.items()}
-        ratio = lambda t, c: values[t][c] / mean[t]
+        values, seeds, kept = entry["values"], entry["seeds"], entry.get("screened")
+        two_d_names = {name for name, _, _ in two_d}
+        considered = kept if kept else list(range(k))
+        at = {c: i for i, c in enumerate(considered)}
+        # A term's value for candidate c: the panel's lists hold the screened candidates alone.
+        value = lambda t, c: values[t][at[c]] if kept and t not in two_d_names else values[t][c]
+        # The Owen-scrambled variance each value is read against: the mean over all K realizations
+        # where all were computed, the exact one (`gains`) where only the screened were (their mean
+        # is a chosen subset's).
+        mean = {t: (entry["owen"][t]["dofnet"] if kept and t not in two_d_names else statistics.mean(v))
+                for t, v in values.items()}
+        ratio = lambda t, c: value(t, c) / mean[t]
         inside = [label for group, label, _ in products if group == "in-wedge"]
         outside = [label for group, label, _ in products if group != "in-wedge"] + \
                   [name for name, role, _ in two_d if role == "guard"]
         smooth = [name for name, role, _ in two_d if role == "panel"]
-        allowed = [c for c in range(k) if all(ratio(t, c) <= GUARD_LIMIT for t in outside + inside) and
+        allowed = [c for c in considered if all(ratio(t, c) <= GUARD_LIMIT for t in outside + inside) and
                    all(ratio(t, c) <= SMOOTH_LIMIT for t in smooth)]
         score = lambda c: geo([ratio(t, c) for t in inside])
         # Where none is allowed: the least score times how far each limit is exceeded.
         excess = lambda c: math.prod([max(1.0, ratio(t, c) / GUARD_LIMIT) for t in outside + inside] +
                                      [max(1.0, ratio(t, c) / SMOOTH_LIMIT) for t in smooth])
-        best = min(allowed, key=score) if allowed else min(range(k), key=lambda c: score(c) * excess(c))
+        best = min(allowed, key=score) if allowed else min(considered, key=lambda c: score(c) * excess(c))
         picks[n] = seeds[best]
-        lines += [f"## N = {n}: {k} candidates, {len(allowed)} allowed", ""]
+        lines += [f"## N = {n}: {k} candidates, " + (f"{screen} screened on the 2D terms, " if kept else "") +
+                  f"{len(allowed)} allowed", ""]
+        if kept:
+            within = sum(all(ratio(t, c) <= (SMOOTH_LIMIT if t in smooth else GUARD_LIMIT) for t in two_d_names)
+                         for c in range(k))
+            lines += [f"The 2D terms were computed for all {k} ({within} meet their limits); the panel for the {screen} of "
+                      "least excess over the 2D terms' limits (then the least smooth geometric mean), each panel term "
+                      "read against its exact Owen-scrambled variance (`gains`).", ""]
         if not allowed:
             lines += [f"No candidate meets every limit: the one with the least score times its excess over the limits "
                       f"({excess(best):.3f}) is shown.", ""]
-        ranked = sorted(range(k), key=score)
+        ranked = sorted(considered, key=score)
         worst = lambda c: max(ratio(t, c) for t in outside)
         worst_inside = lambda c: max(ratio(t, c) for t in inside)
         smooth_worst = lambda c: max(ratio(t, c) for t in smooth)
@@ -166,17 +226,17 @@ def main():
         lines.append("")
         what_it_is = "Chosen" if allowed else "Chosen by the fallback (none allowed; whether it ships is the trials' call)"
         lines += [f"{what_it_is}: `dofnet:randomize=owen-xor,scramble={seeds[best]}` (in-wedge geometric mean "
-                  f"{score(best):.3f} of Owen's; the least of all {k}, allowed or not, {score(ranked[0]):.3f}; the "
-                  f"median {score(ranked[k // 2]):.3f}).", "",
-                  "| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations: mean | 10 / 50 / 90 % | "
+                  f"{score(best):.3f} of Owen's; the least of all {len(considered)}, allowed or not, {score(ranked[0]):.3f}; the "
+                  f"median {score(ranked[len(ranked) // 2]):.3f}).", "",
+                  "| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations computed: mean | 10 / 50 / 90 % | "
                   "chosen | chosen / Owen's dofnet | chosen / Owen-Sobol' | resolution / value |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
         for group, label, _ in products:
             v, o = values[label], entry["owen"][label]
             q = " / ".join(f"{quantile(v, p):.3g}" for p in (0.1, 0.5, 0.9))
-            lines.append(f"| {group} | {label} | {o['sobol']:.4g} | {o['dofnet']:.4g} | {mean[label]:.4g} | {q} | "
-                         f"{v[best]:.4g} | {v[best] / o['dofnet']:.2f} | {v[best] / o['sobol']:.2f} | "
-                         f"{entry['resolution'][label] / v[best]:.3f} |")
+            b = value(label, best)
+            lines.append(f"| {group} | {label} | {o['sobol']:.4g} | {o['dofnet']:.4g} | {statistics.mean(v):.4g} | {q} | "
+                         f"{b:.4g} | {b / o['dofnet']:.2f} | {b / o['sobol']:.2f} | {entry['resolution'][label] / b:.3f} |")
         for name, role, _ in two_d:
             v = values[name]
             q = " / ".join(f"{quantile(v, p):.3g}" for p in (0.1, 0.5, 0.9))
@@ -205,7 +265,7 @@ def main():
             lines.append(f"| {n} | {label} | " + " | ".join(cell(g) for g in IN_WEDGE + others) +
                          f" | {geo([gm[g] for g in IN_WEDGE]):.3g} |")
         print(f"N = {n}: battery in {time.time() - t0:.0f} s", file=sys.stderr)
-    exact_seconds = sum(cache[f"{n} {candidates_at(n)}"].get("seconds", 0.0) for n in ns)
+    exact_seconds = sum(cache[keys[n]].get("seconds", 0.0) for n in ns)
     lines += ["", f"(Exact part {exact_seconds:.0f} s when measured, trials {time.time() - trials_start:.0f} s in this run.)", ""]
     rates.write_generated_doc(a.output, lines)
 

@@ -26,7 +26,7 @@
 // searches all four. N = 2^m gives the net; any other N takes the
 // first N points of the net of the next power of two (not a net: use powers of two).
 // randomize: auto (default) is owen-xor with the chosen scramble where the designed matrices
-// have one for m (N = 256, 512, 1024, 2048: one Owen scramble chosen by exact variance among 2048,
+// have one for m (N = 256 .. 4096: one Owen scramble chosen by exact variance among 2048,
 // XORed afresh per realization, dofnet_scrambles.cpp, docs/scramble-choice.md), else owen
 // (nested uniform scrambling keeps every t-value, and it is how the net is meant to be used);
 // owen-cp (owen, then one shift: randomization.h), owen-xor with scramble=SEED (one fixed

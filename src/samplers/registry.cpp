@@ -40,7 +40,7 @@ const std::vector<SamplerEntry>& samplerRegistry() {
        "digital net with XY, UV, XU, YV all (0,m,2)-nets, 4D t <= 2 (generator-matrix search)",
        {{"randomize", "auto|" + digital, "auto",
          "randomization; auto: owen-xor with the scramble chosen for the designed matrices where one exists "
-         "(N = 256, 512, 1024, 2048: docs/scramble-choice.md), else owen",
+         "(N = 256 .. 4096: docs/scramble-choice.md, scramble-choice-4096.md), else owen",
          true},
         {"scramble", "0..2^64-1, chosen", "1",
          "owen-xor: seed of the fixed Owen scramble every realization XORs (docs/scramble-selection.md); chosen: "
