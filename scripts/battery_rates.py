@@ -8,8 +8,8 @@ docs/battery.md runs 200 trials at N = 4^k alone: a ratio of two variances from 
 are not seen. Here each N is the battery itself (`anisamp evaluate --sampler dofnet:randomize=owen
 --judge dofnet`, its integrands, alignments, baselines and verdicts: src/evaluation/battery.h)
 with T(N) trials per row and integrand (1000 up to 4096, then 1000 * 4096 / N, at least 250).
-Judged: Owen-scrambled dofnet and, at the N where dofnet's default XORs a chosen scramble (256
-.. 4096: src/samplers/dofnet_scrambles.cpp), that default; against the battery's best
+Judged: Owen-scrambled dofnet and, at the N where dofnet's default XORs a chosen scramble (asked
+of the build; src/samplers/dofnet_scrambles.cpp), that default; against the battery's best
 baseline per integrand (Owen-scrambled Sobol' 4D with a fresh scramble per trial, PMJ02 padded to
 4D as 8 tables rotated per trial, padded multi-jitter, xuyv, random). Slopes of log Var on log N
 over all nine N by least squares, with their standard errors, in the wedge.
@@ -18,18 +18,17 @@ Each N's report is kept in out/battery-rates/evaluation-N-tT (a rerun resumes; -
 again). Writes docs/battery-rates.md (machine, date, seconds of measuring).
 Usage: scripts/battery_rates.py [--quick] [--fresh] [-o FILE.md]   (repository root, after a build)
 """
-import argparse, datetime, json, os, statistics, sys, time
+import argparse, datetime, json, os, statistics, subprocess, sys, time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rates  # noqa: E402  (cpu_model, json caches, write_generated_doc)
-from alignment_study import dofnet_battery  # noqa: E402
+from alignment_study import EXE, dofnet_battery  # noqa: E402
 from designed_rates import fit_slope  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IN_WEDGE = ["wedge-periodic", "wedge-pixel", "wedge-pixel-disk", "occluder"]
 ELSEWHERE = ["outside-wedge", "in-focus", "xy-only", "uv-only"]
 NS = [2 ** m for m in range(8, 17)]
-CHOSEN_NS = [256, 512, 1024, 2048, 4096]  # dofnet's default is a chosen scramble XORed here (dofnet_scrambles.cpp), Owen elsewhere
 DOFNET, DEFAULT = "dofnet:randomize=owen", "dofnet"  # the judged rows' labels
 NAMES = {DOFNET: "dofnet (Owen)", DEFAULT: "dofnet (default)"}
 SOBOL, PMJ02 = "sobol (owen)", "padded (pmj02 tables)"
@@ -41,17 +40,27 @@ def trials_at(n, quick):
     return max(base // 4, min(base, base * 4096 // n))
 
 
-def battery_at(n, trials, out_dir, reuse, timing):
-    """The battery's report at N with T trials: dofnet (Owen) as the sampler, the default judged beside it where it differs."""
+def has_chosen_scramble(n):
+    """Whether dofnet's default at N is a chosen scramble XORed (src/samplers/dofnet_scrambles.cpp),
+    asked of the build: `scramble=chosen` is refused at every other N."""
+    return subprocess.run([EXE, "sample", "dofnet:randomize=owen-xor,scramble=chosen", "-n", str(n), "-d", "4", "-m", "1"],
+                          capture_output=True).returncode == 0
+
+
+def battery_at(n, trials, out_dir, reuse, timing, chosen):
+    """The battery's report at N with T trials: dofnet (Owen) as the sampler, the default judged
+    beside it where it differs (`chosen`); a kept report without that judge is measured again."""
     ev = os.path.join(out_dir, f"evaluation-{n}-t{trials}")
     key = os.path.basename(ev)
-    if not (reuse and os.path.exists(os.path.join(ev, "report.json"))):
-        t0 = time.time()
-        battery = dofnet_battery(n, [DEFAULT] if n in CHOSEN_NS else [], trials, out=ev)
-        timing[key] = time.time() - t0
-        return battery
-    with open(os.path.join(ev, "report.json")) as f:
-        return json.load(f)["battery"]
+    if reuse and os.path.exists(os.path.join(ev, "report.json")):
+        with open(os.path.join(ev, "report.json")) as f:
+            battery = json.load(f)["battery"]
+        if not chosen or judgement(battery, DEFAULT):
+            return battery
+    t0 = time.time()
+    battery = dofnet_battery(n, [DEFAULT] if chosen else [], trials, out=ev)
+    timing[key] = time.time() - t0
+    return battery
 
 
 def judgement(battery, label):
@@ -77,8 +86,9 @@ def main():
     timing_path = os.path.join(out_dir, "timing.json")
     timing = rates.load_json_cache(timing_path, not a.fresh)
     reports = {}
+    chosen_ns = [n for n in ns if has_chosen_scramble(n)]
     for n in ns:
-        reports[n] = battery_at(n, trials_at(n, a.quick), out_dir, not a.fresh, timing)
+        reports[n] = battery_at(n, trials_at(n, a.quick), out_dir, not a.fresh, timing, n in chosen_ns)
         rates.save_json_cache(timing_path, timing)
         print(f"N = {n} done", file=sys.stderr)
     seconds = sum(timing.get(f"evaluation-{n}-t{trials_at(n, a.quick)}", 0.0) for n in ns)
@@ -138,10 +148,10 @@ def main():
               "| group | integrand | Owen-Sobol' | PMJ02 tables | dofnet (Owen) | dofnet - Owen-Sobol' | dofnet (default) | "
               "default - Owen-Sobol' |", "|---|---|---|---|---|---|---|---|"]
     # The default is the chosen scramble where one is shipped and Owen's dofnet elsewhere: its
-    # curve mixes the two, as a renderer that takes the default at every N gets.
+    # curve mixes the two, as a renderer that takes the default at every N gets it.
     vals = {n: {lab: row_values(reports[n], lab) for lab in (SOBOL, PMJ02, DOFNET)} for n in ns}
     for n in ns:
-        vals[n][DEFAULT] = row_values(reports[n], DEFAULT) if n in CHOSEN_NS else vals[n][DOFNET]
+        vals[n][DEFAULT] = row_values(reports[n], DEFAULT) if n in chosen_ns else vals[n][DOFNET]
     diffs = {DOFNET: [], DEFAULT: []}
     for spec, (group, _) in vals[ns[0]][SOBOL].items():
         if group not in IN_WEDGE:
@@ -161,8 +171,8 @@ def main():
         lines.append(f"Slope difference {NAMES[lab]} - Owen-Sobol' (negative: faster): median {statistics.median(d):+.3f}, "
                      f"mean {statistics.mean(d):+.3f}; beyond two standard errors slower on {slower} and faster on {faster} "
                      f"of {len(d)}.")
-    lines += ["", "The default's leads at the N with a chosen scramble (up to 4096) are constants that its fit reads as a "
-              "shallower slope: past them it is Owen's dofnet.", ""]
+    lines += ["", f"The default's leads at the N with a chosen scramble ({', '.join(map(str, chosen_ns))}) are constants "
+              "that its fit reads as a shallower slope: elsewhere it is Owen's dofnet.", ""]
     rates.write_generated_doc(a.output, lines)
 
 
