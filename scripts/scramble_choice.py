@@ -15,7 +15,7 @@ part 3, which judged the in-wedge side on trials.
    Tables of 2^L cells per axis, L = max(11, m + 1) for N = 2^m: exact for nets (2^(L-1) >= N).
    From N = 4096 (SCREEN_FROM) the 2D terms are computed for every candidate and the panel for the
    SCREEN (128) of least excess over the 2D terms' limits only, each panel term read against its
-   exact Owen value (`gains`) instead of the candidates' mean: at 4096 the 2D terms took 70 min and
+   exact Owen value (`gains`) instead of the candidates' mean (within 3.5 % of each other at 256 .. 2048): at 4096 the 2D terms took 70 min and
    the panel 14 min for 2048 candidates on 2 cores (the whole panel for all would be ~3 h).
    The rule, fixed before the values were seen: each value is divided by its term's mean over the
    K realizations (the Owen-scrambled variance); a candidate is allowed when every term outside
@@ -33,8 +33,8 @@ part 3, which judged the in-wedge side on trials.
    on the same trials. The battery's integrands are not the stand-ins: this is the choice's test.
 
 Exact values are kept in out/scramble-choice/exact.json (--reuse).
-Writes docs/scramble-choice.md (machine, date, wall time); N = 4096 is docs/scramble-choice-4096.md
-(`--n 4096 --trials 1000 -o docs/scramble-choice-4096.md`).
+Writes docs/scramble-choice.md (machine, date, wall time), or for other --n
+scramble-choice-N.md in docs (N joined by -) (N = 4096: `--n 4096 --trials 1000`, docs/scramble-choice-4096.md).
 Where no candidate is allowed, the least in-wedge mean times the excess over the limits is shown
 (and judged on the trials like the others): at N = 2048 that one is what dofnet ships
 (src/samplers/dofnet_scrambles.cpp says why).
@@ -54,12 +54,14 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONSTANT = "cosine:k=0,a=0,c=1"  # a 1D factor of 1
 GUARD_LIMIT = 1.1
 SMOOTH_LIMIT = 0.75
-# From N = 4096 the panel's 2D tables (2^26 cells) make it ~0.25 s per candidate and term, an
-# hour or more for every candidate: it is computed for the SCREEN candidates of least excess over
-# the 2D terms' limits alone (those are ~0.1 s). Exact for the rule where at most SCREEN meet
-# them (61 of 2048 did at N = 2048), so an allowed one is never screened out.
+# From N = 4096 the panel's products of two 2D tables (2^26 cells each) cost ~0.3 s per candidate
+# and term, about three hours for every candidate and all 19: the panel is computed for the
+# SCREEN candidates of least excess over the 2D terms' limits alone (one table or 1D factors, one
+# pass over every candidate). Exact for the rule where at most SCREEN meet those limits (61 of
+# 2048 did at N = 2048, 52 at 4096), so an allowed one is never screened out.
 SCREEN = 128
 SCREEN_FROM = 4096
+DEFAULT_NS = "256,512,1024,2048"
 
 
 def levels(n):
@@ -92,12 +94,22 @@ def product_values(n, k, specs, files=None):
     return [n * v for v in j["xor"]["per_set"]], j["xor"].get("set_seeds"), n * j["xor"]["resolution"]
 
 
+def two_d_limits(two_d):
+    """Each 2D term's limit on value / Owen's: the smooth terms SMOOTH_LIMIT, the guard GUARD_LIMIT."""
+    return {name: SMOOTH_LIMIT if role == "panel" else GUARD_LIMIT for name, role, _ in two_d}
+
+
+def excess_over_limits(ratios_and_limits):
+    """The product of how far each ratio exceeds its limit: 1 exactly where every one is within."""
+    return math.prod(max(1.0, r / limit) for r, limit in ratios_and_limits)
+
+
 def screened(values, two_d, k, count):
-    """The `count` candidates of least excess over the 2D terms' limits (smooth terms SMOOTH_LIMIT,
-    the guard GUARD_LIMIT, each of its mean over all K), then of least smooth geometric mean."""
+    """The `count` candidates of least excess over the 2D terms' limits (each value read against
+    its term's mean over all K), then of least smooth geometric mean."""
     mean = {name: statistics.mean(values[name]) for name, _, _ in two_d}
-    limit = {name: SMOOTH_LIMIT if role == "panel" else GUARD_LIMIT for name, role, _ in two_d}
-    excess = lambda c: math.prod(max(1.0, values[t][c] / mean[t] / limit[t]) for t in mean)
+    limit = two_d_limits(two_d)
+    excess = lambda c: excess_over_limits((values[t][c] / mean[t], limit[t]) for t in mean)
     smooth = lambda c: geo([values[name][c] / mean[name] for name, role, _ in two_d if role == "panel"])
     return sorted(range(k), key=lambda c: (excess(c), smooth(c)))[:count]
 
@@ -118,7 +130,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--candidates", type=int, default=2048,
                     help="Owen realizations to choose from at each N (default 2048)")
-    ap.add_argument("--n", default="256,512,1024,2048", help="point counts, powers of two up to 4096 (2D tables of 2^13 cells per axis)")
+    ap.add_argument("--n", default=DEFAULT_NS, help="point counts, powers of two up to 4096 (2D tables of 2^13 cells per axis)")
     ap.add_argument("--trials", type=int, default=200, help="battery trials per integrand in part 2 (default 200)")
     ap.add_argument("--compare", default="",
                     help="comma-separated scramble seeds among the candidates to show beside the chosen one (e.g. "
@@ -128,8 +140,12 @@ def main():
                     help=f"compute the panel for this many candidates, screened on the 2D terms (default: {SCREEN} from "
                          f"N = {SCREEN_FROM}, all below; 0: all)")
     ap.add_argument("--reuse", action="store_true", help="reuse part 1's exact values from out/scramble-choice")
-    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "scramble-choice.md"))
+    ap.add_argument("-o", "--output", help="the page to write (default docs/scramble-choice.md for the default N, "
+                                            "scramble-choice-N.md in docs for other N (N joined by -), so that a page's own command remakes it)")
     a = ap.parse_args()
+    if not a.output:
+        suffix = "" if a.n == DEFAULT_NS else "-" + a.n.replace(",", "-")
+        a.output = os.path.join(ROOT, "docs", f"scramble-choice{suffix}.md")
     ns = [int(x) for x in a.n.split(",")]
     if any(n > 4096 or n & (n - 1) for n in ns):
         sys.exit("scramble_choice: --n takes powers of two up to 4096 (2D tables of at most 2^13 cells per axis)")
@@ -194,19 +210,17 @@ def main():
         outside = [label for group, label, _ in products if group != "in-wedge"] + \
                   [name for name, role, _ in two_d if role == "guard"]
         smooth = [name for name, role, _ in two_d if role == "panel"]
-        allowed = [c for c in considered if all(ratio(t, c) <= GUARD_LIMIT for t in outside + inside) and
-                   all(ratio(t, c) <= SMOOTH_LIMIT for t in smooth)]
+        limit = {**{label: GUARD_LIMIT for _, label, _ in products}, **two_d_limits(two_d)}
+        excess = lambda c, terms=tuple(values): excess_over_limits((ratio(t, c), limit[t]) for t in terms)
+        allowed = [c for c in considered if excess(c) == 1.0]
         score = lambda c: geo([ratio(t, c) for t in inside])
         # Where none is allowed: the least score times how far each limit is exceeded.
-        excess = lambda c: math.prod([max(1.0, ratio(t, c) / GUARD_LIMIT) for t in outside + inside] +
-                                     [max(1.0, ratio(t, c) / SMOOTH_LIMIT) for t in smooth])
         best = min(allowed, key=score) if allowed else min(considered, key=lambda c: score(c) * excess(c))
         picks[n] = seeds[best]
         lines += [f"## N = {n}: {k} candidates, " + (f"{screen} screened on the 2D terms, " if kept else "") +
                   f"{len(allowed)} allowed", ""]
         if kept:
-            within = sum(all(ratio(t, c) <= (SMOOTH_LIMIT if t in smooth else GUARD_LIMIT) for t in two_d_names)
-                         for c in range(k))
+            within = sum(excess(c, two_d_names) == 1.0 for c in range(k))
             lines += [f"The 2D terms were computed for all {k} ({within} meet their limits); the panel for the {screen} of "
                       "least excess over the 2D terms' limits (then the least smooth geometric mean), each panel term "
                       "read against its exact Owen-scrambled variance (`gains`).", ""]
@@ -228,7 +242,7 @@ def main():
         lines += [f"{what_it_is}: `dofnet:randomize=owen-xor,scramble={seeds[best]}` (in-wedge geometric mean "
                   f"{score(best):.3f} of Owen's; the least of all {len(considered)}, allowed or not, {score(ranked[0]):.3f}; the "
                   f"median {score(ranked[len(ranked) // 2]):.3f}).", "",
-                  "| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations computed: mean | 10 / 50 / 90 % | "
+                  f"| group | term | Owen-Sobol' (gains) | dofnet, Owen (gains) | realizations{' computed' if kept else ''}: mean | 10 / 50 / 90 % | "
                   "chosen | chosen / Owen's dofnet | chosen / Owen-Sobol' | resolution / value |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
         for group, label, _ in products:

@@ -19,7 +19,8 @@ Per cell: each kind's mean over the D draws with its 95 % interval (2 standard e
 collection of 4 tables (4 draws of the D, the size the studies above used) would make Owen lose by
 more than 20 % (the issue's bound): the chance that the earlier verdicts were a draw, not the sampler.
 
-Writes docs/table-draws.md (machine, date, wall time).
+Writes docs/table-draws.md (machine, date, wall time), or for other --n table-draws-N.md in docs (N joined by -)
+(docs/table-draws-16384.md, docs/table-draws-32768.md).
 Usage: scripts/table_draws.py [--draws D] [--n 256,1024,4096] [--quick] [-o FILE.md]   (repository root, after a build)
 """
 import argparse, concurrent.futures, datetime, os, random, statistics, sys, time
@@ -34,6 +35,7 @@ TABLES = {"PMJ02": ["--sampler", "pmj02"], "Owen-Sobol'": ["--sampler", "sobol",
 COLLECTION = 4          # tables per renderer collection in the earlier studies (seeds 1..4)
 BOUND = 1.2             # the issue's "lose by no more than 20 %"
 RESAMPLES = 20000       # collections drawn from the D tables for the chance of a false loss
+DEFAULT_NS = "256,1024,4096"
 
 
 def table_variance(kind, n, seed, spec):
@@ -63,11 +65,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--draws", type=int, default=256,
                     help="tables per kind and cell (default 256; half at N = 4096, a quarter past it)")
-    ap.add_argument("--n", default="256,1024,4096", help="point counts (default 256,1024,4096; one set's exact CP "
+    ap.add_argument("--n", default=DEFAULT_NS, help="point counts (default 256,1024,4096; one set's exact CP "
                                                          "variance takes about 10 s at 16384 on 2 cores)")
     ap.add_argument("--quick", action="store_true", help="N = 256 and 1024, 64 draws")
-    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs", "table-draws.md"))
+    ap.add_argument("-o", "--output", help="the page to write (default docs/table-draws.md for the default N, "
+                                            "table-draws-N.md in docs for other N (N joined by -), so that a page's own command remakes it)")
     a = ap.parse_args()
+    if not a.output:
+        suffix = "" if a.quick or a.n == DEFAULT_NS else "-" + a.n.replace(",", "-")
+        a.output = os.path.join(ROOT, "docs", f"table-draws{suffix}.md")
     ns = [256, 1024] if a.quick else [int(x) for x in a.n.split(",")]
     draws_at = (lambda n: 64) if a.quick else (lambda n: a.draws if n < 4096 else max(2, a.draws // (2 if n == 4096 else 4)))
     al = battery_offsets()
@@ -78,7 +84,7 @@ def main():
     start = time.time()
     lines = ["# PMJ02 as a sampler, not four tables: the smooth terms where 3(c) failed (generated)", "",
              f"`scripts/table_draws.py{' --quick' if a.quick else f' --draws {a.draws}'}"
-             f"{f' --n {a.n}' if a.n != '256,1024,4096' and not a.quick else ''}`; machine: {rates.cpu_model()}, "
+             f"{f' --n {a.n}' if a.n != DEFAULT_NS and not a.quick else ''}`; machine: {rates.cpu_model()}, "
              f"{os.cpu_count()} cores, {datetime.date.today().isoformat()}. N Var throughout, exact (remainder bounds below "
              "1 % of each value where the row does not say). Tables: one fixed 2D set per seed, Cranley-Patterson rotated (its exact CP variance); "
              "in-focus pixel: draw k at the battery's alignment k mod 8, Owen averaged over the 8. What it means: "

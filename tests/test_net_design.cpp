@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "evaluation/battery.h"
 #include "evaluation/dofnet_design.h"
 #include "evaluation/exact_panel.h"
 #include "optimizers/net_design.h"
@@ -348,6 +349,49 @@ TEST(NetDesign, ChosenScrambleMeetsTheRuleItWasChosenByOnTheExactPanel) {
   ASSERT_GT(inside, 0);
   const double mean = std::exp(logSum / inside);
   EXPECT_LT(mean, kInWedgeMean) << "in-wedge geometric mean of chosen / Owen over " << inside << " terms: " << mean;
+}
+
+TEST(NetDesign, EveryChosenScrambleIsBelowOwenOnTheSmoothTermsItWasChosenFor) {
+  // Each shipped scramble (256 .. 4096; the larger ones have no other test: the panel's 2D
+  // tables are 2^(2(m+1)) cells) on the two smooth terms of its rule that are products of 1D
+  // factors, against the exact Owen-scrambled variance of the same matrices: the centred lens
+  // Gaussian (UV) and the XY-only Gaussian averaged over the battery's 8 alignments. The rule
+  // held each at most 0.75 of the 2048 scrambles' mean (the N = 2048 fallback shipped 0.81 on the
+  // XY term; the mean is within 3.5 % of Owen's). The shipped ones are at 0.41-0.80 here. A
+  // scramble drawn at random passes both at one m 11-15 % of the time (256 Owen realizations at
+  // N = 256, 1024, 4096; a seed one digit off the 4096 one gives 1.61 and 1.27), so a wrong seed
+  // fails here.
+  const double kSmoothTerm = 0.85;
+  const std::string one = "cosine:k=0,a=0,c=1";
+  const auto gauss = [](const char* axis, double c) {
+    return std::string(axis) + "=gauss:d=1,sigma=0.1,cx=" + std::to_string(c - std::floor(c));
+  };
+  const std::size_t kAlignments = 8;
+  for (int m : chosenDofNetScrambleSizes()) {
+    const std::size_t n = std::size_t(1) << m;
+    const int levels = std::max(11, m + 1);  // exact for nets: 2^(L-1) >= N
+    const PointSet table = generatePointSet(*makeSamplerFromSpec("dofnet"), n, 4, 1, 3);
+    const SharedDigitHistogram h =
+        SharedDigitHistogram::ofDigitalNet(generatePointSet(*makeSamplerFromSpec("dofnet:randomize=none"), n, 4, 1, 1));
+    const auto ratio = [&](const std::vector<std::vector<std::string>>& aligned) {
+      double chosen = 0, owen = 0;
+      for (const auto& specs : aligned) {
+        chosen += digitalShiftVariance(table, dyadicProduct(specs, 4, levels)).perSet[0];
+        owen += owenScrambledVariance(h, productIntegrand(specs, 4, levels).energies(4));
+      }
+      return chosen / owen;
+    };
+    const double lens = ratio({{"x=" + one, "y=" + one, gauss("u", 0.5), gauss("v", 0.5)}});
+    std::vector<std::vector<std::string>> xyAligned;
+    for (std::size_t k = 0; k < kAlignments; ++k) {
+      const auto [dx, dy] = batteryAlignmentOffset(k, kAlignments);
+      xyAligned.push_back({gauss("x", 0.5 + dx), gauss("y", 0.5 + dy), "u=" + one, "v=" + one});
+    }
+    const double xy = ratio(xyAligned);
+    EXPECT_LE(lens, kSmoothTerm) << "m=" << m << ": lens Gaussian, chosen / Owen " << lens << " (limit " << kSmoothTerm << ")";
+    EXPECT_LE(xy, kSmoothTerm) << "m=" << m << ": XY-only Gaussian over " << kAlignments << " alignments, chosen / Owen " << xy
+                               << " (limit " << kSmoothTerm << ")";
+  }
 }
 
 TEST(NetDesign, ShippedTablesAreExactlyTheRequiredNets) {
